@@ -1,0 +1,84 @@
+cmake_minimum_required(VERSION 3.16)
+project(brdfsim LANGUAGES CXX)
+
+# Release by default: verilate() compiles the model at -O0 otherwise (27x slower sweeps).
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)  # SystemC 2.3.4 from Debian is built for C++17
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(BRDF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(BRDF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT})
+find_package(Catch2 2 REQUIRED)
+
+# ---- model/: plain C++, no Verilator, no SystemC -----------------------------------------
+add_library(brdf_model STATIC
+  model/acos_frontend.cpp
+  model/chebyshev.cpp
+  model/coeff_table.cpp
+  model/error_budget.cpp
+  model/golden.cpp
+  model/metrics.cpp
+  model/reference.cpp
+  model/rtl_gen.cpp
+)
+target_include_directories(brdf_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(brdf_model PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(brdf_model PUBLIC Threads::Threads)
+
+# ---- rtl/ Verilated: the unit as a C++ class ----------------------------------------------
+file(STRINGS rtl/brdf.f BRDF_RTL_FILES REGEX "^[^#].*\\.sv$")
+list(TRANSFORM BRDF_RTL_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/rtl/)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS rtl/brdf.f)
+add_library(brdf_vunit STATIC)
+verilate(brdf_vunit
+  SOURCES ${BRDF_RTL_FILES}
+  TOP_MODULE brdf_unit
+  PREFIX Vbrdf_unit
+  TRACE_FST
+  OPT_FAST -O3
+  VERILATOR_ARGS --x-assign fast --x-initial fast --noassert -Wno-fatal
+    ${CMAKE_CURRENT_SOURCE_DIR}/rtl/lint/waivers.vlt)
+set_target_properties(brdf_vunit PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ---- sim/: harness, sweep engine, reports, CLI ------------------------------------------
+add_library(brdf_sim STATIC
+  sim/harness.cpp
+  sim/sweep.cpp
+  sim/sweep_report.cpp
+  sim/report/paper_report.cpp
+  sim/report/plot.cpp
+)
+target_include_directories(brdf_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(brdf_sim PUBLIC brdf_model brdf_vunit nlohmann_json::nlohmann_json)
+target_compile_options(brdf_sim PRIVATE -Wall -Wextra)
+
+add_executable(brdfsim
+  sim/cli/main.cpp
+  sim/cli/io.cpp
+  sim/cli/cmd_info.cpp
+  sim/cli/cmd_coeffs.cpp
+  sim/cli/cmd_gen_rtl.cpp
+  sim/cli/cmd_paper.cpp
+  sim/cli/cmd_sweep.cpp
+  sim/cli/cmd_eval.cpp
+  sim/cli/cmd_wave.cpp
+  sim/cli/cmd_merge.cpp
+)
+target_link_libraries(brdfsim PRIVATE brdf_sim)
+target_compile_options(brdfsim PRIVATE -Wall -Wextra)
+set_target_properties(brdfsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# ---- tests/ -------------------------------------------------------------------------------
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,52 @@
+// brdf_acos in C++: cos psi (Q1.14) to psi (Q1.17) by octave-segmented linear interpolation.
+//
+// u = 1 - cos (Q0.14). A leading-one detector gives the octave e of u (2^e <= u_code < 2^(e+1));
+// u is normalised so its leading one sits at bit 13; the next kAcosSegBits bits pick one of 32
+// segments of the octave and the remaining kAcosFracBits bits interpolate linearly between the
+// segment's endpoints: psi = round((E[k] * 2^F + D[k] * frac) / 2^(F + guard)).
+// Because segments shrink with u, the error stays a near-constant fraction of psi even at the
+// sqrt(2u) singularity near cos = 1. Hardware: a 14-bit leading-zero count, a 14-bit left
+// shifter, a 448-entry ROM (base and difference), one small multiplier (D x frac) and an adder.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "formats.hpp"
+
+namespace brdf {
+
+struct AcosEntry {
+  std::int64_t base;  ///< psi at the segment start, Q1.(17+guard)
+  std::int64_t diff;  ///< psi at the next segment start minus base, same format
+};
+
+using AcosTable = std::array<AcosEntry, kAcosEntries>;
+
+/// The ROM contents, generated from double-precision acos (correctly rounded in glibc).
+const AcosTable& acos_table();
+
+/// Width of the ROM's base and diff fields, derived from the table.
+int acos_base_width();
+int acos_diff_width();
+
+/// Octave of a non-zero u code: position of its leading one.
+constexpr int leading_one(std::uint32_t u) {
+  int e = 0;
+  while ((u >> (e + 1)) != 0) ++e;
+  return e;
+}
+
+/// psi code (Q1.17) for u code (Q0.14, 0 <= u < 2^14). u = 0 (cos = 1.0) gives psi = 0.
+std::int64_t acos_psi_code(std::uint32_t u_code);
+
+/// The same decomposition the RTL uses, for waveforms and tests.
+struct AcosSteps {
+  int octave;
+  int segment;
+  std::uint32_t frac;
+  int index;
+};
+AcosSteps acos_steps(std::uint32_t u_code);
+
+}  // namespace brdf

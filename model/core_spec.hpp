@@ -1,0 +1,58 @@
+// The fixed-point design of brdf_core: quantised constants and every internal width, derived
+// from the formats and from the constants' worst cases. rtl/brdf_pkg.sv is generated from these,
+// and the golden model checks each intermediate against them (tests/model/test_widths.cpp).
+#pragma once
+
+#include <cstdint>
+
+#include "fixed.hpp"
+#include "formats.hpp"
+#include "paper_fit.hpp"
+
+namespace brdf::spec {
+
+// Quantised fit constants, Q.kCoefFrac.
+constexpr std::int64_t kA1 = quantise(kPaperA.slope, kCoefFrac);
+constexpr std::int64_t kA0 = quantise(kPaperA.intercept, kCoefFrac);
+constexpr std::int64_t kBSlope[kBIntervals] = {
+    quantise(kPaperB[0].slope, kCoefFrac), quantise(kPaperB[1].slope, kCoefFrac),
+    quantise(kPaperB[2].slope, kCoefFrac), quantise(kPaperB[3].slope, kCoefFrac)};
+constexpr std::int64_t kBIcpt[kBIntervals] = {
+    quantise(kPaperB[0].intercept, kCoefFrac), quantise(kPaperB[1].intercept, kCoefFrac),
+    quantise(kPaperB[2].intercept, kCoefFrac), quantise(kPaperB[3].intercept, kCoefFrac)};
+constexpr std::int64_t kC = quantise(kPaperC, kCoefFrac);
+
+constexpr std::int64_t abs64(std::int64_t v) { return v < 0 ? -v : v; }
+constexpr std::int64_t max64(std::int64_t a, std::int64_t b) { return a > b ? a : b; }
+
+// Worst-case magnitudes, each a bound that holds for every legal (clamped) n and psi.
+/// psi never exceeds pi/2 (the table's last point) : Q1.17 code bound.
+constexpr std::int64_t kPsiMax = quantise(1.5707963267948966, kPsi.frac) + 1;
+constexpr std::int64_t kAMax = abs64(kA1) * kNMax + abs64(kA0);
+constexpr std::int64_t b_max() {
+  std::int64_t m = 0;
+  for (int i = 0; i < kBIntervals; ++i) m = max64(m, abs64(kBSlope[i]) * kNMax + abs64(kBIcpt[i]));
+  return m;
+}
+constexpr std::int64_t kBMax = b_max();
+/// s1 = A*psi + B*2^psi.frac, at Q.kS1Frac.
+constexpr std::int64_t kS1Max = kAMax * kPsiMax + kBMax * pow2(kPsi.frac);
+/// h1 = round(s1) at Q.kH1Frac.
+constexpr std::int64_t kH1Max = (kS1Max >> (kS1Frac - kH1Frac)) + 1;
+/// s2 = h1*psi + C*2^(kS2Frac-kCoefFrac), at Q.kS2Frac.
+constexpr std::int64_t kS2Max = kH1Max * kPsiMax + abs64(kC) * pow2(kS2Frac - kCoefFrac);
+/// f = round(s2) at the output's fraction, before clamping to [0, 1.0].
+constexpr std::int64_t kFMax = (kS2Max >> (kS2Frac - kOut.frac)) + 1;
+
+constexpr int kNClampWidth = kNWidth;  // clamped n still fits the port width
+constexpr int kAWidth = bits_signed(kAMax);
+constexpr int kBWidth = bits_signed(kBMax);
+constexpr int kCWidth = bits_signed(abs64(kC));
+constexpr int kS1Width = bits_signed(kS1Max);
+constexpr int kH1Width = bits_signed(kH1Max);
+constexpr int kS2Width = bits_signed(kS2Max);
+constexpr int kFWidth = bits_signed(kFMax);
+static_assert(kS2Width <= 63, "intermediates must fit int64 in the golden model");
+static_assert(kPsi.width == bits_unsigned(kPsiMax), "psi format must hold pi/2 exactly");
+
+}  // namespace brdf::spec

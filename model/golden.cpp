@@ -1,0 +1,51 @@
+#include "golden.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "acos_frontend.hpp"
+#include "core_spec.hpp"
+#include "fixed.hpp"
+#include "paper_fit.hpp"
+
+namespace brdf {
+
+UnitTrace eval_trace(std::int32_t cos_code, std::uint32_t n_code) {
+  if (cos_code < kCosMinCode || cos_code > kCosMaxCode) {
+    throw std::out_of_range("cos code " + std::to_string(cos_code) + " outside [" +
+                            std::to_string(kCosMinCode) + ", " + std::to_string(kCosMaxCode) + "]");
+  }
+  if (n_code >= kNCodes) {
+    throw std::out_of_range("n code " + std::to_string(n_code) + " outside [0, " +
+                            std::to_string(kNCodes - 1) + "]");
+  }
+  UnitTrace t{};
+  std::uint32_t flags = 0;
+  t.n = clamp_n(n_code);
+  if (static_cast<std::uint32_t>(t.n) != n_code) flags |= kFlagNRange;
+  std::int32_t c = cos_code;
+  if (c > kCosOne) {
+    c = kCosOne;
+    flags |= kFlagCosHigh;
+  }
+  t.cos_nonpos = c <= 0;
+  // For cos <= 0 the front end still runs (on u's low bits, as the RTL does) but is unused.
+  t.u = static_cast<std::uint32_t>(kCosOne - c) & ((1u << kUWidth) - 1);
+  t.psi = acos_psi_code(t.u);
+  t.interval = b_interval(t.n);
+  t.a = spec::kA1 * t.n + spec::kA0;
+  t.b = spec::kBSlope[t.interval] * t.n + spec::kBIcpt[t.interval];
+  t.s1 = t.a * t.psi + t.b * pow2(kPsi.frac);
+  t.h1 = round_shift(t.s1, kS1Frac - kH1Frac);
+  t.s2 = t.h1 * t.psi + spec::kC * pow2(kS2Frac - kCoefFrac);
+  t.f = round_shift(t.s2, kS2Frac - kOut.frac);
+  const std::int64_t spec_code = t.cos_nonpos ? 0 : clamp_i64(t.f, 0, kOutOne);
+  t.out = {static_cast<std::uint32_t>(spec_code), flags};
+  return t;
+}
+
+UnitResult eval(std::int32_t cos_code, std::uint32_t n_code) {
+  return eval_trace(cos_code, n_code).out;
+}
+
+}  // namespace brdf

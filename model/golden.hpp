@@ -1,0 +1,49 @@
+// Bit-exact golden model of brdf_unit: the paper's parabola behind an arccos front end.
+//
+// eval() performs exactly the integer operations of the RTL, in the same order and widths:
+//   n clamp -> u = 1 - cos -> psi (brdf_acos) -> A = a1*n + a0, B = s_i*n + c_i ->
+//   h1 = round(A*psi + B) -> f = round(h1*psi + C) -> clamp to [0, 1.0].
+// It never includes Verilated code; the RTL is checked against it, not the other way round.
+#pragma once
+
+#include <cstdint>
+
+#include "formats.hpp"
+
+namespace brdf {
+
+struct UnitResult {
+  std::uint32_t spec;   ///< Q1.15 code, 0..kOutOne
+  std::uint32_t flags;  ///< kFlagNRange | kFlagCosHigh
+  bool operator==(const UnitResult& o) const { return spec == o.spec && flags == o.flags; }
+  bool operator!=(const UnitResult& o) const { return !(*this == o); }
+};
+
+/// Every intermediate of one evaluation, named as in the RTL (for waveforms, width checks and
+/// the error budget).
+struct UnitTrace {
+  int n;               ///< clamped n
+  bool cos_nonpos;     ///< cos <= 0: the output is forced to 0
+  std::uint32_t u;     ///< 1 - saturated cos, Q0.14
+  std::int64_t psi;    ///< Q1.17
+  int interval;        ///< B(n) interval
+  std::int64_t a, b;   ///< Q.16
+  std::int64_t s1, h1, s2, f;
+  UnitResult out;
+};
+
+/// The unit's output for a raw cos code (signed, kCosMinCode..kCosMaxCode) and n code
+/// (0..1023). Codes outside those ranges are a caller bug: they throw std::out_of_range.
+UnitResult eval(std::int32_t cos_code, std::uint32_t n_code);
+
+/// eval() with every intermediate recorded.
+UnitTrace eval_trace(std::int32_t cos_code, std::uint32_t n_code);
+
+/// Clamps an n code to the legal range, as the unit does.
+constexpr int clamp_n(std::uint32_t n_code) {
+  return n_code < static_cast<std::uint32_t>(kNMin) ? kNMin
+         : n_code > static_cast<std::uint32_t>(kNMax) ? kNMax
+                                                       : static_cast<int>(n_code);
+}
+
+}  // namespace brdf

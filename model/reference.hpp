@@ -1,0 +1,33 @@
+// The double-precision reference cos^n for an exactly decoded input code.
+#pragma once
+
+#include <cstdint>
+
+namespace brdf {
+
+/// cos value of a code, clamped to [0, 1] as paper-model.md section 4 defines the reference.
+double ref_t(std::int32_t cos_code);
+
+/// t^n for t in [0, 1]. Results below 2^-1000 (far under the output's LSB, 2^-15) are returned
+/// as exactly 0, so no denormal is ever produced or consumed; no NaN for t = 0.
+double ref_pow(double t, int n);
+
+/// Incremental t^n over n = 1, 2, ... for one t: one multiply per step instead of a pow call.
+/// Accurate to a few ulps times n (checked against ref_pow in tests/model/test_reference.cpp);
+/// flushes to 0 under the same threshold as ref_pow.
+class PowSeries {
+ public:
+  explicit PowSeries(double t) : t_(t), p_(t) {}
+  double value() const { return p_; }
+  void next() {
+    p_ *= t_;
+    if (p_ < kFlush) p_ = 0.0;
+  }
+  static constexpr double kFlush = 9.332636185032189e-302;  // 2^-1000
+
+ private:
+  double t_;
+  double p_;
+};
+
+}  // namespace brdf

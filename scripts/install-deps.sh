@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs every Debian package brdfsim needs. Idempotent: it asks apt only for what is missing,
+# so a second run on a set-up machine does nothing and needs no network.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  verilator iverilog yosys nextpnr-ice40 fpga-icestorm
+  libsystemc-dev catch2 libcli11-dev nlohmann-json3-dev libstb-dev
+  gnuplot-nox gtkwave
+  clang libclang-rt-14-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ "${#missing[@]}" -eq 0 ]; then
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps: need root to install: ${missing[*]}" >&2
+  exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2

@@ -1,0 +1,43 @@
+// brdfsim: the command-line front of the golden model, the Verilated unit and their reports.
+#include <iostream>
+#include <vector>
+
+#include "sim/cli/command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "brdfsim: bit-exact model and co-simulation of the Romanyuk et al. (2022) Chebyshev-parabola "
+      "specular unit"};
+  app.require_subcommand(1);
+  using Add = brdf::cli::Runner (*)(CLI::App&);
+  const std::vector<Add> adds = {brdf::cli::add_sweep, brdf::cli::add_eval, brdf::cli::add_wave,
+                                 brdf::cli::add_merge, brdf::cli::add_info, brdf::cli::add_coeffs,
+                                 brdf::cli::add_paper, brdf::cli::add_gen_rtl};
+  std::vector<std::pair<CLI::App*, brdf::cli::Runner>> runners;
+  for (Add add : adds) {
+    brdf::cli::Runner r = add(app);
+    runners.emplace_back(app.get_subcommands({}).back(), std::move(r));
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints the message naming the bad option or value
+    return 2;
+  }
+  try {
+    for (auto& [sub, run] : runners) {
+      if (sub->parsed()) return run();
+    }
+  } catch (const brdf::cli::InputError& e) {
+    std::cerr << "brdfsim: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "brdfsim: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}
