@@ -53,19 +53,29 @@ set_target_properties(brdf_vunit PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # ---- sim/: harness, sweep engine, reports, CLI ------------------------------------------
 add_library(brdf_sim STATIC
+  sim/cli/io.cpp
   sim/harness.cpp
   sim/sweep.cpp
   sim/sweep_report.cpp
+  sim/wave.cpp
   sim/report/paper_report.cpp
   sim/report/plot.cpp
 )
 target_include_directories(brdf_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(brdf_sim PUBLIC brdf_model brdf_vunit nlohmann_json::nlohmann_json)
-target_compile_options(brdf_sim PRIVATE -Wall -Wextra)
+# verilated_types.h trips -Wunused-parameter; the project's own code stays at -Wall -Wextra.
+target_compile_options(brdf_sim PRIVATE -Wall -Wextra -Wno-unused-parameter)
+
+# Input parsing and file helpers of the CLI, in a library so tests and fuzzers link them too.
+add_library(brdf_cli STATIC
+  sim/cli/eval_parse.cpp
+  sim/cli/ranges.cpp
+)
+target_link_libraries(brdf_cli PUBLIC brdf_sim)
+target_compile_options(brdf_cli PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
 add_executable(brdfsim
   sim/cli/main.cpp
-  sim/cli/io.cpp
   sim/cli/cmd_info.cpp
   sim/cli/cmd_coeffs.cpp
   sim/cli/cmd_gen_rtl.cpp
@@ -75,8 +85,8 @@ add_executable(brdfsim
   sim/cli/cmd_wave.cpp
   sim/cli/cmd_merge.cpp
 )
-target_link_libraries(brdfsim PRIVATE brdf_sim)
-target_compile_options(brdfsim PRIVATE -Wall -Wextra)
+target_link_libraries(brdfsim PRIVATE brdf_cli)
+target_compile_options(brdfsim PRIVATE -Wall -Wextra -Wno-unused-parameter)
 set_target_properties(brdfsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # ---- tests/ -------------------------------------------------------------------------------

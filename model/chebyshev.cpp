@@ -10,6 +10,9 @@ constexpr int kNa = 3;
 }  // namespace
 
 double cos_pow(double x, double n) {
+  // Below pi/4, 1 - cos x = 2 sin^2(x/2) is computed without cancellation; above it, cos x
+  // itself is well conditioned and 1 - 2 sin^2 would cancel instead.
+  if (x > 0.7853981633974483) return std::pow(std::cos(x), n);
   const double s = std::sin(0.5 * x);
   return std::exp(n * std::log1p(-2.0 * s * s));
 }

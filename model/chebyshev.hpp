@@ -7,8 +7,9 @@
 
 namespace brdf {
 
-/// cos^n(x) computed as exp(n * log1p(-2 sin^2(x/2))): no cancellation in 1 - cos x, so it stays
-/// accurate for small x and large n (pow(cos x, n) loses n * 1e-16 relative).
+/// cos^n(x) for x in [0, pi/2]: exp(n * log1p(-2 sin^2(x/2))) below pi/4, so that 1 - cos x
+/// does not cancel and the result stays accurate for small x and large n (pow(cos x, n) loses
+/// about n * 1e-16 relative there); pow(cos x, n) above pi/4, where cos x is well conditioned.
 double cos_pow(double x, double n);
 
 /// Eq. 3.5 exactly as the paper writes it (a = 0): c(j), then A, B, C from Tm and Tp.

@@ -25,7 +25,7 @@ void ErrorStats::add(std::int32_t code, std::uint32_t out_code, double y, double
     max_abs_ref = ref;
   }
   // err <= 1, so err^2 * 2^80 < 2^80 and 2^26 codes sum below 2^106: no overflow.
-  sum_sq_fx += static_cast<unsigned __int128>(std::ldexp(err * err, kSqFrac));
+  sum_sq_fx += static_cast<u128>(std::ldexp(err * err, kSqFrac));
   if (in_core) {
     ++core_count;
     const double rel = err / ref;
@@ -92,7 +92,7 @@ bool ErrorStats::operator==(const ErrorStats& o) const {
          last_code == o.last_code && first_out == o.first_out && last_out == o.last_out;
 }
 
-std::string u128_to_string(unsigned __int128 v) {
+std::string u128_to_string(u128 v) {
   if (v == 0) return "0";
   std::string s;
   while (v != 0) {
@@ -102,9 +102,9 @@ std::string u128_to_string(unsigned __int128 v) {
   return s;
 }
 
-unsigned __int128 u128_from_string(const std::string& s) {
+u128 u128_from_string(const std::string& s) {
   if (s.empty()) throw std::invalid_argument("empty 128-bit counter");
-  unsigned __int128 v = 0;
+  u128 v = 0;
   for (char c : s) {
     if (c < '0' || c > '9') throw std::invalid_argument("bad 128-bit counter '" + s + "'");
     v = v * 10 + static_cast<unsigned>(c - '0');

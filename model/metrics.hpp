@@ -10,12 +10,15 @@
 
 namespace brdf {
 
+/// 128-bit unsigned (a GCC/Clang extension; __extension__ keeps -Wpedantic quiet).
+__extension__ typedef unsigned __int128 u128;
+
 struct ErrorStats {
   std::uint64_t count = 0;
   double max_abs = 0.0;
   std::int32_t max_abs_code = 0;
   double max_abs_ref = 0.0;
-  unsigned __int128 sum_sq_fx = 0;  ///< sum of err^2 in units of 2^-kSqFrac
+  u128 sum_sq_fx = 0;  ///< sum of err^2 in units of 2^-kSqFrac
   std::uint64_t core_count = 0;     ///< codes with psi <= b(n), where relative error is defined
   double max_rel_core = 0.0;
   std::int32_t max_rel_code = 0;
@@ -30,8 +33,9 @@ struct ErrorStats {
 
   /// Adds one code. Codes must arrive in increasing order within one accumulator.
   void add(std::int32_t code, std::uint32_t out_code, double y, double ref, bool in_core);
-  /// Joins another accumulator whose code range does not overlap this one's (either side).
-  /// Throws std::invalid_argument on overlap.
+  /// Joins another accumulator whose code range lies wholly before or after this one's, as
+  /// threads and shards produce; monotonicity is checked across the join. Throws
+  /// std::invalid_argument on overlap (which also refuses filling a gap left by earlier joins).
   void merge(const ErrorStats& o);
 
   double rms() const;
@@ -43,7 +47,7 @@ struct ErrorStats {
 int display_level(double v);
 
 /// 128-bit counter as decimal text (JSON cannot hold it as a number) and back.
-std::string u128_to_string(unsigned __int128 v);
-unsigned __int128 u128_from_string(const std::string& s);
+std::string u128_to_string(u128 v);
+u128 u128_from_string(const std::string& s);
 
 }  // namespace brdf

@@ -9,7 +9,7 @@ module brdf_acos_rom (
   output logic [14:0] diff_o    /// psi step to the next segment start
 );
   always_comb begin
-    unique case (index_i)
+    case (index_i)
       9'd0: begin base_o = 21'd11585; diff_o = 15'd180; end
       9'd1: begin base_o = 21'd11765; diff_o = 15'd177; end
       9'd2: begin base_o = 21'd11942; diff_o = 15'd174; end

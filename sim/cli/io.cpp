@@ -31,6 +31,14 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   }
 }
 
+void check_writable(const std::string& path) {
+  const std::string probe = path + ".probe." + std::to_string(::getpid());
+  std::ofstream out(probe);
+  if (!out) throw InputError("cannot write '" + path + "': " + std::strerror(errno));
+  out.close();
+  std::remove(probe.c_str());
+}
+
 void ensure_dir(const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);

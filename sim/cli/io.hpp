@@ -10,6 +10,10 @@ namespace brdf::cli {
 /// naming the path when it cannot be written.
 void write_file_atomic(const std::string& path, const std::string& content);
 
+/// Fails early (InputError naming the path) if `path` could not be written later; leaves
+/// nothing behind.
+void check_writable(const std::string& path);
+
 /// Creates directory `dir` (and parents); throws InputError naming it on failure.
 void ensure_dir(const std::string& dir);
 

@@ -1,0 +1,66 @@
+// brdfsim eval: "cos_code n_code" lines in, "cos_code n_code spec_code flags" lines out, through
+// the RTL or the golden model; for scripts and for test benches written elsewhere.
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "model/golden.hpp"
+#include "sim/cli/command.hpp"
+#include "sim/cli/eval_parse.hpp"
+#include "sim/cli/io.hpp"
+#include "sim/harness.hpp"
+
+namespace brdf::cli {
+
+Runner add_eval(CLI::App& app) {
+  auto* sub = app.add_subcommand(
+      "eval",
+      "Evaluate vectors: lines 'cos_code n_code' (decimal, cos signed -32768..32767, n 0..1023; "
+      "'#' starts a comment) from --input or stdin; writes 'cos_code n_code spec_code flags'. "
+      "All input is checked before anything is written.");
+  struct Opts {
+    std::string engine = "golden", input, output;
+  };
+  auto o = std::make_shared<Opts>();
+  sub->add_option("--engine", o->engine, "rtl (the Verilated unit) or golden (the C++ model)")
+      ->check(CLI::IsMember({"rtl", "golden"}))
+      ->capture_default_str();
+  sub->add_option("--input,-i", o->input, "Input file (default: stdin)");
+  sub->add_option("--output,-o", o->output, "Output file (default: stdout)");
+  return [o] {
+    std::string text;
+    if (o->input.empty()) {
+      std::ostringstream s;
+      s << std::cin.rdbuf();
+      text = s.str();
+    } else {
+      text = read_file(o->input);
+    }
+    if (!o->output.empty()) check_writable(o->output);
+    std::vector<sim::Vector> in;
+    try {
+      in = parse_eval_input(text);
+    } catch (const std::invalid_argument& e) {
+      throw InputError((o->input.empty() ? std::string("stdin") : o->input) + ": " + e.what());
+    }
+    std::vector<UnitResult> res(in.size());
+    if (o->engine == "rtl") {
+      sim::UnitHarness unit;
+      for (const auto& d : unit.stream(in)) res[d.index] = d.result;
+    } else {
+      for (std::size_t i = 0; i < in.size(); ++i) res[i] = eval(in[i].cos_code, in[i].n_code);
+    }
+    std::ostringstream out;
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      out << in[i].cos_code << ' ' << in[i].n_code << ' ' << res[i].spec << ' ' << res[i].flags << '\n';
+    }
+    if (o->output.empty()) {
+      std::cout << out.str();
+    } else {
+      write_file_atomic(o->output, out.str());
+    }
+    return 0;
+  };
+}
+
+}  // namespace brdf::cli

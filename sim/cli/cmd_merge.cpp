@@ -1,0 +1,60 @@
+// brdfsim merge: joins the JSON reports of sweep shards into one report, exactly (per-n
+// statistics merge without rounding), so a sweep can be spread over processes or machines.
+#include <iostream>
+
+#include "sim/cli/command.hpp"
+#include "sim/cli/io.hpp"
+#include "sim/sweep_report.hpp"
+
+namespace brdf::cli {
+
+Runner add_merge(CLI::App& app) {
+  auto* sub = app.add_subcommand(
+      "merge", "Join sweep shard reports (sweep --shard k/N --json FILE) into one report");
+  struct Opts {
+    std::vector<std::string> inputs;
+    std::string json, csv;
+  };
+  auto o = std::make_shared<Opts>();
+  sub->add_option("inputs", o->inputs, "Shard JSON reports")->required();
+  sub->add_option("--json", o->json, "Write the merged JSON report here (default: stdout)");
+  sub->add_option("--csv", o->csv, "Also write the merged per-n CSV here");
+  return [o] {
+    if (!o->json.empty()) check_writable(o->json);
+    if (!o->csv.empty()) check_writable(o->csv);
+    sim::SweepResult all;
+    bool first = true;
+    for (const std::string& path : o->inputs) {
+      const std::string text = read_file(path);
+      sim::SweepResult r;
+      try {
+        r = sim::sweep_from_json(nlohmann::json::parse(text));
+      } catch (const nlohmann::json::parse_error& e) {
+        throw InputError("'" + path + "' is not valid JSON (truncated?): " + e.what());
+      } catch (const std::invalid_argument& e) {
+        throw InputError("'" + path + "': " + e.what());
+      }
+      try {
+        if (first) {
+          all = r;
+          first = false;
+        } else {
+          all.merge(r);
+        }
+      } catch (const std::invalid_argument& e) {
+        throw InputError("cannot merge '" + path + "': " + e.what());
+      }
+    }
+    const std::string out = sim::sweep_to_json(all).dump(1) + "\n";
+    if (o->json.empty()) {
+      std::cout << out;
+    } else {
+      write_file_atomic(o->json, out);
+    }
+    if (!o->csv.empty()) write_file_atomic(o->csv, sim::per_n_csv(all));
+    std::cerr << sim::summary_table(all);
+    return all.mismatches == 0 ? 0 : 1;
+  };
+}
+
+}  // namespace brdf::cli

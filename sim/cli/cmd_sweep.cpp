@@ -1,0 +1,75 @@
+// brdfsim sweep: the main job. Every (cos code, n code) through the RTL, compared with the
+// golden model bit for bit, with the error against cos^n per n.
+#include <iostream>
+
+#include "sim/cli/command.hpp"
+#include "sim/cli/io.hpp"
+#include "sim/cli/ranges.hpp"
+#include "sim/sweep.hpp"
+#include "sim/sweep_report.hpp"
+
+namespace brdf::cli {
+
+Runner add_sweep(CLI::App& app) {
+  auto* sub = app.add_subcommand(
+      "sweep",
+      "Exhaustive co-simulation: every cos code x every n code (67,108,864 vectors by default) "
+      "through the Verilated unit, compared with the golden model; error against cos^n per n. "
+      "Exits 1 on any mismatch.");
+  struct Opts {
+    std::string n = "all", cos = "all", out = "sweep-out", json, shard = "0/1";
+    unsigned threads = 0;
+    bool golden_only = false, no_plots = false, quiet = false;
+    std::string psi_ns = "1,8,32,128,512,1000";
+  };
+  auto o = std::make_shared<Opts>();
+  sub->add_option("--n", o->n, "n codes: 'all' (0..1023), 'legal' (1..1000), or a list like 1,8,30-34")
+      ->capture_default_str();
+  sub->add_option("--cos", o->cos, "cos codes: 'all' or lo:hi (signed, inclusive)")->capture_default_str();
+  sub->add_option("--out", o->out, "Directory for sweep.json, per_n.csv and the plots")
+      ->capture_default_str();
+  sub->add_option("--json", o->json, "Write the JSON report here instead of OUT/sweep.json");
+  sub->add_option("--shard", o->shard, "Run shard k of N (0-based): every N-th n code from k")
+      ->capture_default_str();
+  sub->add_option("--threads", o->threads, "Worker threads (0: all cores)")
+      ->check(CLI::Range(0, 256))
+      ->capture_default_str();
+  sub->add_flag("--golden-only", o->golden_only, "Skip the RTL: golden model and metrics only");
+  sub->add_flag("--no-plots", o->no_plots, "Do not draw PNG plots");
+  sub->add_option("--plot-n", o->psi_ns, "n values for the error-against-psi plot")->capture_default_str();
+  sub->add_flag("--quiet", o->quiet, "No progress on stderr");
+  return [o] {
+    sim::SweepConfig cfg;
+    try {
+      cfg.shard = sim::parse_shard(o->shard);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("--shard: ") + e.what());
+    }
+    cfg.n_codes = sim::shard_codes(parse_n_codes(o->n), cfg.shard);
+    if (cfg.n_codes.empty()) throw InputError("--shard " + o->shard + " selects no n code");
+    std::tie(cfg.cos_lo, cfg.cos_hi) = parse_cos_range(o->cos);
+    std::vector<int> psi_ns;
+    for (std::uint32_t n : parse_n_codes(o->psi_ns)) psi_ns.push_back(static_cast<int>(n));
+    cfg.threads = o->threads;
+    cfg.rtl = !o->golden_only;
+    cfg.progress = !o->quiet;
+    ensure_dir(o->out);
+    const std::string json_path = o->json.empty() ? o->out + "/sweep.json" : o->json;
+    // Fail on an unwritable report path before spending the sweep's time.
+    check_writable(json_path);
+    const sim::SweepResult r = sim::run_sweep(cfg);
+    write_file_atomic(json_path, sim::sweep_to_json(r).dump(1) + "\n");
+    write_file_atomic(o->out + "/per_n.csv", sim::per_n_csv(r));
+    if (!o->no_plots) sim::write_sweep_plots(r, psi_ns, o->out);
+    std::cout << sim::summary_table(r);
+    std::cout << "\nreport: " << json_path << ", " << o->out << "/per_n.csv"
+              << (o->no_plots ? "" : ", " + o->out + "/error_vs_n.png, error_vs_psi.png") << "\n";
+    if (r.mismatches != 0) {
+      std::cout << "\n" << sim::mismatch_listing(r);
+      return 1;
+    }
+    return 0;
+  };
+}
+
+}  // namespace brdf::cli

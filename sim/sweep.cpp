@@ -1,0 +1,202 @@
+#include "sim/sweep.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+#include <unistd.h>
+
+#include "model/coeff_table.hpp"
+#include "model/fixed.hpp"
+#include "model/reference.hpp"
+#include "sim/harness.hpp"
+
+namespace brdf::sim {
+namespace {
+bool by_n_then_cos(const Mismatch& a, const Mismatch& b) {
+  return a.n_code != b.n_code ? a.n_code < b.n_code : a.cos_code < b.cos_code;
+}
+}  // namespace
+
+Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  auto bad = [&] {
+    return std::invalid_argument("bad shard '" + text + "': expected k/N with 0 <= k < N");
+  };
+  if (slash == std::string::npos || slash == 0 || slash + 1 == text.size()) throw bad();
+  auto num = [&](const std::string& s) {
+    if (s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos) throw bad();
+    return static_cast<unsigned>(std::stoul(s));
+  };
+  Shard s{num(text.substr(0, slash)), num(text.substr(slash + 1))};
+  if (s.count == 0 || s.index >= s.count) throw bad();
+  return s;
+}
+
+std::vector<std::uint32_t> shard_codes(const std::vector<std::uint32_t>& all, const Shard& s) {
+  std::vector<std::uint32_t> out;
+  for (std::size_t i = s.index; i < all.size(); i += s.count) out.push_back(all[i]);
+  return out;
+}
+
+double core_cos_threshold(int n) { return std::cos(b_table()[static_cast<std::size_t>(n - kNMin)]); }
+
+void SweepResult::merge(const SweepResult& o) {
+  if (o.engine != engine) throw std::invalid_argument("cannot merge engine " + o.engine + " into " + engine);
+  for (std::uint32_t n : o.n_codes) {
+    if (std::binary_search(n_codes.begin(), n_codes.end(), n) &&
+        !(o.cos_hi < cos_lo || o.cos_lo > cos_hi)) {
+      throw std::invalid_argument("results overlap: n code " + std::to_string(n) +
+                                  " and cos codes in both");
+    }
+  }
+  for (const auto& [n, st] : o.per_n) per_n[n].merge(st);
+  std::vector<std::uint32_t> codes;
+  std::set_union(n_codes.begin(), n_codes.end(), o.n_codes.begin(), o.n_codes.end(),
+                 std::back_inserter(codes));
+  n_codes = codes;
+  cos_lo = std::min(cos_lo, o.cos_lo);
+  cos_hi = std::max(cos_hi, o.cos_hi);
+  vectors += o.vectors;
+  mismatches += o.mismatches;
+  rtl_cycles += o.rtl_cycles;
+  wall_s = std::max(wall_s, o.wall_s);
+  threads = std::max(threads, o.threads);
+  first_mismatches.insert(first_mismatches.end(), o.first_mismatches.begin(),
+                          o.first_mismatches.end());
+  std::sort(first_mismatches.begin(), first_mismatches.end(), by_n_then_cos);
+  if (first_mismatches.size() > 10) first_mismatches.resize(10);
+  shards.insert(shards.end(), o.shards.begin(), o.shards.end());
+}
+
+namespace {
+
+// What one thread accumulates; joined under a lock at the end.
+struct ThreadResult {
+  std::uint64_t vectors = 0, mismatches = 0, cycles = 0;
+  std::vector<Mismatch> first;
+  std::map<int, ErrorStats> per_n;
+};
+
+void sweep_one_n(std::uint32_t n_code, const SweepConfig& cfg, const std::vector<double>& t,
+                 UnitHarness* unit, ThreadResult& tr) {
+  const std::uint64_t count = static_cast<std::uint64_t>(cfg.cos_hi - cfg.cos_lo + 1);
+  const int n = clamp_n(n_code);
+  const bool legal = static_cast<std::uint32_t>(n) == n_code;
+  const double core_t = legal ? core_cos_threshold(n) : 2.0;
+  ErrorStats st;
+  auto check = [&](std::uint64_t i, const UnitResult& got) {
+    const std::int32_t c = cfg.cos_lo + static_cast<std::int32_t>(i);
+    const UnitResult want = eval(c, n_code);
+    if (got != want) {
+      ++tr.mismatches;
+      if (tr.first.size() < cfg.keep_mismatches) tr.first.push_back({c, n_code, got, want});
+    }
+    if (legal) {
+      const double ti = t[i];
+      st.add(c, got.spec, decode(got.spec, kOut), ref_pow(ti, n), ti >= core_t && ti > 0.0);
+    }
+  };
+  if (unit != nullptr) {
+    const std::uint64_t before = unit->cycles();
+    unit->stream_fast(
+        count, [&](std::uint64_t i) { return Vector{cfg.cos_lo + static_cast<std::int32_t>(i), n_code}; },
+        check);
+    tr.cycles += unit->cycles() - before;
+  } else {
+    for (std::uint64_t i = 0; i < count; ++i) {
+      check(i, eval(cfg.cos_lo + static_cast<std::int32_t>(i), n_code));
+    }
+  }
+  tr.vectors += count;
+  if (legal) tr.per_n[n].merge(st);
+}
+
+}  // namespace
+
+SweepResult run_sweep(const SweepConfig& cfg) {
+  if (cfg.cos_lo > cfg.cos_hi || cfg.cos_lo < kCosMinCode || cfg.cos_hi > kCosMaxCode) {
+    throw std::invalid_argument("bad cos range " + std::to_string(cfg.cos_lo) + ":" +
+                                std::to_string(cfg.cos_hi));
+  }
+  for (std::uint32_t n : cfg.n_codes) {
+    if (n >= kNCodes) throw std::invalid_argument("bad n code " + std::to_string(n));
+  }
+  const auto start = std::chrono::steady_clock::now();
+  // b(n) is solved once per process before the threads start (a few seconds for all n).
+  if (std::any_of(cfg.n_codes.begin(), cfg.n_codes.end(),
+                  [](std::uint32_t n) { return n >= kNMin && n <= kNMax; })) {
+    b_table();
+  }
+  std::vector<double> t(static_cast<std::size_t>(cfg.cos_hi - cfg.cos_lo + 1));
+  for (std::size_t i = 0; i < t.size(); ++i) t[i] = ref_t(cfg.cos_lo + static_cast<std::int32_t>(i));
+
+  unsigned threads = cfg.threads ? cfg.threads : std::max(1u, std::thread::hardware_concurrency());
+  threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(cfg.n_codes.size())));
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> done{0};
+  std::mutex mu;
+  SweepResult res;
+  res.engine = cfg.rtl ? "rtl" : "golden";
+  std::vector<std::string> errors;
+  auto work = [&] {
+    try {
+      std::unique_ptr<UnitHarness> unit;
+      if (cfg.rtl) unit = std::make_unique<UnitHarness>();
+      ThreadResult tr;
+      for (std::size_t i = next++; i < cfg.n_codes.size(); i = next++) {
+        sweep_one_n(cfg.n_codes[i], cfg, t, unit.get(), tr);
+        ++done;
+      }
+      std::lock_guard<std::mutex> lock(mu);
+      res.vectors += tr.vectors;
+      res.mismatches += tr.mismatches;
+      res.rtl_cycles += tr.cycles;
+      res.first_mismatches.insert(res.first_mismatches.end(), tr.first.begin(), tr.first.end());
+      for (const auto& [n, st] : tr.per_n) res.per_n[n].merge(st);
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(mu);
+      errors.push_back(e.what());
+      next = cfg.n_codes.size();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned i = 0; i < threads; ++i) pool.emplace_back(work);
+  if (cfg.progress) {
+    const bool tty = ::isatty(2);
+    const std::uint64_t per_n = t.size();
+    auto last = std::chrono::steady_clock::now();
+    while (done < cfg.n_codes.size() && errors.empty()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last < std::chrono::milliseconds(tty ? 250 : 2000)) continue;
+      last = now;
+      const double el = std::chrono::duration<double>(now - start).count();
+      const std::size_t d = done;
+      const double mv = double(d * per_n) / 1e6;
+      const double eta = d ? el * double(cfg.n_codes.size() - d) / double(d) : 0.0;
+      std::fprintf(stderr, "%ssweep: %zu/%zu n codes, %.1f M vectors, %.1f M/s, ETA %.0f s%s",
+                   tty ? "\r" : "", d, cfg.n_codes.size(), mv, el > 0 ? mv / el : 0.0, eta,
+                   tty ? "   " : "\n");
+    }
+    if (tty) std::fprintf(stderr, "\n");
+  }
+  for (auto& th : pool) th.join();
+  if (!errors.empty()) throw std::runtime_error("sweep failed: " + errors.front());
+  std::sort(res.first_mismatches.begin(), res.first_mismatches.end(), by_n_then_cos);
+  if (res.first_mismatches.size() > cfg.keep_mismatches) res.first_mismatches.resize(cfg.keep_mismatches);
+  res.n_codes = cfg.n_codes;
+  std::sort(res.n_codes.begin(), res.n_codes.end());
+  res.cos_lo = cfg.cos_lo;
+  res.cos_hi = cfg.cos_hi;
+  res.threads = threads;
+  res.shards = {cfg.shard.str()};
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return res;
+}
+
+}  // namespace brdf::sim

@@ -1,0 +1,72 @@
+// The sweep engine: (cos code x n code) vectors through the Verilated unit, each compared bit for
+// bit with the golden model, with the error against cos^n accumulated per legal n.
+//
+// Work is split by n code: each thread owns one UnitHarness (context and model created inside
+// the thread) and takes the next n code from a shared counter; per-n statistics are merged
+// exactly, so the result does not depend on the thread count or on sharding.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "model/golden.hpp"
+#include "model/metrics.hpp"
+
+namespace brdf::sim {
+
+struct Shard {
+  unsigned index = 0;  ///< k of k/N, 0-based
+  unsigned count = 1;  ///< N
+  std::string str() const { return std::to_string(index) + "/" + std::to_string(count); }
+};
+
+/// Parses "k/N" with 0 <= k < N; throws std::invalid_argument naming the text otherwise.
+Shard parse_shard(const std::string& text);
+
+/// The n codes of `all` that shard k/N takes: every N-th, starting at k (balances load).
+std::vector<std::uint32_t> shard_codes(const std::vector<std::uint32_t>& all, const Shard& s);
+
+struct SweepConfig {
+  std::vector<std::uint32_t> n_codes;  ///< n codes to sweep, each 0..1023
+  std::int32_t cos_lo = kCosMinCode;   ///< first cos code (inclusive)
+  std::int32_t cos_hi = kCosMaxCode;   ///< last cos code (inclusive)
+  unsigned threads = 0;                ///< 0: every hardware thread
+  bool rtl = true;                     ///< false: golden model only (the speed limit)
+  bool progress = true;                ///< progress lines on stderr
+  std::size_t keep_mismatches = 10;    ///< how many mismatches to keep for the report
+  Shard shard;                         ///< recorded in the report
+};
+
+struct Mismatch {
+  std::int32_t cos_code;
+  std::uint32_t n_code;
+  UnitResult rtl, golden;
+};
+
+struct SweepResult {
+  std::string engine = "rtl";
+  std::uint64_t vectors = 0;
+  std::uint64_t mismatches = 0;
+  std::vector<Mismatch> first_mismatches;  ///< sorted by (n, cos)
+  std::map<int, ErrorStats> per_n;         ///< legal n only (illegal codes are compared only)
+  std::vector<std::uint32_t> n_codes;      ///< the n codes this result covers, sorted
+  std::int32_t cos_lo = 0, cos_hi = 0;
+  std::uint64_t rtl_cycles = 0;
+  double wall_s = 0.0;
+  unsigned threads = 1;
+  std::vector<std::string> shards;  ///< "k/N" of each shard joined into this result
+
+  /// Joins a result over other n codes (or other cos ranges of the same n). Throws
+  /// std::invalid_argument when the two cover the same (n, cos) vectors twice.
+  void merge(const SweepResult& o);
+};
+
+/// In-core test of the reference: psi <= b(n), i.e. t >= cos(b(n)). Exposed so every report
+/// classifies codes the same way.
+double core_cos_threshold(int n);
+
+SweepResult run_sweep(const SweepConfig& cfg);
+
+}  // namespace brdf::sim

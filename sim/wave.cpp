@@ -1,0 +1,129 @@
+#include "sim/wave.hpp"
+
+#include <algorithm>
+#include <map>
+#include <regex>
+#include <sstream>
+
+namespace brdf::sim {
+
+std::vector<TraceSignal> vcd_signals(const std::string& vcd_header) {
+  std::vector<TraceSignal> out;
+  std::vector<std::string> scope;
+  std::istringstream in(vcd_header);
+  std::string tok;
+  while (in >> tok) {
+    if (tok == "$scope") {
+      std::string kind, name;
+      in >> kind >> name;
+      scope.push_back(name);
+    } else if (tok == "$upscope") {
+      if (!scope.empty()) scope.pop_back();
+    } else if (tok == "$var") {
+      std::string kind, id, name, next;
+      int width = 0;
+      in >> kind >> width >> id >> name >> next;
+      std::string path;
+      for (const auto& s : scope) path += s + ".";
+      path += name;
+      if (next != "$end" && next.front() == '[') path += next;
+      else if (width > 1) path += "[" + std::to_string(width - 1) + ":0]";
+      out.push_back({path, width});
+    } else if (tok == "$enddefinitions") {
+      break;
+    }
+  }
+  // Verilator lists a port both at the top and inside the module: keep the module's copy.
+  std::vector<TraceSignal> dedup;
+  for (const auto& s : out) {
+    if (std::count(s.path.begin(), s.path.end(), '.') >= 2) dedup.push_back(s);
+  }
+  return dedup;
+}
+
+namespace {
+
+std::string leaf(const std::string& path) {
+  std::string n = path.substr(path.rfind('.') + 1);
+  return n.substr(0, n.find('['));
+}
+
+// Two's-complement quantities of the design, by the names the RTL gives them.
+bool is_signed_quantity(const std::string& name) {
+  static const std::regex re("(^|_)(cos|a|b|c|s1|s2|h1|f|slope|icpt|prod\\w*)(_|$)");
+  return std::regex_search(name, re);
+}
+
+std::string radix(const TraceSignal& s) {
+  if (s.width == 1) return "@28";  // binary
+  if (leaf(s.path).find("flags") != std::string::npos) return "@28";
+  return is_signed_quantity(leaf(s.path)) ? "@420" : "@24";  // signed / unsigned decimal
+}
+
+int stage_of(const std::string& name) {
+  static const std::regex re("^s([0-9]+)_");
+  std::smatch m;
+  return std::regex_search(name, m, re) ? std::stoi(m[1]) : 0;
+}
+
+std::string module_of(const std::string& path) {
+  const auto last = path.rfind('.');
+  const auto prev = path.rfind('.', last - 1);
+  return path.substr(prev + 1, last - prev - 1);
+}
+
+}  // namespace
+
+std::string gtkw_save_file(const std::string& dumpfile, const std::vector<TraceSignal>& signals) {
+  std::ostringstream o;
+  o << "[dumpfile] \"" << dumpfile << "\"\n"
+    << "[timestart] 0\n[size] 1600 900\n[pos] -1 -1\n*-4.000000 0 -1\n"
+    << "[sst_width] 260\n[signals_width] 360\n[sst_expanded] 1\n[sst_vpaned_height] 250\n";
+  std::vector<TraceSignal> inputs, outputs, rest;
+  std::map<std::pair<std::string, int>, std::vector<TraceSignal>> stages;  // (module, stage)
+  for (const auto& s : signals) {
+    const std::string n = leaf(s.path);
+    const bool top = module_of(s.path) == "brdf_unit";
+    if (top && n.size() > 2 && n.compare(n.size() - 2, 2, "_i") == 0) {
+      inputs.push_back(s);
+    } else if (top && n.size() > 2 && n.compare(n.size() - 2, 2, "_o") == 0) {
+      outputs.push_back(s);
+    } else if (const int k = stage_of(n); k > 0) {
+      stages[{module_of(s.path), k}].push_back(s);
+    } else if (n.find("unused") == std::string::npos && n.rfind('_') != std::string::npos &&
+               (n.compare(n.size() - 2, 2, "_q") == 0 || n == "en")) {
+      rest.push_back(s);
+    }
+  }
+  auto emit = [&](const std::string& title, const std::vector<TraceSignal>& group) {
+    if (group.empty()) return;
+    o << "@200\n-" << title << "\n";
+    for (const auto& s : group) o << radix(s) << "\n" << s.path << "\n";
+  };
+  emit("Inputs", inputs);
+  // Order stage groups as the data flows: front end first, then the core, by stage number.
+  std::vector<std::pair<std::string, int>> keys;
+  for (const auto& kv : stages) keys.push_back(kv.first);
+  auto rank = [](const std::string& m) { return m.find("acos") != std::string::npos ? 0 : m.find("core") != std::string::npos ? 1 : 2; };
+  std::sort(keys.begin(), keys.end(), [&](const auto& a, const auto& b) {
+    return rank(a.first) != rank(b.first) ? rank(a.first) < rank(b.first) : a.second < b.second;
+  });
+  for (const auto& k : keys) emit(k.first + " stage " + std::to_string(k.second), stages[k]);
+  emit("Pipeline control", rest);
+  emit("Outputs", outputs);
+  return o.str();
+}
+
+void write_wave(const std::vector<Vector>& vectors, const std::string& fst_path) {
+  UnitHarness unit;
+  unit.open_trace(fst_path);
+  unit.reset(2);
+  // Some back-pressure so the trace also shows stalls, deterministically.
+  StreamOpts opts;
+  opts.stall = 0.1;
+  opts.seed = 1;
+  unit.stream(vectors, opts);
+  unit.close_trace();
+}
+
+}  // namespace brdf::sim

@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# brdfsim's command-line behaviour: --help everywhere, exit code 2 with a message naming the bad
+# value for bad input and no partial output file, eval through both engines, shard + merge equal
+# to one run, and a waveform that reads back. Usage: cli_test.sh BRDFSIM WORK_DIR
+set -uo pipefail
+b=$1 work=$2
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+fails=0 passes=0
+ok() { passes=$((passes + 1)); }
+bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
+
+# expect_error CODE PATTERN CMD...: exit code CODE and stderr matching PATTERN.
+expect_error() {
+  local code=$1 pat=$2; shift 2
+  "$@" > out.txt 2> err.txt
+  local rc=$?
+  if [ "$rc" -ne "$code" ]; then bad "$* exited $rc, expected $code"; cat err.txt; return; fi
+  if ! grep -q -- "$pat" err.txt; then bad "$*: stderr lacks '$pat'"; cat err.txt; return; fi
+  ok
+}
+
+for sub in "" sweep eval wave merge info coeffs paper gen-rtl; do
+  # shellcheck disable=SC2086
+  if $b $sub --help > help.txt 2>&1 && grep -qi "usage" help.txt; then ok; else bad "$sub --help"; fi
+done
+
+# info --json carries the formats and the latency.
+$b info --json > info.json || bad "info --json"
+for key in '"cos"' '"frac_bits": 14' '"n"' '"max": 1000' '"out"' '"latency_cycles"'; do
+  grep -q -- "$key" info.json && ok || bad "info --json lacks $key"
+done
+
+# eval: both engines agree and keep the input order.
+printf '16384 1\n16000 8\n# a comment\n\n-5 1000\n20000 0\n16383 1023\n' > v.txt
+$b eval --engine golden -i v.txt > g.txt && $b eval --engine rtl -i v.txt > r.txt || bad "eval runs"
+cmp -s g.txt r.txt && ok || bad "eval rtl != golden"
+[ "$(wc -l < g.txt)" -eq 5 ] && ok || bad "eval line count"
+grep -q '^16384 1 32768 0$' g.txt && ok || bad "eval 1.0 -> 32768"
+grep -q '^20000 0 32768 3$' g.txt && ok || bad "eval flags for cos > 1 and n = 0"
+
+# Bad eval input: exit 2, the bad value named, nothing written.
+printf '1 2\nabc 5\n' > bad1.txt
+expect_error 2 "bad cos code 'abc'" $b eval -i bad1.txt -o never.txt
+[ ! -e never.txt ] && ok || bad "eval left never.txt behind"
+printf '40000 5\n' > bad2.txt
+expect_error 2 "bad cos code '40000'" $b eval -i bad2.txt
+printf '1 1024\n' > bad3.txt
+expect_error 2 "bad n code '1024'" $b eval -i bad3.txt
+printf '1 2 3\n' > bad4.txt
+expect_error 2 "line 1" $b eval -i bad4.txt
+expect_error 2 "no-such-file" $b eval -i no-such-file.txt
+expect_error 2 "engine" $b eval --engine verilog -i v.txt
+expect_error 2 "cannot write" $b eval -i v.txt -o /nonexistent-dir/x.txt
+
+# Bad options: exit 2 with the value named.
+expect_error 2 "bad --n value 'x'" $b sweep --n x --out s
+expect_error 2 "bad --n value '5000'" $b sweep --n 5000 --out s
+expect_error 2 "bad --cos value '5:1'" $b sweep --cos 5:1 --out s
+expect_error 2 "bad shard '3/2'" $b sweep --shard 3/2 --out s
+expect_error 2 "bad shard 'x'" $b sweep --shard x --out s
+expect_error 2 "threads" $b sweep --threads abc --out s
+expect_error 2 "cannot" $b sweep --n 1 --cos 0:10 --out /proc/brdfsim-no
+expect_error 2 "--n" $b coeffs --n 0
+
+# Shards merged equal one run (exact statistics), and truncated JSON is refused.
+slice="--n 0-3,31-33,1000-1001 --cos 16000:16384 --quiet --no-plots"
+$b sweep $slice --out full > /dev/null || bad "sweep full slice"
+$b sweep $slice --shard 0/2 --out s0 > /dev/null || bad "sweep shard 0"
+$b sweep $slice --shard 1/2 --out s1 > /dev/null || bad "sweep shard 1"
+$b merge s0/sweep.json s1/sweep.json --json merged.json 2> /dev/null || bad "merge"
+python3 - "$work/full/sweep.json" "$work/merged.json" <<'PY' && ok || bad "merged report differs from the single run"
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+for k in ("wall_s", "shards", "threads"):
+    a.pop(k, None); b.pop(k, None)
+sys.exit(0 if a == b else 1)
+PY
+head -c 200 s0/sweep.json > trunc.json
+expect_error 2 "trunc.json" $b merge trunc.json s1/sweep.json --json m2.json
+[ ! -e m2.json ] && ok || bad "merge left m2.json behind"
+expect_error 2 "overlap" $b merge s0/sweep.json s0/sweep.json
+
+# A waveform of a slice that reads back, with its save file.
+$b wave --n 32 --cos 16370:16384 --out w.fst > /dev/null 2>&1 || bad "wave"
+[ -s w.fst ] && [ -s w.gtkw ] && ok || bad "wave wrote no w.fst / w.gtkw"
+if fst2vcd w.fst > w_back.vcd 2> /dev/null && grep -q 'out_spec_o' w_back.vcd; then ok; else bad "w.fst does not read back"; fi
+$b wave --n 32 --cos 16370:16384 --vcd --out w2.vcd > /dev/null 2>&1 && grep -q '\$enddefinitions' w2.vcd && ok || bad "wave --vcd"
+expect_error 2 "too many" $b wave --n all --cos all --out big.fst
+
+echo "$passes passed, $fails failed"
+[ "$fails" -eq 0 ]

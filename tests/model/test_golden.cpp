@@ -1,0 +1,109 @@
+// The golden model's contract: flags, saturation, cos <= 0, monotonicity, output range, and
+// that every intermediate stays inside the width the RTL gives it.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "model/acos_frontend.hpp"
+#include "model/core_spec.hpp"
+#include "model/golden.hpp"
+
+using namespace brdf;
+
+namespace {
+bool fits_signed(std::int64_t v, int width) {
+  return v >= -pow2(width - 1) && v <= pow2(width - 1) - 1;
+}
+bool fits_unsigned(std::int64_t v, int width) { return v >= 0 && v < pow2(width); }
+
+// Checks every intermediate of one evaluation against its declared width.
+void check_widths(std::int32_t c, std::uint32_t n) {
+  const UnitTrace t = eval_trace(c, n);
+  INFO("cos " << c << " n " << n);
+  REQUIRE(fits_unsigned(t.u, kUWidth));
+  REQUIRE(fits_unsigned(t.psi, kPsi.width));
+  REQUIRE(fits_signed(t.a, spec::kAWidth));
+  REQUIRE(fits_signed(t.b, spec::kBWidth));
+  REQUIRE(fits_signed(t.s1, spec::kS1Width));
+  REQUIRE(fits_signed(t.h1, spec::kH1Width));
+  REQUIRE(fits_signed(t.s2, spec::kS2Width));
+  REQUIRE(fits_signed(t.f, spec::kFWidth));
+  REQUIRE(t.out.spec <= kOutOne);
+}
+}  // namespace
+
+TEST_CASE("flags: n out of range is clamped and flagged, cos above 1.0 saturates", "[golden]") {
+  CHECK(eval(8000, 0).flags == kFlagNRange);
+  CHECK(eval(8000, 0) == UnitResult{eval(8000, 1).spec, kFlagNRange});
+  CHECK(eval(8000, 1001) == UnitResult{eval(8000, 1000).spec, kFlagNRange});
+  CHECK(eval(8000, 1023) == UnitResult{eval(8000, 1000).spec, kFlagNRange});
+  CHECK(eval(8000, 1000).flags == 0);
+  CHECK(eval(kCosOne + 1, 10) == UnitResult{kOutOne, kFlagCosHigh});
+  CHECK(eval(kCosMaxCode, 0) == UnitResult{kOutOne, kFlagCosHigh | kFlagNRange});
+  CHECK(eval(kCosOne, 10) == UnitResult{kOutOne, 0});
+  CHECK_THROWS_AS(eval(kCosMaxCode + 1, 1), std::out_of_range);
+  CHECK_THROWS_AS(eval(0, 1024), std::out_of_range);
+}
+
+TEST_CASE("cos <= 0 gives 0, unflagged", "[golden]") {
+  for (std::uint32_t n = 0; n < kNCodes; ++n) {
+    for (std::int32_t c : {kCosMinCode, -kCosOne, -1, 0}) {
+      const UnitResult r = eval(c, n);
+      REQUIRE(r.spec == 0);
+      REQUIRE((r.flags & kFlagCosHigh) == 0);
+    }
+  }
+}
+
+TEST_CASE("output is non-decreasing in cos and never above 1.0, for every n", "[golden]") {
+  for (std::uint32_t n = 1; n <= 1000; ++n) {
+    std::uint32_t prev = 0;
+    for (std::int32_t c = kCosMinCode; c <= kCosMaxCode; ++c) {
+      const std::uint32_t y = eval(c, n).spec;
+      if (y < prev || y > kOutOne) FAIL("n " << n << " cos " << c << ": " << y << " after " << prev);
+      prev = y;
+    }
+  }
+}
+
+TEST_CASE("zero past the parabola's root", "[golden]") {
+  for (int n : {1, 2, 31, 32, 63, 64, 255, 256, 1000}) {
+    const Quadratic q = paper_coeffs(n);
+    const double root = (-q.B - std::sqrt(q.B * q.B - 4 * q.A * q.C)) / (2 * q.A);
+    INFO("n " << n << " root " << root);
+    // Every code whose exact angle is clearly past the root (by more than the front end's
+    // error budget, 3e-5 rad) gives 0; every code clearly before it gives more than 0.
+    for (std::int32_t c = 1; c <= kCosOne; ++c) {
+      const double psi = std::acos(c / 16384.0);
+      if (psi > root + 1e-4) REQUIRE(eval(c, n).spec == 0);
+      if (psi < root - 1e-2) REQUIRE(eval(c, n).spec > 0);
+    }
+  }
+}
+
+TEST_CASE("acos front end: accuracy and monotonicity over every code", "[golden][acos]") {
+  double worst = 0;
+  std::int64_t prev = -1;
+  for (std::uint32_t u = 0; u < (1u << kUWidth); ++u) {
+    const std::int64_t p = acos_psi_code(u);
+    REQUIRE(p >= prev);  // psi never falls as u = 1 - cos rises
+    prev = p;
+    worst = std::max(worst, std::fabs(decode(p, kPsi) - std::acos(1.0 - std::ldexp(u, -kUWidth))));
+  }
+  INFO("max |psi - acos| = " << worst << " rad");
+  CHECK(worst < 3e-5);  // the error budget's front-end figure (README)
+  CHECK(acos_psi_code(0) == 0);
+}
+
+TEST_CASE("every intermediate fits its RTL width (sampled: every n code, every 7th cos code)",
+          "[golden][widths]") {
+  for (std::uint32_t n = 0; n < kNCodes; ++n) {
+    for (std::int32_t c = kCosMinCode; c <= kCosMaxCode; c += 7) check_widths(c, n);
+    for (std::int32_t c : {kCosMinCode, -1, 0, 1, 2, kCosOne - 1, kCosOne, kCosMaxCode}) check_widths(c, n);
+  }
+}
+
+TEST_CASE("every intermediate fits its RTL width (exhaustive)", "[golden][widths][.exhaustive]") {
+  for (std::uint32_t n = 0; n < kNCodes; ++n) {
+    for (std::int32_t c = kCosMinCode; c <= kCosMaxCode; ++c) check_widths(c, n);
+  }
+}
