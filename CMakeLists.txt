@@ -66,6 +66,11 @@ target_link_libraries(brdf_sim PUBLIC brdf_model brdf_vunit nlohmann_json::nlohm
 # verilated_types.h trips -Wunused-parameter; the project's own code stays at -Wall -Wextra.
 target_compile_options(brdf_sim PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
+# Subsystems with their own lists: alternative architectures, the scene renderer, SystemC.
+add_subdirectory(sim/arch)
+add_subdirectory(sim/scene)
+add_subdirectory(sim/systemc)
+
 # Input parsing and file helpers of the CLI, in a library so tests and fuzzers link them too.
 add_library(brdf_cli STATIC
   sim/cli/eval_parse.cpp
@@ -85,7 +90,7 @@ add_executable(brdfsim
   sim/cli/cmd_wave.cpp
   sim/cli/cmd_merge.cpp
 )
-target_link_libraries(brdfsim PRIVATE brdf_cli)
+target_link_libraries(brdfsim PRIVATE brdf_cli brdf_scene brdf_arch)
 target_compile_options(brdfsim PRIVATE -Wall -Wextra -Wno-unused-parameter)
 set_target_properties(brdfsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

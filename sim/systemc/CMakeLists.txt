@@ -1,0 +1,1 @@
+# Placeholder: the SystemC shading-pipeline test benches go here.
