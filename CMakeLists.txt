@@ -16,6 +16,9 @@ if(BRDF_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Before any add_subdirectory(), so that tests defined in subsystems register with CTest.
+enable_testing()
+
 find_package(Threads REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT})
@@ -24,10 +27,12 @@ find_package(Catch2 2 REQUIRED)
 # ---- model/: plain C++, no Verilator, no SystemC -----------------------------------------
 add_library(brdf_model STATIC
   model/acos_frontend.cpp
+  model/border_report.cpp
   model/chebyshev.cpp
   model/coeff_table.cpp
   model/error_budget.cpp
   model/golden.cpp
+  model/hard_cases.cpp
   model/metrics.cpp
   model/reference.cpp
   model/rtl_gen.cpp
@@ -83,17 +88,23 @@ add_executable(brdfsim
   sim/cli/main.cpp
   sim/cli/cmd_info.cpp
   sim/cli/cmd_coeffs.cpp
-  sim/cli/cmd_gen_rtl.cpp
+  sim/cli/cmd_generate.cpp
   sim/cli/cmd_paper.cpp
   sim/cli/cmd_sweep.cpp
   sim/cli/cmd_eval.cpp
   sim/cli/cmd_wave.cpp
   sim/cli/cmd_merge.cpp
+  sim/cli/cmd_bench.cpp
+  sim/cli/cmd_budget.cpp
+  sim/cli/cmd_borders.cpp
+  sim/cli/cmd_scene.cpp
 )
 target_link_libraries(brdfsim PRIVATE brdf_cli brdf_scene brdf_arch)
 target_compile_options(brdfsim PRIVATE -Wall -Wextra -Wno-unused-parameter)
 set_target_properties(brdfsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# bench finds the Icarus test bench and the SystemC executable through these.
+target_compile_definitions(brdfsim PRIVATE BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                           BRDF_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 # ---- tests/ -------------------------------------------------------------------------------
-enable_testing()
 add_subdirectory(tests)

@@ -2,6 +2,7 @@
 // error of each inside [0, b(n)]. Computed in parallel; the same bits for any thread count.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "paper_fit.hpp"
@@ -22,7 +23,12 @@ struct CoeffRow {
 std::vector<CoeffRow> coeff_table(const std::vector<int>& ns, double target = 0.02,
                                   unsigned threads = 0);
 
-/// b(n) at the default 2 % target for n = 1..kNMax, index n - 1; computed once per process.
+/// b(n) at the default 2 % target for n = 1..kNMax, index n - 1, as solve_b() computes it
+/// (about 6 s of CPU for all n). Read from model/b_table.inc, which `brdfsim gen-btable`
+/// writes; tests/model/test_chebyshev.cpp recomputes every entry and fails on any difference.
 const std::vector<double>& b_table();
+
+/// The text of model/b_table.inc for the current solver: one hexadecimal double per n.
+std::string b_table_source(unsigned threads = 0);
 
 }  // namespace brdf

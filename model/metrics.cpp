@@ -5,40 +5,6 @@
 
 namespace brdf {
 
-int display_level(double v) { return static_cast<int>(std::floor(255.0 * v + 0.5)); }
-
-void ErrorStats::add(std::int32_t code, std::uint32_t out_code, double y, double ref,
-                     bool in_core) {
-  const double err = std::fabs(y - ref);
-  if (count == 0) {
-    first_code = code;
-    first_out = out_code;
-  } else if (out_code < last_out) {
-    ++monotonic_violations;
-  }
-  last_code = code;
-  last_out = out_code;
-  ++count;
-  if (err > max_abs) {
-    max_abs = err;
-    max_abs_code = code;
-    max_abs_ref = ref;
-  }
-  // err <= 1, so err^2 * 2^80 < 2^80 and 2^26 codes sum below 2^106: no overflow.
-  sum_sq_fx += static_cast<u128>(std::ldexp(err * err, kSqFrac));
-  if (in_core) {
-    ++core_count;
-    const double rel = err / ref;
-    if (rel > max_rel_core) {
-      max_rel_core = rel;
-      max_rel_code = code;
-    }
-  }
-  const int d = std::abs(display_level(y) - display_level(ref));
-  if (d != 0) ++display_differ;
-  if (static_cast<std::uint32_t>(d) > max_display) max_display = static_cast<std::uint32_t>(d);
-}
-
 void ErrorStats::merge(const ErrorStats& o) {
   if (o.count == 0) return;
   if (count == 0) {

@@ -13,6 +13,9 @@ namespace brdf {
 /// 128-bit unsigned (a GCC/Clang extension; __extension__ keeps -Wpedantic quiet).
 __extension__ typedef unsigned __int128 u128;
 
+/// Display level of a value in [0, 1]: round(255 * v), half up (v >= 0, so the cast floors).
+inline int display_level(double v) { return static_cast<int>(255.0 * v + 0.5); }
+
 struct ErrorStats {
   std::uint64_t count = 0;
   double max_abs = 0.0;
@@ -29,10 +32,43 @@ struct ErrorStats {
   std::int32_t first_code = 0, last_code = 0;
   std::uint32_t first_out = 0, last_out = 0;
 
-  static constexpr int kSqFrac = 80;
+  /// err^2 <= 1 is summed in units of 2^-62 (truncated): each term fits 64 bits, and 2^26
+  /// terms stay far below 2^128. Truncation costs under 2^-62 per code, about 1e-11 over a
+  /// full sweep: far below any error this project measures.
+  static constexpr int kSqFrac = 62;
 
-  /// Adds one code. Codes must arrive in increasing order within one accumulator.
-  void add(std::int32_t code, std::uint32_t out_code, double y, double ref, bool in_core);
+  /// Adds one code. Codes must arrive in increasing order within one accumulator. Inline: the
+  /// sweep calls it 67 million times.
+  void add(std::int32_t code, std::uint32_t out_code, double y, double ref, bool in_core) {
+    const double err = y > ref ? y - ref : ref - y;
+    if (count == 0) {
+      first_code = code;
+      first_out = out_code;
+    } else if (out_code < last_out) {
+      ++monotonic_violations;
+    }
+    last_code = code;
+    last_out = out_code;
+    ++count;
+    if (err > max_abs) {
+      max_abs = err;
+      max_abs_code = code;
+      max_abs_ref = ref;
+    }
+    sum_sq_fx += static_cast<std::uint64_t>(err * err * 0x1p62);
+    if (in_core) {
+      ++core_count;
+      const double rel = err / ref;
+      if (rel > max_rel_core) {
+        max_rel_core = rel;
+        max_rel_code = code;
+      }
+    }
+    const int dy = display_level(y), dr = display_level(ref);
+    const std::uint32_t d = static_cast<std::uint32_t>(dy > dr ? dy - dr : dr - dy);
+    if (d != 0) ++display_differ;
+    if (d > max_display) max_display = d;
+  }
   /// Joins another accumulator whose code range lies wholly before or after this one's, as
   /// threads and shards produce; monotonicity is checked across the join. Throws
   /// std::invalid_argument on overlap (which also refuses filling a gap left by earlier joins).
@@ -43,8 +79,6 @@ struct ErrorStats {
   bool operator==(const ErrorStats& o) const;
 };
 
-/// Display level of a value in [0, 1]: round(255 * v), half up.
-int display_level(double v);
 
 /// 128-bit counter as decimal text (JSON cannot hold it as a number) and back.
 std::string u128_to_string(u128 v);

@@ -12,16 +12,19 @@ double ref_t(std::int32_t cos_code);
 /// as exactly 0, so no denormal is ever produced or consumed; no NaN for t = 0.
 double ref_pow(double t, int n);
 
-/// Incremental t^n over n = 1, 2, ... for one t: one multiply per step instead of a pow call.
-/// Accurate to a few ulps times n (checked against ref_pow in tests/model/test_reference.cpp);
-/// flushes to 0 under the same threshold as ref_pow.
+/// Incremental t^n over n = 1, 2, ...: p(1) = t, p(k+1) = p(k) * t rounded, flushed to 0 under
+/// ref_pow's threshold. One multiply per step instead of a pow call; since each value depends
+/// only on (t, n), sweeps that use it give the same bits however they are split into shards.
+/// Accurate to a few ulps times n (tests/model/test_reference.cpp checks it against ref_pow).
 class PowSeries {
  public:
   explicit PowSeries(double t) : t_(t), p_(t) {}
   double value() const { return p_; }
-  void next() {
-    p_ *= t_;
-    if (p_ < kFlush) p_ = 0.0;
+  void next() { p_ = step(p_, t_); }
+  /// One step of the series from p = t^k to t^(k+1).
+  static double step(double p, double t) {
+    const double q = p * t;
+    return q < kFlush ? 0.0 : q;
   }
   static constexpr double kFlush = 9.332636185032189e-302;  // 2^-1000
 

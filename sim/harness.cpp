@@ -63,14 +63,21 @@ void UnitHarness::drive(bool valid, const Vector& v, bool out_ready) {
 
 void UnitHarness::settle() {
   top_->eval();
-  if (trace_) trace_->dump(ctx_->time());
+  // reset() settles twice at one time point; a trace takes one sample per time point.
+  if (trace_ && ctx_->time() != last_dump_) {
+    trace_->dump(ctx_->time());
+    last_dump_ = ctx_->time();
+  }
 }
 
 void UnitHarness::rising_edge() {
   ctx_->timeInc(5);
   top_->clk_i = 1;
   top_->eval();
-  if (trace_) trace_->dump(ctx_->time());
+  if (trace_) {
+    trace_->dump(ctx_->time());
+    last_dump_ = ctx_->time();
+  }
   ctx_->timeInc(5);
   ++cycles_;
 }

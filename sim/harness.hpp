@@ -13,17 +13,13 @@
 #include <vector>
 
 #include "model/golden.hpp"
+#include "sim/vector.hpp"
 
 class VerilatedContext;
 class VerilatedFstC;
 class Vbrdf_unit;
 
 namespace brdf::sim {
-
-struct Vector {
-  std::int32_t cos_code;
-  std::uint32_t n_code;
-};
 
 /// Back-pressure and gap pattern for stream(): each cycle the source withholds valid with
 /// probability `gap` and the sink withholds ready with probability `stall`.
@@ -91,6 +87,7 @@ class UnitHarness {
   std::unique_ptr<Vbrdf_unit> top_;
   std::unique_ptr<VerilatedFstC> trace_;
   std::uint64_t cycles_ = 0;
+  std::uint64_t last_dump_ = ~std::uint64_t{0};  // time of the last trace sample
 };
 
 }  // namespace brdf::sim

@@ -82,12 +82,29 @@ struct ThreadResult {
   std::map<int, ErrorStats> per_n;
 };
 
-void sweep_one_n(std::uint32_t n_code, const SweepConfig& cfg, const std::vector<double>& t,
-                 UnitHarness* unit, ThreadResult& tr) {
+// The reference t^n of every code of the sweep's range, advanced along the thread's n codes
+// (which it takes in increasing order) by PowSeries steps instead of a pow per vector.
+struct RefPowers {
+  explicit RefPowers(const std::vector<double>& t) : t(t), p(t.size(), 1.0) {}
+  // Moves every code from t^n_now to t^n, done lazily per code as its result arrives.
+  double advance(std::size_t i, int from, int to) {
+    double v = p[i];
+    for (int k = from; k < to; ++k) v = PowSeries::step(v, t[i]);
+    p[i] = v;
+    return v;
+  }
+  const std::vector<double>& t;
+  std::vector<double> p;  // t^n_now
+  int n_now = 0;
+};
+
+void sweep_one_n(std::uint32_t n_code, const SweepConfig& cfg, RefPowers& ref, UnitHarness* unit,
+                 ThreadResult& tr) {
   const std::uint64_t count = static_cast<std::uint64_t>(cfg.cos_hi - cfg.cos_lo + 1);
   const int n = clamp_n(n_code);
   const bool legal = static_cast<std::uint32_t>(n) == n_code;
   const double core_t = legal ? core_cos_threshold(n) : 2.0;
+  const int from = ref.n_now;
   ErrorStats st;
   auto check = [&](std::uint64_t i, const UnitResult& got) {
     const std::int32_t c = cfg.cos_lo + static_cast<std::int32_t>(i);
@@ -97,8 +114,9 @@ void sweep_one_n(std::uint32_t n_code, const SweepConfig& cfg, const std::vector
       if (tr.first.size() < cfg.keep_mismatches) tr.first.push_back({c, n_code, got, want});
     }
     if (legal) {
-      const double ti = t[i];
-      st.add(c, got.spec, decode(got.spec, kOut), ref_pow(ti, n), ti >= core_t && ti > 0.0);
+      const double ti = ref.t[i];
+      const double r = cfg.ref_pow_per_vector ? ref_pow(ti, n) : ref.advance(i, from, n);
+      st.add(c, got.spec, decode(got.spec, kOut), r, ti >= core_t && ti > 0.0);
     }
   };
   if (unit != nullptr) {
@@ -113,7 +131,10 @@ void sweep_one_n(std::uint32_t n_code, const SweepConfig& cfg, const std::vector
     }
   }
   tr.vectors += count;
-  if (legal) tr.per_n[n].merge(st);
+  if (legal) {
+    ref.n_now = n;
+    tr.per_n[n].merge(st);
+  }
 }
 
 }  // namespace
@@ -127,16 +148,13 @@ SweepResult run_sweep(const SweepConfig& cfg) {
     if (n >= kNCodes) throw std::invalid_argument("bad n code " + std::to_string(n));
   }
   const auto start = std::chrono::steady_clock::now();
-  // b(n) is solved once per process before the threads start (a few seconds for all n).
-  if (std::any_of(cfg.n_codes.begin(), cfg.n_codes.end(),
-                  [](std::uint32_t n) { return n >= kNMin && n <= kNMax; })) {
-    b_table();
-  }
   std::vector<double> t(static_cast<std::size_t>(cfg.cos_hi - cfg.cos_lo + 1));
   for (std::size_t i = 0; i < t.size(); ++i) t[i] = ref_t(cfg.cos_lo + static_cast<std::int32_t>(i));
 
   unsigned threads = cfg.threads ? cfg.threads : std::max(1u, std::thread::hardware_concurrency());
   threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(cfg.n_codes.size())));
+  std::vector<std::uint32_t> sorted_codes = cfg.n_codes;
+  std::sort(sorted_codes.begin(), sorted_codes.end());
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> done{0};
   std::mutex mu;
@@ -148,8 +166,10 @@ SweepResult run_sweep(const SweepConfig& cfg) {
       std::unique_ptr<UnitHarness> unit;
       if (cfg.rtl) unit = std::make_unique<UnitHarness>();
       ThreadResult tr;
+      RefPowers ref(t);
+      // The shared counter hands each thread increasing n codes, as RefPowers needs.
       for (std::size_t i = next++; i < cfg.n_codes.size(); i = next++) {
-        sweep_one_n(cfg.n_codes[i], cfg, t, unit.get(), tr);
+        sweep_one_n(sorted_codes[i], cfg, ref, unit.get(), tr);
         ++done;
       }
       std::lock_guard<std::mutex> lock(mu);
@@ -189,8 +209,7 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   if (!errors.empty()) throw std::runtime_error("sweep failed: " + errors.front());
   std::sort(res.first_mismatches.begin(), res.first_mismatches.end(), by_n_then_cos);
   if (res.first_mismatches.size() > cfg.keep_mismatches) res.first_mismatches.resize(cfg.keep_mismatches);
-  res.n_codes = cfg.n_codes;
-  std::sort(res.n_codes.begin(), res.n_codes.end());
+  res.n_codes = sorted_codes;
   res.cos_lo = cfg.cos_lo;
   res.cos_hi = cfg.cos_hi;
   res.threads = threads;

@@ -34,6 +34,9 @@ struct SweepConfig {
   std::int32_t cos_hi = kCosMaxCode;   ///< last cos code (inclusive)
   unsigned threads = 0;                ///< 0: every hardware thread
   bool rtl = true;                     ///< false: golden model only (the speed limit)
+  /// Reference by a pow() call per vector instead of PowSeries steps along n; only for the
+  /// benchmark that measures what the series saves. Same metrics to about 1e-13 relative.
+  bool ref_pow_per_vector = false;
   bool progress = true;                ///< progress lines on stderr
   std::size_t keep_mismatches = 10;    ///< how many mismatches to keep for the report
   Shard shard;                         ///< recorded in the report

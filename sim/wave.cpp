@@ -48,16 +48,31 @@ std::string leaf(const std::string& path) {
   return n.substr(0, n.find('['));
 }
 
+// The quantity a signal carries: its name without the stage prefix and the _d/_q suffix.
+std::string quantity(const std::string& name) {
+  static const std::regex re("^(s[0-9]+_)?(.*?)(_d|_q)?$");
+  std::smatch m;
+  return std::regex_match(name, m, re) ? m[2].str() : name;
+}
+
 // Two's-complement quantities of the design, by the names the RTL gives them.
 bool is_signed_quantity(const std::string& name) {
-  static const std::regex re("(^|_)(cos|a|b|c|s1|s2|h1|f|slope|icpt|prod\\w*)(_|$)");
-  return std::regex_search(name, re);
+  static const std::regex re(
+      "^(in_cos_i|cos\\w*|a|b|n_a|n_b|slope|icpt|s1|h1|s2|f)$");
+  return std::regex_match(quantity(name), re);
 }
 
 std::string radix(const TraceSignal& s) {
   if (s.width == 1) return "@28";  // binary
   if (leaf(s.path).find("flags") != std::string::npos) return "@28";
   return is_signed_quantity(leaf(s.path)) ? "@420" : "@24";  // signed / unsigned decimal
+}
+
+// Stage groups show the registers and the main combinational results, not the _d copies or
+// the sign/zero extensions made only to size an operand.
+bool worth_showing(const std::string& name) {
+  static const std::regex hide("(_d|_ext|_ext_s|_full|_low|_neg)$");
+  return !std::regex_search(name, hide);
 }
 
 int stage_of(const std::string& name) {
@@ -89,7 +104,7 @@ std::string gtkw_save_file(const std::string& dumpfile, const std::vector<TraceS
     } else if (top && n.size() > 2 && n.compare(n.size() - 2, 2, "_o") == 0) {
       outputs.push_back(s);
     } else if (const int k = stage_of(n); k > 0) {
-      stages[{module_of(s.path), k}].push_back(s);
+      if (worth_showing(n)) stages[{module_of(s.path), k}].push_back(s);
     } else if (n.find("unused") == std::string::npos && n.rfind('_') != std::string::npos &&
                (n.compare(n.size() - 2, 2, "_q") == 0 || n == "en")) {
       rest.push_back(s);

@@ -8,20 +8,24 @@ target_link_libraries(brdf_catch_main PUBLIC Catch2::Catch2)
 add_executable(test_model
   model/test_chebyshev.cpp
   model/test_fixed.cpp
+  model/test_border_report.cpp
   model/test_golden.cpp
+  model/test_hard_cases.cpp
   model/test_metrics.cpp
   model/test_paper_fit.cpp
   model/test_reference.cpp
   model/test_rtl_tables.cpp
 )
 target_link_libraries(test_model PRIVATE brdf_model brdf_catch_main)
-target_compile_definitions(test_model PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl")
+target_compile_definitions(test_model PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl"
+                                              BRDF_MODEL_DIR="${PROJECT_SOURCE_DIR}/model")
 catch_discover_tests(test_model TEST_SPEC "~[.exhaustive]" PROPERTIES LABELS "model")
 add_test(NAME model_widths_exhaustive COMMAND test_model "[widths][.exhaustive]")
 set_tests_properties(model_widths_exhaustive PROPERTIES LABELS "exhaustive")
 
 # ---- RTL tests: the Verilated unit against the golden model --------------------------------
 add_executable(test_rtl
+  rtl/test_hard_cases.cpp
   rtl/test_stream.cpp
 )
 target_link_libraries(test_rtl PRIVATE brdf_sim brdf_catch_main)
@@ -52,3 +56,16 @@ set_tests_properties(cli_behaviour PROPERTIES LABELS "cli")
 add_test(NAME sweep_exhaustive
   COMMAND $<TARGET_FILE:brdfsim> sweep --quiet --no-plots --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_full)
 set_tests_properties(sweep_exhaustive PROPERTIES LABELS "exhaustive" TIMEOUT 1800)
+add_subdirectory(scene)
+
+# libFuzzer on the input parsers: built with Debian's clang (ASan + UBSan) by a script, apart
+# from the g++ build, and run for a bounded time on the seed corpus in tests/fuzz/.
+find_program(BRDF_CLANGXX NAMES clang++ clang++-14)
+if(BRDF_CLANGXX)
+  add_test(NAME fuzz_eval_parse
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh eval_parse ${CMAKE_CURRENT_BINARY_DIR}/fuzz 20)
+  set_tests_properties(fuzz_eval_parse PROPERTIES LABELS "fuzz" TIMEOUT 300
+                       ENVIRONMENT "BRDF_FUZZ_CXX=${BRDF_CLANGXX}")
+else()
+  message(STATUS "clang++ not found: the fuzz tests are skipped (scripts/install-deps.sh installs it)")
+endif()

@@ -53,9 +53,11 @@ Runner add_sweep(CLI::App& app) {
     cfg.threads = o->threads;
     cfg.rtl = !o->golden_only;
     cfg.progress = !o->quiet;
-    ensure_dir(o->out);
     const std::string json_path = o->json.empty() ? o->out + "/sweep.json" : o->json;
-    // Fail on an unwritable report path before spending the sweep's time.
+    // Fail on an unwritable report path before spending the sweep's time (and, for --json,
+    // before creating the --out directory, so a refused run leaves nothing behind).
+    if (!o->json.empty()) check_writable(json_path);
+    ensure_dir(o->out);
     check_writable(json_path);
     const sim::SweepResult r = sim::run_sweep(cfg);
     write_file_atomic(json_path, sim::sweep_to_json(r).dump(1) + "\n");

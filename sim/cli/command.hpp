@@ -19,10 +19,15 @@ using Runner = std::function<int()>;
 Runner add_info(CLI::App& app);
 Runner add_coeffs(CLI::App& app);
 Runner add_gen_rtl(CLI::App& app);
+Runner add_gen_btable(CLI::App& app);
 Runner add_paper(CLI::App& app);
 Runner add_sweep(CLI::App& app);
 Runner add_eval(CLI::App& app);
 Runner add_wave(CLI::App& app);
 Runner add_merge(CLI::App& app);
+Runner add_bench(CLI::App& app);
+Runner add_budget(CLI::App& app);
+Runner add_borders(CLI::App& app);
+Runner add_scene(CLI::App& app);
 
 }  // namespace brdf::cli

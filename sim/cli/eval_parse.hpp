@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/harness.hpp"
+#include "sim/vector.hpp"
 
 namespace brdf::cli {
 

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <memory>
 #include <unistd.h>
 
 #include "sim/cli/command.hpp"
@@ -49,11 +49,15 @@ void ensure_dir(const std::string& dir) {
 }
 
 std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read '" + path + "': " + std::strerror(errno));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  // stdio rather than ifstream: a directory opens fine and then reads as empty through a
+  // filebuf, with no error to see; fread reports EISDIR (or EIO) through ferror.
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!f) throw InputError("cannot read '" + path + "': " + std::strerror(errno));
+  std::string out;
+  char buf[1 << 16];
+  for (std::size_t k; (k = std::fread(buf, 1, sizeof buf, f.get())) > 0;) out.append(buf, k);
+  if (std::ferror(f.get())) throw InputError("cannot read '" + path + "': " + std::strerror(errno));
+  return out;
 }
 
 }  // namespace brdf::cli

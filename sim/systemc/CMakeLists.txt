@@ -1,1 +1,81 @@
-# Placeholder: the SystemC shading-pipeline test benches go here.
+# SystemC shading pipeline around the Verilated brdf_unit (issue 7). See docs/systemc.md.
+# Executables stay in <build>/sim/systemc/ (brdfsim bench looks for brdf_sc_pipeline there).
+#
+# The unit is Verilated a second time, as a SystemC module (PREFIX Vbrdf_unit_sc), from the same
+# file list and waivers as brdf_vunit. The two Verilated libraries each carry their own
+# verilated.cpp (one built for SystemC), so nothing here links brdf_vunit, brdf_sim or brdf_cli;
+# the eval-format parser and the CLI file helpers are compiled in directly.
+
+add_executable(brdf_sc_pipeline
+  sc_main.cpp
+  fragment_file.cpp
+  report.cpp
+  scoreboard.cpp
+  ${PROJECT_SOURCE_DIR}/sim/cli/eval_parse.cpp
+  ${PROJECT_SOURCE_DIR}/sim/cli/io.cpp
+  ${PROJECT_SOURCE_DIR}/sim/cli/ranges.cpp
+)
+verilate(brdf_sc_pipeline
+  SOURCES ${BRDF_RTL_FILES}
+  TOP_MODULE brdf_unit
+  PREFIX Vbrdf_unit_sc
+  SYSTEMC
+  TRACE_FST
+  OPT_FAST -O3
+  VERILATOR_ARGS --x-assign fast --x-initial fast --noassert -Wno-fatal
+    ${PROJECT_SOURCE_DIR}/rtl/lint/waivers.vlt)
+verilator_link_systemc(brdf_sc_pipeline)
+target_include_directories(brdf_sc_pipeline PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(brdf_sc_pipeline PRIVATE brdf_model nlohmann_json::nlohmann_json)
+# verilated_types.h and the SystemC headers trip -Wunused-parameter.
+target_compile_options(brdf_sc_pipeline PRIVATE -Wall -Wextra -Wno-unused-parameter)
+
+# The plain C++ harness on the same random vectors, for the speed ratio (scripts/bench_systemc.sh).
+add_executable(brdf_harness_bench harness_bench.cpp)
+target_link_libraries(brdf_harness_bench PRIVATE brdf_sim)
+target_compile_options(brdf_harness_bench PRIVATE -Wall -Wextra -Wno-unused-parameter)
+
+# ---- CTest: each scenario in its own process (SystemC elaborates once per process) ----------
+# The top-level enable_testing() comes after add_subdirectory(sim/systemc); without this call the
+# tests below would not be registered.
+enable_testing()
+set(_sc $<TARGET_FILE:brdf_sc_pipeline>)
+set(_out ${CMAKE_CURRENT_BINARY_DIR}/ctest)
+file(MAKE_DIRECTORY ${_out})
+
+# 10^6 random transactions, random back-pressure and gaps, one unit: 0 mismatches/lost/dup.
+add_test(NAME systemc_random_1e6
+  COMMAND ${_sc} --transactions 1000000 --stall 0.3 --gap 0.2 --seed 11
+          --json ${_out}/random_1e6.json)
+set_tests_properties(systemc_random_1e6 PROPERTIES LABELS "systemc" TIMEOUT 600)
+
+# Four units behind the dispatcher, both policies, independent back-pressure per unit.
+add_test(NAME systemc_4units_first_free
+  COMMAND ${_sc} --transactions 200000 --units 4 --dispatch first-free --stall 0.3 --gap 0.1
+          --seed 12 --json ${_out}/4units_first_free.json)
+add_test(NAME systemc_4units_rr
+  COMMAND ${_sc} --transactions 200000 --units 4 --dispatch rr --stall 0.3 --gap 0.1
+          --seed 13 --json ${_out}/4units_rr.json)
+set_tests_properties(systemc_4units_first_free systemc_4units_rr PROPERTIES LABELS "systemc")
+
+# A fragment-file run gives byte for byte the output of the C++ harness (brdfsim eval --engine
+# rtl) for the same file, with 1 and 4 units and back-pressure.
+add_test(NAME systemc_fragments_vs_harness
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fragments_vs_harness.sh ${_sc} $<TARGET_FILE:brdfsim>
+          ${_out}/fragments)
+set_tests_properties(systemc_fragments_vs_harness PROPERTIES LABELS "systemc")
+
+# An FST of a short run is readable and holds the output port.
+add_test(NAME systemc_fst
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fst_check.sh ${_sc} ${_out}/fst)
+set_tests_properties(systemc_fst PROPERTIES LABELS "systemc")
+
+# Bad options are refused with exit code 2 and a message naming the value.
+add_test(NAME systemc_bad_options
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_options.sh ${_sc} ${_out}/bad)
+set_tests_properties(systemc_bad_options PROPERTIES LABELS "systemc")
+
+# SystemC prints its banner to stderr before sc_main; keep the test logs to the reports.
+set_tests_properties(systemc_random_1e6 systemc_4units_first_free systemc_4units_rr
+                     systemc_fragments_vs_harness systemc_fst systemc_bad_options
+  PROPERTIES ENVIRONMENT "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1")

@@ -19,7 +19,7 @@ expect_error() {
   ok
 }
 
-for sub in "" sweep eval wave merge info coeffs paper gen-rtl; do
+for sub in "" sweep eval wave merge info coeffs paper gen-rtl borders; do
   # shellcheck disable=SC2086
   if $b $sub --help > help.txt 2>&1 && grep -qi "usage" help.txt; then ok; else bad "$sub --help"; fi
 done
@@ -61,6 +61,36 @@ expect_error 2 "bad shard 'x'" $b sweep --shard x --out s
 expect_error 2 "threads" $b sweep --threads abc --out s
 expect_error 2 "cannot" $b sweep --n 1 --cos 0:10 --out /proc/brdfsim-no
 expect_error 2 "--n" $b coeffs --n 0
+# ... and the rest of issue 4's list: non-numeric and out-of-range values, bad shard specs,
+# unreadable and unwritable paths. None of them may leave the --out directory behind.
+expect_error 2 "Value 0.9" $b coeffs --n 5 --target 0.9
+expect_error 2 "Value abc" $b coeffs --n 5 --target abc
+expect_error 2 "Value 999" $b sweep --threads 999 --out s
+expect_error 2 "bad --cos value 'a:b'" $b sweep --cos a:b --out s
+expect_error 2 "bad --cos value '-40000:0'" $b sweep --cos -40000:0 --out s
+expect_error 2 "bad shard '1/0'" $b sweep --shard 1/0 --out s
+expect_error 2 "bad shard '-1/2'" $b sweep --shard -1/2 --out s
+expect_error 2 "bad shard '0/2/3'" $b sweep --shard 0/2/3 --out s
+expect_error 2 "cannot write '/nonexistent-dir/x.json'" $b sweep --n 1 --cos 0:10 --quiet --no-plots \
+  --json /nonexistent-dir/x.json --out s
+[ ! -e s ] && ok || bad "a refused sweep left its --out directory behind"
+mkdir -p a_dir
+expect_error 2 "cannot read 'a_dir'" $b eval -i a_dir  # a directory opens, then fails to read
+printf 'x 1\n' | { expect_error 2 "stdin: line 1: bad cos code 'x'" $b eval -o never2.txt; }
+[ ! -e never2.txt ] && ok || bad "eval from stdin left never2.txt behind"
+expect_error 2 "cannot write '/nonexistent-dir/w.fst'" $b wave --n 1 --cos 0:3 --out /nonexistent-dir/w.fst
+[ -z "$(ls /nonexistent-dir 2> /dev/null)" ] && ok || bad "wave wrote into /nonexistent-dir"
+
+# borders: the stability report as JSON, every width used within the declared one.
+$b borders --json > borders.json || bad "borders --json"
+python3 - borders.json <<'PY' && ok || bad "borders --json content"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert [(b["n_lo"], b["n_hi"]) for b in j["borders"]] == [(31, 32), (63, 64), (255, 256)]
+names = [w["name"] for w in j["widths"]]
+assert names == ["u", "psi", "A", "B", "s1", "h1", "s2", "f"], names
+assert all(w["needed"] <= w["declared"] for w in j["widths"])
+PY
 
 # Shards merged equal one run (exact statistics), and truncated JSON is refused.
 slice="--n 0-3,31-33,1000-1001 --cos 16000:16384 --quiet --no-plots"
@@ -79,6 +109,13 @@ head -c 200 s0/sweep.json > trunc.json
 expect_error 2 "trunc.json" $b merge trunc.json s1/sweep.json --json m2.json
 [ ! -e m2.json ] && ok || bad "merge left m2.json behind"
 expect_error 2 "overlap" $b merge s0/sweep.json s0/sweep.json
+expect_error 2 "cannot read 'no-such.json'" $b merge no-such.json s1/sweep.json
+expect_error 2 "cannot read 'a_dir'" $b merge a_dir s1/sweep.json
+expect_error 2 "cannot write '/nonexistent-dir/m.json'" $b merge s0/sweep.json s1/sweep.json \
+  --json /nonexistent-dir/m.json
+expect_error 2 "cannot write '/nonexistent-dir/m.csv'" $b merge s0/sweep.json s1/sweep.json \
+  --json m3.json --csv /nonexistent-dir/m.csv
+[ ! -e m3.json ] && ok || bad "merge left m3.json behind"
 
 # A waveform of a slice that reads back, with its save file.
 $b wave --n 32 --cos 16370:16384 --out w.fst > /dev/null 2>&1 || bad "wave"

@@ -1,0 +1,212 @@
+// brdfsim scene: render a scene file through the specular unit, simulating only the fragments
+// that need it and each distinct (cos_code, n) input once; reference, hardware, heat-map and
+// side-by-side PNGs plus metrics.json in --out.
+#include <chrono>
+#include <iostream>
+#include <memory>
+
+#include "model/fixed.hpp"
+#include "model/formats.hpp"
+#include "model/reference.hpp"
+#include "sim/cli/command.hpp"
+#include "sim/cli/io.hpp"
+#include "sim/scene/render.hpp"
+#include "sim/scene/scene_parse.hpp"
+#include "sim/scene/scene_report.hpp"
+
+namespace brdf::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string dir_of(const std::string& path) {
+  const auto slash = path.rfind('/');
+  return slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+}
+
+// "X,Y", two non-negative decimal integers.
+bool parse_pixel(const std::string& s, int* x, int* y) {
+  const auto comma = s.find(',');
+  if (comma == std::string::npos) return false;
+  auto num = [](const std::string& t, int* v) {
+    if (t.empty() || t.size() > 6) return false;
+    for (char ch : t) {
+      if (ch < '0' || ch > '9') return false;
+    }
+    *v = std::stoi(t);
+    return true;
+  };
+  return num(s.substr(0, comma), x) && num(s.substr(comma + 1), y);
+}
+
+std::string arch_list() {
+  std::string s;
+  for (const auto& a : scene::available_archs()) s += (s.empty() ? "" : ", ") + a;
+  return s;
+}
+
+}  // namespace
+
+Runner add_scene(CLI::App& app) {
+  auto* sub = app.add_subcommand(
+      "scene",
+      "Render a scene file (JSON, see docs/scene.md) through the specular unit: only lit fragments "
+      "with the specular effect on and cos > 0 reach the unit, each distinct (cos_code, n) input "
+      "is "
+      "simulated once. Writes reference.png, hardware.png, diff_heatmap.png, side_by_side.png and "
+      "metrics.json to --out.");
+  struct Opts {
+    std::string file, out, arch = "paper", engine = "rtl", trace_pixel;
+    int side_width = 0;
+  };
+  auto o = std::make_shared<Opts>();
+  sub->add_option("file", o->file, "Scene file (JSON)")->required();
+  sub->add_option("--out", o->out, "Output directory (created if missing)")->required();
+  sub->add_option("--arch", o->arch, "Specular unit architecture (available: " + arch_list() + ")")
+      ->capture_default_str();
+  sub->add_option("--engine", o->engine, "rtl (the Verilated unit) or golden (the C++ model)")
+      ->check(CLI::IsMember({"rtl", "golden"}))
+      ->capture_default_str();
+  sub->add_option(
+      "--trace-pixel", o->trace_pixel,
+      "X,Y: write OUT/pixel_X_Y.fst, the RTL waveform of that pixel's unit transactions");
+  sub->add_option("--side-width", o->side_width,
+                  "Downscale side_by_side.png to this width in pixels (0: full resolution)")
+      ->check(CLI::Range(0, 16384))
+      ->capture_default_str();
+  return [o] {
+    const auto t_start = Clock::now();
+    if (!scene::is_arch(o->arch)) {
+      throw InputError("--arch '" + o->arch + "': unknown architecture (available: " + arch_list() +
+                       ")");
+    }
+    int tx = -1, ty = -1;
+    const bool trace = !o->trace_pixel.empty();
+    if (trace && !parse_pixel(o->trace_pixel, &tx, &ty)) {
+      throw InputError("--trace-pixel '" + o->trace_pixel +
+                       "': expected X,Y (two non-negative integers)");
+    }
+    const std::string text = read_file(o->file);
+    scene::Scene s;
+    try {
+      s = scene::parse_scene(text);
+      scene::load_meshes(s, dir_of(o->file));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(o->file + ": " + e.what());
+    }
+    if (trace && (tx >= s.width || ty >= s.height)) {
+      throw InputError("--trace-pixel " + o->trace_pixel + ": outside the " +
+                       std::to_string(s.width) + "x" + std::to_string(s.height) + " image (X 0.." +
+                       std::to_string(s.width - 1) + ", Y 0.." + std::to_string(s.height - 1) +
+                       ")");
+    }
+    ensure_dir(o->out);
+    check_writable(o->out + "/metrics.json");
+    scene::RunInfo run;
+    run.scene_file = o->file;
+    run.engine = o->engine;
+    run.arch = o->arch;
+    run.extra_times.emplace_back("parse", since(t_start));
+
+    scene::RenderOptions ro;
+    ro.engine = o->engine == "rtl" ? scene::Engine::kRtl : scene::Engine::kGolden;
+    ro.arch = o->arch;
+    const scene::Frame fr = scene::render(s, ro);
+
+    auto t0 = Clock::now();
+    const scene::SceneImages im = scene::make_images(fr);
+    run.extra_times.emplace_back("tone_map_metrics", since(t0));
+
+    t0 = Clock::now();
+    const std::string hw_label =
+        (o->engine == "rtl" ? "RTL brdf_unit" : "golden model") + std::string(" (") + o->arch + ")";
+    const std::vector<std::pair<std::string, const scene::Image*>> files = {
+        {"reference.png", &im.ref}, {"hardware.png", &im.hw}};
+    for (const auto& [name, img] : files) {
+      write_file_atomic(o->out + "/" + name, scene::encode_png(*img));
+      run.outputs.push_back(o->out + "/" + name);
+    }
+    write_file_atomic(o->out + "/diff_heatmap.png", scene::encode_png(scene::heat_map_figure(im)));
+    run.outputs.push_back(o->out + "/diff_heatmap.png");
+    write_file_atomic(o->out + "/side_by_side.png",
+                      scene::encode_png(scene::side_by_side_figure(im, hw_label, o->side_width)));
+    run.outputs.push_back(o->out + "/side_by_side.png");
+    run.extra_times.emplace_back("write_images", since(t0));
+
+    std::string trace_note;
+    if (trace) {
+      t0 = Clock::now();
+      const scene::PixelInfo info = scene::inspect_pixel(s, tx, ty);
+      // The pixel's fragments as the frame sent them: the trace must show the same transactions.
+      const std::uint32_t pix = static_cast<std::uint32_t>(ty) * s.width + tx;
+      std::vector<const scene::SpecTerm*> sent;
+      for (const auto& t : fr.terms) {
+        if (t.pixel == pix) sent.push_back(&t);
+      }
+      std::vector<sim::Vector> vec;
+      nlohmann::ordered_json frags = nlohmann::ordered_json::array();
+      for (const auto& f : info.fragments) {
+        nlohmann::ordered_json jf = {{"light", f.light},       {"fate", scene::fate_name(f.fate)},
+                                     {"n_dot_l", f.n_dot_l},   {"t", f.t},
+                                     {"cos_code", f.cos_code}, {"n", f.n}};
+        if (f.fate == scene::Fate::kSent)
+          vec.push_back({f.cos_code, static_cast<std::uint32_t>(f.n)});
+        frags.push_back(jf);
+      }
+      if (vec.size() != sent.size())
+        throw std::runtime_error("trace: pixel re-trace disagrees with the frame");
+      for (std::size_t k = 0; k < vec.size(); ++k) {
+        if (vec[k].cos_code != sent[k]->cos_code || vec[k].n_code != sent[k]->n) {
+          throw std::runtime_error("trace: pixel re-trace disagrees with the frame");
+        }
+      }
+      nlohmann::ordered_json jt = {
+          {"x", tx}, {"y", ty}, {"hit", info.hit}, {"object", info.object}};
+      if (vec.empty()) {
+        jt["fst"] = nullptr;
+        trace_note = "trace: pixel " + o->trace_pixel + " sends nothing to the unit" +
+                     (info.hit ? " (every fragment culled, see metrics.json trace_pixel)"
+                               : " (background)") +
+                     "; no FST written\n";
+      } else {
+        const std::string fst =
+            o->out + "/pixel_" + std::to_string(tx) + "_" + std::to_string(ty) + ".fst";
+        scene::UnitRunStats st;
+        const auto res = scene::trace_unit(vec, o->arch, fst + ".tmp", &st);
+        if (std::rename((fst + ".tmp").c_str(), fst.c_str()) != 0)
+          throw InputError("cannot write '" + fst + "'");
+        std::size_t k = 0;
+        for (auto& jf : frags) {
+          if (jf["fate"] != "sent") continue;
+          if (res[k] != fr.outputs[sent[k]->input])
+            throw std::runtime_error("trace: RTL result differs from the frame's");
+          jf["spec_code"] = res[k].spec;
+          jf["spec"] = decode(res[k].spec, kOut);
+          jf["reference_t_pow_n"] =
+              ref_pow(std::clamp(jf["t"].get<double>(), 0.0, 1.0), jf["n"].get<int>());
+          ++k;
+        }
+        jt["fst"] = fst;
+        jt["cycles"] = st.cycles;
+        run.outputs.push_back(fst);
+        trace_note = "trace: " + std::to_string(vec.size()) + " transaction(s) of pixel " +
+                     o->trace_pixel + " -> " + fst + "\n";
+      }
+      jt["fragments"] = frags;
+      run.trace = jt;
+      run.extra_times.emplace_back("trace", since(t0));
+    }
+
+    run.outputs.push_back(o->out + "/metrics.json");
+    write_file_atomic(o->out + "/metrics.json", scene::metrics_json(fr, im, run).dump(1) + "\n");
+    std::cout << scene::summary_table(fr, im, run) << "\n"
+              << trace_note << "outputs: " << o->out
+              << "/{reference,hardware,diff_heatmap,side_by_side}.png, metrics.json\n";
+    return 0;
+  };
+}
+
+}  // namespace brdf::cli

@@ -1,0 +1,181 @@
+#include "sim/scene/scene_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "model/formats.hpp"
+
+namespace brdf::scene {
+
+SceneImages make_images(const Frame& fr) {
+  SceneImages im;
+  im.ref = tone_map(fr.ref, fr.width, fr.height);
+  im.ref_q = tone_map(fr.ref_q, fr.width, fr.height);
+  im.hw = tone_map(fr.hw, fr.width, fr.height);
+  im.hw_vs_ref = diff_stats(im.hw, im.ref);
+  im.hw_vs_ref_q = diff_stats(im.hw, im.ref_q);
+  im.ref_q_vs_ref = diff_stats(im.ref_q, im.ref);
+  im.scale = heat_scale(std::max(im.hw_vs_ref.max, im.hw_vs_ref_q.max));
+  return im;
+}
+
+namespace {
+
+const char* kLegendTitle =
+    "8-bit difference (largest channel of a pixel; black: identical), square-root colour scale";
+
+}  // namespace
+
+Image heat_map_figure(const SceneImages& im) {
+  const Image heat = heat_map(im.hw, im.ref, im.scale);
+  return grid(
+      {captioned(heat, "heat map: hardware vs reference cos^n(t), t the exact dot product")}, 1,
+      heat_legend(heat.width, im.scale, kLegendTitle), 0);
+}
+
+Image side_by_side_figure(const SceneImages& im, const std::string& hw_label, int width) {
+  std::vector<Image> panels = {
+      captioned(im.ref, "reference: cos^n(t), t = exact dot product (double)"),
+      captioned(im.hw, "hardware: " + hw_label + ", t quantised to Q1.14"),
+      captioned(heat_map(im.hw, im.ref, im.scale), "heat map: hardware vs reference"),
+      captioned(heat_map(im.hw, im.ref_q, im.scale),
+                "heat map: hardware vs cos^n(quantised t): the unit alone"),
+  };
+  const int w = 2 * panels[0].width + 4;
+  Image out = grid(panels, 2, heat_legend(w, im.scale, kLegendTitle));
+  return resize_to_width(out, width);
+}
+
+nlohmann::ordered_json diff_json(const DiffStats& d) {
+  nlohmann::ordered_json j;
+  j["max_8bit"] = d.max;
+  j["mean_8bit"] = d.mean;
+  // JSON has no infinity: identical images report psnr_db null and identical true.
+  j["psnr_db"] =
+      std::isinf(d.psnr_db) ? nlohmann::ordered_json() : nlohmann::ordered_json(d.psnr_db);
+  j["identical"] = d.pixels_differing == 0;
+  j["pixels_differing"] = d.pixels_differing;
+  j["share_pixels_differing"] = d.share_differing;
+  return j;
+}
+
+nlohmann::ordered_json metrics_json(const Frame& fr, const SceneImages& im, const RunInfo& run) {
+  const Counts& c = fr.counts;
+  nlohmann::ordered_json j;
+  j["scene"] = run.scene_file;
+  j["engine"] = run.engine;
+  j["arch"] = run.arch;
+  j["image"] = {{"width", fr.width}, {"height", fr.height}};
+  nlohmann::ordered_json f;
+  f["pixels"] = c.pixels;
+  f["hit_pixels"] = c.hit_pixels;
+  f["total"] = c.fragments;
+  f["culled"] = c.culled();
+  f["culled_by"] = {{"light_behind", c.light_behind},
+                    {"shadow", c.shadow},
+                    {"specular_off", c.specular_off},
+                    {"cos_nonpositive", c.cos_nonpositive}};
+  f["sent"] = c.sent;
+  f["distinct_inputs_simulated"] = c.distinct;
+  f["reuse_factor"] =
+      c.distinct ? static_cast<double>(c.sent) / static_cast<double>(c.distinct) : 0.0;
+  j["fragments"] = f;
+  j["unit"] = {{"transactions", fr.unit.transactions},
+               {"cycles", run.engine == "rtl" ? nlohmann::ordered_json(fr.unit.cycles)
+                                              : nlohmann::ordered_json()},
+               {"latency_cycles", kLatencyCycles}};
+  nlohmann::ordered_json d;
+  d["hardware_vs_reference"] = diff_json(im.hw_vs_ref);
+  d["hardware_vs_reference"]["reference"] = "cos^n(t), t the exact double dot product";
+  d["input_quantisation"] = diff_json(im.ref_q_vs_ref);
+  d["input_quantisation"]["compares"] = "cos^n(decoded Q1.14 code) against cos^n(t)";
+  d["unit_alone"] = diff_json(im.hw_vs_ref_q);
+  d["unit_alone"]["compares"] = "hardware against cos^n(decoded Q1.14 code)";
+  d["heat_map_scale_8bit"] = im.scale;
+  j["difference"] = d;
+  nlohmann::ordered_json t;
+  for (const auto& [name, s] : run.extra_times) {
+    if (name == "parse") t[name] = s;
+  }
+  t["raster"] = fr.times.raster;
+  t["lighting_cull_quantise"] = fr.times.lighting;
+  t["dedup"] = fr.times.dedup;
+  t["simulate"] = fr.times.simulate;
+  t["shade"] = fr.times.shade;
+  double total = fr.times.total();
+  for (const auto& [name, s] : run.extra_times) {
+    if (name != "parse") t[name] = s;
+    total += s;
+  }
+  t["total"] = total;
+  j["wall_time_s"] = t;
+  j["trace_pixel"] = run.trace;
+  j["outputs"] = run.outputs;
+  return j;
+}
+
+namespace {
+
+std::string grouped(std::uint64_t v) {
+  std::string s = std::to_string(v);
+  for (int i = static_cast<int>(s.size()) - 3; i > 0; i -= 3)
+    s.insert(static_cast<std::size_t>(i), ",");
+  return s;
+}
+
+std::string pct(std::uint64_t part, std::uint64_t whole) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f %%", whole ? 100.0 * part / whole : 0.0);
+  return b;
+}
+
+std::string diff_line(const DiffStats& d) {
+  char b[160];
+  if (d.pixels_differing == 0) return "identical";
+  std::snprintf(b, sizeof b, "max %3d  mean %.4f  PSNR %.2f dB  pixels differing %.3f %%", d.max,
+                d.mean, d.psnr_db, 100.0 * d.share_differing);
+  return b;
+}
+
+}  // namespace
+
+std::string summary_table(const Frame& fr, const SceneImages& im, const RunInfo& run) {
+  const Counts& c = fr.counts;
+  std::ostringstream o;
+  char b[200];
+  o << "scene " << run.scene_file << "  " << fr.width << "x" << fr.height << "  engine "
+    << run.engine << "  arch " << run.arch << "\n\n";
+  auto row = [&](const std::string& name, const std::string& value, const std::string& note = "") {
+    std::snprintf(b, sizeof b, "  %-34s %15s  %s\n", name.c_str(), value.c_str(), note.c_str());
+    o << b;
+  };
+  o << "work\n";
+  row("pixels (hit)", grouped(c.pixels), grouped(c.hit_pixels) + " hit");
+  row("fragments (hit pixel x light)", grouped(c.fragments));
+  row("culled", grouped(c.culled()), pct(c.culled(), c.fragments));
+  row("  light behind (N.L <= 0)", grouped(c.light_behind));
+  row("  in shadow", grouped(c.shadow));
+  row("  specular off", grouped(c.specular_off));
+  row("  cos code <= 0", grouped(c.cos_nonpositive));
+  row("sent (needed the unit)", grouped(c.sent), pct(c.sent, c.fragments));
+  std::snprintf(b, sizeof b, "each reused %.1f times",
+                c.distinct ? double(c.sent) / c.distinct : 0.0);
+  row("distinct (cos_code, n) simulated", grouped(c.distinct), b);
+  row("unit transactions", grouped(fr.unit.transactions));
+  row("unit cycles", run.engine == "rtl" ? grouped(fr.unit.cycles) : "-",
+      run.engine == "rtl" ? "" : "(golden engine)");
+  o << "\ndifference (8-bit sRGB)\n";
+  o << "  hardware vs reference cos^n(t)      " << diff_line(im.hw_vs_ref) << "\n";
+  o << "    of which input quantisation       " << diff_line(im.ref_q_vs_ref) << "\n";
+  o << "    of which the unit alone           " << diff_line(im.hw_vs_ref_q) << "\n";
+  o << "\nwall time (s)\n";
+  const auto j = metrics_json(fr, im, run);
+  for (const auto& [name, s] : j["wall_time_s"].items()) {
+    std::snprintf(b, sizeof b, "  %-24s %8.3f\n", name.c_str(), s.get<double>());
+    o << b;
+  }
+  return o.str();
+}
+
+}  // namespace brdf::scene

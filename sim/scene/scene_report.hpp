@@ -1,0 +1,49 @@
+// What `brdfsim scene` writes about a rendered Frame: the 8-bit images, their differences,
+// the heat map and side-by-side composites, metrics.json and the summary table.
+#pragma once
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "sim/scene/image.hpp"
+#include "sim/scene/render.hpp"
+
+namespace brdf::scene {
+
+struct SceneImages {
+  Image ref;               ///< reference.png: cos^n of the exact dot product
+  Image ref_q;             ///< cos^n of the quantised input (not written; the split of the error)
+  Image hw;                ///< hardware.png
+  DiffStats hw_vs_ref;     ///< the headline: what a viewer sees
+  DiffStats hw_vs_ref_q;   ///< the unit alone (model + fixed-point rounding)
+  DiffStats ref_q_vs_ref;  ///< input quantisation alone
+  int scale = 4;           ///< heat-map colour-bar scale (8-bit levels)
+};
+
+/// Tone maps the three images and compares them.
+SceneImages make_images(const Frame& fr);
+
+/// diff_heatmap.png: |hw - ref| with its legend below.
+Image heat_map_figure(const SceneImages& im);
+/// side_by_side.png: reference | hardware over |hw - ref| | |hw - ref_q|, one legend;
+/// downscaled to `width` pixels when width > 0.
+Image side_by_side_figure(const SceneImages& im, const std::string& hw_label, int width);
+
+nlohmann::ordered_json diff_json(const DiffStats& d);
+
+/// Everything about the run that is not in the Frame.
+struct RunInfo {
+  std::string scene_file;
+  std::string engine;
+  std::string arch;
+  std::vector<std::pair<std::string, double>> extra_times;  ///< stages outside render()
+  std::vector<std::string> outputs;
+  nlohmann::ordered_json trace;  ///< the --trace-pixel report, or null
+};
+
+nlohmann::ordered_json metrics_json(const Frame& fr, const SceneImages& im, const RunInfo& run);
+std::string summary_table(const Frame& fr, const SceneImages& im, const RunInfo& run);
+
+}  // namespace brdf::scene

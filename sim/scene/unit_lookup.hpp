@@ -1,0 +1,40 @@
+// The one place the scene renderer asks a specular unit for cos^n: a list of distinct
+// (cos_code, n_code) inputs in, one result per input out, through the Verilated RTL or the
+// golden model of the chosen architecture.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "model/golden.hpp"
+#include "sim/harness.hpp"
+
+namespace brdf::scene {
+
+enum class Engine {
+  kRtl,     ///< the Verilated brdf_unit, streamed at full rate through sim::UnitHarness
+  kGolden,  ///< brdf::eval, the bit-exact C++ model
+};
+
+/// Architectures the renderer can send fragments to. Only the paper's unit exists so far; the
+/// trade-off issue's architectures are added here (and in run_unit) when they land.
+const std::vector<std::string>& available_archs();
+bool is_arch(const std::string& name);
+
+struct UnitRunStats {
+  std::uint64_t transactions = 0;  ///< inputs the unit was given (== results delivered)
+  std::uint64_t cycles = 0;        ///< clock cycles of the stream (0 for the golden engine)
+};
+
+/// Results for `in`, in input order. Throws std::invalid_argument for an unknown arch and
+/// std::runtime_error if the RTL loses or reorders a transaction.
+std::vector<UnitResult> run_unit(const std::vector<sim::Vector>& in, Engine engine,
+                                 const std::string& arch, UnitRunStats* stats = nullptr);
+
+/// Streams `in` through a fresh RTL unit with an FST trace open at `fst_path` (for
+/// --trace-pixel); returns the results in input order.
+std::vector<UnitResult> trace_unit(const std::vector<sim::Vector>& in, const std::string& arch,
+                                   const std::string& fst_path, UnitRunStats* stats = nullptr);
+
+}  // namespace brdf::scene

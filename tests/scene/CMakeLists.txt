@@ -1,0 +1,13 @@
+# ---- scene renderer tests: parser errors, culling, dedup, RTL image == golden image ----------
+add_executable(test_scene
+  test_scene_parse.cpp
+  test_render.cpp
+)
+target_link_libraries(test_scene PRIVATE brdf_scene brdf_catch_main)
+target_compile_definitions(test_scene PRIVATE BRDF_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+catch_discover_tests(test_scene PROPERTIES LABELS "scene")
+
+add_test(NAME scene_cli
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene_cli_test.sh $<TARGET_FILE:brdfsim> ${PROJECT_SOURCE_DIR}/scenes
+          ${CMAKE_CURRENT_BINARY_DIR}/cli)
+set_tests_properties(scene_cli PROPERTIES LABELS "scene;cli")

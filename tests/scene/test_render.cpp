@@ -1,0 +1,194 @@
+// The renderer's promises: culled fragments never reach the unit and culling changes no pixel;
+// each distinct (cos_code, n) input is simulated exactly once and dedup changes no pixel; the
+// RTL image equals the golden-model image bit for bit.
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "model/formats.hpp"
+#include "sim/scene/image.hpp"
+#include "sim/scene/render.hpp"
+#include "sim/scene/scene_parse.hpp"
+
+using namespace brdf;
+using namespace brdf::scene;
+
+namespace {
+
+Scene bundled(const std::string& name, int w, int h) {
+  std::ifstream in(std::string(BRDF_SCENES_DIR) + "/" + name + ".json");
+  REQUIRE(in);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  Scene s = parse_scene(ss.str());
+  load_meshes(s, BRDF_SCENES_DIR);
+  s.width = w;
+  s.height = h;
+  return s;
+}
+
+RenderOptions golden() {
+  RenderOptions o;
+  o.engine = Engine::kGolden;
+  return o;
+}
+
+const char* kWall = R"({
+  "image": {"width": 24, "height": 16},
+  "camera": {"position": [0, 0, -5], "look_at": [0, 0, 0], "fov_y_deg": 30},
+  "objects": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, -1],
+               "material": {"diffuse": [0.5, 0.5, 0.5], "n": 16, "specular_on": SPEC}}],
+  "lights": [{"type": "directional", "direction": DIR}]
+})";
+
+Scene wall(bool spec_on, const std::string& dir) {
+  std::string t = kWall;
+  t.replace(t.find("SPEC"), 4, spec_on ? "true" : "false");
+  t.replace(t.find("DIR"), 3, dir);
+  return parse_scene(t);
+}
+
+void check_count_sum(const Counts& c) {
+  CHECK(c.fragments == c.culled() + c.sent);
+  CHECK(c.distinct <= c.sent);
+}
+
+}  // namespace
+
+TEST_CASE("culling: a light behind the surface sends nothing to the unit", "[scene][cull]") {
+  // The plane faces the camera; the light travels towards the camera, so N.L = -1 everywhere.
+  const Frame f = render(wall(true, "[0, 0, -1]"), golden());
+  CHECK(f.counts.hit_pixels == f.counts.pixels);
+  CHECK(f.counts.light_behind == f.counts.pixels);
+  CHECK(f.counts.sent == 0);
+  CHECK(f.unit.transactions == 0);
+  check_count_sum(f.counts);
+}
+
+TEST_CASE("culling: specular off sends nothing to the unit but keeps the diffuse term",
+          "[scene][cull]") {
+  const Frame on = render(wall(true, "[0, 0, 1]"), golden());
+  const Frame off = render(wall(false, "[0, 0, 1]"), golden());
+  CHECK(on.counts.sent > 0);
+  CHECK(off.counts.specular_off == off.counts.pixels);
+  CHECK(off.counts.sent == 0);
+  CHECK(off.unit.transactions == 0);
+  CHECK(off.hw[0] > 0.4f);  // lit: diffuse 0.5 * N.L 1
+  check_count_sum(off.counts);
+}
+
+TEST_CASE("culling: exactly the lit, specular-on, cos > 0 fragments reach the unit",
+          "[scene][cull]") {
+  // Every pixel re-traced on its own must agree with what the frame sent. Between them the two
+  // scenes have every reason to cull: shadows and a matte sphere (plane_blinn), light behind
+  // (both), cos <= 0 (default: Phong's R.V goes negative on lit fragments; Blinn's N.H does not).
+  const char* name = GENERATE("plane_blinn", "default");
+  INFO(name);
+  const Scene s = bundled(name, 64, 36);
+  const Frame f = render(s, golden());
+  check_count_sum(f.counts);
+  CHECK(f.counts.light_behind > 0);
+  if (std::string(name) == "plane_blinn") {
+    CHECK(f.counts.shadow > 0);
+    CHECK(f.counts.specular_off > 0);
+  } else {
+    CHECK(f.counts.cos_nonpositive > 0);
+  }
+  std::map<std::pair<std::uint32_t, int>, const SpecTerm*> sent;
+  for (const auto& t : f.terms) sent[{t.pixel, t.light}] = &t;
+  REQUIRE(sent.size() == f.terms.size());
+  std::uint64_t fragments = 0;
+  for (int y = 0; y < s.height; ++y) {
+    for (int x = 0; x < s.width; ++x) {
+      const PixelInfo p = inspect_pixel(s, x, y);
+      for (const auto& fr : p.fragments) {
+        ++fragments;
+        const auto it = sent.find({static_cast<std::uint32_t>(y * s.width + x), fr.light});
+        INFO("pixel " << x << "," << y << " light " << fr.light << " fate " << fate_name(fr.fate));
+        if (fr.fate == Fate::kSent) {
+          REQUIRE(it != sent.end());
+          CHECK(it->second->cos_code == fr.cos_code);
+          CHECK(fr.cos_code > 0);
+          CHECK(fr.n_dot_l > 0);
+        } else {
+          CHECK(it == sent.end());
+        }
+      }
+    }
+  }
+  CHECK(fragments == f.counts.fragments);
+}
+
+TEST_CASE("culling is exact: sending every fragment changes no pixel", "[scene][cull]") {
+  const Scene s = bundled("plane_blinn", 64, 36);
+  RenderOptions all = golden();
+  all.cull = false;
+  const Frame culled = render(s, golden());
+  const Frame full = render(s, all);
+  CHECK(full.counts.sent == full.counts.fragments);
+  CHECK(full.counts.sent > culled.counts.sent);
+  CHECK(full.hw == culled.hw);
+  CHECK(full.ref == culled.ref);
+}
+
+TEST_CASE("dedup: each distinct (cos_code, n) is simulated once and reused", "[scene][dedup]") {
+  const Scene s = bundled("default", 96, 54);
+  const Frame f = render(s, golden());
+  std::set<std::pair<std::int32_t, std::uint32_t>> keys;
+  for (const auto& t : f.terms) keys.insert({t.cos_code, t.n});
+  CHECK(f.counts.distinct == keys.size());
+  CHECK(f.inputs.size() == keys.size());
+  CHECK(f.unit.transactions == keys.size());
+  CHECK(f.counts.sent > f.counts.distinct);  // real reuse on this scene
+  std::set<std::pair<std::int32_t, std::uint32_t>> inputs;
+  for (const auto& v : f.inputs) inputs.insert({v.cos_code, v.n_code});
+  CHECK(inputs == keys);  // no input twice, none missing
+  for (const auto& t : f.terms) {
+    REQUIRE(t.input < f.inputs.size());
+    CHECK(f.inputs[t.input].cos_code == t.cos_code);
+    CHECK(f.inputs[t.input].n_code == t.n);
+  }
+  RenderOptions nodedup = golden();
+  nodedup.dedup = false;
+  const Frame g = render(s, nodedup);
+  CHECK(g.unit.transactions == g.counts.sent);
+  CHECK(g.hw == f.hw);
+}
+
+TEST_CASE("the RTL image equals the golden image bit for bit", "[scene][rtl]") {
+  for (const char* name : {"default", "meshes"}) {
+    INFO(name);
+    const Scene s = bundled(name, 160, 90);
+    RenderOptions rtl;
+    rtl.engine = Engine::kRtl;
+    const Frame r = render(s, rtl);
+    const Frame g = render(s, golden());
+    REQUIRE(r.inputs.size() == g.inputs.size());
+    CHECK(r.unit.transactions == r.counts.distinct);
+    // One result per clock after the pipeline fills: the RTL simulated nothing else.
+    CHECK(r.unit.cycles == r.counts.distinct + static_cast<std::uint64_t>(kLatencyCycles));
+    std::size_t diff = 0;
+    for (std::size_t k = 0; k < r.outputs.size(); ++k) diff += r.outputs[k] != g.outputs[k];
+    CHECK(diff == 0);
+    CHECK(r.hw == g.hw);
+    CHECK(tone_map(r.hw, s.width, s.height) == tone_map(g.hw, s.width, s.height));
+  }
+}
+
+TEST_CASE("image helpers: sRGB codes, difference statistics", "[scene][image]") {
+  CHECK(srgb8(0.0) == 0);
+  CHECK(srgb8(1.0) == 255);
+  CHECK(srgb8(2.0) == 255);
+  CHECK(srgb8(-1.0) == 0);
+  CHECK(srgb8(0.5) == 188);  // 255 * (1.055 * 0.5^(1/2.4) - 0.055) = 187.5 -> 188
+  Image a(4, 1), b(4, 1);
+  b.at(1, 0)[2] = 10;
+  const DiffStats d = diff_stats(a, b);
+  CHECK(d.max == 10);
+  CHECK(d.pixels_differing == 1);
+  CHECK(d.share_differing == 0.25);
+  CHECK(d.mean == Approx(10.0 / 12));
+  CHECK(std::isinf(diff_stats(a, a).psnr_db));
+}
