@@ -27,6 +27,7 @@ find_package(Catch2 2 REQUIRED)
 # ---- model/: plain C++, no Verilator, no SystemC -----------------------------------------
 add_library(brdf_model STATIC
   model/acos_frontend.cpp
+  model/arch.cpp
   model/border_report.cpp
   model/chebyshev.cpp
   model/coeff_table.cpp

@@ -54,7 +54,8 @@ std::vector<BorderJump> measure_border_jumps() {
     j.inside_max_fall = std::max(below.fall, above.fall);
     for (std::int32_t c = 1; c <= kCosOne; ++c) {
       const double t = ref_t(c);
-      j.ref_max_fall = std::max(j.ref_max_fall, (ref_pow(t, j.n_lo) - ref_pow(t, j.n_hi)) * kOutOne);
+      j.ref_max_fall =
+          std::max(j.ref_max_fall, (ref_pow(t, j.n_lo) - ref_pow(t, j.n_hi)) * kOutOne);
     }
     out.push_back(j);
   }

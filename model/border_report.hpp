@@ -12,10 +12,10 @@ namespace brdf {
 /// The step from n = n_lo to n_hi = n_lo + 1 across one border of the paper's B(n) pieces.
 struct BorderJump {
   int n_lo = 0, n_hi = 0;
-  double b_fit_lo = 0, b_fit_hi = 0;  ///< the paper's fitted B(n) (double)
-  double b_fit_jump = 0;              ///< b_fit_hi - b_fit_lo
-  double b_fit_step = 0;              ///< the lower piece's own per-n step (its slope)
-  std::int64_t b_q_jump = 0;          ///< the RTL's B(n) step, Q.16 codes
+  double b_fit_lo = 0, b_fit_hi = 0;      ///< the paper's fitted B(n) (double)
+  double b_fit_jump = 0;                  ///< b_fit_hi - b_fit_lo
+  double b_fit_step = 0;                  ///< the lower piece's own per-n step (its slope)
+  std::int64_t b_q_jump = 0;              ///< the RTL's B(n) step, Q.16 codes
   double b_exact_lo = 0, b_exact_hi = 0;  ///< eq. 3.5 B on [0, b(n)] (no fit)
   double b_exact_jump = 0;
   /// Output steps y(n_hi) - y(n_lo) over every cos code in (0, 1.0], in output LSBs (2^-15):
@@ -35,11 +35,11 @@ std::vector<BorderJump> measure_border_jumps();
 struct WidthUse {
   std::string name;
   bool is_signed = true;
-  int declared = 0;           ///< width in the RTL package (model/core_spec.hpp)
-  int needed = 0;             ///< smallest width holding [min, max]
-  std::int64_t min = 0, max = 0;   ///< observed over the inputs
-  std::int64_t bound = 0;     ///< the analytic worst-case magnitude the width was derived from
-  std::int32_t min_cos = 0, max_cos = 0;   ///< an input reaching min and max
+  int declared = 0;               ///< width in the RTL package (model/core_spec.hpp)
+  int needed = 0;                 ///< smallest width holding [min, max]
+  std::int64_t min = 0, max = 0;  ///< observed over the inputs
+  std::int64_t bound = 0;         ///< the analytic worst-case magnitude the width was derived from
+  std::int32_t min_cos = 0, max_cos = 0;  ///< an input reaching min and max
   std::uint32_t min_n = 0, max_n = 0;
 };
 

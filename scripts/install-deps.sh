@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config
   verilator iverilog yosys nextpnr-ice40 fpga-icestorm
   libsystemc-dev catch2 libcli11-dev nlohmann-json3-dev libstb-dev
-  gnuplot-nox gtkwave
+  gnuplot-nox gtkwave python3
   clang libclang-rt-14-dev
 )
 

@@ -1,5 +1,9 @@
-// UnitHarness: owns one Verilated brdf_unit, its VerilatedContext and (on request) an FST
+// BasicHarness<Top>: owns one Verilated unit, its VerilatedContext and (on request) an FST
 // tracer, and moves transactions through the unit's valid/ready ports. One harness per thread.
+// Top is any Verilated class with brdf_unit's ports (every architecture of sim/arch has them);
+// UnitHarness is the harness of brdf_unit itself. The member definitions are in
+// sim/harness_impl.hpp: brdf_unit's are compiled once in sim/harness.cpp, other tops include
+// that header and instantiate BasicHarness for their class.
 //
 // A cycle is: drive inputs with clk low, settle, sample the handshake, rising edge. Ports reach
 // C++ unsigned: in_cos_i is written masked and nothing signed is read back.
@@ -41,12 +45,13 @@ struct StreamStats {
   std::uint64_t first_latency = 0;  ///< cycles from the first accept to its result
 };
 
-class UnitHarness {
+template <class Top>
+class BasicHarness {
  public:
-  UnitHarness();
-  ~UnitHarness();
-  UnitHarness(const UnitHarness&) = delete;
-  UnitHarness& operator=(const UnitHarness&) = delete;
+  BasicHarness();
+  ~BasicHarness();
+  BasicHarness(const BasicHarness&) = delete;
+  BasicHarness& operator=(const BasicHarness&) = delete;
 
   /// Starts an FST trace of everything that follows (tracing is compiled in, off by default).
   void open_trace(const std::string& path);
@@ -73,7 +78,7 @@ class UnitHarness {
   void stream_fast(std::uint64_t count, Source&& source, Sink&& sink);
 
   std::uint64_t cycles() const { return cycles_; }
-  Vbrdf_unit& top() { return *top_; }
+  Top& top() { return *top_; }
 
  private:
   void drive(bool valid, const Vector& v, bool out_ready);
@@ -84,11 +89,14 @@ class UnitHarness {
   UnitResult out() const;
 
   std::unique_ptr<VerilatedContext> ctx_;
-  std::unique_ptr<Vbrdf_unit> top_;
+  std::unique_ptr<Top> top_;
   std::unique_ptr<VerilatedFstC> trace_;
   std::uint64_t cycles_ = 0;
   std::uint64_t last_dump_ = ~std::uint64_t{0};  // time of the last trace sample
 };
+
+using UnitHarness = BasicHarness<Vbrdf_unit>;
+extern template class BasicHarness<Vbrdf_unit>;  // compiled in sim/harness.cpp
 
 }  // namespace brdf::sim
 

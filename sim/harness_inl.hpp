@@ -1,4 +1,4 @@
-// UnitHarness::stream_fast: in a header so the sweep's source and sink lambdas inline.
+// BasicHarness::stream_fast: in a header so the sweep's source and sink lambdas inline.
 #pragma once
 
 #include "Vbrdf_unit.h"
@@ -6,8 +6,9 @@
 
 namespace brdf::sim {
 
+template <class Top>
 template <typename Source, typename Sink>
-void UnitHarness::stream_fast(std::uint64_t count, Source&& source, Sink&& sink) {
+void BasicHarness<Top>::stream_fast(std::uint64_t count, Source&& source, Sink&& sink) {
   std::uint64_t sent = 0, got = 0;
   Vector v{0, 1};
   while (got < count) {

@@ -99,7 +99,7 @@ struct RefPowers {
 };
 
 void sweep_one_n(std::uint32_t n_code, const SweepConfig& cfg, RefPowers& ref, UnitHarness* unit,
-                 ThreadResult& tr) {
+                 BlockUnit* bunit, ThreadResult& tr) {
   const std::uint64_t count = static_cast<std::uint64_t>(cfg.cos_hi - cfg.cos_lo + 1);
   const int n = clamp_n(n_code);
   const bool legal = static_cast<std::uint32_t>(n) == n_code;
@@ -119,7 +119,32 @@ void sweep_one_n(std::uint32_t n_code, const SweepConfig& cfg, RefPowers& ref, U
       st.add(c, got.spec, decode(got.spec, kOut), r, ti >= core_t && ti > 0.0);
     }
   };
-  if (unit != nullptr) {
+  if (cfg.golden_block != nullptr) {
+    // Another architecture: golden and RTL outputs of the whole block, then compared in order.
+    thread_local std::vector<UnitResult> want, got;
+    want.resize(count);
+    got.resize(count);
+    cfg.golden_block(n_code, cfg.cos_lo, count, want.data());
+    if (bunit != nullptr) {
+      const std::uint64_t before = bunit->cycles();
+      bunit->run_block(n_code, cfg.cos_lo, count, got.data());
+      tr.cycles += bunit->cycles() - before;
+    } else {
+      got = want;
+    }
+    for (std::uint64_t i = 0; i < count; ++i) {
+      const std::int32_t c = cfg.cos_lo + static_cast<std::int32_t>(i);
+      if (got[i] != want[i]) {
+        ++tr.mismatches;
+        if (tr.first.size() < cfg.keep_mismatches) tr.first.push_back({c, n_code, got[i], want[i]});
+      }
+      if (legal) {
+        const double ti = ref.t[i];
+        const double r = cfg.ref_pow_per_vector ? ref_pow(ti, n) : ref.advance(i, from, n);
+        st.add(c, got[i].spec, decode(got[i].spec, kOut), r, ti >= core_t && ti > 0.0);
+      }
+    }
+  } else if (unit != nullptr) {
     const std::uint64_t before = unit->cycles();
     unit->stream_fast(
         count, [&](std::uint64_t i) { return Vector{cfg.cos_lo + static_cast<std::int32_t>(i), n_code}; },
@@ -164,12 +189,18 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   auto work = [&] {
     try {
       std::unique_ptr<UnitHarness> unit;
-      if (cfg.rtl) unit = std::make_unique<UnitHarness>();
+      std::unique_ptr<BlockUnit> bunit;
+      if (cfg.rtl && cfg.golden_block != nullptr) {
+        if (!cfg.make_unit) throw std::invalid_argument("sweep: an architecture without RTL");
+        bunit = cfg.make_unit();
+      } else if (cfg.rtl) {
+        unit = std::make_unique<UnitHarness>();
+      }
       ThreadResult tr;
       RefPowers ref(t);
       // The shared counter hands each thread increasing n codes, as RefPowers needs.
       for (std::size_t i = next++; i < cfg.n_codes.size(); i = next++) {
-        sweep_one_n(sorted_codes[i], cfg, ref, unit.get(), tr);
+        sweep_one_n(sorted_codes[i], cfg, ref, unit.get(), bunit.get(), tr);
         ++done;
       }
       std::lock_guard<std::mutex> lock(mu);

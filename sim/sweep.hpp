@@ -7,10 +7,13 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "model/arch.hpp"
 #include "model/golden.hpp"
 #include "model/metrics.hpp"
 
@@ -28,6 +31,17 @@ Shard parse_shard(const std::string& text);
 /// The n codes of `all` that shard k/N takes: every N-th, starting at k (balances load).
 std::vector<std::uint32_t> shard_codes(const std::vector<std::uint32_t>& all, const Shard& s);
 
+/// An RTL unit of any architecture (sim/arch), answering one n block at a time: the sweep pays
+/// one virtual call per block, not per vector.
+class BlockUnit {
+ public:
+  virtual ~BlockUnit() = default;
+  /// Outputs for cos codes cos_lo .. cos_lo + count - 1 at n_code, streamed at full rate.
+  virtual void run_block(std::uint32_t n_code, std::int32_t cos_lo, std::uint64_t count,
+                         UnitResult* out) = 0;
+  virtual std::uint64_t cycles() const = 0;
+};
+
 struct SweepConfig {
   std::vector<std::uint32_t> n_codes;  ///< n codes to sweep, each 0..1023
   std::int32_t cos_lo = kCosMinCode;   ///< first cos code (inclusive)
@@ -40,6 +54,10 @@ struct SweepConfig {
   bool progress = true;                ///< progress lines on stderr
   std::size_t keep_mismatches = 10;    ///< how many mismatches to keep for the report
   Shard shard;                         ///< recorded in the report
+  /// Another architecture than the paper's brdf_unit: its golden block evaluator and a factory
+  /// of its RTL (called once inside each thread). Both unset: brdf_unit and brdf::eval().
+  arch::BlockEval golden_block = nullptr;
+  std::function<std::unique_ptr<BlockUnit>()> make_unit;
 };
 
 struct Mismatch {

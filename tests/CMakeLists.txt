@@ -66,6 +66,12 @@ if(BRDF_CLANGXX)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh eval_parse ${CMAKE_CURRENT_BINARY_DIR}/fuzz 20)
   set_tests_properties(fuzz_eval_parse PROPERTIES LABELS "fuzz" TIMEOUT 300
                        ENVIRONMENT "BRDF_FUZZ_CXX=${BRDF_CLANGXX}")
+  if(EXISTS ${PROJECT_SOURCE_DIR}/sim/scene/scene_parse.cpp)
+    add_test(NAME fuzz_scene_parse
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh scene_parse ${CMAKE_CURRENT_BINARY_DIR}/fuzz 20)
+    set_tests_properties(fuzz_scene_parse PROPERTIES LABELS "fuzz" TIMEOUT 300
+                         ENVIRONMENT "BRDF_FUZZ_CXX=${BRDF_CLANGXX}")
+  endif()
 else()
   message(STATUS "clang++ not found: the fuzz tests are skipped (scripts/install-deps.sh installs it)")
 endif()

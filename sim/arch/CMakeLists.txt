@@ -1,2 +1,66 @@
-# Placeholder: the alternative architectures of the trade-off issue go here.
-add_library(brdf_arch INTERFACE)
+# Alternative architectures of the trade-off (issue 5): one Verilated model per RTL top, the
+# BlockUnit/stream() registry over them (arch_units.cpp), the `brdfsim tradeoff` engine, tests.
+# Each top's files are listed in rtl/arch/<top>.f (paths relative to rtl/, compile order).
+
+function(brdf_verilate_arch top)
+  file(STRINGS ${PROJECT_SOURCE_DIR}/rtl/arch/${top}.f files REGEX "^[^#].*\\.sv$")
+  list(TRANSFORM files PREPEND ${PROJECT_SOURCE_DIR}/rtl/)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/rtl/arch/${top}.f)
+  add_library(brdf_v_${top} STATIC)
+  verilate(brdf_v_${top}
+    SOURCES ${files}
+    TOP_MODULE ${top}
+    PREFIX V${top}
+    TRACE_FST
+    OPT_FAST -O3
+    VERILATOR_ARGS --x-assign fast --x-initial fast --noassert -Wno-fatal
+      ${PROJECT_SOURCE_DIR}/rtl/lint/waivers.vlt)
+  set_target_properties(brdf_v_${top} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+brdf_verilate_arch(brdf_pow_unit)
+brdf_verilate_arch(brdf_e2l_unit)
+brdf_verilate_arch(brdf_lyon_unit)
+brdf_verilate_arch(brdf_cheb_unit)
+
+add_library(brdf_arch STATIC
+  arch_units.cpp
+  cmd_arch.cpp
+  tradeoff.cpp
+)
+target_link_libraries(brdf_arch PUBLIC brdf_sim brdf_v_brdf_pow_unit brdf_v_brdf_e2l_unit
+                                       brdf_v_brdf_lyon_unit brdf_v_brdf_cheb_unit)
+target_compile_definitions(brdf_arch PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl")
+target_compile_options(brdf_arch PRIVATE -Wall -Wextra -Wno-unused-parameter)
+
+# ---- tests/arch: label "arch" (fast) and "exhaustive" (full sweeps) ------------------------
+include(Catch)
+add_executable(test_arch
+  ${PROJECT_SOURCE_DIR}/tests/arch/test_arch_model.cpp
+  ${PROJECT_SOURCE_DIR}/tests/arch/test_arch_rtl.cpp
+  ${PROJECT_SOURCE_DIR}/tests/catch_main.cpp
+)
+target_link_libraries(test_arch PRIVATE brdf_arch Catch2::Catch2)
+target_compile_definitions(test_arch PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl")
+catch_discover_tests(test_arch PROPERTIES LABELS "arch")
+
+foreach(top brdf_pow_unit brdf_e2l_unit brdf_lyon_unit brdf_cheb_unit)
+  file(STRINGS ${PROJECT_SOURCE_DIR}/rtl/arch/${top}.f lint_files REGEX "^[^#].*\\.sv$")
+  list(TRANSFORM lint_files PREPEND ${PROJECT_SOURCE_DIR}/rtl/)
+  add_test(NAME arch_lint_${top}
+    COMMAND verilator --lint-only -Wall ${PROJECT_SOURCE_DIR}/rtl/lint/waivers.vlt ${lint_files}
+            --top-module ${top})
+  set_tests_properties(arch_lint_${top} PROPERTIES LABELS "arch;tools")
+endforeach()
+
+# The fast path of `brdfsim tradeoff`: a slice of n codes, no synthesis.
+add_test(NAME arch_tradeoff_quick
+  COMMAND brdfsim tradeoff --quick --skip-synth --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/tradeoff_quick)
+set_tests_properties(arch_tradeoff_quick PROPERTIES LABELS "arch" TIMEOUT 300)
+
+# Every architecture's full 67,108,864-vector sweep: RTL against golden, zero mismatches.
+foreach(a pow-exact exp2log2 lyon cheb-rom)
+  add_test(NAME arch_sweep_exhaustive_${a}
+    COMMAND brdfsim sweep --arch ${a} --quiet --no-plots --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_${a})
+  set_tests_properties(arch_sweep_exhaustive_${a} PROPERTIES LABELS "exhaustive" TIMEOUT 1800)
+endforeach()

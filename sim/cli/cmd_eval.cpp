@@ -4,7 +4,9 @@
 #include <iostream>
 #include <sstream>
 
+#include "model/arch.hpp"
 #include "model/golden.hpp"
+#include "sim/arch/arch_units.hpp"
 #include "sim/cli/command.hpp"
 #include "sim/cli/eval_parse.hpp"
 #include "sim/cli/io.hpp"
@@ -19,7 +21,7 @@ Runner add_eval(CLI::App& app) {
       "'#' starts a comment) from --input or stdin; writes 'cos_code n_code spec_code flags'. "
       "All input is checked before anything is written.");
   struct Opts {
-    std::string engine = "golden", input, output;
+    std::string engine = "golden", input, output, arch = "paper";
   };
   auto o = std::make_shared<Opts>();
   sub->add_option("--engine", o->engine, "rtl (the Verilated unit) or golden (the C++ model)")
@@ -27,7 +29,12 @@ Runner add_eval(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--input,-i", o->input, "Input file (default: stdin)");
   sub->add_option("--output,-o", o->output, "Output file (default: stdout)");
+  sub->add_option("--arch", o->arch, "Architecture: " + arch::names())->capture_default_str();
   return [o] {
+    const arch::ArchInfo* a = arch::find(o->arch);
+    if (a == nullptr) {
+      throw InputError("--arch: unknown architecture '" + o->arch + "' (known: " + arch::names() + ")");
+    }
     std::string text;
     if (o->input.empty()) {
       std::ostringstream s;
@@ -44,7 +51,13 @@ Runner add_eval(CLI::App& app) {
       throw InputError((o->input.empty() ? std::string("stdin") : o->input) + ": " + e.what());
     }
     std::vector<UnitResult> res(in.size());
-    if (o->engine == "rtl") {
+    if (o->arch != "paper") {
+      if (o->engine == "rtl") {
+        for (const auto& d : sim::arch_rtl::stream(o->arch, in)) res[d.index] = d.result;
+      } else {
+        for (std::size_t i = 0; i < in.size(); ++i) res[i] = a->eval(in[i].cos_code, in[i].n_code);
+      }
+    } else if (o->engine == "rtl") {
       sim::UnitHarness unit;
       for (const auto& d : unit.stream(in)) res[d.index] = d.result;
     } else {

@@ -1,7 +1,9 @@
 // brdfsim scene: render a scene file through the specular unit, simulating only the fragments
 // that need it and each distinct (cos_code, n) input once; reference, hardware, heat-map and
 // side-by-side PNGs plus metrics.json in --out.
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -175,9 +177,18 @@ Runner add_scene(CLI::App& app) {
         const std::string fst =
             o->out + "/pixel_" + std::to_string(tx) + "_" + std::to_string(ty) + ".fst";
         scene::UnitRunStats st;
-        const auto res = scene::trace_unit(vec, o->arch, fst + ".tmp", &st);
-        if (std::rename((fst + ".tmp").c_str(), fst.c_str()) != 0)
+        // Traced into a temporary name and renamed: a failed run leaves no partial FST.
+        std::vector<UnitResult> res;
+        try {
+          res = scene::trace_unit(vec, o->arch, fst + ".tmp", &st);
+        } catch (...) {
+          std::remove((fst + ".tmp").c_str());
+          throw;
+        }
+        if (std::rename((fst + ".tmp").c_str(), fst.c_str()) != 0) {
+          std::remove((fst + ".tmp").c_str());
           throw InputError("cannot write '" + fst + "'");
+        }
         std::size_t k = 0;
         for (auto& jf : frags) {
           if (jf["fate"] != "sent") continue;

@@ -2,6 +2,8 @@
 // golden model bit for bit, with the error against cos^n per n.
 #include <iostream>
 
+#include "model/arch.hpp"
+#include "sim/arch/arch_units.hpp"
 #include "sim/cli/command.hpp"
 #include "sim/cli/io.hpp"
 #include "sim/cli/ranges.hpp"
@@ -21,6 +23,7 @@ Runner add_sweep(CLI::App& app) {
     unsigned threads = 0;
     bool golden_only = false, no_plots = false, quiet = false;
     std::string psi_ns = "1,8,32,128,512,1000";
+    std::string arch = "paper";
   };
   auto o = std::make_shared<Opts>();
   sub->add_option("--n", o->n, "n codes: 'all' (0..1023), 'legal' (1..1000), or a list like 1,8,30-34")
@@ -38,8 +41,13 @@ Runner add_sweep(CLI::App& app) {
   sub->add_flag("--no-plots", o->no_plots, "Do not draw PNG plots");
   sub->add_option("--plot-n", o->psi_ns, "n values for the error-against-psi plot")->capture_default_str();
   sub->add_flag("--quiet", o->quiet, "No progress on stderr");
+  sub->add_option("--arch", o->arch, "Architecture: " + arch::names())->capture_default_str();
   return [o] {
     sim::SweepConfig cfg;
+    if (arch::find(o->arch) == nullptr) {
+      throw InputError("--arch: unknown architecture '" + o->arch + "' (known: " + arch::names() + ")");
+    }
+    sim::arch_rtl::configure_sweep(o->arch, cfg);
     try {
       cfg.shard = sim::parse_shard(o->shard);
     } catch (const std::invalid_argument& e) {
@@ -63,6 +71,7 @@ Runner add_sweep(CLI::App& app) {
     write_file_atomic(json_path, sim::sweep_to_json(r).dump(1) + "\n");
     write_file_atomic(o->out + "/per_n.csv", sim::per_n_csv(r));
     if (!o->no_plots) sim::write_sweep_plots(r, psi_ns, o->out);
+    if (o->arch != "paper") std::cout << "architecture: " << o->arch << "\n";
     std::cout << sim::summary_table(r);
     std::cout << "\nreport: " << json_path << ", " << o->out << "/per_n.csv"
               << (o->no_plots ? "" : ", " + o->out + "/error_vs_n.png, error_vs_psi.png") << "\n";

@@ -111,7 +111,11 @@ DiffStats diff_stats(const Image& a, const Image& b) {
       sq += double(d) * d;
     }
     const int d = pixel_diff(a, b, p);
-    s.max = std::max(s.max, d);
+    if (d > s.max) {
+      s.max = d;
+      s.max_x = static_cast<int>(p % a.width);
+      s.max_y = static_cast<int>(p / a.width);
+    }
     ++s.histogram[d];
     if (d != 0) ++s.pixels_differing;
   }

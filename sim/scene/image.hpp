@@ -34,8 +34,9 @@ std::string encode_png(const Image& img);
 /// three channel differences; PSNR is over all channels (infinite when identical).
 struct DiffStats {
   int max = 0;
-  double mean = 0;     ///< mean over all channels of all pixels
-  double psnr_db = 0;  ///< +inf when the images are identical
+  double mean = 0;             ///< mean over all channels of all pixels
+  double psnr_db = 0;          ///< +inf when the images are identical
+  int max_x = -1, max_y = -1;  ///< the first pixel (row-major) with the largest difference
   std::uint64_t pixels_differing = 0;
   double share_differing = 0;
   std::vector<std::uint64_t> histogram;  ///< pixels by their difference, 0..255

@@ -18,9 +18,9 @@
 #include <vector>
 
 #include "model/golden.hpp"
-#include "sim/harness.hpp"
 #include "sim/scene/scene.hpp"
 #include "sim/scene/unit_lookup.hpp"
+#include "sim/vector.hpp"
 
 namespace brdf::scene {
 

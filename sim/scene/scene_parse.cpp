@@ -215,8 +215,9 @@ Scene parse_scene(const std::string& json_text) {
   json root;
   try {
     root = json::parse(json_text, nullptr, true, /*ignore_comments=*/true);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     // "[json.exception.parse_error.101] parse error at line 3, column 5: ..." -> drop the tag.
+    // (A number too large for a double is an out_of_range error, also raised by parse.)
     std::string m = e.what();
     if (auto p = m.find("] "); p != std::string::npos) m = m.substr(p + 2);
     throw std::invalid_argument("JSON " + m);

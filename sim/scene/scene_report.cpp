@@ -50,6 +50,9 @@ Image side_by_side_figure(const SceneImages& im, const std::string& hw_label, in
 nlohmann::ordered_json diff_json(const DiffStats& d) {
   nlohmann::ordered_json j;
   j["max_8bit"] = d.max;
+  // Where it occurs: a pixel to hand to --trace-pixel.
+  j["max_at"] =
+      d.max > 0 ? nlohmann::ordered_json::array({d.max_x, d.max_y}) : nlohmann::ordered_json();
   j["mean_8bit"] = d.mean;
   // JSON has no infinity: identical images report psnr_db null and identical true.
   j["psnr_db"] =
@@ -133,8 +136,8 @@ std::string pct(std::uint64_t part, std::uint64_t whole) {
 std::string diff_line(const DiffStats& d) {
   char b[160];
   if (d.pixels_differing == 0) return "identical";
-  std::snprintf(b, sizeof b, "max %3d  mean %.4f  PSNR %.2f dB  pixels differing %.3f %%", d.max,
-                d.mean, d.psnr_db, 100.0 * d.share_differing);
+  std::snprintf(b, sizeof b, "max %3d at %d,%d  mean %.4f  PSNR %.2f dB  pixels differing %.3f %%",
+                d.max, d.max_x, d.max_y, d.mean, d.psnr_db, 100.0 * d.share_differing);
   return b;
 }
 

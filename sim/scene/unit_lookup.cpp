@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "sim/harness.hpp"
+
 namespace brdf::scene {
 
 const std::vector<std::string>& available_archs() {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "model/golden.hpp"
-#include "sim/harness.hpp"
+#include "sim/vector.hpp"
 
 namespace brdf::scene {
 

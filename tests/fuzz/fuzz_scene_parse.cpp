@@ -31,7 +31,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       require(o.material.n >= 1 && o.material.n <= 1000);
       require(finite(o.center) && finite(o.point) && finite(o.normal) && std::isfinite(o.radius));
     }
-    for (const Light& l : s.lights) require(finite(l.position) && finite(l.direction) && finite(l.color));
+    for (const Light& l : s.lights)
+      require(finite(l.position) && finite(l.direction) && finite(l.color));
   } catch (const std::invalid_argument&) {
   }
   for (bool smooth : {false, true}) {

@@ -42,7 +42,8 @@ TEST_CASE("every n: zero past the quantised parabola's root, positive before it"
 
 // Why: the clamp and the B(n) table select happen on the n code alone; a wrong compare at a
 // border or at 0/1001 would show only on these codes.
-TEST_CASE("border and clamped n codes over every cos code: range, flags, clamping", "[hard][border]") {
+TEST_CASE("border and clamped n codes over every cos code: range, flags, clamping",
+          "[hard][border]") {
   for (std::uint32_t n : hard_n_codes()) {
     const std::uint32_t clamped = static_cast<std::uint32_t>(clamp_n(n));
     for (std::int32_t c = kCosMinCode; c <= kCosMaxCode; ++c) {
@@ -78,7 +79,8 @@ TEST_CASE("cos corners for every n code", "[hard][corners]") {
 TEST_CASE("the relative-error core keeps the reference away from 0 for every n", "[hard][ref]") {
   for (int n = kNMin; n <= kNMax; ++n) {
     const double t_core = std::cos(b_table()[static_cast<std::size_t>(n - kNMin)]);
-    const auto lowest = static_cast<std::int32_t>(std::ceil(t_core * kCosOne));  // first in-core code
+    const auto lowest =
+        static_cast<std::int32_t>(std::ceil(t_core * kCosOne));  // first in-core code
     INFO("n " << n << " core from cos code " << lowest);
     REQUIRE(lowest <= kCosOne);
     CHECK(ref_pow(ref_t(lowest), n) >= 0.33);  // 0.332 at n = 1, 0.50..0.55 from n = 2 on

@@ -3,7 +3,7 @@
 # trace FST is written, and bad input exits 2 naming the problem.
 # Usage: scene_cli_test.sh BRDFSIM SCENES_DIR WORK_DIR
 set -uo pipefail
-b=$1 scenes=$2 work=$3
+b=$(realpath "$1") scenes=$(realpath "$2") work=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 fails=0
 bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
@@ -28,7 +28,9 @@ done
 grep -q "distinct (cos_code, n) simulated" run.txt || bad "summary table"
 # The pixel's FST holds the unit's ports (fst2vcd ships with gtkwave).
 if command -v fst2vcd > /dev/null; then
-  fst2vcd o/pixel_58_26.fst 2> /dev/null | grep -q "in_cos_i" || bad "pixel_58_26.fst does not read back"
+  # Through a file: grep -q closing the pipe early would fail the pipeline under pipefail.
+  fst2vcd o/pixel_58_26.fst > pixel.vcd 2> /dev/null
+  grep -q "in_cos_i" pixel.vcd || bad "pixel_58_26.fst does not read back"
 fi
 # A pixel whose fragments are all culled (the matte floor, specular off) gets no FST, and says why.
 $b scene sc/small.json --out o3 --engine golden --trace-pixel 0,53 > run3.txt || bad "golden run"

@@ -187,6 +187,7 @@ TEST_CASE("image helpers: sRGB codes, difference statistics", "[scene][image]") 
   b.at(1, 0)[2] = 10;
   const DiffStats d = diff_stats(a, b);
   CHECK(d.max == 10);
+  CHECK(d.max_x == 1);
   CHECK(d.pixels_differing == 1);
   CHECK(d.share_differing == 0.25);
   CHECK(d.mean == Approx(10.0 / 12));

@@ -103,6 +103,7 @@ TEST_CASE("scene errors name the field", "[scene][parse]") {
        "objects[0].type: required field missing"},
       {with("\"shiny\": {", "\"shiny\": ["), "JSON parse error at line"},
       {"[1, 2]", "(scene): expected a JSON object"},
+      {with("\"n\": 8", "\"n\": 1e999"), "JSON number overflow"},
       {with("\"image\"", "\"imag\""), "imag: unknown field"},
   };
   for (const auto& c : cases) {

@@ -1,0 +1,137 @@
+// brdf_cheb_core: brdf_acos, then f = (A*psi + B)*psi + C with A, B, C of n from brdf_cheb_rom.
+//
+// Bit for bit brdf::arch::cheb_core() (model/arch.cpp); the datapath is brdf_core's, with the
+// per-n ROM in place of the fitted A(n), B(n) and C = 1:
+//   u = 1.0 - t (Q0.14); psi = brdf_acos(u)                   stages 1-2   Q1.17
+//   stage 3 (s1_): A, B, C = ROM[n]                                        Q.16 signed
+//   stage 4 (s2_): h1 = round(A*psi + B*2^17, 13)                          Q.20 signed
+//   stage 5 (s3_): f = round(h1*psi + C*2^21, 22), clamp to [0, 1.0]        Q1.15 unsigned
+// Latency 5, en_i low holds every stage. Widths are brdf_pkg's (the ROM fields fit them; the
+// model checks every entry).
+module brdf_cheb_core (
+  input  logic        clk_i,   /// clock, rising edge
+  input  logic        rst_ni,  /// asynchronous reset, active low
+  input  logic        en_i,    /// advance the pipeline
+  input  logic [14:0] t_i,     /// t, Q1.14 unsigned, 1..16384
+  input  logic [9:0]  n_i,     /// n, 1..1000
+  output logic [15:0] spec_o   /// approximation of t^n, Q1.15 unsigned
+);
+  localparam int PsiWidth = brdf_pkg::PsiWidth;  // 18
+  localparam int AWidth   = 26;
+  localparam int BWidth   = 22;
+  localparam int CWidth   = 18;
+  localparam int S1Width  = brdf_pkg::S1Width;   // 43
+  localparam int H1Width  = brdf_pkg::H1Width;   // 30
+  localparam int S2Width  = brdf_pkg::S2Width;   // 48
+  localparam int FWidth   = brdf_pkg::FWidth;    // 26
+  localparam int PsiFrac  = brdf_pkg::PsiFrac;
+  localparam int CShift   = brdf_pkg::S2Frac - brdf_pkg::CoefFrac;
+  localparam int H1Shift  = brdf_pkg::S1Frac - brdf_pkg::H1Frac;
+  localparam int FShift   = brdf_pkg::S2Frac - brdf_pkg::OutFrac;
+  localparam logic signed [FWidth-1:0] FOne = FWidth'(2 ** brdf_pkg::OutFrac);
+
+  // ---- Stages 1-2: arccos --------------------------------------------------------------------
+  logic [14:0]         u_full;
+  logic                unused_u_msb;  // u >= 1.0 only for t = 0, which the shell forces to 0
+  logic [PsiWidth-1:0] psi;
+  logic [19:0]         n_d, n_q;      // n in stages 1 and 2
+
+  assign u_full       = 15'd16384 - t_i;
+  assign unused_u_msb = u_full[14];
+  brdf_acos u_acos (
+    .clk_i (clk_i),
+    .rst_ni(rst_ni),
+    .en_i  (en_i),
+    .u_i   (u_full[13:0]),
+    .psi_o (psi)
+  );
+  assign n_d = en_i ? {n_q[9:0], n_i} : n_q;
+
+  // ---- Stage 3: ROM ----------------------------------------------------------------------------
+  logic [AWidth-1:0]   s1_a_rom;
+  logic [BWidth-1:0]   s1_b_rom;
+  logic [CWidth-1:0]   s1_c_rom;
+  logic [AWidth-1:0]   s1_a_d, s1_a_q;
+  logic [BWidth-1:0]   s1_b_d, s1_b_q;
+  logic [CWidth-1:0]   s1_c_d, s1_c_q;
+  logic [PsiWidth-1:0] s1_psi_d, s1_psi_q;
+
+  brdf_cheb_rom u_rom (
+    .n_i(n_q[19:10]),
+    .a_o(s1_a_rom),
+    .b_o(s1_b_rom),
+    .c_o(s1_c_rom)
+  );
+  assign s1_a_d   = en_i ? s1_a_rom : s1_a_q;
+  assign s1_b_d   = en_i ? s1_b_rom : s1_b_q;
+  assign s1_c_d   = en_i ? s1_c_rom : s1_c_q;
+  assign s1_psi_d = en_i ? psi : s1_psi_q;
+
+  // ---- Stage 4: h1 = round(A*psi + B*2^17) ---------------------------------------------------
+  logic signed [S1Width-1:0] s2_s1;
+  logic signed [H1Width-1:0] s2_h1;
+  logic signed [H1Width-1:0] s2_h1_d, s2_h1_q;
+  logic [CWidth-1:0]         s2_c_d, s2_c_q;
+  logic [PsiWidth-1:0]       s2_psi_d, s2_psi_q;
+
+  assign s2_s1 = $signed({{(S1Width - AWidth){s1_a_q[AWidth-1]}}, s1_a_q}) *
+                     $signed({{(S1Width - PsiWidth){1'b0}}, s1_psi_q}) +
+                 ($signed({{(S1Width - BWidth){s1_b_q[BWidth-1]}}, s1_b_q}) <<< PsiFrac);
+  brdf_round #(.InWidth(S1Width), .OutWidth(H1Width), .Shift(H1Shift)) u_h1 (
+    .in_i (s2_s1),
+    .out_o(s2_h1)
+  );
+  assign s2_h1_d  = en_i ? s2_h1 : s2_h1_q;
+  assign s2_c_d   = en_i ? s1_c_q : s2_c_q;
+  assign s2_psi_d = en_i ? s1_psi_q : s2_psi_q;
+
+  // ---- Stage 5: f = round(h1*psi + C*2^21), clamp --------------------------------------------
+  logic signed [S2Width-1:0] s3_s2;
+  logic signed [FWidth-1:0]  s3_f;
+  logic [15:0]               s3_d, s3_q;
+
+  assign s3_s2 = $signed({{(S2Width - H1Width){s2_h1_q[H1Width-1]}}, s2_h1_q}) *
+                     $signed({{(S2Width - PsiWidth){1'b0}}, s2_psi_q}) +
+                 ($signed({{(S2Width - CWidth){s2_c_q[CWidth-1]}}, s2_c_q}) <<< CShift);
+  brdf_round #(.InWidth(S2Width), .OutWidth(FWidth), .Shift(FShift)) u_f (
+    .in_i (s3_s2),
+    .out_o(s3_f)
+  );
+  always_comb begin
+    if (!en_i) begin
+      s3_d = s3_q;
+    end else if (s3_f[FWidth-1]) begin
+      s3_d = 16'd0;
+    end else if (s3_f > FOne) begin
+      s3_d = 16'd32768;
+    end else begin
+      s3_d = s3_f[15:0];
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      n_q      <= '0;
+      s1_a_q   <= '0;
+      s1_b_q   <= '0;
+      s1_c_q   <= '0;
+      s1_psi_q <= '0;
+      s2_h1_q  <= '0;
+      s2_c_q   <= '0;
+      s2_psi_q <= '0;
+      s3_q     <= '0;
+    end else begin
+      n_q      <= n_d;
+      s1_a_q   <= s1_a_d;
+      s1_b_q   <= s1_b_d;
+      s1_c_q   <= s1_c_d;
+      s1_psi_q <= s1_psi_d;
+      s2_h1_q  <= s2_h1_d;
+      s2_c_q   <= s2_c_d;
+      s2_psi_q <= s2_psi_d;
+      s3_q     <= s3_d;
+    end
+  end
+
+  assign spec_o = s3_q;
+endmodule

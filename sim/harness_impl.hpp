@@ -1,0 +1,159 @@
+// BasicHarness member definitions, for every Verilated top with brdf_unit's ports. Included
+// by sim/harness.cpp (brdf_unit) and by sim/arch (the other architectures), each of which then
+// instantiates `template class BasicHarness<Vtop>;` once.
+#pragma once
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "model/fixed.hpp"
+#include "model/formats.hpp"
+#include "sim/harness.hpp"
+#include "verilated.h"
+#include "verilated_fst_c.h"
+
+namespace brdf::sim {
+
+template <class Top>
+BasicHarness<Top>::BasicHarness() : ctx_(std::make_unique<VerilatedContext>()) {
+  ctx_->traceEverOn(true);
+  top_ = std::make_unique<Top>(ctx_.get(), "TOP");
+  top_->clk_i = 0;
+  top_->rst_ni = 1;
+  top_->in_valid_i = 0;
+  top_->out_ready_i = 1;
+  top_->eval();
+  reset();
+}
+
+template <class Top>
+BasicHarness<Top>::~BasicHarness() {
+  close_trace();
+  top_->final();
+}
+
+template <class Top>
+void BasicHarness<Top>::open_trace(const std::string& path) {
+  close_trace();
+  trace_ = std::make_unique<VerilatedFstC>();
+  top_->trace(trace_.get(), 99);
+  trace_->open(path.c_str());
+  if (!trace_->isOpen()) {
+    trace_.reset();
+    throw std::runtime_error("cannot open trace file '" + path + "'");
+  }
+}
+
+template <class Top>
+void BasicHarness<Top>::close_trace() {
+  if (trace_) {
+    trace_->close();
+    trace_.reset();
+  }
+}
+
+template <class Top>
+void BasicHarness<Top>::reset(int cycles) {
+  top_->rst_ni = 0;
+  drive(false, {0, 1}, true);
+  settle();
+  for (int i = 0; i < cycles; ++i) rising_edge(), settle();
+  top_->rst_ni = 1;
+  settle();
+}
+
+template <class Top>
+void BasicHarness<Top>::drive(bool valid, const Vector& v, bool out_ready) {
+  top_->clk_i = 0;
+  top_->in_valid_i = valid;
+  top_->in_cos_i = static_cast<std::uint16_t>(to_raw(v.cos_code, kCos.width));
+  top_->in_n_i = static_cast<std::uint16_t>(v.n_code & (kNCodes - 1));
+  top_->out_ready_i = out_ready;
+}
+
+template <class Top>
+void BasicHarness<Top>::settle() {
+  top_->eval();
+  // reset() settles twice at one time point; a trace takes one sample per time point.
+  if (trace_ && ctx_->time() != last_dump_) {
+    trace_->dump(ctx_->time());
+    last_dump_ = ctx_->time();
+  }
+}
+
+template <class Top>
+void BasicHarness<Top>::rising_edge() {
+  ctx_->timeInc(5);
+  top_->clk_i = 1;
+  top_->eval();
+  if (trace_) {
+    trace_->dump(ctx_->time());
+    last_dump_ = ctx_->time();
+  }
+  ctx_->timeInc(5);
+  ++cycles_;
+}
+
+template <class Top>
+bool BasicHarness<Top>::in_ready() const { return top_->in_ready_o != 0; }
+template <class Top>
+bool BasicHarness<Top>::out_valid() const { return top_->out_valid_o != 0; }
+template <class Top>
+UnitResult BasicHarness<Top>::out() const {
+  return {static_cast<std::uint32_t>(top_->out_spec_o), static_cast<std::uint32_t>(top_->out_flags_o)};
+}
+
+template <class Top>
+std::vector<typename BasicHarness<Top>::Delivered> BasicHarness<Top>::stream(const std::vector<Vector>& in, const StreamOpts& opts,
+                                            StreamStats* stats) {
+  std::mt19937_64 rng(opts.seed);
+  std::uniform_real_distribution<double> coin(0.0, 1.0);
+  std::vector<Delivered> res;
+  res.reserve(in.size());
+  StreamStats st{};
+  struct InFlight {
+    std::size_t index;
+    std::uint64_t accept_cycle;
+  };
+  std::deque<InFlight> in_flight;
+  std::size_t next = 0;
+  bool gap = coin(rng) < opts.gap;
+  // A generous cycle budget: a unit that stops answering fails the run instead of hanging it.
+  const double slow = (1.0 - std::min(opts.stall, 0.99)) * (1.0 - std::min(opts.gap, 0.99));
+  const auto budget = static_cast<std::uint64_t>(1000 + 20.0 * (in.size() + 1) / slow);
+  for (std::uint64_t cyc = 1; next < in.size() || !in_flight.empty(); ++cyc) {
+    if (cyc > budget) throw std::runtime_error("stream: unit stopped producing results");
+    if (opts.reset_at_cycle != 0 && cyc == opts.reset_at_cycle) {
+      st.dropped_by_reset += in_flight.size();
+      in_flight.clear();
+      reset(1);
+    }
+    const bool valid = next < in.size() && !gap;
+    const bool ready = coin(rng) >= opts.stall;
+    drive(valid, valid ? in[next] : Vector{0, 1}, ready);
+    settle();
+    if (out_valid() && ready) {
+      if (in_flight.empty()) throw std::runtime_error("stream: result with nothing in flight");
+      if (st.delivered == 0) st.first_latency = cycles_ - in_flight.front().accept_cycle;
+      res.push_back({in_flight.front().index, out()});
+      in_flight.pop_front();
+      ++st.delivered;
+    } else if (out_valid()) {
+      ++st.stall_cycles;
+    }
+    if (valid && in_ready()) {
+      in_flight.push_back({next, cycles_});
+      ++next;
+      ++st.accepted;
+      gap = coin(rng) < opts.gap;  // a source may pause only after a transfer
+    } else if (!valid) {
+      gap = coin(rng) < opts.gap;
+    }
+    rising_edge();
+    ++st.cycles;
+  }
+  if (stats) *stats = st;
+  return res;
+}
+
+}  // namespace brdf::sim

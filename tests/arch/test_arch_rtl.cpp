@@ -1,0 +1,86 @@
+// Each alternative architecture's RTL against its golden model under streaming: corner and
+// random vectors, input gaps, output back-pressure, a reset in mid-stream, the latency.
+#include <catch2/catch.hpp>
+#include <random>
+
+#include "model/arch.hpp"
+#include "sim/arch/arch_units.hpp"
+
+using namespace brdf;
+using sim::Vector;
+
+namespace {
+
+std::vector<Vector> corner_vectors() {
+  std::vector<Vector> v;
+  const std::int32_t cos_corners[] = {kCosMinCode, -kCosOne, -1, 0, 1, 2, 100, 8192,
+                                      kCosOne - 2, kCosOne - 1, kCosOne, kCosOne + 1, kCosMaxCode};
+  const std::uint32_t n_corners[] = {0, 1, 2, 3, 7, 8, 9, 31, 32, 255, 256, 511, 512, 999, 1000, 1001, 1023};
+  for (auto c : cos_corners)
+    for (auto n : n_corners) v.push_back({c, n});
+  return v;
+}
+
+std::vector<Vector> random_vectors(std::size_t count, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<Vector> v(count);
+  for (auto& x : v) {
+    x.cos_code = static_cast<std::int32_t>(rng() % 65536) + kCosMinCode;
+    if (rng() & 1) x.cos_code = kCosOne - static_cast<std::int32_t>(rng() % 512);
+    x.n_code = static_cast<std::uint32_t>(rng() % kNCodes);
+  }
+  return v;
+}
+
+void check(const arch::ArchInfo& a, const std::vector<Vector>& in,
+           const std::vector<sim::arch_rtl::Delivered>& out, std::uint64_t dropped) {
+  REQUIRE(out.size() + dropped == in.size());
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const auto& d = out[k];
+    if (k > 0) REQUIRE(d.index > out[k - 1].index);
+    const UnitResult want = a.eval(in[d.index].cos_code, in[d.index].n_code);
+    if (d.result != want) {
+      FAIL(a.name << ": cos " << in[d.index].cos_code << " n " << in[d.index].n_code << ": rtl 0x"
+                  << std::hex << d.result.spec << "/" << d.result.flags << " golden 0x" << want.spec
+                  << "/" << want.flags);
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("every architecture's RTL matches its golden model on corners and random vectors",
+          "[arch]") {
+  for (const auto& a : arch::all()) {
+    if (a.name == "paper") continue;  // tests/rtl covers brdf_unit
+    SECTION(a.name) {
+      const std::uint64_t seed = 20261212;
+      INFO("arch " << a.name << " seed " << seed);
+      auto in = corner_vectors();
+      const auto rnd = random_vectors(20000, seed);
+      in.insert(in.end(), rnd.begin(), rnd.end());
+      sim::StreamStats st;
+      check(a, in, sim::arch_rtl::stream(a.name, in, {}, &st), 0);
+      CHECK(st.first_latency == static_cast<std::uint64_t>(a.latency_cycles));
+      CHECK(st.cycles <= in.size() + a.latency_cycles + 2);  // one result per clock
+
+      sim::StreamOpts bp;
+      bp.gap = 0.3;
+      bp.stall = 0.4;
+      bp.seed = seed;
+      check(a, in, sim::arch_rtl::stream(a.name, in, bp), 0);
+
+      sim::StreamOpts rs = bp;
+      rs.reset_at_cycle = 5000;
+      sim::StreamStats rst;
+      const auto out = sim::arch_rtl::stream(a.name, in, rs, &rst);  // before reading rst
+      CHECK(rst.dropped_by_reset > 0);
+      check(a, in, out, rst.dropped_by_reset);
+    }
+  }
+}
+
+TEST_CASE("unknown architecture names are refused with the known list", "[arch]") {
+  CHECK_THROWS_WITH(sim::arch_rtl::make_block_unit("nope"),
+                    Catch::Contains("pow-exact") && Catch::Contains("nope"));
+}
