@@ -242,28 +242,33 @@ std::string to_markdown(const std::vector<Row>& rows, const Options& opts) {
 }
 
 void write_plots(const std::vector<Row>& rows, const std::string& dir) {
-  // One point per architecture, each its own key entry, on a log error axis.
-  auto plot = [&](const std::string& xlabel, auto xof, bool logx) {
+  // One point per architecture (its own key entry, naming its figures, since points can share
+  // an x) on a log error axis; left max abs, right rms; a staircase through the Pareto points.
+  auto panel = [&](const std::string& xlabel, auto xof, bool logx, bool rms) {
     report::Plot p;
     p.xlabel = xlabel;
-    p.ylabel = "max abs error against cos^n";
+    p.ylabel = rms ? "rms error against cos^n" : "max abs error against cos^n";
+    p.title = rms ? "rms error" : "max abs error";
     p.logy = true;
     p.logx = logx;
-    p.key = "outside right top";
+    p.key = rms ? "outside right top" : "off";
+    std::vector<std::pair<double, double>> pts;
     for (const Row& r : rows) {
       const double x = xof(r);
       if (!(x > 0)) continue;
+      const double y = std::max(rms ? r.rms : r.max_abs, 1e-7);
+      char name[160];
+      std::snprintf(name, sizeof name, "%s: max %.2g, rms %.2g, %d mult.", r.arch.c_str(), r.max_abs,
+                    r.rms, r.multipliers);
       report::Series s;
-      s.name = r.arch + " (" + std::to_string(r.multipliers) + " mult.)";
+      s.name = name;
       s.x = {x};
-      s.y = {std::max(r.max_abs, 1e-6)};
+      s.y = {y};
       s.style = report::Style::kPoints;
       s.width = 3.0;
       p.series.push_back(s);
+      pts.push_back({x, y});
     }
-    // The Pareto frontier: points no other point beats on both axes.
-    std::vector<std::pair<double, double>> pts;
-    for (const auto& s : p.series) pts.push_back({s.x[0], s.y[0]});
     std::sort(pts.begin(), pts.end());
     report::Series f;
     f.name = "Pareto frontier";
@@ -273,6 +278,7 @@ void write_plots(const std::vector<Row>& rows, const std::string& dir) {
     double best = INFINITY;
     for (const auto& [x, y] : pts) {
       if (y < best) {
+        if (!f.x.empty()) f.x.push_back(x), f.y.push_back(best);  // the step down happens at x
         f.x.push_back(x);
         f.y.push_back(y);
         best = y;
@@ -281,17 +287,26 @@ void write_plots(const std::vector<Row>& rows, const std::string& dir) {
     if (f.x.size() > 1) p.series.push_back(f);
     return p;
   };
-  report::Plot lat = plot("latency (cycles)", [](const Row& r) { return double(r.latency_cycles); }, false);
-  lat.title = "Accuracy vs latency (all fully pipelined, 1 result/clock)";
-  lat.xrange = report::Range{0, 12};
-  report::render_png(lat, dir + "/pareto_latency.png");
+  auto figure = [&](const std::string& title, const std::string& xlabel, auto xof, bool logx,
+                    std::optional<report::Range> xr, const std::string& png) {
+    report::Figure fig;
+    fig.title = title;
+    fig.cols = 2;
+    fig.width_px = 1500;
+    fig.height_px = 650;
+    fig.panels = {panel(xlabel, xof, logx, false), panel(xlabel, xof, logx, true)};
+    for (auto& p : fig.panels) p.xrange = xr;
+    report::render_png(fig, dir + "/" + png);
+  };
+  figure("Accuracy vs latency (every architecture fully pipelined, 1 result per clock)",
+         "latency (cycles)", [](const Row& r) { return double(r.latency_cycles); }, false,
+         report::Range{0, 12}, "pareto_latency.png");
   bool have_cells = false;
   for (const Row& r : rows) have_cells |= r.yosys_cells.has_value();
   if (have_cells) {
-    report::Plot area = plot("Yosys generic cells (synth -flatten)",
-                             [](const Row& r) { return r.yosys_cells ? double(*r.yosys_cells) : 0.0; }, true);
-    area.title = "Accuracy vs area";
-    report::render_png(area, dir + "/pareto_area.png");
+    figure("Accuracy vs area (Yosys generic cells after synth -flatten)", "Yosys generic cells",
+           [](const Row& r) { return r.yosys_cells ? double(*r.yosys_cells) : 0.0; }, true,
+           std::nullopt, "pareto_area.png");
   }
 }
 

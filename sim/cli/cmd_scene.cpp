@@ -61,7 +61,7 @@ Runner add_scene(CLI::App& app) {
       "simulated once. Writes reference.png, hardware.png, diff_heatmap.png, side_by_side.png and "
       "metrics.json to --out.");
   struct Opts {
-    std::string file, out, arch = "paper", engine = "rtl", trace_pixel;
+    std::string file, out, arch = "paper", engine = "rtl", trace_pixel, dump_fragments;
     int side_width = 0;
   };
   auto o = std::make_shared<Opts>();
@@ -75,6 +75,9 @@ Runner add_scene(CLI::App& app) {
   sub->add_option(
       "--trace-pixel", o->trace_pixel,
       "X,Y: write OUT/pixel_X_Y.fst, the RTL waveform of that pixel's unit transactions");
+  sub->add_option("--dump-fragments", o->dump_fragments,
+                  "Write every fragment sent to the unit, in raster order, as 'cos_code n_code' "
+                  "lines (the `brdfsim eval` input format): a scene's stream for other test benches");
   sub->add_option("--side-width", o->side_width,
                   "Downscale side_by_side.png to this width in pixels (0: full resolution)")
       ->check(CLI::Range(0, 16384))
@@ -107,6 +110,7 @@ Runner add_scene(CLI::App& app) {
     }
     ensure_dir(o->out);
     check_writable(o->out + "/metrics.json");
+    if (!o->dump_fragments.empty()) check_writable(o->dump_fragments);
     scene::RunInfo run;
     run.scene_file = o->file;
     run.engine = o->engine;
@@ -117,6 +121,15 @@ Runner add_scene(CLI::App& app) {
     ro.engine = o->engine == "rtl" ? scene::Engine::kRtl : scene::Engine::kGolden;
     ro.arch = o->arch;
     const scene::Frame fr = scene::render(s, ro);
+
+    if (!o->dump_fragments.empty()) {
+      std::string lines;
+      lines.reserve(fr.terms.size() * 12);
+      for (const auto& t : fr.terms) {
+        lines += std::to_string(t.cos_code) + ' ' + std::to_string(t.n) + '\n';
+      }
+      write_file_atomic(o->dump_fragments, lines);
+    }
 
     auto t0 = Clock::now();
     const scene::SceneImages im = scene::make_images(fr);

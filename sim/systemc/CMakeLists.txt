@@ -65,6 +65,12 @@ add_test(NAME systemc_fragments_vs_harness
           ${_out}/fragments)
 set_tests_properties(systemc_fragments_vs_harness PROPERTIES LABELS "systemc")
 
+# The same check on a real scene's fragment stream (a bundled 1280x720 scene).
+add_test(NAME systemc_scene_vs_harness
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene_vs_harness.sh ${_sc} $<TARGET_FILE:brdfsim>
+          ${PROJECT_SOURCE_DIR}/scenes/plane_blinn.json ${_out}/scene)
+set_tests_properties(systemc_scene_vs_harness PROPERTIES LABELS "systemc")
+
 # An FST of a short run is readable and holds the output port.
 add_test(NAME systemc_fst
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fst_check.sh ${_sc} ${_out}/fst)
@@ -77,5 +83,6 @@ set_tests_properties(systemc_bad_options PROPERTIES LABELS "systemc")
 
 # SystemC prints its banner to stderr before sc_main; keep the test logs to the reports.
 set_tests_properties(systemc_random_1e6 systemc_4units_first_free systemc_4units_rr
-                     systemc_fragments_vs_harness systemc_fst systemc_bad_options
+                     systemc_fragments_vs_harness systemc_scene_vs_harness systemc_fst
+                     systemc_bad_options
   PROPERTIES ENVIRONMENT "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1")
