@@ -116,6 +116,15 @@ std::uint32_t cheb_core(std::int32_t t, int n) {
   return static_cast<std::uint32_t>(clamp_i64(f, 0, kOutOne));
 }
 
+// ---- schlick --------------------------------------------------------------------------------
+std::uint32_t schlick_core(std::int32_t t, int n) {
+  const std::uint64_t u = static_cast<std::uint64_t>(kCosOne - t);
+  const std::uint64_t d = static_cast<std::uint64_t>(t) + u * static_cast<std::uint64_t>(n);
+  const std::uint64_t num = (static_cast<std::uint64_t>(t) << kOut.frac) + (d >> 1);
+  // Unsigned floor division, the RTL's '/': no rounding toward zero question for positives.
+  return static_cast<std::uint32_t>(num / d);
+}
+
 // ---- Registry -------------------------------------------------------------------------------
 namespace {
 void paper_block(std::uint32_t n_code, std::int32_t cos_lo, std::uint64_t count, UnitResult* out) {
@@ -145,6 +154,9 @@ const std::vector<ArchInfo>& all() {
        std::int64_t{kAcosEntries} * (21 + 15) +
            std::int64_t{kNMax} * (kChebAWidth + kChebBWidth + kChebCWidth),
        &shell_eval<cheb_core>, &shell_block<cheb_core>},
+      {"schlick", "one 30/25-bit divider, rounded to nearest", "brdf_schlick_unit",
+       "Schlick 1994: t / (n - n t + t)", kSchlickStages, 1, {{10, 14, 1}}, 0,
+       &shell_eval<schlick_core>, &shell_block<schlick_core>},
       {"lyon", "g = 8, Q1.17 squarings", "brdf_lyon_unit",
        "Lyon 1993: (1 - (n/8)(1 - t))^8", kLyonStages, 1, {{10, 14, 1}, {18, 18, 3}}, 0,
        &shell_eval<lyon_core>, &shell_block<lyon_core>},
@@ -205,7 +217,7 @@ std::string rom_sv(const std::string& module, const std::string& what, std::int6
     << "  input  logic [" << kE2lIndexBits - 1 << ":0] idx_i,   /// segment\n"
     << "  output logic [" << bw - 1 << ":0] base_o,  /// T[idx], Q.20\n"
     << "  output logic [" << dw - 1 << ":0] diff_o   /// T[idx + 1] - T[idx], Q.20\n"
-    << ");\n  always_comb begin\n    unique case (idx_i)\n";
+    << ");\n  always_comb begin\n    case (idx_i)\n";
   for (int i = 0; i < kE2lEntries; ++i) {
     s << "      " << kE2lIndexBits << "'d" << i << ": begin base_o = " << bw << "'d" << entry(i)
       << "; diff_o = " << dw << "'d" << entry(i + 1) - entry(i) << "; end\n";
@@ -226,7 +238,7 @@ static std::string cheb_rom_sv() {
     << "  output logic [" << kChebAWidth - 1 << ":0] a_o,  /// A, Q.16 signed\n"
     << "  output logic [" << kChebBWidth - 1 << ":0] b_o,  /// B, Q.16 signed\n"
     << "  output logic [" << kChebCWidth - 1 << ":0] c_o   /// C, Q.16 signed\n"
-    << ");\n  always_comb begin\n    unique case (n_i)\n";
+    << ");\n  always_comb begin\n    case (n_i)\n";
   auto lit = [](std::int64_t v, int w) {
     return std::to_string(w) + "'h" + [&] {
       std::ostringstream h;

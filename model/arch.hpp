@@ -121,6 +121,12 @@ constexpr int kChebStages = kAcosStages + 3;  ///< brdf_acos, then ROM / h1 / f 
 const ChebCoef& cheb_coef(int n);  ///< n = 1..1000
 std::uint32_t cheb_core(std::int32_t t, int n);
 
+// ---- schlick: t / (n - n t + t) = t / (t + n u), one divider ------------------------------------
+constexpr int kSchlickStages = 2;
+/// d = t + n*u (Q.14, u = 1 - t); spec = floor((t * 2^15 + floor(d / 2)) / d): the quotient
+/// rounded to nearest (ties down), both operands positive, as the RTL's unsigned divider.
+std::uint32_t schlick_core(std::int32_t t, int n);
+
 // ---- Generated RTL (rtl/arch/, checked by tests/arch/test_arch_tables.cpp) -------------------
 /// file name -> contents of every generated rtl/arch file.
 std::vector<std::pair<std::string, std::string>> generated_rtl();

@@ -89,6 +89,13 @@ module brdf_cheb_core (
   logic signed [S2Width-1:0] s3_s2;
   logic signed [FWidth-1:0]  s3_f;
   logic [15:0]               s3_d, s3_q;
+  logic                      s3_f_neg;  // f below 0: the tail past the parabola's root
+  logic [15:0]               s3_f_low;  // f's low bits, used only when 0 <= f <= 1.0
+  logic [FWidth-18:0]        unused_f_mid;
+
+  assign s3_f_neg     = s3_f[FWidth-1];
+  assign s3_f_low     = s3_f[15:0];
+  assign unused_f_mid = s3_f[FWidth-2:16];
 
   assign s3_s2 = $signed({{(S2Width - H1Width){s2_h1_q[H1Width-1]}}, s2_h1_q}) *
                      $signed({{(S2Width - PsiWidth){1'b0}}, s2_psi_q}) +
@@ -100,12 +107,12 @@ module brdf_cheb_core (
   always_comb begin
     if (!en_i) begin
       s3_d = s3_q;
-    end else if (s3_f[FWidth-1]) begin
+    end else if (s3_f_neg) begin
       s3_d = 16'd0;
     end else if (s3_f > FOne) begin
       s3_d = 16'd32768;
     end else begin
-      s3_d = s3_f[15:0];
+      s3_d = s3_f_low;
     end
   end
 

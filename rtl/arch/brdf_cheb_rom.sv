@@ -10,7 +10,7 @@ module brdf_cheb_rom (
   output logic [17:0] c_o   /// C, Q.16 signed
 );
   always_comb begin
-    unique case (n_i)
+    case (n_i)
       10'd1: begin a_o = 26'h3ff99fd; b_o = 22'h3ff0b0; c_o = 18'h10116; end
       10'd2: begin a_o = 26'h3ff5815; b_o = 22'h3fddc0; c_o = 18'h1019d; end
       10'd3: begin a_o = 26'h3ff1337; b_o = 22'h3fd1b1; c_o = 18'h101c6; end

@@ -9,7 +9,7 @@ module brdf_e2l_exp_rom (
   output logic [14:0] diff_o   /// T[idx + 1] - T[idx], Q.20
 );
   always_comb begin
-    unique case (idx_i)
+    case (idx_i)
       6'd0: begin base_o = 21'd1048576; diff_o = 15'd11418; end
       6'd1: begin base_o = 21'd1059994; diff_o = 15'd11543; end
       6'd2: begin base_o = 21'd1071537; diff_o = 15'd11668; end

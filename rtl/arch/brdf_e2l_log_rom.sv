@@ -9,7 +9,7 @@ module brdf_e2l_log_rom (
   output logic [14:0] diff_o   /// T[idx + 1] - T[idx], Q.20
 );
   always_comb begin
-    unique case (idx_i)
+    case (idx_i)
       6'd0: begin base_o = 20'd0; diff_o = 15'd23454; end
       6'd1: begin base_o = 20'd23454; diff_o = 15'd23097; end
       6'd2: begin base_o = 20'd46551; diff_o = 15'd22749; end

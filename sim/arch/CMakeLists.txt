@@ -22,6 +22,7 @@ brdf_verilate_arch(brdf_pow_unit)
 brdf_verilate_arch(brdf_e2l_unit)
 brdf_verilate_arch(brdf_lyon_unit)
 brdf_verilate_arch(brdf_cheb_unit)
+brdf_verilate_arch(brdf_schlick_unit)
 
 add_library(brdf_arch STATIC
   arch_units.cpp
@@ -29,7 +30,8 @@ add_library(brdf_arch STATIC
   tradeoff.cpp
 )
 target_link_libraries(brdf_arch PUBLIC brdf_sim brdf_v_brdf_pow_unit brdf_v_brdf_e2l_unit
-                                       brdf_v_brdf_lyon_unit brdf_v_brdf_cheb_unit)
+                                       brdf_v_brdf_lyon_unit brdf_v_brdf_cheb_unit
+                                       brdf_v_brdf_schlick_unit)
 target_compile_definitions(brdf_arch PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl")
 target_compile_options(brdf_arch PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
@@ -44,13 +46,17 @@ target_link_libraries(test_arch PRIVATE brdf_arch Catch2::Catch2)
 target_compile_definitions(test_arch PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl")
 catch_discover_tests(test_arch PROPERTIES LABELS "arch")
 
-foreach(top brdf_pow_unit brdf_e2l_unit brdf_lyon_unit brdf_cheb_unit)
+foreach(top brdf_pow_unit brdf_e2l_unit brdf_lyon_unit brdf_cheb_unit brdf_schlick_unit)
   file(STRINGS ${PROJECT_SOURCE_DIR}/rtl/arch/${top}.f lint_files REGEX "^[^#].*\\.sv$")
   list(TRANSFORM lint_files PREPEND ${PROJECT_SOURCE_DIR}/rtl/)
   add_test(NAME arch_lint_${top}
     COMMAND verilator --lint-only -Wall ${PROJECT_SOURCE_DIR}/rtl/lint/waivers.vlt ${lint_files}
             --top-module ${top})
   set_tests_properties(arch_lint_${top} PROPERTIES LABELS "arch;tools")
+  # The three-tool subset: Icarus must elaborate every top too (Yosys runs in `brdfsim tradeoff`).
+  add_test(NAME arch_icarus_${top}
+    COMMAND iverilog -g2012 -o ${CMAKE_CURRENT_BINARY_DIR}/${top}.vvp -s ${top} ${lint_files})
+  set_tests_properties(arch_icarus_${top} PROPERTIES LABELS "arch;tools")
 endforeach()
 
 # The fast path of `brdfsim tradeoff`: a slice of n codes, no synthesis.
@@ -59,7 +65,7 @@ add_test(NAME arch_tradeoff_quick
 set_tests_properties(arch_tradeoff_quick PROPERTIES LABELS "arch" TIMEOUT 300)
 
 # Every architecture's full 67,108,864-vector sweep: RTL against golden, zero mismatches.
-foreach(a pow-exact exp2log2 lyon cheb-rom)
+foreach(a pow-exact exp2log2 lyon cheb-rom schlick)
   add_test(NAME arch_sweep_exhaustive_${a}
     COMMAND brdfsim sweep --arch ${a} --quiet --no-plots --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_${a})
   set_tests_properties(arch_sweep_exhaustive_${a} PROPERTIES LABELS "exhaustive" TIMEOUT 1800)

@@ -7,6 +7,7 @@
 #include "Vbrdf_e2l_unit.h"
 #include "Vbrdf_lyon_unit.h"
 #include "Vbrdf_pow_unit.h"
+#include "Vbrdf_schlick_unit.h"
 #include "Vbrdf_unit.h"
 #include "sim/harness_impl.hpp"
 
@@ -15,6 +16,7 @@ template class BasicHarness<Vbrdf_pow_unit>;
 template class BasicHarness<Vbrdf_e2l_unit>;
 template class BasicHarness<Vbrdf_lyon_unit>;
 template class BasicHarness<Vbrdf_cheb_unit>;
+template class BasicHarness<Vbrdf_schlick_unit>;
 }  // namespace brdf::sim
 
 namespace brdf::sim::arch_rtl {
@@ -56,6 +58,7 @@ std::unique_ptr<BlockUnit> make_block_unit(const std::string& name) {
   if (name == "exp2log2") return std::make_unique<HarnessBlockUnit<Vbrdf_e2l_unit>>();
   if (name == "lyon") return std::make_unique<HarnessBlockUnit<Vbrdf_lyon_unit>>();
   if (name == "cheb-rom") return std::make_unique<HarnessBlockUnit<Vbrdf_cheb_unit>>();
+  if (name == "schlick") return std::make_unique<HarnessBlockUnit<Vbrdf_schlick_unit>>();
   throw unknown(name);
 }
 
@@ -66,6 +69,7 @@ std::vector<Delivered> stream(const std::string& name, const std::vector<Vector>
   if (name == "exp2log2") return stream_t<Vbrdf_e2l_unit>(in, opts, stats);
   if (name == "lyon") return stream_t<Vbrdf_lyon_unit>(in, opts, stats);
   if (name == "cheb-rom") return stream_t<Vbrdf_cheb_unit>(in, opts, stats);
+  if (name == "schlick") return stream_t<Vbrdf_schlick_unit>(in, opts, stats);
   throw unknown(name);
 }
 

@@ -58,9 +58,21 @@ std::string run_cmd(const std::string& cmd) {
 std::string cached(const std::string& dir, const std::string& tag, const std::string& key,
                    const std::string& cmd) {
   const std::string path = dir + "/cache/" + tag + "-" + hash_hex(key + "\n" + cmd) + ".log";
+  // A failure is cached too (a design that does not fit stays not fitting until its RTL changes).
+  static const std::string kFailed = "FAILED\n";
   struct stat st {};
-  if (::stat(path.c_str(), &st) == 0) return read_all(path);
-  const std::string out = run_cmd(cmd);
+  if (::stat(path.c_str(), &st) == 0) {
+    const std::string text = read_all(path);
+    if (text.compare(0, kFailed.size(), kFailed) == 0) throw std::runtime_error(text.substr(kFailed.size()));
+    return text;
+  }
+  std::string out;
+  try {
+    out = run_cmd(cmd);
+  } catch (const std::runtime_error& e) {
+    cli::write_file_atomic(path, kFailed + e.what());
+    throw;
+  }
   cli::write_file_atomic(path, out);
   return out;
 }
@@ -155,7 +167,7 @@ std::vector<Row> run(const Options& opts) {
                                 shell_quote("read_verilog -sv " + files_joined(files) + "; synth_ice40 -top " +
                                             a->top + " -json " + json) +
                                 " && nextpnr-ice40 --hx8k --package ct256 --json " + shell_quote(json) +
-                                " --freq 12 --seed 1";
+                                " --freq 12 --seed 1 --timing-allow-fail";
         std::string log;
         try {
           log = cached(opts.out, a->top + "-pnr", key, pnr);
@@ -242,8 +254,9 @@ std::string to_markdown(const std::vector<Row>& rows, const Options& opts) {
 }
 
 void write_plots(const std::vector<Row>& rows, const std::string& dir) {
-  // One point per architecture (its own key entry, naming its figures, since points can share
-  // an x) on a log error axis; left max abs, right rms; a staircase through the Pareto points.
+  // One point per architecture (its own key entry and colour) on a log error axis; left max
+  // abs, right rms (which separates paper and cheb-rom, equal in max abs: both cut the tail);
+  // a staircase through the Pareto points.
   auto panel = [&](const std::string& xlabel, auto xof, bool logx, bool rms) {
     report::Plot p;
     p.xlabel = xlabel;
@@ -251,15 +264,17 @@ void write_plots(const std::vector<Row>& rows, const std::string& dir) {
     p.title = rms ? "rms error" : "max abs error";
     p.logy = true;
     p.logx = logx;
-    p.key = rms ? "outside right top" : "off";
+    // The key sits in the max-abs panel's bottom left, kept empty by a y range down to 1e-5
+    // (nothing small is that accurate); the rms panel uses the same colours.
+    p.key = rms ? "off" : "bottom left";
+    if (!rms) p.yrange = report::Range{1e-5, 1.0};
     std::vector<std::pair<double, double>> pts;
     for (const Row& r : rows) {
       const double x = xof(r);
       if (!(x > 0)) continue;
       const double y = std::max(rms ? r.rms : r.max_abs, 1e-7);
       char name[160];
-      std::snprintf(name, sizeof name, "%s: max %.2g, rms %.2g, %d mult.", r.arch.c_str(), r.max_abs,
-                    r.rms, r.multipliers);
+      std::snprintf(name, sizeof name, "%s (%d mult.)", r.arch.c_str(), r.multipliers);
       report::Series s;
       s.name = name;
       s.x = {x};

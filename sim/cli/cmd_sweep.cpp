@@ -68,7 +68,9 @@ Runner add_sweep(CLI::App& app) {
     ensure_dir(o->out);
     check_writable(json_path);
     const sim::SweepResult r = sim::run_sweep(cfg);
-    write_file_atomic(json_path, sim::sweep_to_json(r).dump(1) + "\n");
+    auto json = sim::sweep_to_json(r);
+    if (o->arch != "paper") json["arch"] = o->arch;  // recorded; merge does not read it yet
+    write_file_atomic(json_path, json.dump(1) + "\n");
     write_file_atomic(o->out + "/per_n.csv", sim::per_n_csv(r));
     if (!o->no_plots) sim::write_sweep_plots(r, psi_ns, o->out);
     if (o->arch != "paper") std::cout << "architecture: " << o->arch << "\n";
