@@ -152,7 +152,7 @@ Runner add_bench(CLI::App& app) {
     }
     if (!sc.empty()) {
       std::cerr << "bench: SystemC pipeline, " << o->systemc_vectors << " transactions...\n";
-      const auto [rc, s] = run_timed(sc + " --transactions " + std::to_string(o->systemc_vectors) +
+      const auto [rc, s] = run_timed("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1 " + sc + " --transactions " + std::to_string(o->systemc_vectors) +
                                      " --stall 0 --gap 0 > /dev/null");
       if (rc == 0) {
         j["systemc_vectors"] = o->systemc_vectors;
