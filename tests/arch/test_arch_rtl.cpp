@@ -1,10 +1,10 @@
 // Each alternative architecture's RTL against its golden model under streaming: corner and
 // random vectors, input gaps, output back-pressure, a reset in mid-stream, the latency.
 #include <catch2/catch.hpp>
-#include <random>
 
 #include "model/arch.hpp"
 #include "sim/arch/arch_units.hpp"
+#include "tests/rtl/test_vectors.hpp"
 
 using namespace brdf;
 using sim::Vector;
@@ -12,25 +12,11 @@ using sim::Vector;
 namespace {
 
 std::vector<Vector> corner_vectors() {
-  std::vector<Vector> v;
-  const std::int32_t cos_corners[] = {kCosMinCode, -kCosOne, -1, 0, 1, 2, 100, 8192,
-                                      kCosOne - 2, kCosOne - 1, kCosOne, kCosOne + 1, kCosMaxCode};
-  const std::uint32_t n_corners[] = {0, 1, 2, 3, 7, 8, 9, 31, 32, 255, 256, 511, 512, 999, 1000, 1001, 1023};
-  for (auto c : cos_corners)
-    for (auto n : n_corners) v.push_back({c, n});
-  return v;
+  return testvec::corner_vectors({0, 1, 2, 3, 7, 8, 9, 31, 32, 255, 256, 511, 512, 999, 1000, 1001,
+                                  1023});
 }
 
-std::vector<Vector> random_vectors(std::size_t count, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::vector<Vector> v(count);
-  for (auto& x : v) {
-    x.cos_code = static_cast<std::int32_t>(rng() % 65536) + kCosMinCode;
-    if (rng() & 1) x.cos_code = kCosOne - static_cast<std::int32_t>(rng() % 512);
-    x.n_code = static_cast<std::uint32_t>(rng() % kNCodes);
-  }
-  return v;
-}
+using testvec::random_vectors;
 
 void check(const arch::ArchInfo& a, const std::vector<Vector>& in,
            const std::vector<sim::arch_rtl::Delivered>& out, std::uint64_t dropped) {

@@ -1,11 +1,11 @@
 // The Verilated unit against the golden model under realistic streaming: random and corner
 // vectors, random input gaps and output back-pressure, reset in mid-stream, exact latency.
 #include <catch2/catch.hpp>
-#include <random>
 
 #include "model/formats.hpp"
 #include "model/golden.hpp"
 #include "sim/harness.hpp"
+#include "tests/rtl/test_vectors.hpp"
 
 using namespace brdf;
 using sim::UnitHarness;
@@ -14,26 +14,10 @@ using sim::Vector;
 namespace {
 
 std::vector<Vector> corner_vectors() {
-  std::vector<Vector> v;
-  const std::int32_t cos_corners[] = {kCosMinCode, -kCosOne, -1, 0, 1, 2, 100, 8192,
-                                      kCosOne - 2, kCosOne - 1, kCosOne, kCosOne + 1, kCosMaxCode};
-  const std::uint32_t n_corners[] = {0, 1, 2, 31, 32, 63, 64, 255, 256, 999, 1000, 1001, 1023};
-  for (auto c : cos_corners)
-    for (auto n : n_corners) v.push_back({c, n});
-  return v;
+  return testvec::corner_vectors({0, 1, 2, 31, 32, 63, 64, 255, 256, 999, 1000, 1001, 1023});
 }
 
-std::vector<Vector> random_vectors(std::size_t count, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::vector<Vector> v(count);
-  for (auto& x : v) {
-    x.cos_code = static_cast<std::int32_t>(rng() % 65536) + kCosMinCode;
-    // Half the vectors near cos = 1, where the highlight lives and psi is small.
-    if (rng() & 1) x.cos_code = kCosOne - static_cast<std::int32_t>(rng() % 512);
-    x.n_code = static_cast<std::uint32_t>(rng() % kNCodes);
-  }
-  return v;
-}
+using testvec::random_vectors;
 
 // Every delivered result answers its input, in order, and nothing is lost or duplicated.
 void check_delivery(const std::vector<Vector>& in, const std::vector<UnitHarness::Delivered>& out,
