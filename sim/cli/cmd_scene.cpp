@@ -10,6 +10,7 @@
 #include "model/fixed.hpp"
 #include "model/formats.hpp"
 #include "model/reference.hpp"
+#include "model/arch.hpp"
 #include "sim/cli/command.hpp"
 #include "sim/cli/io.hpp"
 #include "sim/scene/render.hpp"
@@ -44,11 +45,7 @@ bool parse_pixel(const std::string& s, int* x, int* y) {
   return num(s.substr(0, comma), x) && num(s.substr(comma + 1), y);
 }
 
-std::string arch_list() {
-  std::string s;
-  for (const auto& a : scene::available_archs()) s += (s.empty() ? "" : ", ") + a;
-  return s;
-}
+std::string arch_list() { return arch::names(); }
 
 }  // namespace
 
@@ -90,6 +87,9 @@ Runner add_scene(CLI::App& app) {
     }
     int tx = -1, ty = -1;
     const bool trace = !o->trace_pixel.empty();
+    if (trace && o->arch != "paper") {
+      throw InputError("--trace-pixel traces the paper unit only, not --arch " + o->arch);
+    }
     if (trace && !parse_pixel(o->trace_pixel, &tx, &ty)) {
       throw InputError("--trace-pixel '" + o->trace_pixel +
                        "': expected X,Y (two non-negative integers)");
@@ -137,7 +137,8 @@ Runner add_scene(CLI::App& app) {
 
     t0 = Clock::now();
     const std::string hw_label =
-        (o->engine == "rtl" ? "RTL brdf_unit" : "golden model") + std::string(" (") + o->arch + ")";
+        (o->engine == "rtl" ? "RTL " + arch::find(o->arch)->top : std::string("golden model")) +
+        " (" + o->arch + ")";
     const std::vector<std::pair<std::string, const scene::Image*>> files = {
         {"reference.png", &im.ref}, {"hardware.png", &im.hw}};
     for (const auto& [name, img] : files) {

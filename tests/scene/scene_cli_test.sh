@@ -36,7 +36,11 @@ fi
 $b scene sc/small.json --out o3 --engine golden --trace-pixel 0,53 > run3.txt || bad "golden run"
 grep -q "sends nothing to the unit" run3.txt || bad "culled trace pixel not explained"
 
-expect_error 2 "available: paper" $b scene sc/small.json --out o2 --arch fast
+expect_error 2 "available: paper, " $b scene sc/small.json --out o2 --arch fast
+expect_error 2 "paper unit only" $b scene sc/small.json --out o2 --arch exp2log2 --trace-pixel 1,1
+# Another architecture renders through its own RTL.
+$b scene sc/small.json --out o4 --arch exp2log2 > run4.txt || bad "exp2log2 run"
+grep -q "brdf_e2l_unit\|exp2log2" o4/metrics.json || bad "exp2log2 not recorded in metrics.json"
 expect_error 2 "trace-pixel '1,x'" $b scene sc/small.json --out o2 --trace-pixel 1,x
 expect_error 2 "outside the 96x54 image" $b scene sc/small.json --out o2 --trace-pixel 96,0
 expect_error 2 "engine" $b scene sc/small.json --out o2 --engine verilog

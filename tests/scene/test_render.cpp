@@ -177,6 +177,23 @@ TEST_CASE("the RTL image equals the golden image bit for bit", "[scene][rtl]") {
   }
 }
 
+TEST_CASE("every architecture renders the same image through its RTL and its golden model",
+          "[scene][rtl][arch]") {
+  const Scene s = bundled("default", 96, 54);
+  for (const std::string& arch : available_archs()) {
+    INFO(arch);
+    RenderOptions rtl, gold = golden();
+    rtl.engine = Engine::kRtl;
+    rtl.arch = gold.arch = arch;
+    const Frame r = render(s, rtl);
+    const Frame g = render(s, gold);
+    CHECK(r.unit.transactions == r.counts.distinct);
+    CHECK(r.outputs == g.outputs);
+    CHECK(r.hw == g.hw);
+  }
+  CHECK(available_archs().size() >= 6);
+}
+
 TEST_CASE("image helpers: sRGB codes, difference statistics", "[scene][image]") {
   CHECK(srgb8(0.0) == 0);
   CHECK(srgb8(1.0) == 255);
