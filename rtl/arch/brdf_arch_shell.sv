@@ -32,9 +32,10 @@ module brdf_arch_shell #(
   output logic [9:0]  n_o,          /// core: clamped n, 1..1000
   input  logic [15:0] core_spec_i   /// core: result, LatencyCycles after t_o and n_o
 );
-  localparam logic [9:0]         NMinCode = 10'd1;
-  localparam logic [9:0]         NMaxCode = 10'd1000;
-  localparam logic signed [15:0] CosOne   = 16'sd16384;  // 1.0, Q1.14
+  // The legal ranges come from the generated package, as in brdf_unit: one source of truth.
+  localparam logic [9:0]         NMinCode = 10'(brdf_pkg::NMin);
+  localparam logic [9:0]         NMaxCode = 10'(brdf_pkg::NMax);
+  localparam logic signed [15:0] CosOne   = 16'(2 ** brdf_pkg::CosFrac);  // 1.0, Q1.14
 
   logic en;
   assign en         = !out_valid_o || out_ready_i;
