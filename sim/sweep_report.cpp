@@ -27,6 +27,34 @@ std::pair<int, const ErrorStats*> worst(const SweepResult& r, Get get) {
   return w;
 }
 
+// Sums and maxima over the per-n statistics of a range of n (per-n accumulators cover the same
+// codes, so they add up rather than ErrorStats::merge).
+struct RangeTotals {
+  bool any = false;
+  std::uint64_t count = 0, differ = 0, mono = 0;
+  u128 sq = 0;
+  double max_abs = 0, max_rel = 0;
+  int max_abs_n = 0;
+  std::int32_t max_abs_code = 0;
+  std::uint32_t max_display = 0;
+
+  RangeTotals(const SweepResult& r, int lo, int hi) {
+    for (const auto& [n, st] : r.per_n) {
+      if (n < lo || n > hi) continue;
+      any = true;
+      count += st.count, differ += st.display_differ, mono += st.monotonic_violations;
+      sq += st.sum_sq_fx;
+      if (st.max_abs > max_abs) max_abs = st.max_abs, max_abs_n = n, max_abs_code = st.max_abs_code;
+      max_rel = std::max(max_rel, st.max_rel_core);
+      max_display = std::max(max_display, st.max_display);
+    }
+  }
+  double rms() const {
+    return count ? std::sqrt(std::ldexp(static_cast<double>(sq), -ErrorStats::kSqFrac) / double(count)) : 0.0;
+  }
+  double display_share() const { return count ? double(differ) / double(count) : 0.0; }
+};
+
 json stats_json(int n, const ErrorStats& s) {
   return {{"n", n},
           {"count", s.count},
@@ -85,12 +113,7 @@ json sweep_to_json(const SweepResult& r) {
   const auto wa = worst(r, [](const ErrorStats& s) { return s.max_abs; });
   const auto wr = worst(r, [](const ErrorStats& s) { return s.max_rel_core; });
   const auto wd = worst(r, [](const ErrorStats& s) { return static_cast<double>(s.max_display); });
-  std::uint64_t mono = 0, differ = 0, count = 0;
-  u128 sq = 0;
-  for (const auto& [n, s] : r.per_n) {
-    mono += s.monotonic_violations, differ += s.display_differ, count += s.count;
-    sq += s.sum_sq_fx;
-  }
+  const RangeTotals all(r, kNMin, kNMax);
   j["max_abs"] = wa.second ? wa.second->max_abs : 0.0;
   if (wa.second) {
     j["max_abs_at"] = {{"n", wa.first},
@@ -100,10 +123,10 @@ json sweep_to_json(const SweepResult& r) {
   }
   j["max_rel_core"] = wr.second ? wr.second->max_rel_core : 0.0;
   if (wr.second) j["max_rel_core_at"] = {{"n", wr.first}, {"cos_code", wr.second->max_rel_code}};
-  j["rms"] = count ? std::sqrt(std::ldexp(static_cast<double>(sq), -ErrorStats::kSqFrac) / double(count)) : 0.0;
+  j["rms"] = all.rms();
   j["max_display"] = wd.second ? wd.second->max_display : 0u;
-  j["display_share"] = count ? double(differ) / double(count) : 0.0;
-  j["monotonic_violations"] = mono;
+  j["display_share"] = all.display_share();
+  j["monotonic_violations"] = all.mono;
   json mm = json::array();
   for (const auto& m : r.first_mismatches) {
     mm.push_back({{"cos_code", m.cos_code},
@@ -201,28 +224,14 @@ std::string summary_table(const SweepResult& r) {
                 "rms", "max rel core", "max disp", "disp share", "monotone");
   o << buf;
   for (const auto& e : edges) {
-    int at_n = 0;
-    std::int32_t at_code = 0;
-    double max_abs = 0, max_rel = 0, sq = 0;
-    std::uint64_t count = 0, differ = 0, mono = 0;
-    std::uint32_t disp = 0;
-    bool any = false;
-    for (const auto& [n, s] : r.per_n) {
-      if (n < e[0] || n > e[1]) continue;
-      any = true;
-      if (s.max_abs > max_abs) max_abs = s.max_abs, at_n = n, at_code = s.max_abs_code;
-      max_rel = std::max(max_rel, s.max_rel_core);
-      sq += std::ldexp(static_cast<double>(s.sum_sq_fx), -ErrorStats::kSqFrac);
-      count += s.count, differ += s.display_differ, mono += s.monotonic_violations;
-      disp = std::max(disp, s.max_display);
-    }
-    if (!any) continue;
+    const RangeTotals t(r, e[0], e[1]);
+    if (!t.any) continue;
     char range[32];
     std::snprintf(range, sizeof range, e[0] == e[1] ? "%d" : "%d..%d", e[0], e[1]);
     std::snprintf(buf, sizeof buf, "%-10s %10.5f %5d, %5.3f %10.2e %11.2f%% %9u %9.2f%% %9llu\n",
-                  range, max_abs, at_n, psi_of_code(at_code), std::sqrt(sq / double(count)),
-                  100 * max_rel, disp, 100.0 * double(differ) / double(count),
-                  static_cast<unsigned long long>(mono));
+                  range, t.max_abs, t.max_abs_n, psi_of_code(t.max_abs_code), t.rms(),
+                  100 * t.max_rel, t.max_display, 100.0 * t.display_share(),
+                  static_cast<unsigned long long>(t.mono));
     o << buf;
   }
   return o.str();
