@@ -28,10 +28,13 @@ find_package(Catch2 2 REQUIRED)
 add_library(brdf_model STATIC
   model/acos_frontend.cpp
   model/arch.cpp
+  model/arch_fit.cpp
+  model/e2l.cpp
   model/border_report.cpp
   model/chebyshev.cpp
   model/coeff_table.cpp
   model/error_budget.cpp
+  model/fit_search.cpp
   model/golden.cpp
   model/hard_cases.cpp
   model/metrics.cpp

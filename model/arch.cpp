@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 #include <stdexcept>
 
 #include "acos_frontend.hpp"
+#include "arch_fit.hpp"
 #include "chebyshev.hpp"
 #include "coeff_table.hpp"
 
@@ -22,54 +24,6 @@ std::uint32_t pow_core(std::int32_t t, int n) {
     if (i + 1 < kPowStages) p = round_shift(p * p, kPowFrac);
   }
   return static_cast<std::uint32_t>(round_shift(r, kPowFrac - kOut.frac));
-}
-
-// ---- exp2log2 -------------------------------------------------------------------------------
-std::int64_t e2l_log_entry(int i) {
-  return quantise(std::log2(1.0 + static_cast<double>(i) / kE2lEntries), kE2lTabFrac);
-}
-std::int64_t e2l_exp_entry(int i) {
-  return quantise(std::exp2(static_cast<double>(i) / kE2lEntries), kE2lTabFrac);
-}
-
-namespace {
-struct E2lTables {
-  std::int64_t log[kE2lEntries + 1];
-  std::int64_t exp[kE2lEntries + 1];
-  E2lTables() {
-    for (int i = 0; i <= kE2lEntries; ++i) log[i] = e2l_log_entry(i), exp[i] = e2l_exp_entry(i);
-  }
-};
-const E2lTables& e2l_tables() {
-  static const E2lTables t;
-  return t;
-}
-int msb_index(std::uint32_t x) { return 31 - __builtin_clz(x); }
-}  // namespace
-
-// Stage 1: t = 2^e * (1 + f), f Q0.14; log2 t = e + log[idx] + round((log[idx+1]-log[idx])*r / 2^8)
-// Stage 2: y = n * log2 t (Q.20, <= 0)
-// Stage 3: y = yi + yf (yi = floor); 2^yf by the exp table, shifted right by -yi, rounded.
-std::uint32_t e2l_core(std::int32_t t, int n) {
-  const E2lTables& tab = e2l_tables();
-  const int p = msb_index(static_cast<std::uint32_t>(t));  // 0..14
-  const int e = p - kCos.frac;                              // -14..0
-  const std::int64_t f = (std::int64_t{t} << (kCos.frac - p)) & (pow2(kCos.frac) - 1);
-  const int li = static_cast<int>(f >> kE2lLogInterpBits);
-  const std::int64_t lr = f & (pow2(kE2lLogInterpBits) - 1);
-  const std::int64_t lm =
-      tab.log[li] + round_shift((tab.log[li + 1] - tab.log[li]) * lr, kE2lLogInterpBits);
-  const std::int64_t l = std::int64_t{e} * pow2(kE2lTabFrac) + lm;
-  const std::int64_t y = l * n;
-  const std::int64_t yi = y >> kE2lTabFrac;  // floor
-  if (yi < kE2lMinExp) return 0;
-  const std::int64_t yf = y & (pow2(kE2lTabFrac) - 1);
-  const int ei = static_cast<int>(yf >> kE2lExpInterpBits);
-  const std::int64_t er = yf & (pow2(kE2lExpInterpBits) - 1);
-  const std::int64_t e2 =
-      tab.exp[ei] + round_shift((tab.exp[ei + 1] - tab.exp[ei]) * er, kE2lExpInterpBits);
-  const int shift = kE2lTabFrac - kOut.frac - static_cast<int>(yi);  // 5..22
-  return static_cast<std::uint32_t>(round_shift(e2, shift));
 }
 
 // ---- lyon -----------------------------------------------------------------------------------
@@ -130,11 +84,54 @@ namespace {
 void paper_block(std::uint32_t n_code, std::int32_t cos_lo, std::uint64_t count, UnitResult* out) {
   for (std::uint64_t i = 0; i < count; ++i) out[i] = eval(cos_lo + static_cast<std::int32_t>(i), n_code);
 }
-std::int64_t e2l_table_bits();
+
+// exp2log2 configuration I behind the shell, with its own input width.
+template <std::size_t I>
+void e2l_block(std::uint32_t n_code, std::int32_t cos_lo, std::uint64_t count, UnitResult* out) {
+  const E2lDerived& d = e2l_derived(I);
+  const auto one = static_cast<std::int32_t>(pow2(d.cos_frac));
+  for (std::uint64_t i = 0; i < count; ++i) {
+    const Conditioned c = condition(cos_lo + static_cast<std::int32_t>(i), n_code, one);
+    out[i] = {c.zero ? 0u : e2l_eval(d, c.t, c.n), c.flags};
+  }
+}
+template <std::size_t I>
+UnitResult e2l_vector(std::int32_t cos_code, std::uint32_t n_code) {
+  UnitResult r;
+  e2l_block<I>(n_code, cos_code, 1, &r);
+  return r;
+}
+
+ArchInfo e2l_info(std::size_t i, VectorEval ev, BlockEval bl) {
+  const E2lDerived& d = e2l_derived(i);
+  const E2lConfig& c = d.cfg;
+  ArchInfo a{e2l_name(i),
+             "input " + std::to_string(c.cos_width) + " bits, " + std::to_string(1 << c.log_bits) + "/" +
+                 std::to_string(1 << c.exp_bits) + "-entry log2/exp2 tables, Q." + std::to_string(c.frac),
+             e2l_module_prefix(i) + "_unit",
+             "exp2(n log2 t), GPU special-function style",
+             kE2lStages,
+             1,
+             {{d.ldiff_w, d.log_rest, 1}, {kNWidth, d.l_w, 1}, {d.ediff_w, d.exp_rest, 1}},
+             d.table_bits,
+             ev,
+             bl};
+  a.cos_width = c.cos_width;
+  a.family = "exp2log2";
+  a.knobs = {{"cos_width", c.cos_width}, {"log_bits", c.log_bits}, {"exp_bits", c.exp_bits}, {"frac", c.frac}};
+  a.filelist = "arch/" + e2l_rtl_dir(i) + a.top + ".f";
+  return a;
+}
+
+template <std::size_t... I>
+void add_e2l(std::vector<ArchInfo>& v, std::index_sequence<I...>) {
+  (v.push_back(e2l_info(I, &e2l_vector<I>, &e2l_block<I>)), ...);
+}
 }  // namespace
 
 const std::vector<ArchInfo>& all() {
-  static const std::vector<ArchInfo> v = {
+  static const std::vector<ArchInfo> v = [] {
+  std::vector<ArchInfo> v = {
       {"paper", "eq. fits A(n), B(n), C = 1; 448-entry arccos", "brdf_unit",
        "the paper's parabola in psi behind an interpolated arccos", kLatencyCycles, 1,
        // acos diff*frac, A1*n (constant), slope*n, A*psi, h1*psi
@@ -144,10 +141,6 @@ const std::vector<ArchInfo>& all() {
       {"pow-exact", "Q1.20 intermediates, LSB-first square and multiply", "brdf_pow_unit",
        "t^n by repeated squaring, one stage per bit of n", kPowStages, 1,
        {{21, 21, 2 * kPowStages - 1}}, 0, &shell_eval<pow_core>, &shell_block<pow_core>},
-      {"exp2log2", std::to_string(kE2lEntries) + "-entry log2 and exp2 tables, linear interp.",
-       "brdf_e2l_unit", "exp2(n log2 t), GPU special-function style", kE2lStages, 1,
-       {{15, kE2lLogInterpBits, 1}, {10, 25, 1}, {15, kE2lExpInterpBits, 1}}, e2l_table_bits(),
-       &shell_eval<e2l_core>, &shell_block<e2l_core>},
       {"cheb-rom", "exact eq. 3.5 A, B, C per n (1000-entry ROM); 448-entry arccos",
        "brdf_cheb_unit", "the paper's parabola with per-n Chebyshev coefficients", kChebStages, 1,
        {{15, 8, 1}, {26, 19, 1}, {30, 19, 1}},
@@ -160,24 +153,30 @@ const std::vector<ArchInfo>& all() {
       {"lyon", "g = 8, Q1.17 squarings", "brdf_lyon_unit",
        "Lyon 1993: (1 - (n/8)(1 - t))^8", kLyonStages, 1, {{10, 14, 1}, {18, 18, 3}}, 0,
        &shell_eval<lyon_core>, &shell_block<lyon_core>},
+      // minimax and segmented (model/arch_fit.hpp): cheb-rom's datapath with other per-n tables.
+      {"minimax", "per-n A, B, C of least max error on [0, pi/2], vertex rule; 448-entry arccos",
+       "brdf_mmx_unit", "per-n minimax parabola, 0 past its vertex", kChebStages, 1,
+       // acos diff*frac, A*psi, h1*psi (the vertex rule adds an adder, no multiplier)
+       {{15, 8, 1}, {26, 19, 1}, {30, 19, 1}},
+       std::int64_t{kAcosEntries} * (21 + 15) +
+           std::int64_t{kNMax} * (kChebAWidth + kChebBWidth + kChebCWidth),
+       &shell_eval<mmx_core>, &shell_block<mmx_core>},
+      {"segmented", "paper parabola to psi1(n), C1 tail K (psi_e - psi)^2; 448-entry arccos",
+       "brdf_seg_unit", "the paper's parabola with a fitted C1 quadratic tail", kChebStages, 1,
+       // acos diff*frac, A*x (or K*x), h1*x: the tail reuses both Horner multipliers
+       {{15, 8, 1}, {26, 19, 1}, {30, 19, 1}},
+       std::int64_t{kAcosEntries} * (21 + 15) + std::int64_t{kNMax} * kSegEntryBits,
+       &shell_eval<seg_core>, &shell_block<seg_core>},
   };
+  // exp2log2 (the default) third, its knob configurations last.
+  std::vector<ArchInfo> e2l;
+  add_e2l(e2l, std::make_index_sequence<kE2lConfigCount>{});
+  v.insert(v.begin() + 2, e2l.front());
+  v.insert(v.end(), e2l.begin() + 1, e2l.end());
+  return v;
+  }();
   return v;
 }
-
-namespace {
-// Base and difference ROMs of both tables, at the widths the generator writes.
-std::int64_t e2l_table_bits() {
-  std::int64_t lbase = 0, ldiff = 0, ebase = 0, ediff = 0;
-  for (int i = 0; i < kE2lEntries; ++i) {
-    lbase = std::max(lbase, e2l_log_entry(i));
-    ldiff = std::max(ldiff, e2l_log_entry(i + 1) - e2l_log_entry(i));
-    ebase = std::max(ebase, e2l_exp_entry(i));
-    ediff = std::max(ediff, e2l_exp_entry(i + 1) - e2l_exp_entry(i));
-  }
-  return std::int64_t{kE2lEntries} * (bits_unsigned(lbase) + bits_unsigned(ldiff) +
-                                      bits_unsigned(ebase) + bits_unsigned(ediff));
-}
-}  // namespace
 
 const ArchInfo* find(const std::string& name) {
   for (const ArchInfo& a : all()) {
@@ -199,34 +198,6 @@ int multiplier_count(const ArchInfo& a) {
 }
 
 // ---- Generated RTL --------------------------------------------------------------------------
-namespace {
-// A base + difference ROM as a generated case in always_comb (the subset all three tools take).
-std::string rom_sv(const std::string& module, const std::string& what, std::int64_t (*entry)(int)) {
-  std::int64_t bmax = 0, dmax = 0;
-  for (int i = 0; i < kE2lEntries; ++i) {
-    bmax = std::max(bmax, entry(i));
-    dmax = std::max(dmax, entry(i + 1) - entry(i));
-  }
-  const int bw = bits_unsigned(bmax), dw = bits_unsigned(dmax);
-  std::ostringstream s;
-  s << "// GENERATED by `brdfsim gen-arch-rtl` from model/arch.cpp. Do not edit: change the model\n"
-    << "// and regenerate.\n//\n"
-    << "// " << module << ": " << what << ", " << kE2lEntries << " segments. base_o = T[idx_i], "
-    << "diff_o = T[idx_i + 1] - T[idx_i],\n// both Q.20 unsigned. Combinational.\n"
-    << "module " << module << " (\n"
-    << "  input  logic [" << kE2lIndexBits - 1 << ":0] idx_i,   /// segment\n"
-    << "  output logic [" << bw - 1 << ":0] base_o,  /// T[idx], Q.20\n"
-    << "  output logic [" << dw - 1 << ":0] diff_o   /// T[idx + 1] - T[idx], Q.20\n"
-    << ");\n  always_comb begin\n    case (idx_i)\n";
-  for (int i = 0; i < kE2lEntries; ++i) {
-    s << "      " << kE2lIndexBits << "'d" << i << ": begin base_o = " << bw << "'d" << entry(i)
-      << "; diff_o = " << dw << "'d" << entry(i + 1) - entry(i) << "; end\n";
-  }
-  s << "      default: begin base_o = '0; diff_o = '0; end\n    endcase\n  end\nendmodule\n";
-  return s.str();
-}
-}  // namespace
-
 static std::string cheb_rom_sv() {
   std::ostringstream s;
   s << "// GENERATED by `brdfsim gen-arch-rtl` from model/arch.cpp (eq. 3.5 on [0, b(n)], b(n) from\n"
@@ -256,9 +227,13 @@ static std::string cheb_rom_sv() {
 }
 
 std::vector<std::pair<std::string, std::string>> generated_rtl() {
-  return {{"brdf_cheb_rom.sv", cheb_rom_sv()},
-          {"brdf_e2l_log_rom.sv", rom_sv("brdf_e2l_log_rom", "log2(1 + i/64)", &e2l_log_entry)},
-          {"brdf_e2l_exp_rom.sv", rom_sv("brdf_e2l_exp_rom", "2^(i/64)", &e2l_exp_entry)}};
+  std::vector<std::pair<std::string, std::string>> files = {{"brdf_cheb_rom.sv", cheb_rom_sv()}};
+  files.push_back({"brdf_mmx_rom.sv", mmx_rom_sv()});
+  files.push_back({"brdf_seg_rom.sv", seg_rom_sv()});
+  for (std::size_t i = 0; i < kE2lConfigCount; ++i) {
+    for (auto& f : e2l_rtl(i)) files.push_back(std::move(f));
+  }
+  return files;
 }
 
 }  // namespace brdf::arch

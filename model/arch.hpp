@@ -14,6 +14,7 @@
 
 #include "fixed.hpp"
 #include "formats.hpp"
+#include "e2l.hpp"
 #include "golden.hpp"
 
 namespace brdf::arch {
@@ -42,6 +43,11 @@ struct ArchInfo {
   std::int64_t table_bits;  ///< ROM bits
   VectorEval eval;
   BlockEval eval_block;
+  int cos_width = kCos.width;  ///< in_cos_i bits, Q1.(cos_width - 2); 16 unless a knob says so
+  std::string family{};        ///< the architecture a configuration belongs to; empty: name
+  std::vector<std::pair<std::string, int>> knobs{};  ///< e.g. {"log_bits", 8}; empty: no knobs
+  std::string filelist{};      ///< RTL file list relative to rtl/; empty: arch/<top>.f
+  const std::string& family_name() const { return family.empty() ? name : family; }
 };
 
 /// Every architecture, "paper" first.
@@ -60,13 +66,15 @@ struct Conditioned {
   std::uint32_t flags;
 };
 
-inline Conditioned condition(std::int32_t cos_code, std::uint32_t n_code) {
+/// cos_one: 1.0 in the input format (2^(cos_width - 2)); a knob may change the input width.
+inline Conditioned condition(std::int32_t cos_code, std::uint32_t n_code,
+                             std::int32_t cos_one = kCosOne) {
   Conditioned c{};
   c.n = clamp_n(n_code);
   if (static_cast<std::uint32_t>(c.n) != n_code) c.flags |= kFlagNRange;
   c.t = cos_code;
-  if (c.t > kCosOne) {
-    c.t = kCosOne;
+  if (c.t > cos_one) {
+    c.t = cos_one;
     c.flags |= kFlagCosHigh;
   }
   c.zero = c.t <= 0;
@@ -93,18 +101,7 @@ constexpr int kPowFrac = 20;
 constexpr int kPowStages = kNWidth;  ///< one stage per bit of n
 std::uint32_t pow_core(std::int32_t t, int n);
 
-// ---- exp2log2: exp2(n * log2 t) with two linear-interpolated tables --------------------------
-constexpr int kE2lIndexBits = 6;  ///< 64-entry tables
-constexpr int kE2lEntries = 1 << kE2lIndexBits;
-constexpr int kE2lTabFrac = 20;   ///< table entries and log2 t: Q.20
-constexpr int kE2lLogInterpBits = kCos.frac - kE2lIndexBits;  ///< mantissa bits below the index
-constexpr int kE2lExpInterpBits = kE2lTabFrac - kE2lIndexBits;
-constexpr int kE2lMinExp = -17;   ///< 2^y below 2^-17 rounds to 0 in Q1.15
-constexpr int kE2lStages = 3;
-/// log2(1 + i/64) and 2^(i/64), i = 0..64, Q.20 (entry 64 closes the last segment).
-std::int64_t e2l_log_entry(int i);
-std::int64_t e2l_exp_entry(int i);
-std::uint32_t e2l_core(std::int32_t t, int n);
+// ---- exp2log2: see e2l.hpp (the architecture with knobs) ---------------------------------
 
 // ---- lyon: (1 - (n/8)(1 - t))^8 --------------------------------------------------------------
 constexpr int kLyonFrac = 17;  ///< v = 1 - n u / 8 at Q1.17 (u = 1 - t at Q0.14, /8 is exact)

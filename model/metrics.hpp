@@ -5,6 +5,8 @@
 // first and last output of each code range, so shards and threads can be joined in any order.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -28,6 +30,16 @@ struct ErrorStats {
   std::uint32_t max_display = 0;        ///< max |round(255 y) - round(255 ref)|
   std::uint64_t display_differ = 0;     ///< codes where that difference is non-zero
   std::uint64_t monotonic_violations = 0;  ///< adjacent codes where output falls as cos rises
+  /// Against the continuous input: max over the code's cell [c - 1/2, c + 1/2] LSB of
+  /// |y - cos^n|, for the unit (cell) and for an ideal unit that rounds the exact t^n of the
+  /// code to the output format (cell_ideal: the floor that input and output quantisation set).
+  /// Filled by add_cell() only when the sweep asks for it (SweepConfig::cell_error).
+  double max_abs_cell = 0.0, max_abs_cell_ideal = 0.0;
+  void add_cell(double y, double ideal, double lo_pow, double hi_pow) {
+    auto far = [](double v, double a, double b) { return std::max(std::fabs(v - a), std::fabs(v - b)); };
+    max_abs_cell = std::max(max_abs_cell, far(y, lo_pow, hi_pow));
+    max_abs_cell_ideal = std::max(max_abs_cell_ideal, far(ideal, lo_pow, hi_pow));
+  }
   // The code range seen, for joining monotonicity across ranges.
   std::int32_t first_code = 0, last_code = 0;
   std::uint32_t first_out = 0, last_out = 0;

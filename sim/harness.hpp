@@ -48,7 +48,8 @@ struct StreamStats {
 template <class Top>
 class BasicHarness {
  public:
-  BasicHarness();
+  /// cos_width: in_cos_i bits of Top (a knob of some architectures); codes are masked to it.
+  explicit BasicHarness(int cos_width = kCos.width);
   ~BasicHarness();
   BasicHarness(const BasicHarness&) = delete;
   BasicHarness& operator=(const BasicHarness&) = delete;
@@ -91,6 +92,7 @@ class BasicHarness {
   std::unique_ptr<VerilatedContext> ctx_;
   std::unique_ptr<Top> top_;
   std::unique_ptr<VerilatedFstC> trace_;
+  int cos_width_;
   std::uint64_t cycles_ = 0;
   std::uint64_t last_dump_ = ~std::uint64_t{0};  // time of the last trace sample
 };

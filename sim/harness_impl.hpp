@@ -3,6 +3,7 @@
 // instantiates `template class BasicHarness<Vtop>;` once.
 #pragma once
 
+#include <type_traits>
 #include <algorithm>
 #include <stdexcept>
 
@@ -15,7 +16,8 @@
 namespace brdf::sim {
 
 template <class Top>
-BasicHarness<Top>::BasicHarness() : ctx_(std::make_unique<VerilatedContext>()) {
+BasicHarness<Top>::BasicHarness(int cos_width)
+    : ctx_(std::make_unique<VerilatedContext>()), cos_width_(cos_width) {
   ctx_->traceEverOn(true);
   top_ = std::make_unique<Top>(ctx_.get(), "TOP");
   top_->clk_i = 0;
@@ -66,7 +68,7 @@ template <class Top>
 void BasicHarness<Top>::drive(bool valid, const Vector& v, bool out_ready) {
   top_->clk_i = 0;
   top_->in_valid_i = valid;
-  top_->in_cos_i = static_cast<std::uint16_t>(to_raw(v.cos_code, kCos.width));
+  top_->in_cos_i = static_cast<std::remove_reference_t<decltype(top_->in_cos_i)>>(to_raw(v.cos_code, cos_width_));
   top_->in_n_i = static_cast<std::uint16_t>(v.n_code & (kNCodes - 1));
   top_->out_ready_i = out_ready;
 }

@@ -47,6 +47,10 @@ double core_cos_threshold(int n) { return std::cos(b_table()[static_cast<std::si
 
 void SweepResult::merge(const SweepResult& o) {
   if (o.engine != engine) throw std::invalid_argument("cannot merge engine " + o.engine + " into " + engine);
+  if (o.cos_frac != cos_frac) {
+    throw std::invalid_argument("cannot merge cos format Q1." + std::to_string(o.cos_frac) + " into Q1." +
+                                std::to_string(cos_frac));
+  }
   for (std::uint32_t n : o.n_codes) {
     if (std::binary_search(n_codes.begin(), n_codes.end(), n) &&
         !(o.cos_hi < cos_lo || o.cos_lo > cos_hi)) {
@@ -98,8 +102,11 @@ struct RefPowers {
   int n_now = 0;
 };
 
-void sweep_one_n(std::uint32_t n_code, const SweepConfig& cfg, RefPowers& ref, UnitHarness* unit,
-                 BlockUnit* bunit, ThreadResult& tr) {
+// t of code c in Q1.frac, clamped to [0, 1] as ref_t() does for the default format.
+double ref_t_frac(double c, int frac) { return std::clamp(std::ldexp(c, -frac), 0.0, 1.0); }
+
+void sweep_one_n(std::uint32_t n_code, const SweepConfig& cfg, RefPowers& ref, RefPowers* edges,
+                 UnitHarness* unit, BlockUnit* bunit, ThreadResult& tr) {
   const std::uint64_t count = static_cast<std::uint64_t>(cfg.cos_hi - cfg.cos_lo + 1);
   const int n = clamp_n(n_code);
   const bool legal = static_cast<std::uint32_t>(n) == n_code;
@@ -132,6 +139,14 @@ void sweep_one_n(std::uint32_t n_code, const SweepConfig& cfg, RefPowers& ref, U
     } else {
       got = want;
     }
+    // Cell edges (c -+ 1/2 LSB) to the power n: edge i is the lower edge of code i.
+    thread_local std::vector<double> edge_pow;
+    if (edges != nullptr && legal) {
+      edge_pow.resize(count + 1);
+      for (std::uint64_t j = 0; j <= count; ++j) edge_pow[j] = edges->advance(j, edges->n_now, n);
+      edges->n_now = n;
+    }
+    const double out_one = static_cast<double>(kOutOne);
     for (std::uint64_t i = 0; i < count; ++i) {
       const std::int32_t c = cfg.cos_lo + static_cast<std::int32_t>(i);
       if (got[i] != want[i]) {
@@ -141,7 +156,9 @@ void sweep_one_n(std::uint32_t n_code, const SweepConfig& cfg, RefPowers& ref, U
       if (legal) {
         const double ti = ref.t[i];
         const double r = cfg.ref_pow_per_vector ? ref_pow(ti, n) : ref.advance(i, from, n);
-        st.add(c, got[i].spec, decode(got[i].spec, kOut), r, ti >= core_t && ti > 0.0);
+        const double y = decode(got[i].spec, kOut);
+        st.add(c, got[i].spec, y, r, ti >= core_t && ti > 0.0);
+        if (edges != nullptr) st.add_cell(y, std::floor(r * out_one + 0.5) / out_one, edge_pow[i], edge_pow[i + 1]);
       }
     }
   } else if (unit != nullptr) {
@@ -165,7 +182,9 @@ void sweep_one_n(std::uint32_t n_code, const SweepConfig& cfg, RefPowers& ref, U
 }  // namespace
 
 SweepResult run_sweep(const SweepConfig& cfg) {
-  if (cfg.cos_lo > cfg.cos_hi || cfg.cos_lo < kCosMinCode || cfg.cos_hi > kCosMaxCode) {
+  const auto cos_min = -static_cast<std::int32_t>(pow2(cfg.cos_frac + 1));
+  if (cfg.cos_frac < 1 || cfg.cos_frac > 24 || cfg.cos_lo > cfg.cos_hi || cfg.cos_lo < cos_min ||
+      cfg.cos_hi > -cos_min - 1) {
     throw std::invalid_argument("bad cos range " + std::to_string(cfg.cos_lo) + ":" +
                                 std::to_string(cfg.cos_hi));
   }
@@ -174,7 +193,17 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   }
   const auto start = std::chrono::steady_clock::now();
   std::vector<double> t(static_cast<std::size_t>(cfg.cos_hi - cfg.cos_lo + 1));
-  for (std::size_t i = 0; i < t.size(); ++i) t[i] = ref_t(cfg.cos_lo + static_cast<std::int32_t>(i));
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    t[i] = cfg.cos_frac == kCos.frac ? ref_t(cfg.cos_lo + static_cast<std::int32_t>(i))
+                                     : ref_t_frac(cfg.cos_lo + static_cast<double>(i), cfg.cos_frac);
+  }
+  std::vector<double> t_edges;
+  if (cfg.cell_error) {
+    t_edges.resize(t.size() + 1);
+    for (std::size_t j = 0; j < t_edges.size(); ++j) {
+      t_edges[j] = ref_t_frac(cfg.cos_lo + static_cast<double>(j) - 0.5, cfg.cos_frac);
+    }
+  }
 
   unsigned threads = cfg.threads ? cfg.threads : std::max(1u, std::thread::hardware_concurrency());
   threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(cfg.n_codes.size())));
@@ -198,9 +227,11 @@ SweepResult run_sweep(const SweepConfig& cfg) {
       }
       ThreadResult tr;
       RefPowers ref(t);
+      std::unique_ptr<RefPowers> edges;
+      if (cfg.cell_error && cfg.golden_block != nullptr) edges = std::make_unique<RefPowers>(t_edges);
       // The shared counter hands each thread increasing n codes, as RefPowers needs.
       for (std::size_t i = next++; i < cfg.n_codes.size(); i = next++) {
-        sweep_one_n(sorted_codes[i], cfg, ref, unit.get(), bunit.get(), tr);
+        sweep_one_n(sorted_codes[i], cfg, ref, edges.get(), unit.get(), bunit.get(), tr);
         ++done;
       }
       std::lock_guard<std::mutex> lock(mu);
@@ -243,6 +274,7 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   res.n_codes = sorted_codes;
   res.cos_lo = cfg.cos_lo;
   res.cos_hi = cfg.cos_hi;
+  res.cos_frac = cfg.cos_frac;
   res.threads = threads;
   res.shards = {cfg.shard.str()};
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

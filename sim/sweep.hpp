@@ -46,6 +46,10 @@ struct SweepConfig {
   std::vector<std::uint32_t> n_codes;  ///< n codes to sweep, each 0..1023
   std::int32_t cos_lo = kCosMinCode;   ///< first cos code (inclusive)
   std::int32_t cos_hi = kCosMaxCode;   ///< last cos code (inclusive)
+  int cos_frac = kCos.frac;            ///< input Q1.cos_frac: a knob of some architectures
+  /// Also the error against the continuous cos each code stands for (ErrorStats::add_cell);
+  /// only on the architecture path (golden_block set). Costs a second reference series.
+  bool cell_error = false;
   unsigned threads = 0;                ///< 0: every hardware thread
   bool rtl = true;                     ///< false: golden model only (the speed limit)
   /// Reference by a pow() call per vector instead of PowSeries steps along n; only for the
@@ -74,6 +78,7 @@ struct SweepResult {
   std::map<int, ErrorStats> per_n;         ///< legal n only (illegal codes are compared only)
   std::vector<std::uint32_t> n_codes;      ///< the n codes this result covers, sorted
   std::int32_t cos_lo = 0, cos_hi = 0;
+  int cos_frac = kCos.frac;  ///< input format Q1.cos_frac of the codes
   std::uint64_t rtl_cycles = 0;
   double wall_s = 0.0;
   unsigned threads = 1;

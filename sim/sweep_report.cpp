@@ -15,7 +15,10 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-double psi_of_code(std::int32_t code) { return std::acos(ref_t(code)); }
+// psi of a cos code of the sweep's input format (Q1.cos_frac).
+double psi_of_code(std::int32_t code, int frac = kCos.frac) {
+  return std::acos(std::clamp(std::ldexp(static_cast<double>(code), -frac), 0.0, 1.0));
+}
 
 // The worst entry over all n of a per-n maximum.
 template <typename Get>
@@ -55,12 +58,12 @@ struct RangeTotals {
   double display_share() const { return count ? double(differ) / double(count) : 0.0; }
 };
 
-json stats_json(int n, const ErrorStats& s) {
+json stats_json(int n, const ErrorStats& s, int cos_frac) {
   return {{"n", n},
           {"count", s.count},
           {"max_abs", s.max_abs},
           {"max_abs_code", s.max_abs_code},
-          {"max_abs_psi", psi_of_code(s.max_abs_code)},
+          {"max_abs_psi", psi_of_code(s.max_abs_code, cos_frac)},
           {"max_abs_ref", s.max_abs_ref},
           {"rms", s.rms()},
           {"max_rel_core", s.max_rel_core},
@@ -108,6 +111,7 @@ json sweep_to_json(const SweepResult& r) {
   j["threads"] = r.threads;
   j["rtl_cycles"] = r.rtl_cycles;
   j["cos_range"] = {r.cos_lo, r.cos_hi};
+  j["cos_frac"] = r.cos_frac;
   j["n_codes"] = r.n_codes;
   j["shards"] = r.shards;
   const auto wa = worst(r, [](const ErrorStats& s) { return s.max_abs; });
@@ -118,7 +122,7 @@ json sweep_to_json(const SweepResult& r) {
   if (wa.second) {
     j["max_abs_at"] = {{"n", wa.first},
                        {"cos_code", wa.second->max_abs_code},
-                       {"psi", psi_of_code(wa.second->max_abs_code)},
+                       {"psi", psi_of_code(wa.second->max_abs_code, r.cos_frac)},
                        {"ref", wa.second->max_abs_ref}};
   }
   j["max_rel_core"] = wr.second ? wr.second->max_rel_core : 0.0;
@@ -137,7 +141,7 @@ json sweep_to_json(const SweepResult& r) {
   }
   j["first_mismatches"] = mm;
   json per = json::array();
-  for (const auto& [n, s] : r.per_n) per.push_back(stats_json(n, s));
+  for (const auto& [n, s] : r.per_n) per.push_back(stats_json(n, s, r.cos_frac));
   j["per_n"] = per;
   return j;
 }
@@ -155,6 +159,7 @@ SweepResult sweep_from_json(const nlohmann::json& j) {
   const auto range = field<std::vector<std::int32_t>>(j, "cos_range", top);
   if (range.size() != 2) throw std::invalid_argument("malformed field 'cos_range' in the report");
   r.cos_lo = range[0], r.cos_hi = range[1];
+  r.cos_frac = j.contains("cos_frac") ? field<int>(j, "cos_frac", top) : kCos.frac;  // older reports
   r.n_codes = field<std::vector<std::uint32_t>>(j, "n_codes", top);
   r.shards = field<std::vector<std::string>>(j, "shards", top);
   for (const auto& m : field<nlohmann::json>(j, "first_mismatches", top)) {
@@ -204,7 +209,7 @@ std::string per_n_csv(const SweepResult& r) {
   for (const auto& [n, s] : r.per_n) {
     std::snprintf(buf, sizeof buf, "%d,%llu,%.9g,%d,%.9g,%.9g,%.9g,%d,%llu,%u,%.9g,%llu\n", n,
                   static_cast<unsigned long long>(s.count), s.max_abs, s.max_abs_code,
-                  psi_of_code(s.max_abs_code), s.rms(), s.max_rel_core, s.max_rel_code,
+                  psi_of_code(s.max_abs_code, r.cos_frac), s.rms(), s.max_rel_core, s.max_rel_code,
                   static_cast<unsigned long long>(s.core_count), s.max_display, s.display_share(),
                   static_cast<unsigned long long>(s.monotonic_violations));
     o << buf;
@@ -229,7 +234,7 @@ std::string summary_table(const SweepResult& r) {
     char range[32];
     std::snprintf(range, sizeof range, e[0] == e[1] ? "%d" : "%d..%d", e[0], e[1]);
     std::snprintf(buf, sizeof buf, "%-10s %10.5f %5d, %5.3f %10.2e %11.2f%% %9u %9.2f%% %9llu\n",
-                  range, t.max_abs, t.max_abs_n, psi_of_code(t.max_abs_code), t.rms(),
+                  range, t.max_abs, t.max_abs_n, psi_of_code(t.max_abs_code, r.cos_frac), t.rms(),
                   100 * t.max_rel, t.max_display, 100.0 * t.display_share(),
                   static_cast<unsigned long long>(t.mono));
     o << buf;
@@ -253,7 +258,8 @@ std::string mismatch_listing(const SweepResult& r) {
   return o.str();
 }
 
-void write_sweep_plots(const SweepResult& r, const std::vector<int>& psi_ns, const std::string& dir) {
+void write_sweep_plots(const SweepResult& r, const std::vector<int>& psi_ns, const std::string& dir,
+                       arch::VectorEval eval) {
   using namespace brdf::report;
   if (r.per_n.empty()) return;
   Series abs_s{"max |y - cos^n|", {}, {}, Style::kLines, "#1f77b4"};
@@ -283,8 +289,9 @@ void write_sweep_plots(const SweepResult& r, const std::vector<int>& psi_ns, con
   for (int n : psi_ns) {
     if (!r.per_n.count(n)) continue;
     Series s{"n = " + std::to_string(n), {}, {}, Style::kLines, ""};
-    for (std::int32_t c = kCosOne; c >= 1; --c) {
-      const double t = ref_t(c), psi = std::acos(t);
+    const auto one = static_cast<std::int32_t>(pow2(r.cos_frac));
+    for (std::int32_t c = one; c >= 1; --c) {
+      const double t = std::ldexp(static_cast<double>(c), -r.cos_frac), psi = std::acos(t);
       if (psi > 1.6) break;
       const double y = decode(eval(c, static_cast<std::uint32_t>(n)).spec, kOut);
       s.x.push_back(psi), s.y.push_back(y - ref_pow(t, n));

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "model/arch.hpp"
 #include "sim/sweep.hpp"
 
 namespace brdf::sim {
@@ -24,6 +25,8 @@ std::string mismatch_listing(const SweepResult& r);
 
 /// max abs and max relative error against n; error against psi for each n of `psi_ns`
 /// (recomputed from the golden model, which the sweep proved equal to the RTL).
-void write_sweep_plots(const SweepResult& r, const std::vector<int>& psi_ns, const std::string& dir);
+/// eval: the golden model of the swept architecture (its error-against-psi curves).
+void write_sweep_plots(const SweepResult& r, const std::vector<int>& psi_ns, const std::string& dir,
+                       arch::VectorEval eval = &brdf::eval);
 
 }  // namespace brdf::sim

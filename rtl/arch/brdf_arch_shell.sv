@@ -4,7 +4,7 @@
 // Bit for bit brdf::arch::condition() and shell_eval() (model/arch.hpp). The core (a datapath of
 // exactly LatencyCycles register stages, all enabled by en_o) sees only t_o and n_o:
 //   n    -> n_o clamped to [1, 1000]; flags[0] = n was 0 or above 1000
-//   cos  -> t_o saturated to 16384 (1.0), Q1.14 unsigned; flags[1] = cos was above 1.0
+//   cos  -> t_o saturated to 1.0 (2^(CosWidth-2)), unsigned; flags[1] = cos was above 1.0
 //   zero =  saturated cos <= 0 (t_o is then meaningless): out_spec_o = 0
 // Latency: LatencyCycles (the core's), fully pipelined, one result per clock.
 // Flow control as brdf_unit: one global enable en = !out_valid_o || out_ready_i, also
@@ -12,30 +12,32 @@
 // Combinational paths: in_ready_o from out_ready_i; t_o and n_o from in_cos_i and in_n_i (they
 // feed the core's first register stage); out_spec_o is a mux of core_spec_i (registered in the
 // core) and a register.
-// Formats: in_cos_i Q1.14 two's complement; in_n_i unsigned; core_spec_i and out_spec_o Q1.15
-// unsigned.
+// Formats: in_cos_i Q1.(CosWidth - 2) two's complement (Q1.14 by default); in_n_i unsigned;
+// core_spec_i and out_spec_o Q1.15 unsigned.
 module brdf_arch_shell #(
-  parameter int LatencyCycles = 2  /// register stages of the core (at least 2)
+  parameter int LatencyCycles = 2,                  /// register stages of the core (at least 2)
+  parameter int CosWidth      = brdf_pkg::CosWidth  /// in_cos_i bits, Q1.(CosWidth - 2)
 ) (
   input  logic        clk_i,        /// clock, rising edge
   input  logic        rst_ni,       /// asynchronous reset, active low
   input  logic        in_valid_i,   /// input transfer offered
   output logic        in_ready_o,   /// input accepted: comb. of out_ready_i
-  input  logic [15:0] in_cos_i,     /// cos psi, Q1.14 two's complement
+  input  logic [CosWidth-1:0] in_cos_i,  /// cos psi, Q1.(CosWidth - 2) two's complement
   input  logic [9:0]  in_n_i,       /// specular exponent, legal 1..1000
   output logic        out_valid_o,  /// result offered
   input  logic        out_ready_i,  /// result taken
   output logic [15:0] out_spec_o,   /// cos^n approximation, Q1.15 unsigned
   output logic [1:0]  out_flags_o,  /// bit 0: n out of range, 1: cos above 1.0
   output logic        en_o,         /// core: advance every stage
-  output logic [14:0] t_o,          /// core: saturated cos, Q1.14 unsigned, 1..16384 unless zero
+  output logic [CosWidth-2:0] t_o,  /// core: saturated cos, Q1.(CosWidth - 2) unsigned, > 0 unless zero
   output logic [9:0]  n_o,          /// core: clamped n, 1..1000
   input  logic [15:0] core_spec_i   /// core: result, LatencyCycles after t_o and n_o
 );
   // The legal ranges come from the generated package, as in brdf_unit: one source of truth.
   localparam logic [9:0]         NMinCode = 10'(brdf_pkg::NMin);
   localparam logic [9:0]         NMaxCode = 10'(brdf_pkg::NMax);
-  localparam logic signed [15:0] CosOne   = 16'(2 ** brdf_pkg::CosFrac);  // 1.0, Q1.14
+  // A knob may widen or narrow the input (CosWidth); the default is the package's format.
+  localparam logic signed [CosWidth-1:0] CosOne = CosWidth'(2 ** (CosWidth - 2));  // 1.0
 
   logic en;
   assign en         = !out_valid_o || out_ready_i;
@@ -43,7 +45,7 @@ module brdf_arch_shell #(
   assign en_o       = en;
 
   logic                n_low, n_high, cos_high, cos_nonpos;
-  logic signed [15:0]  cos_sat;
+  logic signed [CosWidth-1:0] cos_sat;
   logic [1:0]          flags_in;
   logic                zero_in;
   logic                unused_cos_sign;  // cos_sat > 0 whenever t_o is used
@@ -53,9 +55,9 @@ module brdf_arch_shell #(
   assign n_o        = n_low ? NMinCode : (n_high ? NMaxCode : in_n_i);
   assign cos_high   = $signed(in_cos_i) > CosOne;
   assign cos_sat    = cos_high ? CosOne : $signed(in_cos_i);
-  assign cos_nonpos = cos_sat[15] || (cos_sat == '0);
-  assign t_o        = cos_sat[14:0];
-  assign unused_cos_sign = cos_sat[15];
+  assign cos_nonpos = cos_sat[CosWidth-1] || (cos_sat == '0);
+  assign t_o        = cos_sat[CosWidth-2:0];
+  assign unused_cos_sign = cos_sat[CosWidth-1];
 
   assign flags_in = in_valid_i ? {cos_high, n_low || n_high} : 2'b00;
   assign zero_in  = !in_valid_i || cos_nonpos;

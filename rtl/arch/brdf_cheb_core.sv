@@ -1,20 +1,36 @@
-// brdf_cheb_core: brdf_acos, then f = (A*psi + B)*psi + C with A, B, C of n from brdf_cheb_rom.
+// brdf_cheb_core: brdf_acos, then f = (A*x + B)*x + C with A, B, C and x chosen per n outside
+// the core: the datapath that cheb-rom, minimax and segmented share.
 //
-// Bit for bit brdf::arch::cheb_core() (model/arch.cpp); the datapath is brdf_core's, with the
-// per-n ROM in place of the fitted A(n), B(n) and C = 1:
+// The datapath is brdf_core's, with the coefficients and the Horner variable x taken from the
+// parent in stage 3 (a ROM lookup, and for segmented the tail select), so one copy serves
+// every ROM:
 //   u = 1.0 - t (Q0.14); psi = brdf_acos(u)                   stages 1-2   Q1.17
-//   stage 3 (s1_): A, B, C = ROM[n]                                        Q.16 signed
-//   stage 4 (s2_): h1 = round(A*psi + B*2^17, 13)                          Q.20 signed
-//   stage 5 (s3_): f = round(h1*psi + C*2^21, 22), clamp to [0, 1.0]        Q1.15 unsigned
-// Latency 5, en_i low holds every stage. Widths are brdf_pkg's (the ROM fields fit them; the
-// model checks every entry).
-module brdf_cheb_core (
-  input  logic        clk_i,   /// clock, rising edge
-  input  logic        rst_ni,  /// asynchronous reset, active low
-  input  logic        en_i,    /// advance the pipeline
-  input  logic [14:0] t_i,     /// t, Q1.14 unsigned, 1..16384
-  input  logic [9:0]  n_i,     /// n, 1..1000
-  output logic [15:0] spec_o   /// approximation of t^n, Q1.15 unsigned
+//   stage 3 (s1_): A, B, C, x = sel_*_i(sel_n_o, sel_psi_o)              Q.16 signed, Q1.17
+//   stage 4 (s2_): h1 = round(A*x + B*2^17, 13)                          Q.20 signed
+//   stage 5 (s3_): f = round(h1*x + C*2^21, 22), clamp to [0, 1.0]        Q1.15 unsigned
+// ZeroPastVertex = 1 adds minimax's rule: f = 0 where 2*A*x + B*2^17 >= 0, i.e. at and past
+// the parabola's vertex, so an upward-opening parabola cannot rise again (the slope's sign is
+// taken in stage 4 from the A*x product already there: one adder, no ROM field).
+// Bit for bit brdf::arch::cheb_core() (model/arch.cpp) with brdf_cheb_rom, and
+// brdf::arch::horner_core() (model/arch_fit.cpp) in general.
+// Latency 5, en_i low holds every stage. Combinational: sel_*_i -> stage-3 registers only;
+// sel_n_o and sel_psi_o are registers. Widths are brdf_pkg's; the model checks that every
+// ROM entry keeps them.
+module brdf_cheb_core #(
+  parameter int ZeroPastVertex = 0  /// 1: f = 0 at and past the vertex (minimax)
+) (
+  input  logic        clk_i,      /// clock, rising edge
+  input  logic        rst_ni,     /// asynchronous reset, active low
+  input  logic        en_i,       /// advance the pipeline
+  input  logic [14:0] t_i,        /// t, Q1.14 unsigned, 1..16384
+  input  logic [9:0]  n_i,        /// n, 1..1000
+  output logic [9:0]  sel_n_o,    /// stage 3: n, to the parent's ROM
+  output logic [17:0] sel_psi_o,  /// stage 3: psi, Q1.17 unsigned
+  input  logic [25:0] sel_a_i,    /// stage 3: A, Q.16 signed
+  input  logic [21:0] sel_b_i,    /// stage 3: B, Q.16 signed
+  input  logic [17:0] sel_c_i,    /// stage 3: C, Q.16 signed
+  input  logic [17:0] sel_x_i,    /// stage 3: Horner variable x, Q1.17 unsigned
+  output logic [15:0] spec_o      /// approximation of t^n, Q1.15 unsigned
 );
   localparam int PsiWidth = brdf_pkg::PsiWidth;  // 18
   localparam int AWidth   = 26;
@@ -47,45 +63,61 @@ module brdf_cheb_core (
   );
   assign n_d = en_i ? {n_q[9:0], n_i} : n_q;
 
-  // ---- Stage 3: ROM ----------------------------------------------------------------------------
-  logic [AWidth-1:0]   s1_a_rom;
-  logic [BWidth-1:0]   s1_b_rom;
-  logic [CWidth-1:0]   s1_c_rom;
+  // ---- Stage 3: the parent's coefficient select ----------------------------------------------
   logic [AWidth-1:0]   s1_a_d, s1_a_q;
   logic [BWidth-1:0]   s1_b_d, s1_b_q;
   logic [CWidth-1:0]   s1_c_d, s1_c_q;
-  logic [PsiWidth-1:0] s1_psi_d, s1_psi_q;
+  logic [PsiWidth-1:0] s1_x_d, s1_x_q;
 
-  brdf_cheb_rom u_rom (
-    .n_i(n_q[19:10]),
-    .a_o(s1_a_rom),
-    .b_o(s1_b_rom),
-    .c_o(s1_c_rom)
-  );
-  assign s1_a_d   = en_i ? s1_a_rom : s1_a_q;
-  assign s1_b_d   = en_i ? s1_b_rom : s1_b_q;
-  assign s1_c_d   = en_i ? s1_c_rom : s1_c_q;
-  assign s1_psi_d = en_i ? psi : s1_psi_q;
+  assign sel_n_o   = n_q[19:10];
+  assign sel_psi_o = psi;
+  assign s1_a_d    = en_i ? sel_a_i : s1_a_q;
+  assign s1_b_d    = en_i ? sel_b_i : s1_b_q;
+  assign s1_c_d    = en_i ? sel_c_i : s1_c_q;
+  assign s1_x_d    = en_i ? sel_x_i : s1_x_q;
 
-  // ---- Stage 4: h1 = round(A*psi + B*2^17) ---------------------------------------------------
+  // ---- Stage 4: h1 = round(A*x + B*2^17) -----------------------------------------------------
+  logic signed [S1Width-1:0] s2_ax;   // A*x, Q.33
+  logic signed [S1Width-1:0] s2_bsh;  // B*2^17, Q.33
   logic signed [S1Width-1:0] s2_s1;
   logic signed [H1Width-1:0] s2_h1;
   logic signed [H1Width-1:0] s2_h1_d, s2_h1_q;
   logic [CWidth-1:0]         s2_c_d, s2_c_q;
-  logic [PsiWidth-1:0]       s2_psi_d, s2_psi_q;
+  logic [PsiWidth-1:0]       s2_x_d, s2_x_q;
+  logic                      s2_past_q;  // at or past the vertex: f = 0
 
-  assign s2_s1 = $signed({{(S1Width - AWidth){s1_a_q[AWidth-1]}}, s1_a_q}) *
-                     $signed({{(S1Width - PsiWidth){1'b0}}, s1_psi_q}) +
-                 ($signed({{(S1Width - BWidth){s1_b_q[BWidth-1]}}, s1_b_q}) <<< PsiFrac);
+  assign s2_ax  = $signed({{(S1Width - AWidth){s1_a_q[AWidth-1]}}, s1_a_q}) *
+                  $signed({{(S1Width - PsiWidth){1'b0}}, s1_x_q});
+  assign s2_bsh = $signed({{(S1Width - BWidth){s1_b_q[BWidth-1]}}, s1_b_q}) <<< PsiFrac;
+  assign s2_s1  = s2_ax + s2_bsh;
   brdf_round #(.InWidth(S1Width), .OutWidth(H1Width), .Shift(H1Shift)) u_h1 (
     .in_i (s2_s1),
     .out_o(s2_h1)
   );
-  assign s2_h1_d  = en_i ? s2_h1 : s2_h1_q;
-  assign s2_c_d   = en_i ? s1_c_q : s2_c_q;
-  assign s2_psi_d = en_i ? s1_psi_q : s2_psi_q;
+  assign s2_h1_d = en_i ? s2_h1 : s2_h1_q;
+  assign s2_c_d  = en_i ? s1_c_q : s2_c_q;
+  assign s2_x_d  = en_i ? s1_x_q : s2_x_q;
 
-  // ---- Stage 5: f = round(h1*psi + C*2^21), clamp --------------------------------------------
+  if (ZeroPastVertex != 0) begin : gen_vertex
+    // q'(x) * 2^33 = 2*A*x + B*2^17, one bit wider than s1 so it cannot wrap.
+    logic signed [S1Width:0] slope;
+    logic                    past_d, past_q;
+
+    assign slope  = $signed({s2_ax, 1'b0}) + $signed({s2_bsh[S1Width-1], s2_bsh});
+    assign past_d = en_i ? !slope[S1Width] : past_q;
+    always_ff @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) begin
+        past_q <= 1'b0;
+      end else begin
+        past_q <= past_d;
+      end
+    end
+    assign s2_past_q = past_q;
+  end else begin : gen_no_vertex
+    assign s2_past_q = 1'b0;
+  end
+
+  // ---- Stage 5: f = round(h1*x + C*2^21), clamp ----------------------------------------------
   logic signed [S2Width-1:0] s3_s2;
   logic signed [FWidth-1:0]  s3_f;
   logic [15:0]               s3_d, s3_q;
@@ -98,7 +130,7 @@ module brdf_cheb_core (
   assign unused_f_mid = s3_f[FWidth-2:16];
 
   assign s3_s2 = $signed({{(S2Width - H1Width){s2_h1_q[H1Width-1]}}, s2_h1_q}) *
-                     $signed({{(S2Width - PsiWidth){1'b0}}, s2_psi_q}) +
+                     $signed({{(S2Width - PsiWidth){1'b0}}, s2_x_q}) +
                  ($signed({{(S2Width - CWidth){s2_c_q[CWidth-1]}}, s2_c_q}) <<< CShift);
   brdf_round #(.InWidth(S2Width), .OutWidth(FWidth), .Shift(FShift)) u_f (
     .in_i (s3_s2),
@@ -107,7 +139,7 @@ module brdf_cheb_core (
   always_comb begin
     if (!en_i) begin
       s3_d = s3_q;
-    end else if (s3_f_neg) begin
+    end else if (s3_f_neg || s2_past_q) begin
       s3_d = 16'd0;
     end else if (s3_f > FOne) begin
       s3_d = 16'd32768;
@@ -118,25 +150,25 @@ module brdf_cheb_core (
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      n_q      <= '0;
-      s1_a_q   <= '0;
-      s1_b_q   <= '0;
-      s1_c_q   <= '0;
-      s1_psi_q <= '0;
-      s2_h1_q  <= '0;
-      s2_c_q   <= '0;
-      s2_psi_q <= '0;
-      s3_q     <= '0;
+      n_q     <= '0;
+      s1_a_q  <= '0;
+      s1_b_q  <= '0;
+      s1_c_q  <= '0;
+      s1_x_q  <= '0;
+      s2_h1_q <= '0;
+      s2_c_q  <= '0;
+      s2_x_q  <= '0;
+      s3_q    <= '0;
     end else begin
-      n_q      <= n_d;
-      s1_a_q   <= s1_a_d;
-      s1_b_q   <= s1_b_d;
-      s1_c_q   <= s1_c_d;
-      s1_psi_q <= s1_psi_d;
-      s2_h1_q  <= s2_h1_d;
-      s2_c_q   <= s2_c_d;
-      s2_psi_q <= s2_psi_d;
-      s3_q     <= s3_d;
+      n_q     <= n_d;
+      s1_a_q  <= s1_a_d;
+      s1_b_q  <= s1_b_d;
+      s1_c_q  <= s1_c_d;
+      s1_x_q  <= s1_x_d;
+      s2_h1_q <= s2_h1_d;
+      s2_c_q  <= s2_c_d;
+      s2_x_q  <= s2_x_d;
+      s3_q    <= s3_d;
     end
   end
 

@@ -38,12 +38,32 @@ module brdf_cheb_unit (
     .core_spec_i(spec)
   );
 
-  brdf_cheb_core u_core (
-    .clk_i (clk_i),
-    .rst_ni(rst_ni),
-    .en_i  (en),
-    .t_i   (t),
-    .n_i   (n),
-    .spec_o(spec)
+  // The ROM sits outside the shared core (brdf_cheb_core), which minimax and segmented reuse.
+  logic [9:0]  sel_n;
+  logic [17:0] sel_psi;  // Q1.17
+  logic [25:0] sel_a;    // Q.16 signed
+  logic [21:0] sel_b;
+  logic [17:0] sel_c;
+
+  brdf_cheb_rom u_rom (
+    .n_i(sel_n),
+    .a_o(sel_a),
+    .b_o(sel_b),
+    .c_o(sel_c)
+  );
+
+  brdf_cheb_core #(.ZeroPastVertex(0)) u_core (
+    .clk_i    (clk_i),
+    .rst_ni   (rst_ni),
+    .en_i     (en),
+    .t_i      (t),
+    .n_i      (n),
+    .sel_n_o  (sel_n),
+    .sel_psi_o(sel_psi),
+    .sel_a_i  (sel_a),
+    .sel_b_i  (sel_b),
+    .sel_c_i  (sel_c),
+    .sel_x_i  (sel_psi),
+    .spec_o   (spec)
   );
 endmodule

@@ -2,6 +2,8 @@
 #include <iostream>
 
 #include "model/arch.hpp"
+#include "sim/arch/pnr_wrapper.hpp"
+#include "sim/arch/knob_report.hpp"
 #include "sim/arch/tradeoff.hpp"
 #include "sim/cli/command.hpp"
 #include "sim/cli/io.hpp"
@@ -12,8 +14,12 @@ Runner add_tradeoff(CLI::App& app) {
   auto* sub = app.add_subcommand(
       "tradeoff",
       "Every architecture swept exhaustively against its golden model and cos^n, with its cost "
-      "(latency, multipliers, tables, Yosys cells, iCE40 LUTs/Fmax): OUT/tradeoff.json, "
-      "tradeoff.md, pareto_latency.png, pareto_area.png. Exits 1 on any mismatch.");
+      "(latency, multipliers, tables, Yosys cells; iCE40 logic cells, DSPs and Fmax per device from "
+      "synth_ice40 + nextpnr-ice40 on a generated harness with one flop stage on every port; latency "
+      "in ns and throughput from the primary device's Fmax): OUT/tradeoff.json, tradeoff.md, "
+      "pareto_latency.png (ns, or cycles without place and route), pareto_latency_cycles.png, "
+      "pareto_area.png. A design that does not fit a device gets a note, not a failure. Exits 1 on "
+      "any mismatch.");
   auto o = std::make_shared<sim::tradeoff::Options>();
   auto archs = std::make_shared<std::string>();
   sub->add_option("--out", o->out, "Output directory (synthesis cache in OUT/cache)")->capture_default_str();
@@ -21,11 +27,33 @@ Runner add_tradeoff(CLI::App& app) {
   sub->add_flag("--quick", o->quick, "A slice of 11 n codes instead of all 1024; implies --skip-pnr");
   sub->add_flag("--skip-synth", o->skip_synth, "No Yosys at all (implies --skip-pnr)");
   sub->add_flag("--skip-pnr", o->skip_pnr, "No synth_ice40 / nextpnr-ice40");
+  auto devices = std::make_shared<std::string>("hx8k,up5k");
+  sub->add_option("--devices", *devices,
+                  "Comma-separated iCE40 devices to place on (" + sim::pnr::device_names() +
+                      "); the first is the primary one, whose Fmax gives latency ns and throughput. "
+                      "hx8k: ct256, registered ports; up5k: sg48, 8 DSPs (synth_ice40 -dsp), a "
+                      "shift-register harness (50 ports do not fit its 39 IOs)")
+      ->capture_default_str();
   sub->add_option("--threads", o->threads, "Sweep threads (0: all cores)")->capture_default_str();
   sub->add_flag("--quiet", [o](std::int64_t) { o->progress = false; }, "No progress on stderr");
   auto no_plots = std::make_shared<bool>(false);
   sub->add_flag("--no-plots", *no_plots, "Do not draw the PNG plots");
-  return [o, archs, no_plots] {
+  return [o, archs, devices, no_plots] {
+    o->devices.clear();
+    std::string dev;
+    for (char c : *devices + ",") {
+      if (c != ',') {
+        dev += c;
+        continue;
+      }
+      if (dev.empty()) continue;
+      if (sim::pnr::find_device(dev) == nullptr) {
+        throw InputError("--devices: unknown iCE40 device '" + dev + "' (known: " + sim::pnr::device_names() + ")");
+      }
+      o->devices.push_back(dev);
+      dev.clear();
+    }
+    if (o->devices.empty()) throw InputError("--devices '" + *devices + "' names no device");
     o->archs.clear();
     std::string cur;
     for (char c : *archs + ",") {
@@ -44,11 +72,16 @@ Runner add_tradeoff(CLI::App& app) {
     o->plots = !*no_plots;
     const auto rows = sim::tradeoff::run(*o);
     write_file_atomic(o->out + "/tradeoff.json", sim::tradeoff::to_json(rows, *o).dump(1) + "\n");
-    const std::string md = sim::tradeoff::to_markdown(rows, *o);
+    const std::string knob_md = sim::tradeoff::knob_markdown(rows);
+    const std::string md = sim::tradeoff::to_markdown(rows, *o) +
+                           (knob_md.empty() ? "" : "\n## exp2log2 knobs\n" + knob_md);
     write_file_atomic(o->out + "/tradeoff.md", md);
-    if (o->plots) sim::tradeoff::write_plots(rows, o->out);
+    if (o->plots) {
+      sim::tradeoff::write_plots(rows, o->out);
+      sim::tradeoff::write_knob_plots(rows, o->out);
+    }
     std::cout << md << "\nreport: " << o->out << "/tradeoff.json, tradeoff.md"
-              << (o->plots ? ", pareto_*.png" : "") << "\n";
+              << (o->plots ? ", pareto_*.png, knobs.png, input_width.png" : "") << "\n";
     for (const auto& r : rows) {
       if (r.mismatches != 0) return 1;
     }
@@ -65,6 +98,8 @@ Runner add_gen_arch_rtl(CLI::App& app) {
   return [dir] {
     ensure_dir(*dir);
     for (const auto& [name, text] : arch::generated_rtl()) {
+      const auto slash = name.rfind('/');
+      if (slash != std::string::npos) ensure_dir(*dir + "/" + name.substr(0, slash));  // e2l/
       write_file_atomic(*dir + "/" + name, text);
       std::cout << "wrote " << *dir << "/" << name << "\n";
     }

@@ -1,12 +1,17 @@
 // `brdfsim tradeoff`: every architecture swept against its golden model and against cos^n,
-// with its cost (latency, multipliers, table bits, Yosys cells, optionally iCE40 LUTs and
-// Fmax), written as tradeoff.json, tradeoff.md and Pareto plots.
+// with its cost (latency, multipliers, table bits, Yosys cells, optionally iCE40 logic cells,
+// DSPs and Fmax per device, and from the primary device's Fmax latency in ns and throughput),
+// written as tradeoff.json, tradeoff.md and Pareto plots.
 //
-// Synthesis results are cached in OUT/cache by a hash of the RTL files and the command, so a
+// Place and route runs on a generated harness around the unit (sim/arch/pnr_wrapper.hpp: one
+// flop stage on every port), so Fmax is register to register. Synthesis and place-and-route
+// results are cached in OUT/cache by a hash of the RTL files, the harness and the command, so a
 // rerun after a C++-only change costs only the sweeps.
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <array>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -20,13 +25,36 @@ struct Options {
   bool quick = false;      ///< a slice of n codes instead of all 1024
   bool skip_synth = false; ///< no Yosys at all
   bool skip_pnr = false;   ///< no synth_ice40 / nextpnr-ice40
+  /// pnr::Device ids to place on; the first is the primary device (latency_ns, throughput).
+  std::vector<std::string> devices = {"hx8k", "up5k"};
   bool plots = true;
   unsigned threads = 0;
   bool progress = true;
 };
 
+/// One place and route of the unit inside its harness on one iCE40 device.
+struct PnrResult {
+  std::string device;   ///< pnr::Device::id
+  std::string harness;  ///< "registered" or "shift" (pnr::harness_name)
+  bool dsp = false;     ///< synthesised with synth_ice40 -dsp
+  std::optional<long> lcs, dsps, rams;  ///< used, from nextpnr's utilisation (even when over)
+  long lc_capacity = 0, dsp_capacity = 0;
+  std::optional<double> fmax_mhz;  ///< post-route Fmax of clk_i, paths through DSPs included
+  std::optional<double> fmax_clk_mhz;  ///< nextpnr's own clk_i figure (leaves DSP paths out)
+  bool dsp_paths = false;              ///< fmax_mhz had to add paths through DSPs
+  std::string note;                ///< no Fmax (does not fit, failed), or a fallback taken
+  std::optional<double> synth_s, pnr_s;  ///< wall s of synth_ice40 and nextpnr (first run)
+  bool cached = false;                   ///< figures from OUT/cache
+};
+
 struct Row {
   std::string arch, config, top;
+  std::vector<std::pair<std::string, int>> knobs;  ///< ArchInfo::knobs
+  /// Against the continuous cos each code stands for (ErrorStats::add_cell): the unit, and an
+  /// ideal unit (exact t^n rounded to the output), whose error is the quantisation floor.
+  double max_abs_cell = 0, max_abs_cell_ideal = 0;
+  /// Per legal n swept: {max abs, max abs continuous input, ideal unit's}.
+  std::map<int, std::array<double, 3>> per_n_err;
   std::uint64_t vectors = 0, mismatches = 0;
   double max_abs = 0, max_rel_core = 0, rms = 0, display_share = 0;
   int max_abs_n = 0;
@@ -36,9 +64,14 @@ struct Row {
   std::string multiplier_widths;
   std::int64_t table_bits = 0;
   std::optional<long> yosys_cells;
-  std::optional<long> ice40_luts;
-  std::optional<double> fmax_mhz;
-  std::string pnr_note;  ///< why there is no iCE40 figure, when place and route failed
+  // iCE40 place and route (empty / unset with --skip-pnr): every device, then the primary's.
+  std::vector<PnrResult> pnr;
+  std::string family;               ///< ArchInfo::family_name(): one plot colour per family
+  std::optional<long> ice40_lcs;    ///< primary device's logic cells
+  std::optional<double> fmax_mhz;   ///< primary device's Fmax
+  std::optional<double> latency_ns;      ///< latency_cycles * 1000 / fmax_mhz
+  std::optional<double> throughput_mps;  ///< million results/s: fmax_mhz / initiation_interval
+  std::string pnr_note;  ///< why the primary device has no figure, when it has none
   double sweep_s = 0;
 };
 

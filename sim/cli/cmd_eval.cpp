@@ -35,6 +35,11 @@ Runner add_eval(CLI::App& app) {
     if (a == nullptr) {
       throw InputError("--arch: unknown architecture '" + o->arch + "' (known: " + arch::names() + ")");
     }
+    if (a->cos_width != kCos.width) {
+      // Eval files carry Q1.14 codes; this configuration's port is another width.
+      throw InputError("--arch " + o->arch + " takes " + std::to_string(a->cos_width) +
+                       "-bit cos codes; eval reads 16-bit Q1.14 codes (sweep it instead)");
+    }
     std::string text;
     if (o->input.empty()) {
       std::ostringstream s;

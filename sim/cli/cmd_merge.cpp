@@ -10,7 +10,10 @@ namespace brdf::cli {
 
 Runner add_merge(CLI::App& app) {
   auto* sub = app.add_subcommand(
-      "merge", "Join sweep shard reports (sweep --shard k/N --json FILE) into one report");
+      "merge",
+      "Join sweep shard reports (sweep --shard k/N --json FILE) into one report. Every report "
+      "must be of the same architecture (its \"arch\" field; a report without one, from before "
+      "the field was always written, is \"paper\"): mixing architectures exits 2.");
   struct Opts {
     std::vector<std::string> inputs;
     std::string json, csv;
@@ -24,11 +27,25 @@ Runner add_merge(CLI::App& app) {
     if (!o->csv.empty()) check_writable(o->csv);
     sim::SweepResult all;
     bool first = true;
+    std::string arch, arch_path;  // the architecture of the first report, and its file
     for (const std::string& path : o->inputs) {
       const std::string text = read_file(path);
       sim::SweepResult r;
       try {
-        r = sim::sweep_from_json(nlohmann::json::parse(text));
+        const nlohmann::json j = nlohmann::json::parse(text);
+        std::string a = "paper";
+        if (j.is_object() && j.contains("arch")) {
+          if (!j["arch"].is_string()) throw std::invalid_argument("field 'arch' is not a string");
+          a = j["arch"].get<std::string>();
+        }
+        if (arch_path.empty()) {
+          arch = a;
+          arch_path = path;
+        } else if (a != arch) {
+          throw InputError("cannot merge sweeps of different architectures: '" + arch_path + "' is arch '" +
+                           arch + "', '" + path + "' is arch '" + a + "'");
+        }
+        r = sim::sweep_from_json(j);
       } catch (const nlohmann::json::parse_error& e) {
         throw InputError("'" + path + "' is not valid JSON (truncated?): " + e.what());
       } catch (const std::invalid_argument& e) {
@@ -45,7 +62,9 @@ Runner add_merge(CLI::App& app) {
         throw InputError("cannot merge '" + path + "': " + e.what());
       }
     }
-    const std::string out = sim::sweep_to_json(all).dump(1) + "\n";
+    auto merged = sim::sweep_to_json(all);
+    merged["arch"] = arch;  // as `brdfsim sweep` records it
+    const std::string out = merged.dump(1) + "\n";
     if (o->json.empty()) {
       std::cout << out;
     } else {

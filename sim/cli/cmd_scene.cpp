@@ -45,7 +45,11 @@ bool parse_pixel(const std::string& s, int* x, int* y) {
   return num(s.substr(0, comma), x) && num(s.substr(comma + 1), y);
 }
 
-std::string arch_list() { return arch::names(); }
+std::string arch_list() {
+  std::string s;
+  for (const auto& a : scene::available_archs()) s += (s.empty() ? "" : ", ") + a;
+  return s;
+}
 
 }  // namespace
 
@@ -81,6 +85,11 @@ Runner add_scene(CLI::App& app) {
       ->capture_default_str();
   return [o] {
     const auto t_start = Clock::now();
+    if (const arch::ArchInfo* a = arch::find(o->arch); a != nullptr && a->cos_width != kCos.width) {
+      // The renderer quantises cos to Q1.14, the contract of brdf_unit.
+      throw InputError("--arch " + o->arch + " takes " + std::to_string(a->cos_width) +
+                       "-bit cos codes; the scene feeds 16-bit Q1.14 codes");
+    }
     if (!scene::is_arch(o->arch)) {
       throw InputError("--arch '" + o->arch + "': unknown architecture (available: " + arch_list() +
                        ")");

@@ -55,7 +55,14 @@ Runner add_sweep(CLI::App& app) {
     }
     cfg.n_codes = sim::shard_codes(parse_n_codes(o->n), cfg.shard);
     if (cfg.n_codes.empty()) throw InputError("--shard " + o->shard + " selects no n code");
-    std::tie(cfg.cos_lo, cfg.cos_hi) = parse_cos_range(o->cos);
+    const arch::ArchInfo& info = *arch::find(o->arch);
+    if (info.cos_width == kCos.width) {
+      std::tie(cfg.cos_lo, cfg.cos_hi) = parse_cos_range(o->cos);
+    } else if (o->cos != "all") {
+      // configure_sweep() set the whole range of the architecture's own input format.
+      throw InputError("--cos " + o->cos + ": " + o->arch + " takes " + std::to_string(info.cos_width) +
+                       "-bit cos codes; only --cos all is supported for it");
+    }
     std::vector<int> psi_ns;
     for (std::uint32_t n : parse_n_codes(o->psi_ns)) psi_ns.push_back(static_cast<int>(n));
     cfg.threads = o->threads;
@@ -69,10 +76,10 @@ Runner add_sweep(CLI::App& app) {
     check_writable(json_path);
     const sim::SweepResult r = sim::run_sweep(cfg);
     auto json = sim::sweep_to_json(r);
-    if (o->arch != "paper") json["arch"] = o->arch;  // recorded; merge does not read it yet
+    json["arch"] = o->arch;  // every report names its architecture: merge refuses to mix them
     write_file_atomic(json_path, json.dump(1) + "\n");
     write_file_atomic(o->out + "/per_n.csv", sim::per_n_csv(r));
-    if (!o->no_plots) sim::write_sweep_plots(r, psi_ns, o->out);
+    if (!o->no_plots) sim::write_sweep_plots(r, psi_ns, o->out, info.eval);
     if (o->arch != "paper") std::cout << "architecture: " << o->arch << "\n";
     std::cout << sim::summary_table(r);
     std::cout << "\nreport: " << json_path << ", " << o->out << "/per_n.csv"

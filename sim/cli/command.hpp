@@ -31,5 +31,6 @@ Runner add_borders(CLI::App& app);
 Runner add_scene(CLI::App& app);
 Runner add_tradeoff(CLI::App& app);     // sim/arch/cmd_arch.cpp
 Runner add_gen_arch_rtl(CLI::App& app);  // sim/arch/cmd_arch.cpp
+Runner add_gen_fit_tables(CLI::App& app);  // sim/arch/cmd_fit.cpp
 
 }  // namespace brdf::cli

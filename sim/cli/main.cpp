@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
                                  brdf::cli::add_paper, brdf::cli::add_gen_rtl,
                                  brdf::cli::add_gen_btable, brdf::cli::add_borders,
                                  brdf::cli::add_scene, brdf::cli::add_tradeoff,
-                                 brdf::cli::add_gen_arch_rtl};
+                                 brdf::cli::add_gen_arch_rtl, brdf::cli::add_gen_fit_tables};
   std::vector<std::pair<CLI::App*, brdf::cli::Runner>> runners;
   for (Add add : adds) {
     brdf::cli::Runner r = add(app);

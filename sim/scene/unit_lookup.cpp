@@ -9,10 +9,13 @@
 namespace brdf::scene {
 
 const std::vector<std::string>& available_archs() {
-  // Every architecture of the trade-off registry, "paper" (brdf_unit) first.
+  // Every architecture of the trade-off registry with brdf_unit's 16-bit input (the renderer
+  // quantises cos to Q1.14), "paper" (brdf_unit) first.
   static const std::vector<std::string> archs = [] {
     std::vector<std::string> v;
-    for (const auto& a : arch::all()) v.push_back(a.name);
+    for (const auto& a : arch::all()) {
+      if (a.cos_width == kCos.width) v.push_back(a.name);
+    }
     return v;
   }();
   return archs;

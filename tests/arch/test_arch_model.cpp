@@ -1,11 +1,14 @@
 // The alternative architectures' golden models: the generated RTL tables are current, the shell
 // contract holds, and each is as accurate as its design says (sampled; the sweep is exhaustive).
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "model/arch.hpp"
+#include "sim/arch/knob_report.hpp"
 
 using namespace brdf;
 
@@ -24,14 +27,17 @@ TEST_CASE("rtl/arch generated tables match the model (regenerate: brdfsim gen-ar
 TEST_CASE("every architecture keeps brdf_unit's contract", "[arch][model]") {
   for (const auto& a : arch::all()) {
     INFO(a.name);
+    // The input format is the architecture's own (a knob of exp2log2): Q1.(cos_width - 2).
+    const auto one = static_cast<std::int32_t>(pow2(a.cos_width - 2));
+    const auto min_code = -static_cast<std::int32_t>(pow2(a.cos_width - 1)), max_code = -min_code - 1;
     CHECK(a.eval(0, 10) == UnitResult{0, 0});
     CHECK(a.eval(-5, 10) == UnitResult{0, 0});
-    CHECK(a.eval(kCosMinCode, 0) == UnitResult{0, kFlagNRange});
-    CHECK(a.eval(kCosMaxCode, 5).flags == kFlagCosHigh);
-    CHECK(a.eval(kCosMaxCode, 5) .spec == a.eval(kCosOne, 5).spec);
-    CHECK(a.eval(1000, 1023) == UnitResult{a.eval(1000, 1000).spec, kFlagNRange});
-    CHECK(a.eval(kCosOne, 1000).spec == kOutOne);  // 1^n = 1 exactly
-    CHECK(a.eval(kCosOne, 1).spec == kOutOne);
+    CHECK(a.eval(min_code, 0) == UnitResult{0, kFlagNRange});
+    CHECK(a.eval(max_code, 5).flags == kFlagCosHigh);
+    CHECK(a.eval(max_code, 5).spec == a.eval(one, 5).spec);
+    CHECK(a.eval(one / 16, 1023) == UnitResult{a.eval(one / 16, 1000).spec, kFlagNRange});
+    CHECK(a.eval(one, 1000).spec == kOutOne);  // 1^n = 1 exactly
+    CHECK(a.eval(one, 1).spec == kOutOne);
   }
 }
 
@@ -46,4 +52,53 @@ TEST_CASE("sampled accuracy of pow-exact and exp2log2", "[arch][model]") {
   }
   CHECK(pow_max < 8.0 / 32768);  // a few output LSB
   CHECK(e2l_max < 2e-3);
+}
+
+TEST_CASE("exp2log2 configurations: every intermediate fits its derived width", "[arch][model]") {
+  // The RTL generator sizes each signal from e2l_derive(); sampled here against the golden
+  // model's own intermediates recomputed in double (the sweep checks every code exactly).
+  for (std::size_t i = 0; i < arch::kE2lConfigCount; ++i) {
+    const arch::E2lDerived& d = arch::e2l_derived(i);
+    INFO(arch::e2l_name(i));
+    const double one = std::ldexp(1.0, d.cos_frac), q = std::ldexp(1.0, d.cfg.frac);
+    // log2 t of the smallest t (1 LSB) and n * log2 t of it at n = 1000 are the extremes.
+    CHECK(std::fabs(-d.cos_frac * q) < std::ldexp(1.0, d.l_w - 1));
+    CHECK(std::fabs(-1000.0 * d.cos_frac * q) < std::ldexp(1.0, d.y_w - 1));
+    CHECK(d.log.front() == 0);
+    CHECK(d.log.back() == static_cast<std::int64_t>(q));  // log2(2) = 1 closes the table
+    CHECK(d.exp.front() == static_cast<std::int64_t>(q));
+    CHECK(d.exp.back() == static_cast<std::int64_t>(2 * q));
+    // Monotone tables make a monotone unit possible (the sweep counts violations).
+    CHECK(std::is_sorted(d.log.begin(), d.log.end()));
+    CHECK(std::is_sorted(d.exp.begin(), d.exp.end()));
+    CHECK(arch::e2l_eval(d, static_cast<std::int32_t>(one), 1000) == kOutOne);
+    CHECK(arch::e2l_eval(d, 1, 2) == 0);  // (2^-F)^2 is far below the output LSB
+  }
+}
+
+TEST_CASE("exp2log2: a configuration the datapath cannot hold is refused with its name", "[arch][model]") {
+  CHECK_THROWS_WITH(arch::e2l_derive({16, 14, 6, 20}), Catch::Contains("w16-l14-e6-f20"));
+  CHECK_THROWS_WITH(arch::e2l_derive({16, 6, 6, 12}), Catch::Contains("fraction bits"));
+}
+
+TEST_CASE("the knob figures find one series per exp2log2 knob in the registry", "[arch][model]") {
+  std::vector<sim::tradeoff::Row> rows;
+  for (const auto& a : arch::all()) {
+    sim::tradeoff::Row r;
+    r.arch = a.name;
+    r.family = a.family_name();
+    r.knobs = a.knobs;
+    rows.push_back(r);
+  }
+  std::map<std::string, std::vector<std::string>> got;
+  for (const auto& s : sim::tradeoff::knob_series(rows)) {
+    for (const auto* r : s.rows) got[s.knob].push_back(r->arch);
+  }
+  REQUIRE(got.size() == 4);
+  CHECK(got["cos_width"] == std::vector<std::string>{"exp2log2-w12-l8-e6-f22", "exp2log2-w14-l8-e6-f22",
+                                                      "exp2log2-w16-l8-e6-f22", "exp2log2-w18-l8-e6-f22"});
+  CHECK(got["log_bits"].size() == 6);
+  CHECK(got["log_bits"][2] == "exp2log2");  // the default sits on the table-size series
+  CHECK(got["frac"].size() == 5);
+  CHECK(got["exp_bits"].size() == 4);
 }

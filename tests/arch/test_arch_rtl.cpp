@@ -18,6 +18,19 @@ std::vector<Vector> corner_vectors() {
 
 using testvec::random_vectors;
 
+// The shared stimulus is in Q1.14; an architecture with another input width (an exp2log2 knob)
+// gets it rescaled to its Q1.(w-2), plus the corners of its own format.
+std::vector<Vector> in_format(std::vector<Vector> v, int cos_width) {
+  if (cos_width == kCos.width) return v;
+  const int k = cos_width - kCos.width;
+  for (Vector& x : v) x.cos_code = k < 0 ? x.cos_code >> -k : x.cos_code * (1 << k) + (x.cos_code & ((1 << k) - 1));
+  const auto one = static_cast<std::int32_t>(pow2(cos_width - 2));
+  for (std::int32_t c : {-2 * one, -1, 0, 1, 2, one - 1, one, one + 1, 2 * one - 1}) {
+    for (std::uint32_t n : {0u, 1u, 2u, 255u, 1000u, 1023u}) v.push_back({c, n});
+  }
+  return v;
+}
+
 void check(const arch::ArchInfo& a, const std::vector<Vector>& in,
            const std::vector<sim::arch_rtl::Delivered>& out, std::uint64_t dropped) {
   REQUIRE(out.size() + dropped == in.size());
@@ -45,6 +58,7 @@ TEST_CASE("every architecture's RTL matches its golden model on corners and rand
       auto in = corner_vectors();
       const auto rnd = random_vectors(20000, seed);
       in.insert(in.end(), rnd.begin(), rnd.end());
+      in = in_format(std::move(in), a.cos_width);
       sim::StreamStats st;
       check(a, in, sim::arch_rtl::stream(a.name, in, {}, &st), 0);
       CHECK(st.first_latency == static_cast<std::uint64_t>(a.latency_cycles));

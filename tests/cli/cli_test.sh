@@ -19,7 +19,7 @@ expect_error() {
   ok
 }
 
-for sub in "" sweep eval wave merge info coeffs paper gen-rtl borders; do
+for sub in "" sweep eval wave merge info coeffs paper gen-rtl borders tradeoff gen-arch-rtl; do
   # shellcheck disable=SC2086
   if $b $sub --help > help.txt 2>&1 && grep -qi "usage" help.txt; then ok; else bad "$sub --help"; fi
 done
@@ -116,6 +116,37 @@ expect_error 2 "cannot write '/nonexistent-dir/m.json'" $b merge s0/sweep.json s
 expect_error 2 "cannot write '/nonexistent-dir/m.csv'" $b merge s0/sweep.json s1/sweep.json \
   --json m3.json --csv /nonexistent-dir/m.csv
 [ ! -e m3.json ] && ok || bad "merge left m3.json behind"
+
+# Every sweep report names its architecture, paper included; merge refuses to join two
+# architectures (naming both and both files), and reads a report without the field as paper.
+grep -q '"arch": "paper"' s0/sweep.json && ok || bad "sweep.json of the paper unit lacks \"arch\": \"paper\""
+grep -q '"arch": "paper"' merged.json && ok || bad "merged report lacks its arch"
+$b sweep $slice --shard 1/2 --arch lyon --out s1_lyon > /dev/null || bad "sweep --arch lyon shard 1"
+grep -q '"arch": "lyon"' s1_lyon/sweep.json && ok || bad "sweep.json of lyon lacks its arch"
+expect_error 2 "different architectures: 's0/sweep.json' is arch 'paper', 's1_lyon/sweep.json' is arch 'lyon'" \
+  $b merge s0/sweep.json s1_lyon/sweep.json --json m4.json
+[ ! -e m4.json ] && ok || bad "a refused merge left m4.json behind"
+python3 - s1/sweep.json old_s1.json <<'PY' || bad "cannot write a report without arch"
+import json, sys
+j = json.load(open(sys.argv[1]))
+del j["arch"]
+json.dump(j, open(sys.argv[2], "w"))
+PY
+$b merge s0/sweep.json old_s1.json --json m5.json 2> /dev/null && ok || bad "merge of a report without arch (paper)"
+expect_error 2 "'old_s1.json' is arch 'paper', 's1_lyon/sweep.json' is arch 'lyon'" \
+  $b merge old_s1.json s1_lyon/sweep.json
+expect_error 2 "'s1_lyon/sweep.json' is arch 'lyon', 'old_s1.json' is arch 'paper'" \
+  $b merge s1_lyon/sweep.json old_s1.json
+
+# tradeoff: its flags documented, bad values refused before any sweep.
+$b tradeoff --help > th.txt 2>&1
+for flag in --devices --skip-pnr --skip-synth --quick; do
+  grep -q -- "$flag" th.txt && ok || bad "tradeoff --help lacks $flag"
+done
+expect_error 2 "unknown iCE40 device 'ecp5'" $b tradeoff --devices hx8k,ecp5 --out t_bad
+expect_error 2 "names no device" $b tradeoff --devices , --out t_bad
+expect_error 2 "unknown architecture 'nope'" $b tradeoff --arch nope --out t_bad
+[ ! -e t_bad ] && ok || bad "a refused tradeoff left its --out directory behind"
 
 # A waveform of a slice that reads back, with its save file.
 $b wave --n 32 --cos 16370:16384 --out w.fst > /dev/null 2>&1 || bad "wave"

@@ -1,0 +1,217 @@
+#include "arch_fit.hpp"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "acos_frontend.hpp"
+#include "core_spec.hpp"
+#include "fit_search.hpp"
+
+namespace brdf::arch {
+namespace {
+
+struct MmxRow {
+  double a, b, c, err;
+};
+const MmxRow kMmxRows[] = {
+#include "model/mmx_table.inc"
+};
+struct SegRow {
+  double psi1, err;
+};
+const SegRow kSegRows[] = {
+#include "model/seg_table.inc"
+};
+static_assert(sizeof kMmxRows / sizeof kMmxRows[0] == kNMax, "one minimax row per n");
+static_assert(sizeof kSegRows / sizeof kSegRows[0] == kNMax, "one segmented row per n");
+
+std::int64_t abs64(std::int64_t v) { return v < 0 ? -v : v; }
+
+// brdf_cheb_core's intermediates use brdf_pkg's widths (from the paper's worst case): every
+// entry must keep them, for every x up to x_max, or the RTL would wrap where the model does not.
+void check_widths(const char* arch, int n, std::int64_t a, std::int64_t b, std::int64_t c,
+                  std::int64_t x_max) {
+  const std::int64_t s1 = abs64(a) * x_max + abs64(b) * pow2(kPsi.frac);
+  const std::int64_t h1 = (s1 >> (kS1Frac - kH1Frac)) + 1;
+  const std::int64_t s2 = h1 * x_max + abs64(c) * pow2(kS2Frac - kCoefFrac);
+  const std::int64_t f = (s2 >> (kS2Frac - kOut.frac)) + 1;
+  // The vertex rule adds 2 A x + B 2^17: one bit above s1, which the RTL gives it.
+  if (bits_signed(s1) > spec::kS1Width || bits_signed(h1) > spec::kH1Width ||
+      bits_signed(s2) > spec::kS2Width || bits_signed(f) > spec::kFWidth ||
+      bits_unsigned(x_max) > kPsi.width) {
+    throw std::logic_error(std::string(arch) + ": n = " + std::to_string(n) +
+                           " overflows brdf_cheb_core's widths");
+  }
+}
+
+bool fits_signed(std::int64_t v, int w) { return v >= -pow2(w - 1) && v < pow2(w - 1); }
+
+std::string hex_lit(std::int64_t v, int w) {
+  std::ostringstream h;
+  h << w << "'h" << std::hex << (static_cast<std::uint64_t>(v) & ((std::uint64_t{1} << w) - 1));
+  return h.str();
+}
+
+std::int64_t psi_of(std::int32_t t) {
+  return acos_psi_code(static_cast<std::uint32_t>(kCosOne - t) & ((1u << kUWidth) - 1));
+}
+
+}  // namespace
+
+std::uint32_t horner_core(std::int64_t a, std::int64_t b, std::int64_t c, std::int64_t x,
+                          bool past_vertex_rule) {
+  const std::int64_t ax = a * x;
+  const std::int64_t s1 = ax + b * pow2(kPsi.frac);
+  if (past_vertex_rule && 2 * ax + b * pow2(kPsi.frac) >= 0) return 0;
+  const std::int64_t h1 = round_shift(s1, kS1Frac - kH1Frac);
+  const std::int64_t s2 = h1 * x + c * pow2(kS2Frac - kCoefFrac);
+  const std::int64_t f = round_shift(s2, kS2Frac - kOut.frac);
+  return static_cast<std::uint32_t>(clamp_i64(f, 0, kOutOne));
+}
+
+// ---- minimax -----------------------------------------------------------------------------
+const ChebCoef& mmx_coef(int n) {
+  static const std::vector<ChebCoef> table = [] {
+    std::vector<ChebCoef> t;
+    for (int k = kNMin; k <= kNMax; ++k) {
+      const MmxRow& r = kMmxRows[k - kNMin];
+      const ChebCoef c{quantise(r.a, kCoefFrac), quantise(r.b, kCoefFrac),
+                       quantise(r.c, kCoefFrac)};
+      if (!fits_signed(c.a, kChebAWidth) || !fits_signed(c.b, kChebBWidth) ||
+          !fits_signed(c.c, kChebCWidth)) {
+        throw std::logic_error("minimax: coefficient of n = " + std::to_string(k) +
+                               " overflows its field");
+      }
+      // B < 0 keeps the vertex rule off at psi = 0 (and wherever A <= 0); C >= 1.0 gives 1^n = 1.
+      if (c.b >= 0 || c.c < pow2(kCoefFrac)) {
+        throw std::logic_error("minimax: n = " + std::to_string(k) + " needs B < 0 and C >= 1");
+      }
+      check_widths("minimax", k, c.a, c.b, c.c, spec::kPsiMax);
+      t.push_back(c);
+    }
+    return t;
+  }();
+  return table[static_cast<std::size_t>(n - kNMin)];
+}
+
+double mmx_fit_error(int n) { return kMmxRows[n - kNMin].err; }
+
+std::uint32_t mmx_core(std::int32_t t, int n) {
+  const ChebCoef& co = mmx_coef(n);
+  return horner_core(co.a, co.b, co.c, psi_of(t), true);
+}
+
+// ---- segmented ---------------------------------------------------------------------------
+// psi1 to Q1.17; the tail's length d = psie - psi1 to Q1.17 (so psie = psi1 + d exactly), then
+// K = q(psi1) / d^2 for the quantised d, which keeps the join continuous to K's LSB. Last, K
+// is lowered (binary search) until the tail at psi1 is not above the parabola at psi1: both
+// pieces are monotone in fixed point, so the whole output then is.
+const SegParam& seg_param(int n) {
+  static const std::vector<SegParam> table = [] {
+    std::vector<SegParam> t;
+    for (int k = kNMin; k <= kNMax; ++k) {
+      const int i = b_interval(k);
+      SegParam p{};
+      p.a = spec::kA1 * k + spec::kA0;
+      p.b = spec::kBSlope[i] * k + spec::kBIcpt[i];
+      p.psi1 = quantise(kSegRows[k - kNMin].psi1, kPsi.frac);
+      const Quadratic q = paper_quantised(k);
+      const SegShape s = seg_shape(q, decode(p.psi1, kPsi));
+      const std::int64_t d = quantise(s.psie - s.psi1, kPsi.frac);
+      p.psie = p.psi1 + d;
+      if (d > 0) {
+        const double dq = decode(d, kPsi);
+        std::int64_t hi = quantise(q.at(s.psi1) / (dq * dq), kCoefFrac), lo = 0;
+        const std::uint32_t core_at = horner_core(p.a, p.b, spec::kC, p.psi1, false);
+        while (lo < hi) {  // largest K in [0, hi] with tail(psi1) <= core(psi1)
+          const std::int64_t mid = lo + (hi - lo + 1) / 2;
+          if (horner_core(mid, 0, 0, d, false) <= core_at) {
+            lo = mid;
+          } else {
+            hi = mid - 1;
+          }
+        }
+        p.k = lo;
+      }
+      if (!fits_signed(p.a, kSegAWidth) || !fits_signed(p.b, kSegBWidth) ||
+          p.psi1 >= pow2(kSegPsi1Width) || p.psie >= pow2(kSegPsieWidth) ||
+          p.k >= pow2(kSegKWidth)) {
+        throw std::logic_error("segmented: a parameter of n = " + std::to_string(k) +
+                               " overflows its field");
+      }
+      check_widths("segmented", k, p.a, p.b, spec::kC, spec::kPsiMax);
+      check_widths("segmented", k, p.k, 0, 0, d);
+      t.push_back(p);
+    }
+    return t;
+  }();
+  return table[static_cast<std::size_t>(n - kNMin)];
+}
+
+double seg_fit_error(int n) { return kSegRows[n - kNMin].err; }
+double seg_psi1(int n) { return kSegRows[n - kNMin].psi1; }
+
+std::uint32_t seg_core(std::int32_t t, int n) {
+  const SegParam& p = seg_param(n);
+  const std::int64_t psi = psi_of(t);
+  if (psi < p.psi1) return horner_core(p.a, p.b, spec::kC, psi, false);
+  return horner_core(p.k, 0, 0, std::max<std::int64_t>(p.psie - psi, 0), false);
+}
+
+// ---- Generated RTL -----------------------------------------------------------------------
+std::string mmx_rom_sv() {
+  std::ostringstream s;
+  s << "// GENERATED by `brdfsim gen-arch-rtl` from model/arch_fit.cpp (the minimax fits of\n"
+    << "// model/mmx_table.inc, quantised). Do not edit: change the model and regenerate.\n//\n"
+    << "// brdf_mmx_rom: A, B, C of the minimax parabola for each n, Q.16 signed (cheb-rom's\n"
+    << "// fields).\n"
+    << "// Combinational. n outside 1..1000 gives 0 (the shell clamps n first).\n"
+    << "module brdf_mmx_rom (\n"
+    << "  input  logic [9:0]  n_i,  /// specular exponent, 1..1000\n"
+    << "  output logic [" << kChebAWidth - 1 << ":0] a_o,  /// A, Q.16 signed\n"
+    << "  output logic [" << kChebBWidth - 1 << ":0] b_o,  /// B, Q.16 signed\n"
+    << "  output logic [" << kChebCWidth - 1 << ":0] c_o   /// C, Q.16 signed\n"
+    << ");\n  always_comb begin\n    case (n_i)\n";
+  for (int n = kNMin; n <= kNMax; ++n) {
+    const ChebCoef& c = mmx_coef(n);
+    s << "      10'd" << n << ": begin a_o = " << hex_lit(c.a, kChebAWidth) << "; b_o = "
+      << hex_lit(c.b, kChebBWidth) << "; c_o = " << hex_lit(c.c, kChebCWidth) << "; end\n";
+  }
+  s << "      default: begin a_o = '0; b_o = '0; c_o = '0; end\n    endcase\n  end\nendmodule\n";
+  return s.str();
+}
+
+std::string seg_rom_sv() {
+  struct {
+    int a, b, psi1, psie, k;
+  } w{kSegAWidth, kSegBWidth, kSegPsi1Width, kSegPsieWidth, kSegKWidth};
+  std::ostringstream s;
+  s << "// GENERATED by `brdfsim gen-arch-rtl` from model/arch_fit.cpp (the paper's A(n), B(n)\n"
+    << "// and the joins of model/seg_table.inc, quantised). Do not edit: change the model and\n"
+    << "// regenerate.\n//\n"
+    << "// brdf_seg_rom: per n, the paper's A, B (Q.16 signed), the join psi1 and the tail end\n"
+    << "// psie (Q1.17 unsigned) and the tail coefficient K (Q.16 unsigned). Combinational.\n"
+    << "// n outside 1..1000 gives 0 (the shell clamps n first).\n"
+    << "module brdf_seg_rom (\n"
+    << "  input  logic [9:0]  n_i,     /// specular exponent, 1..1000\n"
+    << "  output logic [" << w.a - 1 << ":0] a_o,     /// A, Q.16 signed\n"
+    << "  output logic [" << w.b - 1 << ":0] b_o,     /// B, Q.16 signed\n"
+    << "  output logic [" << w.psi1 - 1 << ":0] psi1_o,  /// join, Q1.17 unsigned\n"
+    << "  output logic [" << w.psie - 1 << ":0] psie_o,  /// tail end, Q1.17 unsigned\n"
+    << "  output logic [" << w.k - 1 << ":0] k_o      /// K, Q.16 unsigned\n"
+    << ");\n  always_comb begin\n    case (n_i)\n";
+  for (int n = kNMin; n <= kNMax; ++n) {
+    const SegParam& p = seg_param(n);
+    s << "      10'd" << n << ": begin a_o = " << hex_lit(p.a, w.a)
+      << "; b_o = " << hex_lit(p.b, w.b)
+      << "; psi1_o = " << hex_lit(p.psi1, w.psi1) << "; psie_o = " << hex_lit(p.psie, w.psie)
+      << "; k_o = " << hex_lit(p.k, w.k) << "; end\n";
+  }
+  s << "      default: begin a_o = '0; b_o = '0; psi1_o = '0; psie_o = '0; k_o = '0; end\n"
+    << "    endcase\n  end\nendmodule\n";
+  return s.str();
+}
+
+}  // namespace brdf::arch
