@@ -329,6 +329,7 @@ std::vector<Row> run(const Options& opts) {
     r.top = a->top;
     r.family = a->family_name();
     r.knobs = a->knobs;
+    r.cos_width = a->cos_width;
     r.latency_cycles = a->latency_cycles;
     r.initiation_interval = a->initiation_interval;
     r.multipliers = arch::multiplier_count(*a);
@@ -402,7 +403,20 @@ std::vector<Row> run(const Options& opts) {
     }
     rows.push_back(r);
   }
+  mark_target(rows);
   return rows;
+}
+
+void mark_target(std::vector<Row>& rows) {
+  Row* best = nullptr;
+  auto cost = [](const Row& r) { return r.yosys_cells ? double(*r.yosys_cells) : double(r.table_bits); };
+  for (Row& r : rows) {
+    r.meets_target = r.mismatches == 0 && r.vectors > 0 && r.max_abs <= kTargetMaxAbs &&
+                     r.multipliers <= kTargetMults && r.initiation_interval == 1 && r.cos_width == kCos.width;
+    r.recommended = false;
+    if (r.meets_target && (best == nullptr || cost(r) < cost(*best))) best = &r;
+  }
+  if (best != nullptr) best->recommended = true;
 }
 
 namespace {
@@ -431,6 +445,8 @@ nlohmann::ordered_json to_json(const std::vector<Row>& rows, const Options& opts
     e["max_abs_n"] = r.max_abs_n;
     e["max_rel_core"] = r.max_rel_core;
     e["rms"] = r.rms;
+    e["meets_target"] = r.meets_target;  // max abs <= 1/1024, <= 3 multipliers, 1 per clock
+    e["recommended"] = r.recommended;
     // Against the continuous cos each input code stands for: the unit, and the floor an ideal
     // unit (exact t^n of the code, rounded to Q1.15) reaches.
     e["max_abs_continuous_input"] = r.max_abs_cell;
@@ -497,6 +513,13 @@ std::string to_markdown(const std::vector<Row>& rows, const Options& opts) {
        "column is against cos^n of the continuous cos each code stands for (the code +- 1/2 LSB), and in\n"
        "brackets what an ideal unit (exact t^n of the code, rounded to Q1.15) reaches there: the floor\n"
        "that the input and output quantisation set.\n\n";
+  std::string target;
+  for (const Row& r : rows) {
+    if (r.meets_target) target += (target.empty() ? "" : ", ") + r.arch + (r.recommended ? " (recommended)" : "");
+  }
+  s << "Target (max abs <= 1/1024 at every n and code, <= 3 multipliers, 1 result per clock, 16-bit\n"
+       "input): " << (target.empty() ? "none" : target) << ". Recommended: the one with the fewest Yosys cells\n"
+       "(table bits without synthesis).\n\n";
 
   // Cost: the devices of the first row that was placed (every row has the same list).
   std::vector<const pnr::Device*> devs;
@@ -530,8 +553,10 @@ std::string to_markdown(const std::vector<Row>& rows, const Options& opts) {
     for (size_t i = 0; i < devs.size(); ++i) {
       const PnrResult* p = i < r.pnr.size() ? &r.pnr[i] : nullptr;
       const bool fit = p && p->fmax_mhz;
-      s << " " << (fit && p->lcs ? with_commas(*p->lcs) : "-") << " |";
-      if (devs[i]->dsps > 0) s << " " << (fit && p->dsps ? std::to_string(*p->dsps) : "-") << " |";
+      // LCs and DSPs also when they do not fit: the area it would take.
+      s << " " << (p && p->lcs ? with_commas(*p->lcs) : "-")
+        << (p && p->rams && *p->rams > 0 ? " + " + std::to_string(*p->rams) + " EBR" : "") << " |";
+      if (devs[i]->dsps > 0) s << " " << (p && p->dsps ? std::to_string(*p->dsps) : "-") << " |";
       if (fit) {
         std::snprintf(buf, sizeof buf, " %.1f", *p->fmax_mhz);
         s << buf;
@@ -571,7 +596,8 @@ std::string to_markdown(const std::vector<Row>& rows, const Options& opts) {
   s << "iCE40: Yosys synth_ice40 + nextpnr-ice40 (seed 1) on a generated harness (OUT/cache/<top>_pnr_*.sv) "
        "that puts one flop stage on every port of the unit, so Fmax (clk_i, post-route) is register to "
        "register, the input conditioning and the combinational in_ready path included. LC = ICESTORM_LC "
-       "(LUT4 + flop), the harness's own flops included (about one LC per port bit).\n";
+       "(LUT4 + flop), the harness's own flops included (about one LC per port bit); + N EBR: 4-kbit block RAMs "
+       "that Yosys mapped ROMs into.\n";
   for (const pnr::Device* d : devs) {
     std::set<std::string> harnesses;
     for (const Row& r : rows) {
@@ -620,6 +646,9 @@ std::string gp_quote(const std::string& s) {
   return q + "'";
 }
 
+double decade_below(double v) { return std::pow(10.0, std::floor(std::log10(v))); }
+double decade_above(double v) { return std::pow(10.0, std::ceil(std::log10(v))); }
+
 // Label placement: gnuplot has none, so each label takes the first of a few positions around
 // its point whose box (estimated from the panel's size and ranges) overlaps no label placed
 // before it. Label font 9 pt: about 6.3 px a character, 14 px a line.
@@ -639,6 +668,14 @@ std::vector<std::string> label_commands(const std::vector<Label>& labels, const 
     double x0, y0, x1, y1;
   };
   std::vector<Box> taken;
+  for (const report::Series& sr : p.series) {  // every point is in the way too (about 8 px)
+    if (sr.style != report::Style::kPoints) continue;
+    for (size_t i = 0; i < sr.x.size(); ++i) {
+      const double px = frac(sr.x[i], p.xrange->lo, p.xrange->hi, p.logx) * w;
+      const double py = frac(sr.y[i], p.yrange->lo, p.yrange->hi, p.logy) * h;
+      taken.push_back({px - 4, py - 4, px + 4, py + 4});
+    }
+  }
   // (dx, dy) in label characters / lines from the point; right: the text ends there.
   struct Spot {
     double dx, dy;
@@ -682,6 +719,40 @@ std::vector<std::string> label_commands(const std::vector<Label>& labels, const 
   return cmds;
 }
 
+// gnuplot puts only decade tics on a log axis: a short axis gets the finest of a few mantissa
+// sets whose tic labels (13 pt digits, about 9 px each) keep apart.
+std::string log_xtics(const report::Plot& p, const report::Figure& fig) {
+  if (!p.logx || !p.xrange) return "";
+  const double lo = p.xrange->lo, hi = p.xrange->hi;
+  const double w = fig.width_px / double(fig.cols) - 14 * 0.7 * fig.font_pt;
+  static const std::vector<std::vector<double>> kSets = {
+      {1, 1.5, 2, 3, 4, 5, 7}, {1, 2, 3, 5}, {1, 2, 5}, {1, 3}, {1}};
+  for (const auto& set : kSets) {
+    std::vector<double> tics;
+    for (double dec = decade_below(lo); dec <= hi; dec *= 10) {
+      for (double m : set) {
+        if (m * dec >= lo && m * dec <= hi) tics.push_back(m * dec);
+      }
+    }
+    bool apart = true;
+    for (size_t i = 1; i < tics.size(); ++i) {
+      char a[32], b[32];
+      const int la = std::snprintf(a, sizeof a, "%g", tics[i - 1]), lb = std::snprintf(b, sizeof b, "%g", tics[i]);
+      const double gap = std::log(tics[i] / tics[i - 1]) / std::log(hi / lo) * w;
+      apart &= gap > 0.7 * fig.font_pt * (0.5 * (la + lb) + 1.5);
+    }
+    if (!apart && set.size() > 1) continue;
+    std::string t;
+    for (double v : tics) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%s'%g' %.9g", t.empty() ? "" : ", ", v, v);
+      t += buf;
+    }
+    return t.empty() ? "" : "\nset xtics (" + t + ")";
+  }
+  return "";
+}
+
 // report::Plot has no point labels and no tick format: both go into report::gnuplot_script()'s
 // output just before each panel's plot command ("plot $p<panel>s0 "), after that panel's
 // `unset label`.
@@ -693,7 +764,7 @@ void render_labelled(const report::Figure& fig, const std::vector<std::vector<La
     const std::string anchor = "\nplot $p" + std::to_string(pi) + "s0 ";
     const size_t at = script.find(anchor);
     if (at == std::string::npos) continue;  // the script's form changed: draw without labels
-    std::string ls = "\nset format y '%g'";
+    std::string ls = "\nset format y '%g'" + log_xtics(fig.panels[pi], fig);
     if (pi < labels.size()) {
       for (const std::string& c : label_commands(labels[pi], fig.panels[pi], fig)) ls += "\n" + c;
     }
@@ -720,8 +791,6 @@ std::string short_name(const Row& r) {
   return r.arch.compare(0, pre.size(), pre) == 0 ? r.arch.substr(pre.size()) : r.arch;
 }
 
-double decade_below(double v) { return std::pow(10.0, std::floor(std::log10(v))); }
-double decade_above(double v) { return std::pow(10.0, std::ceil(std::log10(v))); }
 
 }  // namespace
 
@@ -736,6 +805,7 @@ void write_plots(const std::vector<Row>& rows, const std::string& dir) {
   std::vector<std::string> families;
   std::map<std::string, int> family_rows;
   for (const Row& r : rows) {
+    if (r.cos_width != kCos.width) continue;  // not drawn (see panel)
     if (family_rows[r.family]++ == 0) families.push_back(r.family);
   }
   auto colour = [&](const std::string& fam) {
@@ -760,7 +830,8 @@ void write_plots(const std::vector<Row>& rows, const std::string& dir) {
     std::vector<const Row*> shown;
     for (const Row& r : rows) {
       const double x = xof(r);
-      if (!(x > 0)) continue;
+      // Other input widths answer another question (knobs.png, input_width.png).
+      if (!(x > 0) || r.cos_width != kCos.width) continue;
       const double y = std::max(rms ? r.rms : r.max_abs, 1e-7);
       report::Series s;
       if (keyed.insert(r.family).second) {
@@ -801,13 +872,16 @@ void write_plots(const std::vector<Row>& rows, const std::string& dir) {
       }
     }
     if (f.x.size() > 1) p.series.push_back(f);
+    if (!rms) p.hlines.push_back({kTargetMaxAbs, "1/1024", "gray40", 0.02});
     // Frontier labels first: they get the best spots.
     for (int pass = 0; pass < 2; ++pass) {
       for (size_t i = 0; i < shown.size(); ++i) {
         const Row& r = *shown[i];
         const bool on = frontier.count(pts[i]) > 0;
         if ((pass == 0) != on) continue;
-        if (on || family_rows[r.family] == 1 || r.arch == r.family) {
+        if (r.recommended) {
+          labels.push_back({pts[i].first, pts[i].second, "recommended: " + short_name(r)});
+        } else if (on || family_rows[r.family] == 1 || r.arch == r.family) {
           labels.push_back({pts[i].first, pts[i].second, short_name(r)});
         }
       }
@@ -830,7 +904,7 @@ void write_plots(const std::vector<Row>& rows, const std::string& dir) {
         const double x = xof(r);
         if (x > 0) lo = std::min(lo, x), hi = std::max(hi, x);
       }
-      if (hi > 0) xr = logx ? report::Range{lo / 1.6, hi * 2.5} : report::Range{0, hi * 1.25};
+      if (hi > 0) xr = logx ? report::Range{lo / 1.3, hi * 1.8} : report::Range{0, hi * 1.25};
     }
     for (auto& p : fig.panels) p.xrange = xr;
     if (fig.panels[0].series.empty()) return;  // nothing has this x
@@ -852,7 +926,7 @@ void write_plots(const std::vector<Row>& rows, const std::string& dir) {
     figure("Accuracy vs latency at the iCE40 " + primary + " Fmax (register-wrapped unit, post-route)" +
                (unplaced.empty() ? "" : "; no Fmax, not shown: " + unplaced),
            "latency (ns) = latency cycles x 1000 / Fmax MHz on iCE40 " + primary,
-           [](const Row& r) { return r.latency_ns ? *r.latency_ns : 0.0; }, false, std::nullopt,
+           [](const Row& r) { return r.latency_ns ? *r.latency_ns : 0.0; }, true, std::nullopt,
            "pareto_latency.png");
     figure(cycles_title, "latency (cycles)", [](const Row& r) { return double(r.latency_cycles); }, false,
            report::Range{0, 12}, "pareto_latency_cycles.png");

@@ -53,6 +53,11 @@ struct Row {
   /// Against the continuous cos each code stands for (ErrorStats::add_cell): the unit, and an
   /// ideal unit (exact t^n rounded to the output), whose error is the quantisation floor.
   double max_abs_cell = 0, max_abs_cell_ideal = 0;
+  int cos_width = 16;  ///< in_cos_i bits (ArchInfo::cos_width)
+  /// The issue's target: max abs <= 1/1024 at every n and code, <= 3 multipliers, one result
+  /// per clock, 16-bit input. recommended: the target row with the fewest Yosys cells (table
+  /// bits without synthesis); see mark_target().
+  bool meets_target = false, recommended = false;
   /// Per legal n swept: {max abs, max abs continuous input, ideal unit's}.
   std::map<int, std::array<double, 3>> per_n_err;
   std::uint64_t vectors = 0, mismatches = 0;
@@ -76,6 +81,10 @@ struct Row {
 };
 
 std::vector<Row> run(const Options& opts);
+/// Sets meets_target and recommended on every row (run() calls it).
+void mark_target(std::vector<Row>& rows);
+constexpr double kTargetMaxAbs = 1.0 / 1024;  ///< "visually lossless" of issue 5
+constexpr int kTargetMults = 3;
 nlohmann::ordered_json to_json(const std::vector<Row>& rows, const Options& opts);
 std::string to_markdown(const std::vector<Row>& rows, const Options& opts);
 void write_plots(const std::vector<Row>& rows, const std::string& dir);

@@ -147,6 +147,15 @@ expect_error 2 "unknown iCE40 device 'ecp5'" $b tradeoff --devices hx8k,ecp5 --o
 expect_error 2 "names no device" $b tradeoff --devices , --out t_bad
 expect_error 2 "unknown architecture 'nope'" $b tradeoff --arch nope --out t_bad
 [ ! -e t_bad ] && ok || bad "a refused tradeoff left its --out directory behind"
+# Without place and route: no Fmax, so latency_ns and throughput_mps are null, not made up.
+$b tradeoff --quick --skip-synth --quiet --no-plots --arch lyon --out t_q > /dev/null || bad "tradeoff --quick"
+python3 - t_q/tradeoff.json <<'PY' && ok || bad "tradeoff.json without place and route"
+import json, sys
+r = json.load(open(sys.argv[1]))[0]
+assert r["arch"] == "lyon" and r["latency_cycles"] == 4, r
+assert r["fmax_mhz"] is None and r["latency_ns"] is None and r["throughput_mps"] is None, r
+assert r["ice40"] == [], r
+PY
 
 # A waveform of a slice that reads back, with its save file.
 $b wave --n 32 --cos 16370:16384 --out w.fst > /dev/null 2>&1 || bad "wave"
