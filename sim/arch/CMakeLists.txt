@@ -60,6 +60,8 @@ add_library(brdf_arch STATIC
   knob_report.cpp
   pnr_wrapper.cpp
   tradeoff.cpp
+  tradeoff_plots.cpp
+  tool_run.cpp
 )
 target_link_libraries(brdf_arch PUBLIC brdf_sim brdf_v_brdf_pow_unit ${e2l_libs}
                                        brdf_v_brdf_lyon_unit brdf_v_brdf_cheb_unit
