@@ -431,19 +431,21 @@ std::string to_markdown(const std::vector<Row>& rows, const Options& opts) {
   std::ostringstream s;
   char buf[512];
   s << "| arch | mismatches | max abs | max rel (core) | rms | max display | display share | "
-       "monotonic viol. | max abs, continuous input (ideal unit) |\n"
-    << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+       "monotonic viol. | max abs, continuous input (ideal unit) | sweep s |\n"
+    << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const Row& r : rows) {
-    std::snprintf(buf, sizeof buf, "| %s | %llu | %.3g | %.3g | %.3g | %u | %.2f %% | %llu | %.3g (%.3g) |\n",
+    std::snprintf(buf, sizeof buf, "| %s | %llu | %.3g | %.3g | %.3g | %u | %.2f %% | %llu | %.3g (%.3g) | %.1f |\n",
                   r.arch.c_str(), static_cast<unsigned long long>(r.mismatches), r.max_abs, r.max_rel_core,
                   r.rms, r.max_display, 100.0 * r.display_share,
-                  static_cast<unsigned long long>(r.monotonic_violations), r.max_abs_cell, r.max_abs_cell_ideal);
+                  static_cast<unsigned long long>(r.monotonic_violations), r.max_abs_cell, r.max_abs_cell_ideal,
+                  r.sweep_s);
     s << buf;
   }
   s << "\n" << (opts.quick ? "Quick run: n codes 0,1,2,8,31,64,255,256,700,1000,1023 only.\n"
                            : "Exhaustive: every cos code x 1024 n codes per architecture.\n");
-  s << "Errors against cos^n of the decoded input code; relative error inside psi <= b(n). The last\n"
-       "column is against cos^n of the continuous cos each code stands for (the code +- 1/2 LSB), and in\n"
+  s << "Errors against cos^n of the decoded input code; relative error inside psi <= b(n). sweep s:\n"
+       "wall time of the sweep (RTL and golden model, both threads). The continuous-input column is\n"
+       "against cos^n of the continuous cos each code stands for (the code +- 1/2 LSB), and in\n"
        "brackets what an ideal unit (exact t^n of the code, rounded to Q1.15) reaches there: the floor\n"
        "that the input and output quantisation set.\n\n";
   std::string target;
