@@ -1,9 +1,12 @@
 // Each alternative architecture's RTL against its golden model under streaming: corner and
 // random vectors, input gaps, output back-pressure, a reset in mid-stream, the latency.
 #include <catch2/catch.hpp>
+#include <cstdlib>
+#include <fstream>
 
 #include "model/arch.hpp"
 #include "sim/arch/arch_units.hpp"
+#include "sim/arch/pnr_wrapper.hpp"
 #include "tests/rtl/test_vectors.hpp"
 
 using namespace brdf;
@@ -83,4 +86,27 @@ TEST_CASE("every architecture's RTL matches its golden model on corners and rand
 TEST_CASE("unknown architecture names are refused with the known list", "[arch]") {
   CHECK_THROWS_WITH(sim::arch_rtl::make_block_unit("nope"),
                     Catch::Contains("pow-exact") && Catch::Contains("nope"));
+}
+
+TEST_CASE("the place-and-route harnesses pass Verilator lint and Icarus around their units",
+          "[arch][tools]") {
+  // The harness is generated C++-side (sim/arch/pnr_wrapper.cpp) and only ever read by Yosys
+  // inside `brdfsim tradeoff`: lint it here, both forms, a 16-bit and an 18-bit unit.
+  const std::string dir = "pnr_wrapper_lint";
+  REQUIRE(std::system(("mkdir -p " + dir).c_str()) == 0);
+  for (const std::string name : {"exp2log2", "exp2log2-w18-l8-e6-f22"}) {
+    const arch::ArchInfo& a = *arch::find(name);
+    std::string files;
+    for (const auto& f : sim::arch_rtl::rtl_files(name)) files += f + " ";
+    for (const auto h : {sim::pnr::Harness::kRegistered, sim::pnr::Harness::kShift}) {
+      const sim::pnr::Wrapper w = sim::pnr::make_wrapper(a.top, a.cos_width, h);
+      const std::string sv = dir + "/" + w.module + ".sv";
+      std::ofstream(sv) << w.text;
+      INFO(sv);
+      CHECK(std::system(("verilator --lint-only -Wall " + std::string(BRDF_RTL_DIR) + "/lint/waivers.vlt " +
+                         files + sv + " --top-module " + w.module + " > " + sv + ".lint 2>&1").c_str()) == 0);
+      CHECK(std::system(("iverilog -g2012 -o " + sv + ".vvp -s " + w.module + " " + files + sv + " > " + sv +
+                         ".icarus 2>&1").c_str()) == 0);
+    }
+  }
 }
