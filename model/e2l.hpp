@@ -25,7 +25,7 @@ struct E2lConfig {
 };
 
 /// The configurations the trade-off builds and sweeps: index 0 is "exp2log2" (the default), the
-/// others are one-knob-at-a-time series around it (see e2l_configs_doc in e2l.cpp).
+/// others are one-knob-at-a-time series around two bases (the comments name the knob varied).
 inline constexpr E2lConfig kE2lConfigs[] = {
     {16, 6, 6, 20},                                                 // exp2log2 (default)
     {16, 4, 6, 20}, {16, 5, 6, 20}, {16, 7, 6, 20}, {16, 8, 6, 20}, {16, 9, 6, 20},  // log table

@@ -1,15 +1,17 @@
 #include "reference.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "formats.hpp"
 
 namespace brdf {
 
-double ref_t(std::int32_t cos_code) {
-  if (cos_code <= 0) return 0.0;
-  if (cos_code >= kCosOne) return 1.0;
-  return static_cast<double>(cos_code) / static_cast<double>(kCosOne);
+double ref_t(std::int32_t cos_code) { return ref_t_q(cos_code, kCos.frac); }
+
+double ref_t_q(double code, int frac) {
+  // Scaling by a power of two is exact, so this is code / 2^frac rounded once, clamped.
+  return std::clamp(std::ldexp(code, -frac), 0.0, 1.0);
 }
 
 double ref_pow(double t, int n) {

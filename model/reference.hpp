@@ -7,6 +7,9 @@ namespace brdf {
 
 /// cos value of a code, clamped to [0, 1] as paper-model.md section 4 defines the reference.
 double ref_t(std::int32_t cos_code);
+/// The same for a code (or a half-code: a cell edge) of the format Q1.frac, the input of an
+/// architecture with another width; ref_t(c) is ref_t_q(c, kCos.frac) exactly.
+double ref_t_q(double code, int frac);
 
 /// t^n for t in [0, 1]. Results below 2^-1000 (far under the output's LSB, 2^-15) are returned
 /// as exactly 0, so no denormal is ever produced or consumed; no NaN for t = 0.

@@ -102,9 +102,6 @@ struct RefPowers {
   int n_now = 0;
 };
 
-// t of code c in Q1.frac, clamped to [0, 1] as ref_t() does for the default format.
-double ref_t_frac(double c, int frac) { return std::clamp(std::ldexp(c, -frac), 0.0, 1.0); }
-
 void sweep_one_n(std::uint32_t n_code, const SweepConfig& cfg, RefPowers& ref, RefPowers* edges,
                  UnitHarness* unit, BlockUnit* bunit, ThreadResult& tr) {
   const std::uint64_t count = static_cast<std::uint64_t>(cfg.cos_hi - cfg.cos_lo + 1);
@@ -194,14 +191,13 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<double> t(static_cast<std::size_t>(cfg.cos_hi - cfg.cos_lo + 1));
   for (std::size_t i = 0; i < t.size(); ++i) {
-    t[i] = cfg.cos_frac == kCos.frac ? ref_t(cfg.cos_lo + static_cast<std::int32_t>(i))
-                                     : ref_t_frac(cfg.cos_lo + static_cast<double>(i), cfg.cos_frac);
+    t[i] = ref_t_q(cfg.cos_lo + static_cast<double>(i), cfg.cos_frac);
   }
   std::vector<double> t_edges;
   if (cfg.cell_error) {
     t_edges.resize(t.size() + 1);
     for (std::size_t j = 0; j < t_edges.size(); ++j) {
-      t_edges[j] = ref_t_frac(cfg.cos_lo + static_cast<double>(j) - 0.5, cfg.cos_frac);
+      t_edges[j] = ref_t_q(cfg.cos_lo + static_cast<double>(j) - 0.5, cfg.cos_frac);
     }
   }
 

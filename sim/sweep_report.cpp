@@ -17,7 +17,7 @@ using json = nlohmann::ordered_json;
 
 // psi of a cos code of the sweep's input format (Q1.cos_frac).
 double psi_of_code(std::int32_t code, int frac = kCos.frac) {
-  return std::acos(std::clamp(std::ldexp(static_cast<double>(code), -frac), 0.0, 1.0));
+  return std::acos(ref_t_q(code, frac));
 }
 
 // The worst entry over all n of a per-n maximum.
@@ -291,7 +291,7 @@ void write_sweep_plots(const SweepResult& r, const std::vector<int>& psi_ns, con
     Series s{"n = " + std::to_string(n), {}, {}, Style::kLines, ""};
     const auto one = static_cast<std::int32_t>(pow2(r.cos_frac));
     for (std::int32_t c = one; c >= 1; --c) {
-      const double t = std::ldexp(static_cast<double>(c), -r.cos_frac), psi = std::acos(t);
+      const double t = ref_t_q(c, r.cos_frac), psi = std::acos(t);
       if (psi > 1.6) break;
       const double y = decode(eval(c, static_cast<std::uint32_t>(n)).spec, kOut);
       s.x.push_back(psi), s.y.push_back(y - ref_pow(t, n));
