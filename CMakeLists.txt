@@ -29,6 +29,7 @@ add_library(brdf_model STATIC
   model/acos_frontend.cpp
   model/arch.cpp
   model/arch_fit.cpp
+  model/arch_registry.cpp
   model/e2l.cpp
   model/border_report.cpp
   model/chebyshev.cpp
@@ -39,31 +40,21 @@ add_library(brdf_model STATIC
   model/hard_cases.cpp
   model/metrics.cpp
   model/reference.cpp
-  model/rtl_gen.cpp
+  model/gen/generated.cpp
+  model/gen/rom_pkg.cpp
+  model/gen/rtl_pkg.cpp
 )
 target_include_directories(brdf_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(brdf_model PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(brdf_model PUBLIC Threads::Threads)
 
-# ---- rtl/ Verilated: the unit as a C++ class ----------------------------------------------
-file(STRINGS rtl/brdf.f BRDF_RTL_FILES REGEX "^[^#].*\\.sv$")
-list(TRANSFORM BRDF_RTL_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/rtl/)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS rtl/brdf.f)
-add_library(brdf_vunit STATIC)
-verilate(brdf_vunit
-  SOURCES ${BRDF_RTL_FILES}
-  TOP_MODULE brdf_unit
-  PREFIX Vbrdf_unit
-  TRACE_FST
-  OPT_FAST -O3
-  VERILATOR_ARGS --x-assign fast --x-initial fast --noassert -Wno-fatal
-    ${CMAKE_CURRENT_SOURCE_DIR}/rtl/lint/waivers.vlt)
-set_target_properties(brdf_vunit PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# ---- rtl/ Verilated: one brdf_unit per configuration of model/arch_manifest.def ------------
+include(sim/verilate.cmake)
 
 # ---- sim/: harness, sweep engine, reports, CLI ------------------------------------------
 add_library(brdf_sim STATIC
   sim/cli/io.cpp
-  sim/harness.cpp
+  sim/rtl_units.cpp
   sim/sweep.cpp
   sim/sweep_report.cpp
   sim/wave.cpp
@@ -71,7 +62,9 @@ add_library(brdf_sim STATIC
   sim/report/plot.cpp
 )
 target_include_directories(brdf_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(brdf_sim PUBLIC brdf_model brdf_vunit nlohmann_json::nlohmann_json)
+target_link_libraries(brdf_sim PUBLIC brdf_model ${BRDF_ARCH_LIBS} nlohmann_json::nlohmann_json)
+target_include_directories(brdf_sim PRIVATE ${PROJECT_BINARY_DIR}/sim)  # brdf_tops*.inc
+target_compile_definitions(brdf_sim PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl")
 # verilated_types.h trips -Wunused-parameter; the project's own code stays at -Wall -Wextra.
 target_compile_options(brdf_sim PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
@@ -92,7 +85,7 @@ add_executable(brdfsim
   sim/cli/main.cpp
   sim/cli/cmd_info.cpp
   sim/cli/cmd_coeffs.cpp
-  sim/cli/cmd_generate.cpp
+  sim/cli/cmd_gen.cpp
   sim/cli/cmd_paper.cpp
   sim/cli/cmd_sweep.cpp
   sim/cli/cmd_eval.cpp

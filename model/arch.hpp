@@ -1,15 +1,17 @@
-// Alternative cos^n architectures of the trade-off (issue 5): a registry of bit-exact golden
-// models, each behind the same top-level contract as brdf_unit.
+// The architectures of brdfsim, the paper's unit among them: a registry of bit-exact golden
+// models, one per configuration of model/arch_manifest.def, each behind the same top-level
+// contract (brdf_unit's ports and flags; the shell of model/shell.hpp).
 //
-// Contract shared by every architecture (and by brdf::eval()): n is clamped to 1..1000
-// (flags bit 0), cos above 1.0 saturates (flags bit 1), cos <= 0 gives 0. Each architecture
-// only defines its core: spec = core(t, n) for t = the saturated cos, Q1.14, 1..16384, and
-// n = 1..1000; arch_shell() wraps it. The RTL tops (rtl/arch/brdf_<arch>_unit.sv) do the same
-// with brdf_arch_shell.sv, so the shell is written once on each side.
+// Contract shared by every architecture: n is clamped to 1..1000 (flags bit 0), cos above 1.0
+// saturates (flags bit 1), cos <= 0 gives 0. Each architecture only defines its core:
+// spec = core(t, n) for t = the saturated cos, Q1.(cos_width - 2), and n = 1..1000. The RTL is
+// the one top rtl/common/brdf_unit.sv with the configuration's parameters (ArchInfo::params).
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fixed.hpp"
@@ -18,6 +20,15 @@
 #include "golden.hpp"
 
 namespace brdf::arch {
+
+/// The architectures: brdf_unit's Arch parameter (brdf_pkg::Arch<Name>).
+enum class Family : int {
+#define BRDF_FAMILY(name, id) k##name = id,
+#define BRDF_CONFIG(...)
+#include "model/arch_manifest.def"
+#undef BRDF_FAMILY
+#undef BRDF_CONFIG
+};
 
 /// One multiplier of a datapath: operand widths in bits (for the cost table).
 struct Mult {
@@ -28,14 +39,14 @@ struct Mult {
 
 /// Golden output of every cos code cos_lo .. cos_lo + count - 1 for one n code. One call per
 /// block: the sweep pays no indirect call per vector.
-using BlockEval = void (*)(std::uint32_t n_code, std::int32_t cos_lo, std::uint64_t count,
-                           UnitResult* out);
-using VectorEval = UnitResult (*)(std::int32_t cos_code, std::uint32_t n_code);
+using BlockEval =
+    std::function<void(std::uint32_t n_code, std::int32_t cos_lo, std::uint64_t count, UnitResult* out)>;
+using VectorEval = std::function<UnitResult(std::int32_t cos_code, std::uint32_t n_code)>;
 
 struct ArchInfo {
   std::string name;         ///< CLI name: --arch NAME
   std::string config;       ///< the knobs of this configuration, e.g. "64-entry tables"
-  std::string top;          ///< RTL top module, e.g. brdf_pow_unit
+  std::string top;          ///< RTL top module: brdf_unit, with `params`
   std::string summary;      ///< one line
   int latency_cycles;       ///< accept in cycle c, result in c + latency (out_ready high)
   int initiation_interval;  ///< cycles between accepted inputs at full rate
@@ -46,17 +57,29 @@ struct ArchInfo {
   int cos_width = kCos.width;  ///< in_cos_i bits, Q1.(cos_width - 2); 16 unless a knob says so
   std::string family{};        ///< the architecture a configuration belongs to; empty: name
   std::vector<std::pair<std::string, int>> knobs{};  ///< e.g. {"log_bits", 8}; empty: no knobs
-  std::string filelist{};      ///< RTL file list relative to rtl/; empty: arch/<top>.f
+  Family family_id = Family::kPaper;
+  E2lConfig e2l{};             ///< exp2log2's knobs (family_id == kE2l)
+  /// brdf_unit's parameters for this configuration (Verilator -G, Yosys chparam, Icarus -P).
+  std::vector<std::pair<std::string, int>> params{};
+  /// Name of the configuration's RTL build: "brdf_unit" for the paper's unit, otherwise
+  /// "brdf_unit_" + the CLI name in snake case (the Verilated class is "V" + this).
+  std::string rtl_name{};
   const std::string& family_name() const { return family.empty() ? name : family; }
 };
 
-/// Every architecture, "paper" first.
+/// Every architecture, in the manifest's order ("paper" first).
 const std::vector<ArchInfo>& all();
 /// nullptr when unknown.
 const ArchInfo* find(const std::string& name);
 /// "paper, pow-exact, ..." for error messages.
 std::string names();
 int multiplier_count(const ArchInfo& a);
+/// Register stages of a family's core (brdf_pkg::latency_cycles()).
+int family_latency(Family f);
+/// brdf_pkg's name of a family: "Paper", "E2l", ... (ArchPaper, ArchE2l).
+const char* family_sv_name(Family f);
+/// Every family, in id order.
+std::vector<Family> families();
 
 // ---- The shell (input conditioning of brdf_unit) --------------------------------------------
 struct Conditioned {
@@ -114,7 +137,7 @@ struct ChebCoef {
   std::int64_t a, b, c;
 };
 constexpr int kChebAWidth = 26, kChebBWidth = 22, kChebCWidth = 18;  ///< ROM fields, signed
-constexpr int kChebStages = kAcosStages + 3;  ///< brdf_acos, then ROM / h1 / f as brdf_core
+constexpr int kChebStages = kAcosStages + 3;  ///< brdf_acos, then ROM / h1 / f as the paper's
 const ChebCoef& cheb_coef(int n);  ///< n = 1..1000
 std::uint32_t cheb_core(std::int32_t t, int n);
 
@@ -123,9 +146,5 @@ constexpr int kSchlickStages = 2;
 /// d = t + n*u (Q.14, u = 1 - t); spec = floor((t * 2^15 + floor(d / 2)) / d): the quotient
 /// rounded to nearest (ties down), both operands positive, as the RTL's unsigned divider.
 std::uint32_t schlick_core(std::int32_t t, int n);
-
-// ---- Generated RTL (rtl/arch/, checked by tests/arch/test_arch_tables.cpp) -------------------
-/// file name -> contents of every generated rtl/arch file.
-std::vector<std::pair<std::string, std::string>> generated_rtl();
 
 }  // namespace brdf::arch

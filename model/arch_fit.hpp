@@ -53,8 +53,4 @@ constexpr int kSegEntryBits = kSegAWidth + kSegBWidth + kSegPsi1Width + kSegPsie
 std::uint32_t horner_core(std::int64_t a, std::int64_t b, std::int64_t c, std::int64_t x,
                           bool past_vertex_rule);
 
-// ---- Generated RTL -----------------------------------------------------------------------
-std::string mmx_rom_sv();
-std::string seg_rom_sv();
-
 }  // namespace brdf::arch

@@ -1,9 +1,18 @@
-# brdf_unit RTL in compile order, package first; file names relative to rtl/.
-# Read by CMakeLists.txt (lines matching ^[^#].*\.sv$) and by the lint/Icarus/Yosys commands.
-brdf_pkg.sv
-brdf_round.sv
-brdf_acos_rom.sv
-brdf_bcoef_rom.sv
-brdf_acos.sv
-brdf_core.sv
-brdf_unit.sv
+# Every RTL source of brdf_unit, all architectures, in compile order (packages first); paths
+# relative to rtl/. The one list: CMake (sim/verilate.cmake), the lint, Icarus and Yosys tests,
+# `brdfsim tradeoff` and `brdfsim gen --check` (a .sv under rtl/ that is not listed here is an
+# orphan) read it. brdf_unit's parameters pick the architecture (default: the paper's unit).
+common/brdf_pkg.sv
+common/brdf_rom_pkg.sv
+common/brdf_round.sv
+common/brdf_rom.sv
+common/brdf_shell.sv
+paper/brdf_acos.sv
+paper/brdf_paper_coef.sv
+paper/brdf_horner_core.sv
+arch/seg/brdf_seg_select.sv
+arch/e2l/brdf_e2l_core.sv
+arch/pow/brdf_pow_core.sv
+arch/lyon/brdf_lyon_core.sv
+arch/schlick/brdf_schlick_core.sv
+common/brdf_unit.sv

@@ -1,27 +1,20 @@
-// BasicHarness<Top>: owns one Verilated unit, its VerilatedContext and (on request) an FST
-// tracer, and moves transactions through the unit's valid/ready ports. One harness per thread.
-// Top is any Verilated class with brdf_unit's ports (every architecture of sim/arch has them);
-// UnitHarness is the harness of brdf_unit itself. The member definitions are in
-// sim/harness_impl.hpp: brdf_unit's are compiled once in sim/harness.cpp, other tops include
-// that header and instantiate BasicHarness for their class.
+// The one RTL harness: any architecture's Verilated brdf_unit (model/arch_manifest.def) behind
+// one interface, RtlUnit, made by name. It owns the unit's VerilatedContext, the model and (on
+// request) an FST tracer, and moves transactions through the valid/ready ports. One unit per
+// thread. The implementation (BasicHarness<Top>, sim/harness_impl.hpp) is instantiated once per
+// Verilated class in sim/rtl_units.cpp.
 //
 // A cycle is: drive inputs with clk low, settle, sample the handshake, rising edge. Ports reach
-// C++ unsigned: in_cos_i is written masked and nothing signed is read back.
+// C++ unsigned: in_cos_i is written masked to the unit's width and nothing signed is read back.
 #pragma once
 
 #include <cstdint>
-#include <deque>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "model/golden.hpp"
 #include "sim/vector.hpp"
-
-class VerilatedContext;
-class VerilatedFstC;
-class Vbrdf_unit;
 
 namespace brdf::sim {
 
@@ -45,61 +38,51 @@ struct StreamStats {
   std::uint64_t first_latency = 0;  ///< cycles from the first accept to its result
 };
 
-template <class Top>
-class BasicHarness {
+/// One output transfer: the result and the index of the input it answers, assigned in
+/// acceptance order (the scoreboard's queue).
+struct Delivered {
+  std::size_t index;
+  UnitResult result;
+};
+
+class RtlUnit {
  public:
-  /// cos_width: in_cos_i bits of Top (a knob of some architectures); codes are masked to it.
-  explicit BasicHarness(int cos_width = kCos.width);
-  ~BasicHarness();
-  BasicHarness(const BasicHarness&) = delete;
-  BasicHarness& operator=(const BasicHarness&) = delete;
+  virtual ~RtlUnit() = default;
 
   /// Starts an FST trace of everything that follows (tracing is compiled in, off by default).
-  void open_trace(const std::string& path);
-  void close_trace();
+  virtual void open_trace(const std::string& path) = 0;
+  virtual void close_trace() = 0;
 
   /// Asynchronous reset held for `cycles` clocks, then released.
-  void reset(int cycles = 2);
-
-  /// One output transfer: the result and the index of the input it answers, assigned in
-  /// acceptance order (the scoreboard's queue).
-  struct Delivered {
-    std::size_t index;
-    UnitResult result;
-  };
+  virtual void reset(int cycles = 2) = 0;
 
   /// Streams `in` through the unit, returning the results in arrival order. Inputs accepted
   /// before a reset pulse and not delivered by then are dropped (counted in stats).
-  std::vector<Delivered> stream(const std::vector<Vector>& in, const StreamOpts& opts = {},
-                                StreamStats* stats = nullptr);
+  virtual std::vector<Delivered> stream(const std::vector<Vector>& in, const StreamOpts& opts = {},
+                                        StreamStats* stats = nullptr) = 0;
 
-  /// Full-rate streaming with out_ready held high, for sweeps: calls sink(index, result) for
-  /// each input in order. No allocation per vector.
-  template <typename Source, typename Sink>
-  void stream_fast(std::uint64_t count, Source&& source, Sink&& sink);
+  /// Outputs for in[0..count), streamed at full rate with out_ready_i high, into out[0..count)
+  /// (the sweep's loop: no allocation or virtual call per vector).
+  virtual void run_full_rate(const Vector* in, std::uint64_t count, UnitResult* out) = 0;
 
-  std::uint64_t cycles() const { return cycles_; }
-  Top& top() { return *top_; }
-
- private:
-  void drive(bool valid, const Vector& v, bool out_ready);
-  void settle();
-  void rising_edge();
-  bool in_ready() const;
-  bool out_valid() const;
-  UnitResult out() const;
-
-  std::unique_ptr<VerilatedContext> ctx_;
-  std::unique_ptr<Top> top_;
-  std::unique_ptr<VerilatedFstC> trace_;
-  int cos_width_;
-  std::uint64_t cycles_ = 0;
-  std::uint64_t last_dump_ = ~std::uint64_t{0};  // time of the last trace sample
+  virtual std::uint64_t cycles() const = 0;
 };
 
-using UnitHarness = BasicHarness<Vbrdf_unit>;
-extern template class BasicHarness<Vbrdf_unit>;  // compiled in sim/harness.cpp
+/// The Verilated unit of architecture `arch` (a name of brdf::arch::all()), reset. Throws
+/// std::invalid_argument naming the known architectures for an unknown name.
+std::unique_ptr<RtlUnit> make_rtl_unit(const std::string& arch);
+
+/// The unit's results for `in`, in input order (reset first, full rate, no back-pressure).
+/// Throws std::runtime_error if the RTL loses or reorders a transaction.
+std::vector<UnitResult> run_in_order(RtlUnit& unit, const std::vector<Vector>& in,
+                                     StreamStats* stats = nullptr);
+
+/// Results for `in`, in input order, from architecture `arch`'s RTL (a fresh unit, full rate)
+/// or, with rtl = false, its golden model; stats gets the RTL's cycles (0 for the golden model).
+std::vector<UnitResult> evaluate(const std::string& arch, const std::vector<Vector>& in, bool rtl,
+                                 StreamStats* stats = nullptr);
+
+/// rtl/brdf.f: every RTL source, absolute paths, compile order.
+std::vector<std::string> rtl_sources();
 
 }  // namespace brdf::sim
-
-#include "sim/harness_inl.hpp"

@@ -1,11 +1,12 @@
-// BasicHarness member definitions, for every Verilated top with brdf_unit's ports. Included
-// by sim/harness.cpp (brdf_unit) and by sim/arch (the other architectures), each of which then
-// instantiates `template class BasicHarness<Vtop>;` once.
+// BasicHarness<Top>: the RtlUnit of one Verilated class (sim/harness.hpp). Included only by
+// sim/rtl_units.cpp, which instantiates it once per configuration of model/arch_manifest.def.
 #pragma once
 
-#include <type_traits>
 #include <algorithm>
+#include <deque>
+#include <random>
 #include <stdexcept>
+#include <type_traits>
 
 #include "model/fixed.hpp"
 #include "model/formats.hpp"
@@ -14,6 +15,41 @@
 #include "verilated_fst_c.h"
 
 namespace brdf::sim {
+
+template <class Top>
+class BasicHarness final : public RtlUnit {
+ public:
+  /// cos_width: in_cos_i bits of Top (a knob of some architectures); codes are masked to it.
+  explicit BasicHarness(int cos_width);
+  ~BasicHarness() override;
+  BasicHarness(const BasicHarness&) = delete;
+  BasicHarness& operator=(const BasicHarness&) = delete;
+
+  void open_trace(const std::string& path) override;
+  void close_trace() override;
+  void reset(int cycles = 2) override;
+  std::vector<Delivered> stream(const std::vector<Vector>& in, const StreamOpts& opts = {},
+                                StreamStats* stats = nullptr) override;
+  void run_full_rate(const Vector* in, std::uint64_t count, UnitResult* out) override;
+  std::uint64_t cycles() const override { return cycles_; }
+
+ private:
+  void drive(bool valid, const Vector& v, bool out_ready);
+  void settle();
+  void rising_edge();
+  bool in_ready() const { return top_->in_ready_o != 0; }
+  bool out_valid() const { return top_->out_valid_o != 0; }
+  UnitResult out() const {
+    return {static_cast<std::uint32_t>(top_->out_spec_o), static_cast<std::uint32_t>(top_->out_flags_o)};
+  }
+
+  std::unique_ptr<VerilatedContext> ctx_;
+  std::unique_ptr<Top> top_;
+  std::unique_ptr<VerilatedFstC> trace_;
+  int cos_width_;
+  std::uint64_t cycles_ = 0;
+  std::uint64_t last_dump_ = ~std::uint64_t{0};  // time of the last trace sample
+};
 
 template <class Top>
 BasicHarness<Top>::BasicHarness(int cos_width)
@@ -97,17 +133,8 @@ void BasicHarness<Top>::rising_edge() {
 }
 
 template <class Top>
-bool BasicHarness<Top>::in_ready() const { return top_->in_ready_o != 0; }
-template <class Top>
-bool BasicHarness<Top>::out_valid() const { return top_->out_valid_o != 0; }
-template <class Top>
-UnitResult BasicHarness<Top>::out() const {
-  return {static_cast<std::uint32_t>(top_->out_spec_o), static_cast<std::uint32_t>(top_->out_flags_o)};
-}
-
-template <class Top>
-std::vector<typename BasicHarness<Top>::Delivered> BasicHarness<Top>::stream(const std::vector<Vector>& in, const StreamOpts& opts,
-                                            StreamStats* stats) {
+std::vector<Delivered> BasicHarness<Top>::stream(const std::vector<Vector>& in, const StreamOpts& opts,
+                                                StreamStats* stats) {
   std::mt19937_64 rng(opts.seed);
   std::uniform_real_distribution<double> coin(0.0, 1.0);
   std::vector<Delivered> res;
@@ -156,6 +183,21 @@ std::vector<typename BasicHarness<Top>::Delivered> BasicHarness<Top>::stream(con
   }
   if (stats) *stats = st;
   return res;
+}
+
+// With out_ready_i high the unit never stalls, so every valid input is accepted.
+template <class Top>
+void BasicHarness<Top>::run_full_rate(const Vector* in, std::uint64_t count, UnitResult* out) {
+  std::uint64_t sent = 0, got = 0;
+  while (got < count) {
+    const bool valid = sent < count;
+    // Between the last input and the last result the input is held (in_valid_i low).
+    drive(valid, in[valid ? sent : count - 1], true);
+    settle();
+    if (valid) ++sent;
+    if (out_valid()) out[got++] = this->out();
+    rising_edge();
+  }
 }
 
 }  // namespace brdf::sim

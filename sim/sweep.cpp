@@ -13,7 +13,6 @@
 #include "model/coeff_table.hpp"
 #include "model/fixed.hpp"
 #include "model/reference.hpp"
-#include "sim/harness.hpp"
 
 namespace brdf::sim {
 namespace {
@@ -41,6 +40,17 @@ std::vector<std::uint32_t> shard_codes(const std::vector<std::uint32_t>& all, co
   std::vector<std::uint32_t> out;
   for (std::size_t i = s.index; i < all.size(); i += s.count) out.push_back(all[i]);
   return out;
+}
+
+SweepConfig sweep_config(const arch::ArchInfo& a) {
+  SweepConfig cfg;
+  for (std::uint32_t n = 0; n < kNCodes; ++n) cfg.n_codes.push_back(n);
+  cfg.cos_frac = a.cos_width - 2;
+  cfg.cos_lo = -static_cast<std::int32_t>(pow2(a.cos_width - 1));
+  cfg.cos_hi = static_cast<std::int32_t>(pow2(a.cos_width - 1)) - 1;
+  cfg.golden_block = a.eval_block;
+  cfg.make_unit = [name = a.name] { return make_rtl_unit(name); };
+  return cfg;
 }
 
 double core_cos_threshold(int n) { return std::cos(b_table()[static_cast<std::size_t>(n - kNMin)]); }
@@ -102,71 +112,50 @@ struct RefPowers {
   int n_now = 0;
 };
 
+// One n code: the golden model's and the RTL's outputs of the whole block, then compared in
+// order, with the error of the RTL's against t^n (and, with edges, against the cell edges).
 void sweep_one_n(std::uint32_t n_code, const SweepConfig& cfg, RefPowers& ref, RefPowers* edges,
-                 UnitHarness* unit, BlockUnit* bunit, ThreadResult& tr) {
+                 RtlUnit* unit, ThreadResult& tr) {
   const std::uint64_t count = static_cast<std::uint64_t>(cfg.cos_hi - cfg.cos_lo + 1);
   const int n = clamp_n(n_code);
   const bool legal = static_cast<std::uint32_t>(n) == n_code;
   const double core_t = legal ? core_cos_threshold(n) : 2.0;
   const int from = ref.n_now;
+  thread_local std::vector<UnitResult> want, got;
+  want.resize(count);
+  got.resize(count);
+  cfg.golden_block(n_code, cfg.cos_lo, count, want.data());
+  if (unit != nullptr) {
+    thread_local std::vector<Vector> in;
+    in.resize(count);
+    for (std::uint64_t i = 0; i < count; ++i) in[i] = {cfg.cos_lo + static_cast<std::int32_t>(i), n_code};
+    const std::uint64_t before = unit->cycles();
+    unit->run_full_rate(in.data(), count, got.data());
+    tr.cycles += unit->cycles() - before;
+  } else {
+    got = want;
+  }
+  // Cell edges (c -+ 1/2 LSB) to the power n: edge i is the lower edge of code i.
+  thread_local std::vector<double> edge_pow;
+  if (edges != nullptr && legal) {
+    edge_pow.resize(count + 1);
+    for (std::uint64_t j = 0; j <= count; ++j) edge_pow[j] = edges->advance(j, edges->n_now, n);
+    edges->n_now = n;
+  }
+  const double out_one = static_cast<double>(kOutOne);
   ErrorStats st;
-  auto check = [&](std::uint64_t i, const UnitResult& got) {
+  for (std::uint64_t i = 0; i < count; ++i) {
     const std::int32_t c = cfg.cos_lo + static_cast<std::int32_t>(i);
-    const UnitResult want = eval(c, n_code);
-    if (got != want) {
+    if (got[i] != want[i]) {
       ++tr.mismatches;
-      if (tr.first.size() < cfg.keep_mismatches) tr.first.push_back({c, n_code, got, want});
+      if (tr.first.size() < cfg.keep_mismatches) tr.first.push_back({c, n_code, got[i], want[i]});
     }
     if (legal) {
       const double ti = ref.t[i];
       const double r = cfg.ref_pow_per_vector ? ref_pow(ti, n) : ref.advance(i, from, n);
-      st.add(c, got.spec, decode(got.spec, kOut), r, ti >= core_t && ti > 0.0);
-    }
-  };
-  if (cfg.golden_block != nullptr) {
-    // Another architecture: golden and RTL outputs of the whole block, then compared in order.
-    thread_local std::vector<UnitResult> want, got;
-    want.resize(count);
-    got.resize(count);
-    cfg.golden_block(n_code, cfg.cos_lo, count, want.data());
-    if (bunit != nullptr) {
-      const std::uint64_t before = bunit->cycles();
-      bunit->run_block(n_code, cfg.cos_lo, count, got.data());
-      tr.cycles += bunit->cycles() - before;
-    } else {
-      got = want;
-    }
-    // Cell edges (c -+ 1/2 LSB) to the power n: edge i is the lower edge of code i.
-    thread_local std::vector<double> edge_pow;
-    if (edges != nullptr && legal) {
-      edge_pow.resize(count + 1);
-      for (std::uint64_t j = 0; j <= count; ++j) edge_pow[j] = edges->advance(j, edges->n_now, n);
-      edges->n_now = n;
-    }
-    const double out_one = static_cast<double>(kOutOne);
-    for (std::uint64_t i = 0; i < count; ++i) {
-      const std::int32_t c = cfg.cos_lo + static_cast<std::int32_t>(i);
-      if (got[i] != want[i]) {
-        ++tr.mismatches;
-        if (tr.first.size() < cfg.keep_mismatches) tr.first.push_back({c, n_code, got[i], want[i]});
-      }
-      if (legal) {
-        const double ti = ref.t[i];
-        const double r = cfg.ref_pow_per_vector ? ref_pow(ti, n) : ref.advance(i, from, n);
-        const double y = decode(got[i].spec, kOut);
-        st.add(c, got[i].spec, y, r, ti >= core_t && ti > 0.0);
-        if (edges != nullptr) st.add_cell(y, std::floor(r * out_one + 0.5) / out_one, edge_pow[i], edge_pow[i + 1]);
-      }
-    }
-  } else if (unit != nullptr) {
-    const std::uint64_t before = unit->cycles();
-    unit->stream_fast(
-        count, [&](std::uint64_t i) { return Vector{cfg.cos_lo + static_cast<std::int32_t>(i), n_code}; },
-        check);
-    tr.cycles += unit->cycles() - before;
-  } else {
-    for (std::uint64_t i = 0; i < count; ++i) {
-      check(i, eval(cfg.cos_lo + static_cast<std::int32_t>(i), n_code));
+      const double y = decode(got[i].spec, kOut);
+      st.add(c, got[i].spec, y, r, ti >= core_t && ti > 0.0);
+      if (edges != nullptr) st.add_cell(y, std::floor(r * out_one + 0.5) / out_one, edge_pow[i], edge_pow[i + 1]);
     }
   }
   tr.vectors += count;
@@ -187,6 +176,9 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   }
   for (std::uint32_t n : cfg.n_codes) {
     if (n >= kNCodes) throw std::invalid_argument("bad n code " + std::to_string(n));
+  }
+  if (!cfg.golden_block || (cfg.rtl && !cfg.make_unit)) {
+    throw std::invalid_argument("sweep: no architecture configured (see sweep_config())");
   }
   const auto start = std::chrono::steady_clock::now();
   std::vector<double> t(static_cast<std::size_t>(cfg.cos_hi - cfg.cos_lo + 1));
@@ -213,21 +205,15 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   std::vector<std::string> errors;
   auto work = [&] {
     try {
-      std::unique_ptr<UnitHarness> unit;
-      std::unique_ptr<BlockUnit> bunit;
-      if (cfg.rtl && cfg.golden_block != nullptr) {
-        if (!cfg.make_unit) throw std::invalid_argument("sweep: an architecture without RTL");
-        bunit = cfg.make_unit();
-      } else if (cfg.rtl) {
-        unit = std::make_unique<UnitHarness>();
-      }
+      std::unique_ptr<RtlUnit> unit;
+      if (cfg.rtl) unit = cfg.make_unit();
       ThreadResult tr;
       RefPowers ref(t);
       std::unique_ptr<RefPowers> edges;
-      if (cfg.cell_error && cfg.golden_block != nullptr) edges = std::make_unique<RefPowers>(t_edges);
+      if (cfg.cell_error) edges = std::make_unique<RefPowers>(t_edges);
       // The shared counter hands each thread increasing n codes, as RefPowers needs.
       for (std::size_t i = next++; i < cfg.n_codes.size(); i = next++) {
-        sweep_one_n(sorted_codes[i], cfg, ref, edges.get(), unit.get(), bunit.get(), tr);
+        sweep_one_n(sorted_codes[i], cfg, ref, edges.get(), unit.get(), tr);
         ++done;
       }
       std::lock_guard<std::mutex> lock(mu);

@@ -1,9 +1,11 @@
 // The sweep engine: (cos code x n code) vectors through the Verilated unit, each compared bit for
 // bit with the golden model, with the error against cos^n accumulated per legal n.
 //
-// Work is split by n code: each thread owns one UnitHarness (context and model created inside
-// the thread) and takes the next n code from a shared counter; per-n statistics are merged
-// exactly, so the result does not depend on the thread count or on sharding.
+// One path for every architecture: per n code, the golden model's block and the RTL's block
+// (RtlUnit::run_block) are compared in order. Work is split by n code: each thread owns one
+// RtlUnit (context and model created inside the thread) and takes the next n code from a shared
+// counter; per-n statistics are merged exactly, so the result does not depend on the thread
+// count or on sharding.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +18,7 @@
 #include "model/arch.hpp"
 #include "model/golden.hpp"
 #include "model/metrics.hpp"
+#include "sim/harness.hpp"
 
 namespace brdf::sim {
 
@@ -31,24 +34,13 @@ Shard parse_shard(const std::string& text);
 /// The n codes of `all` that shard k/N takes: every N-th, starting at k (balances load).
 std::vector<std::uint32_t> shard_codes(const std::vector<std::uint32_t>& all, const Shard& s);
 
-/// An RTL unit of any architecture (sim/arch), answering one n block at a time: the sweep pays
-/// one virtual call per block, not per vector.
-class BlockUnit {
- public:
-  virtual ~BlockUnit() = default;
-  /// Outputs for cos codes cos_lo .. cos_lo + count - 1 at n_code, streamed at full rate.
-  virtual void run_block(std::uint32_t n_code, std::int32_t cos_lo, std::uint64_t count,
-                         UnitResult* out) = 0;
-  virtual std::uint64_t cycles() const = 0;
-};
-
 struct SweepConfig {
   std::vector<std::uint32_t> n_codes;  ///< n codes to sweep, each 0..1023
   std::int32_t cos_lo = kCosMinCode;   ///< first cos code (inclusive)
   std::int32_t cos_hi = kCosMaxCode;   ///< last cos code (inclusive)
   int cos_frac = kCos.frac;            ///< input Q1.cos_frac: a knob of some architectures
-  /// Also the error against the continuous cos each code stands for (ErrorStats::add_cell);
-  /// only on the architecture path (golden_block set). Costs a second reference series.
+  /// Also the error against the continuous cos each code stands for (ErrorStats::add_cell).
+  /// Costs a second reference series.
   bool cell_error = false;
   unsigned threads = 0;                ///< 0: every hardware thread
   bool rtl = true;                     ///< false: golden model only (the speed limit)
@@ -58,11 +50,14 @@ struct SweepConfig {
   bool progress = true;                ///< progress lines on stderr
   std::size_t keep_mismatches = 10;    ///< how many mismatches to keep for the report
   Shard shard;                         ///< recorded in the report
-  /// Another architecture than the paper's brdf_unit: its golden block evaluator and a factory
-  /// of its RTL (called once inside each thread). Both unset: brdf_unit and brdf::eval().
-  arch::BlockEval golden_block = nullptr;
-  std::function<std::unique_ptr<BlockUnit>()> make_unit;
+  /// The architecture's golden block evaluator and a factory of its RTL (called once inside
+  /// each thread); sweep_config() sets both.
+  arch::BlockEval golden_block;
+  std::function<std::unique_ptr<RtlUnit>()> make_unit;
 };
+
+/// A sweep of architecture `a` over its whole input format (every cos code, every n code).
+SweepConfig sweep_config(const arch::ArchInfo& a);
 
 struct Mismatch {
   std::int32_t cos_code;

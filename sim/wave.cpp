@@ -129,16 +129,16 @@ std::string gtkw_save_file(const std::string& dumpfile, const std::vector<TraceS
   return o.str();
 }
 
-void write_wave(const std::vector<Vector>& vectors, const std::string& fst_path) {
-  UnitHarness unit;
-  unit.open_trace(fst_path);
-  unit.reset(2);
+void write_wave(const std::vector<Vector>& vectors, const std::string& fst_path, const std::string& arch) {
+  const auto unit = make_rtl_unit(arch);
+  unit->open_trace(fst_path);
+  unit->reset(2);
   // Some back-pressure so the trace also shows stalls, deterministically.
   StreamOpts opts;
   opts.stall = 0.1;
   opts.seed = 1;
-  unit.stream(vectors, opts);
-  unit.close_trace();
+  unit->stream(vectors, opts);
+  unit->close_trace();
 }
 
 }  // namespace brdf::sim

@@ -23,7 +23,8 @@ std::vector<TraceSignal> vcd_signals(const std::string& vcd_header);
 /// two's-complement quantities, decimal for unsigned ones, binary for single bits.
 std::string gtkw_save_file(const std::string& dumpfile, const std::vector<TraceSignal>& signals);
 
-/// Streams `vectors` through a fresh unit with an FST trace into `fst_path`.
-void write_wave(const std::vector<Vector>& vectors, const std::string& fst_path);
+/// Streams `vectors` through a fresh unit of architecture `arch` with an FST trace into
+/// `fst_path`.
+void write_wave(const std::vector<Vector>& vectors, const std::string& fst_path, const std::string& arch);
 
 }  // namespace brdf::sim

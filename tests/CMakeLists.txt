@@ -14,16 +14,24 @@ add_executable(test_model
   model/test_metrics.cpp
   model/test_paper_fit.cpp
   model/test_reference.cpp
-  model/test_rtl_tables.cpp
 )
 target_link_libraries(test_model PRIVATE brdf_model brdf_catch_main)
-target_compile_definitions(test_model PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl"
-                                              BRDF_MODEL_DIR="${PROJECT_SOURCE_DIR}/model")
 catch_discover_tests(test_model TEST_SPEC "~[.exhaustive]" PROPERTIES LABELS "model")
 add_test(NAME model_widths_exhaustive COMMAND test_model "[widths][.exhaustive]")
 set_tests_properties(model_widths_exhaustive PROPERTIES LABELS "exhaustive")
 
-# ---- RTL tests: the Verilated unit against the golden model --------------------------------
+# The architectures' golden models (minimax and segmented fits, the shell contract, exp2log2's
+# derived widths, the knob series of the trade-off's figures).
+add_executable(test_arch
+  arch/test_arch_fit.cpp
+  arch/test_arch_model.cpp
+  arch/test_pnr_wrapper.cpp
+)
+target_link_libraries(test_arch PRIVATE brdf_arch brdf_catch_main)
+target_compile_definitions(test_arch PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl")
+catch_discover_tests(test_arch PROPERTIES LABELS "arch")
+
+# ---- RTL tests: every architecture's Verilated unit against its golden model --------------
 add_executable(test_rtl
   rtl/test_hard_cases.cpp
   rtl/test_stream.cpp
@@ -31,12 +39,23 @@ add_executable(test_rtl
 target_link_libraries(test_rtl PRIVATE brdf_sim brdf_catch_main)
 catch_discover_tests(test_rtl PROPERTIES LABELS "rtl")
 
-# ---- tool-level tests: lint, Icarus, Yosys, the CLI -------------------------------------
-set(BRDF_RTL_FILES_STR "${BRDF_RTL_FILES}")
-add_test(NAME rtl_lint
-  COMMAND verilator --lint-only -Wall ${PROJECT_SOURCE_DIR}/rtl/lint/waivers.vlt
-          ${BRDF_RTL_FILES} --top-module brdf_unit)
-set_tests_properties(rtl_lint PROPERTIES LABELS "rtl;tools")
+# ---- tool-level tests: lint and Icarus for every configuration, Yosys, the CLI ------------
+# Every configuration of model/arch_manifest.def from rtl/brdf.f alone, with its parameters.
+foreach(name ${BRDF_ARCH_NAMES})
+  set(rtl ${BRDF_ARCH_${name}_RTL})
+  set(icarus_params "")
+  foreach(p ${BRDF_ARCH_${name}_PARAMS})
+    string(REGEX REPLACE "^-G" "-Pbrdf_unit." p ${p})
+    list(APPEND icarus_params ${p})
+  endforeach()
+  add_test(NAME rtl_lint_${name}
+    COMMAND verilator --lint-only -Wall ${PROJECT_SOURCE_DIR}/rtl/lint/waivers.vlt
+            ${BRDF_RTL_FILES} --top-module brdf_unit ${BRDF_ARCH_${name}_PARAMS})
+  add_test(NAME rtl_icarus_${name}
+    COMMAND iverilog -g2012 -o ${CMAKE_CURRENT_BINARY_DIR}/${rtl}.vvp -s brdf_unit ${icarus_params}
+            ${BRDF_RTL_FILES})
+  set_tests_properties(rtl_lint_${name} rtl_icarus_${name} PROPERTIES LABELS "rtl;tools")
+endforeach()
 
 add_test(NAME rtl_yosys_synth
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rtl/yosys_synth.sh ${PROJECT_SOURCE_DIR}/rtl)
@@ -52,10 +71,39 @@ add_test(NAME cli_behaviour
           ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set_tests_properties(cli_behaviour PROPERTIES LABELS "cli")
 
-# The full 67,108,864-vector sweep: RTL against golden, zero mismatches.
-add_test(NAME sweep_exhaustive
-  COMMAND $<TARGET_FILE:brdfsim> sweep --quiet --no-plots --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_full)
-set_tests_properties(sweep_exhaustive PROPERTIES LABELS "exhaustive" TIMEOUT 1800)
+# ---- generated files: `brdfsim gen --check` ----------------------------------------------
+# The fast check (everything but the fits) on the tree, and the proof that it fails on a changed
+# table entry and on an orphan, in a scratch copy. The full check (the fits solved again) runs
+# under the `exhaustive` label.
+add_test(NAME gen_check
+  COMMAND $<TARGET_FILE:brdfsim> gen --check --fast --root ${PROJECT_SOURCE_DIR})
+set_tests_properties(gen_check PROPERTIES LABELS "gen")
+add_test(NAME gen_check_fails
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gen/gen_check_test.sh $<TARGET_FILE:brdfsim>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gen)
+set_tests_properties(gen_check_fails PROPERTIES LABELS "gen")
+add_test(NAME gen_check_full
+  COMMAND $<TARGET_FILE:brdfsim> gen --check --root ${PROJECT_SOURCE_DIR})
+set_tests_properties(gen_check_full PROPERTIES LABELS "exhaustive" TIMEOUT 1800)
+
+# ---- the trade-off and every architecture's exhaustive sweep ------------------------------
+# The fast path of `brdfsim tradeoff`: a slice of n codes, no synthesis.
+add_test(NAME arch_tradeoff_quick
+  COMMAND brdfsim tradeoff --quick --skip-synth --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/tradeoff_quick)
+set_tests_properties(arch_tradeoff_quick PROPERTIES LABELS "arch" TIMEOUT 300)
+
+# Every architecture's full sweep: RTL against golden, zero mismatches (the paper's unit:
+# sweep_exhaustive, the README's main job).
+foreach(name ${BRDF_ARCH_NAMES})
+  if(name STREQUAL "paper")
+    set(test sweep_exhaustive)
+  else()
+    set(test arch_sweep_exhaustive_${name})
+  endif()
+  add_test(NAME ${test}
+    COMMAND brdfsim sweep --arch ${name} --quiet --no-plots --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_${name})
+  set_tests_properties(${test} PROPERTIES LABELS "exhaustive" TIMEOUT 1800)
+endforeach()
 add_subdirectory(scene)
 
 # libFuzzer on the input parsers: built with Debian's clang (ASan + UBSan) by a script, apart

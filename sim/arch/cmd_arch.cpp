@@ -91,22 +91,4 @@ Runner add_tradeoff(CLI::App& app) {
   };
 }
 
-Runner add_gen_arch_rtl(CLI::App& app) {
-  auto* sub = app.add_subcommand(
-      "gen-arch-rtl", "Write the generated RTL tables of the alternative architectures into DIR "
-                      "(rtl/arch); tests/arch checks the checked-in files against the model.");
-  auto dir = std::make_shared<std::string>("rtl/arch");
-  sub->add_option("--dir", *dir, "Output directory")->capture_default_str();
-  return [dir] {
-    ensure_dir(*dir);
-    for (const auto& [name, text] : arch::generated_rtl()) {
-      const auto slash = name.rfind('/');
-      if (slash != std::string::npos) ensure_dir(*dir + "/" + name.substr(0, slash));  // e2l/
-      write_file_atomic(*dir + "/" + name, text);
-      std::cout << "wrote " << *dir << "/" << name << "\n";
-    }
-    return 0;
-  };
-}
-
 }  // namespace brdf::cli

@@ -22,6 +22,14 @@ void header(std::ostringstream& o, const std::string& module, const std::string&
     << "// Not a working stream (the registered ready is a cycle late): only timing and area count.\n";
 }
 
+// "#(.Arch(2), .CosWidth(16)) " or "" for no parameters.
+std::string param_list(const std::vector<std::pair<std::string, int>>& params) {
+  if (params.empty()) return "";
+  std::string s = "#(";
+  for (const auto& [k, v] : params) s += (s.size() > 2 ? ", ." : ".") + k + "(" + std::to_string(v) + ")";
+  return s + ") ";
+}
+
 // Bus layout shared by both forms: in = {in_valid, out_ready, cos, n},
 // out = {in_ready, out_valid, spec, flags}.
 void body(std::ostringstream& o, int cos_width) {
@@ -40,7 +48,8 @@ void body(std::ostringstream& o, int cos_width) {
     << "  assign unit_out = {u_in_ready, u_out_valid, u_spec, u_flags};\n";
 }
 
-void flops_and_unit(std::ostringstream& o, const std::string& top, int cos_width) {
+void flops_and_unit(std::ostringstream& o, const Unit& u) {
+  const int cos_width = u.cos_width;
   const int n_lo = 0, cos_lo = kNWidth;  // in_q = {in_valid, out_ready, cos, n}
   o << "\n"
     << "  always_ff @(posedge clk_i or negedge rst_ni) begin\n"
@@ -53,7 +62,7 @@ void flops_and_unit(std::ostringstream& o, const std::string& top, int cos_width
     << "    end\n"
     << "  end\n"
     << "\n"
-    << "  " << top << " u_unit (\n"
+    << "  " << u.top << " " << param_list(u.params) << "u_unit (\n"
     << "    .clk_i      (clk_i),\n"
     << "    .rst_ni     (rst_ni),\n"
     << "    .in_valid_i (in_q[InBits-1]),\n"
@@ -104,8 +113,9 @@ Harness harness_for(const Device& d, int cos_width) {
   return registered_pins(cos_width) <= d.io_pins ? Harness::kRegistered : Harness::kShift;
 }
 
-Wrapper make_wrapper(const std::string& top, int cos_width, Harness h) {
-  if (top.empty()) throw std::invalid_argument("pnr wrapper: empty top module name");
+Wrapper make_wrapper(const Unit& u, Harness h) {
+  const int cos_width = u.cos_width;
+  if (u.top.empty() || u.tag.empty()) throw std::invalid_argument("pnr wrapper: empty top module name");
   if (cos_width < 2 || cos_width > 32) {
     throw std::invalid_argument("pnr wrapper: cos width " + std::to_string(cos_width) +
                                 " outside 2..32");
@@ -115,8 +125,8 @@ Wrapper make_wrapper(const std::string& top, int cos_width, Harness h) {
   std::ostringstream o;
   const std::string cw = std::to_string(cos_width - 1);
   if (h == Harness::kRegistered) {
-    w.module = top + "_pnr_reg";
-    header(o, w.module, top,
+    w.module = u.tag + "_pnr_reg";
+    header(o, w.module, u.top,
            "// One register stage on every port: the inputs (valid, cos, n, out_ready) are\n"
            "// registered before the unit, its outputs (ready, valid, spec, flags) after it.\n");
     o << "module " << w.module << " (\n"
@@ -136,8 +146,8 @@ Wrapper make_wrapper(const std::string& top, int cos_width, Harness h) {
       << "  assign out_d = unit_out;\n"
       << "  assign {in_ready_o, out_valid_o, out_spec_o, out_flags_o} = out_q;\n";
   } else {
-    w.module = top + "_pnr_shift";
-    header(o, w.module, top,
+    w.module = u.tag + "_pnr_shift";
+    header(o, w.module, u.top,
            "// Five pins: in_q is a shift register fed by sin_i that drives every unit input in\n"
            "// parallel; out_q captures every unit output when load_i is high and shifts it out\n"
            "// through sout_o (MSB first) when it is low.\n");
@@ -153,7 +163,7 @@ Wrapper make_wrapper(const std::string& top, int cos_width, Harness h) {
       << "  assign out_d  = load_i ? unit_out : {out_q[OutBits-2:0], 1'b0};\n"
       << "  assign sout_o = out_q[OutBits-1];\n";
   }
-  flops_and_unit(o, top, cos_width);
+  flops_and_unit(o, u);
   w.text = o.str();
   return w;
 }

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace brdf::sim::pnr {
@@ -52,8 +53,16 @@ struct Wrapper {
   Harness harness;
 };
 
-/// The wrapper around RTL top `top` whose in_cos_i is cos_width bits (n 10, spec 16, flags 2).
-/// Throws std::invalid_argument for a cos_width outside 2..32 or an empty top.
-Wrapper make_wrapper(const std::string& top, int cos_width, Harness h);
+/// The unit a wrapper holds: RTL top `top` with parameters `params`, whose in_cos_i is
+/// cos_width bits (n 10, spec 16, flags 2); `tag` names the wrapper (<tag>_pnr_reg).
+struct Unit {
+  std::string tag;
+  std::string top;
+  std::vector<std::pair<std::string, int>> params;
+  int cos_width;
+};
+
+/// Throws std::invalid_argument for a cos_width outside 2..32 or an empty top or tag.
+Wrapper make_wrapper(const Unit& u, Harness h);
 
 }  // namespace brdf::sim::pnr

@@ -12,7 +12,7 @@
 #include <stdexcept>
 
 #include "model/arch.hpp"
-#include "sim/arch/arch_units.hpp"
+#include "sim/harness.hpp"
 #include "sim/arch/pnr_wrapper.hpp"
 #include "sim/arch/tool_run.hpp"
 #include "sim/cli/io.hpp"
@@ -69,6 +69,13 @@ std::string files_joined(const std::vector<std::string>& files) {
   std::string s;
   for (const auto& f : files) s += f + " ";  // inside a quoted yosys script: no quotes
   return s;
+}
+
+// "chparam -set Arch 2 -set CosWidth 16 brdf_unit; ": the configuration's parameters.
+std::string chparam(const arch::ArchInfo& a) {
+  std::string s = "chparam";
+  for (const auto& [k, v] : a.params) s += " -set " + k + " " + std::to_string(v);
+  return s + " " + a.top + "; ";
 }
 
 long last_number_after(const std::string& text, const std::string& label) {
@@ -200,13 +207,14 @@ PnrResult place_once(const Options& opts, const std::vector<std::string>& files,
 // DSPs than it has, again with every multiplier in LUTs (Yosys cannot cap the DSP count).
 PnrResult place(const Options& opts, const arch::ArchInfo& a, const std::vector<std::string>& files,
                 const std::string& rtl_text, const pnr::Device& dev) {
-  const pnr::Wrapper w = pnr::make_wrapper(a.top, a.cos_width, pnr::harness_for(dev, a.cos_width));
+  const pnr::Wrapper w =
+      pnr::make_wrapper({a.rtl_name, a.top, a.params, a.cos_width}, pnr::harness_for(dev, a.cos_width));
   if (opts.progress) {
     std::cerr << "tradeoff: synth_ice40 + nextpnr-ice40 " << w.module << " on " << dev.label << "\n";
   }
   PnrResult p = place_once(opts, files, rtl_text, w, dev, dev.dsps > 0);
   if (p.dsp && !p.fmax_mhz && p.dsps && *p.dsps > p.dsp_capacity) {
-    if (opts.progress) std::cerr << "tradeoff: " << a.top << ": " << p.note << "; again without -dsp\n";
+    if (opts.progress) std::cerr << "tradeoff: " << a.name << ": " << p.note << "; again without -dsp\n";
     PnrResult q = place_once(opts, files, rtl_text, w, dev, false);
     q.note = p.note + " with -dsp: multipliers in LUTs" + (q.note.empty() ? "" : "; " + q.note);
     if (p.synth_s && q.synth_s) q.synth_s = *q.synth_s + *p.synth_s, q.pnr_s = *q.pnr_s + *p.pnr_s;
@@ -214,7 +222,7 @@ PnrResult place(const Options& opts, const arch::ArchInfo& a, const std::vector<
     p = q;
   }
   if (opts.progress) {
-    std::cerr << "tradeoff: " << a.top << " on " << dev.label << ": ";
+    std::cerr << "tradeoff: " << a.name << " on " << dev.label << ": ";
     if (p.lcs) std::cerr << *p.lcs << " LC, ";
     if (p.dsps && dev.dsps > 0) std::cerr << *p.dsps << " DSP, ";
     if (p.fmax_mhz) std::cerr << *p.fmax_mhz << " MHz";
@@ -272,21 +280,10 @@ std::vector<Row> run(const Options& opts) {
     }
     r.table_bits = a->table_bits;
 
-    SweepConfig cfg;
-    if (opts.quick) {
-      cfg.n_codes = quick_n_codes();
-    } else {
-      for (std::uint32_t n = 0; n < kNCodes; ++n) cfg.n_codes.push_back(n);
-    }
+    SweepConfig cfg = sweep_config(*a);
+    if (opts.quick) cfg.n_codes = quick_n_codes();
     cfg.threads = opts.threads;
     cfg.progress = opts.progress;
-    arch_rtl::configure_sweep(name, cfg);
-    if (name == "paper") {
-      // The architecture path (block evaluator + BlockUnit) for the paper too: it is the one
-      // that also measures the error against the continuous input.
-      cfg.golden_block = a->eval_block;
-      cfg.make_unit = [] { return arch_rtl::make_block_unit("paper"); };
-    }
     cfg.cell_error = true;
     if (opts.progress) std::cerr << "tradeoff: sweeping " << name << "\n";
     const SweepResult s = run_sweep(cfg);
@@ -311,15 +308,15 @@ std::vector<Row> run(const Options& opts) {
     r.display_share = count ? double(differ) / double(count) : 0.0;
 
     if (!opts.skip_synth) {
-      const auto files = arch_rtl::rtl_files(name);
+      const auto files = rtl_sources();
       std::string key;
       for (const auto& f : files) key += read_all(f);
-      if (opts.progress) std::cerr << "tradeoff: yosys synth " << a->top << "\n";
+      if (opts.progress) std::cerr << "tradeoff: yosys synth " << a->rtl_name << "\n";
       const std::string ys = "yosys -q -p " +
-                             shell_quote("read_verilog -sv " + files_joined(files) + "; synth -flatten -top " +
-                                         a->top + "; tee -o /dev/stdout stat");
-      const Cached syn = cached(opts.out, a->top + "-synth", key, ys);
-      if (!syn.ok) throw std::runtime_error("Yosys synthesis of " + a->top + " failed: " + syn.path);
+                             shell_quote("read_verilog -sv " + files_joined(files) + "; " + chparam(*a) +
+                                         "synth -flatten -top " + a->top + "; tee -o /dev/stdout stat");
+      const Cached syn = cached(opts.out, a->rtl_name + "-synth", key, ys);
+      if (!syn.ok) throw std::runtime_error("Yosys synthesis of " + a->name + " failed: " + syn.path);
       const long cells = last_number_after(syn.text, "Number of cells:");
       if (cells >= 0) r.yosys_cells = cells;
       if (!opts.skip_pnr) {
@@ -371,6 +368,9 @@ nlohmann::ordered_json to_json(const std::vector<Row>& rows, const Options& opts
     cfg["description"] = r.config;
     e["config"] = cfg;
     e["top"] = r.top;
+    nlohmann::ordered_json params = nlohmann::ordered_json::object();  // brdf_unit's, this row's
+    for (const auto& [k, v] : arch::find(r.arch)->params) params[k] = v;
+    e["params"] = params;
     e["quick"] = opts.quick;
     e["vectors"] = r.vectors;
     e["mismatches"] = r.mismatches;

@@ -6,7 +6,6 @@
 
 #include "model/arch.hpp"
 #include "model/golden.hpp"
-#include "sim/arch/arch_units.hpp"
 #include "sim/cli/command.hpp"
 #include "sim/cli/eval_parse.hpp"
 #include "sim/cli/io.hpp"
@@ -55,19 +54,7 @@ Runner add_eval(CLI::App& app) {
     } catch (const std::invalid_argument& e) {
       throw InputError((o->input.empty() ? std::string("stdin") : o->input) + ": " + e.what());
     }
-    std::vector<UnitResult> res(in.size());
-    if (o->arch != "paper") {
-      if (o->engine == "rtl") {
-        for (const auto& d : sim::arch_rtl::stream(o->arch, in)) res[d.index] = d.result;
-      } else {
-        for (std::size_t i = 0; i < in.size(); ++i) res[i] = a->eval(in[i].cos_code, in[i].n_code);
-      }
-    } else if (o->engine == "rtl") {
-      sim::UnitHarness unit;
-      for (const auto& d : unit.stream(in)) res[d.index] = d.result;
-    } else {
-      for (std::size_t i = 0; i < in.size(); ++i) res[i] = eval(in[i].cos_code, in[i].n_code);
-    }
+    const std::vector<UnitResult> res = sim::evaluate(o->arch, in, o->engine == "rtl");
     std::ostringstream out;
     for (std::size_t i = 0; i < in.size(); ++i) {
       out << in[i].cos_code << ' ' << in[i].n_code << ' ' << res[i].spec << ' ' << res[i].flags << '\n';

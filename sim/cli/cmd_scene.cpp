@@ -96,9 +96,6 @@ Runner add_scene(CLI::App& app) {
     }
     int tx = -1, ty = -1;
     const bool trace = !o->trace_pixel.empty();
-    if (trace && o->arch != "paper") {
-      throw InputError("--trace-pixel traces the paper unit only, not --arch " + o->arch);
-    }
     if (trace && !parse_pixel(o->trace_pixel, &tx, &ty)) {
       throw InputError("--trace-pixel '" + o->trace_pixel +
                        "': expected X,Y (two non-negative integers)");

@@ -3,7 +3,6 @@
 #include <iostream>
 
 #include "model/arch.hpp"
-#include "sim/arch/arch_units.hpp"
 #include "sim/cli/command.hpp"
 #include "sim/cli/io.hpp"
 #include "sim/cli/ranges.hpp"
@@ -43,11 +42,10 @@ Runner add_sweep(CLI::App& app) {
   sub->add_flag("--quiet", o->quiet, "No progress on stderr");
   sub->add_option("--arch", o->arch, "Architecture: " + arch::names())->capture_default_str();
   return [o] {
-    sim::SweepConfig cfg;
     if (arch::find(o->arch) == nullptr) {
       throw InputError("--arch: unknown architecture '" + o->arch + "' (known: " + arch::names() + ")");
     }
-    sim::arch_rtl::configure_sweep(o->arch, cfg);
+    sim::SweepConfig cfg = sim::sweep_config(*arch::find(o->arch));
     try {
       cfg.shard = sim::parse_shard(o->shard);
     } catch (const std::invalid_argument& e) {
@@ -59,7 +57,7 @@ Runner add_sweep(CLI::App& app) {
     if (info.cos_width == kCos.width) {
       std::tie(cfg.cos_lo, cfg.cos_hi) = parse_cos_range(o->cos);
     } else if (o->cos != "all") {
-      // configure_sweep() set the whole range of the architecture's own input format.
+      // sweep_config() set the whole range of the architecture's own input format.
       throw InputError("--cos " + o->cos + ": " + o->arch + " takes " + std::to_string(info.cos_width) +
                        "-bit cos codes; only --cos all is supported for it");
     }
@@ -80,7 +78,7 @@ Runner add_sweep(CLI::App& app) {
     write_file_atomic(json_path, json.dump(1) + "\n");
     write_file_atomic(o->out + "/per_n.csv", sim::per_n_csv(r));
     if (!o->no_plots) sim::write_sweep_plots(r, psi_ns, o->out, info.eval);
-    if (o->arch != "paper") std::cout << "architecture: " << o->arch << "\n";
+    std::cout << "architecture: " << o->arch << "\n";
     std::cout << sim::summary_table(r);
     std::cout << "\nreport: " << json_path << ", " << o->out << "/per_n.csv"
               << (o->no_plots ? "" : ", " + o->out + "/error_vs_n.png, error_vs_psi.png") << "\n";

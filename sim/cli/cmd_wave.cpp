@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "model/arch.hpp"
 #include "sim/cli/command.hpp"
 #include "sim/cli/io.hpp"
 #include "sim/cli/ranges.hpp"
@@ -45,7 +46,7 @@ Runner add_wave(CLI::App& app) {
       "cos codes, plus a .gtkw save file grouping signals by pipeline stage "
       "(open with: gtkwave FILE.fst FILE.gtkw)");
   struct Opts {
-    std::string n, cos = "16368:16384", out = "wave.fst";
+    std::string n, cos = "16368:16384", out = "wave.fst", arch = "paper";
     bool vcd = false;
   };
   auto o = std::make_shared<Opts>();
@@ -53,7 +54,16 @@ Runner add_wave(CLI::App& app) {
   sub->add_option("--cos", o->cos, "cos codes: lo:hi (signed, inclusive) or 'all'")->capture_default_str();
   sub->add_option("--out", o->out, "Output file (.fst, or .vcd with --vcd)")->capture_default_str();
   sub->add_flag("--vcd", o->vcd, "Write VCD instead of FST (converted with fst2vcd)");
+  sub->add_option("--arch", o->arch, "Architecture (16-bit cos input): " + arch::names())->capture_default_str();
   return [o] {
+    const arch::ArchInfo* a = arch::find(o->arch);
+    if (a == nullptr) {
+      throw InputError("--arch: unknown architecture '" + o->arch + "' (known: " + arch::names() + ")");
+    }
+    if (a->cos_width != kCos.width) {
+      throw InputError("--arch " + o->arch + " takes " + std::to_string(a->cos_width) +
+                       "-bit cos codes; wave reads 16-bit Q1.14 codes");
+    }
     const auto ns = parse_n_codes(o->n);
     const auto [lo, hi] = parse_cos_range(o->cos);
     const std::uint64_t count = ns.size() * static_cast<std::uint64_t>(hi - lo + 1);
@@ -68,7 +78,7 @@ Runner add_wave(CLI::App& app) {
     check_writable(o->out);
     const std::string base = stem(o->out);
     const std::string fst = o->vcd ? base + ".fst.tmp" : o->out + ".tmp";
-    sim::write_wave(v, fst);
+    sim::write_wave(v, fst, o->arch);
     const std::string header = capture("fst2vcd " + quoted(fst) + " 2>/dev/null | sed '/enddefinitions/q'");
     const auto signals = sim::vcd_signals(header);
     if (signals.empty()) {

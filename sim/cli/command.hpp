@@ -18,6 +18,7 @@ using Runner = std::function<int()>;
 
 Runner add_info(CLI::App& app);
 Runner add_coeffs(CLI::App& app);
+Runner add_gen(CLI::App& app);            // sim/cli/cmd_gen.cpp, with the four below
 Runner add_gen_rtl(CLI::App& app);
 Runner add_gen_btable(CLI::App& app);
 Runner add_paper(CLI::App& app);
@@ -30,7 +31,7 @@ Runner add_budget(CLI::App& app);
 Runner add_borders(CLI::App& app);
 Runner add_scene(CLI::App& app);
 Runner add_tradeoff(CLI::App& app);     // sim/arch/cmd_arch.cpp
-Runner add_gen_arch_rtl(CLI::App& app);  // sim/arch/cmd_arch.cpp
-Runner add_gen_fit_tables(CLI::App& app);  // sim/arch/cmd_fit.cpp
+Runner add_gen_arch_rtl(CLI::App& app);
+Runner add_gen_fit_tables(CLI::App& app);
 
 }  // namespace brdf::cli

@@ -13,12 +13,11 @@
 namespace brdf::scene {
 
 enum class Engine {
-  kRtl,     ///< the Verilated brdf_unit, streamed at full rate through sim::UnitHarness
-  kGolden,  ///< brdf::eval, the bit-exact C++ model
+  kRtl,     ///< the architecture's Verilated brdf_unit (sim::make_rtl_unit), at full rate
+  kGolden,  ///< the architecture's bit-exact C++ model
 };
 
-/// Architectures the renderer can send fragments to. Only the paper's unit exists so far; the
-/// trade-off issue's architectures are added here (and in run_unit) when they land.
+/// Architectures the renderer can send fragments to: every one with a 16-bit cos input.
 const std::vector<std::string>& available_archs();
 bool is_arch(const std::string& name);
 

@@ -1,10 +1,10 @@
 # SystemC shading pipeline around the Verilated brdf_unit (issue 7). See docs/systemc.md.
 # Executables stay in <build>/sim/systemc/ (brdfsim bench looks for brdf_sc_pipeline there).
 #
-# The unit is Verilated a second time, as a SystemC module (PREFIX Vbrdf_unit_sc), from the same
-# file list and waivers as brdf_vunit. The two Verilated libraries each carry their own
-# verilated.cpp (one built for SystemC), so nothing here links brdf_vunit, brdf_sim or brdf_cli;
-# the eval-format parser and the CLI file helpers are compiled in directly.
+# The paper's unit is Verilated a second time, as a SystemC module (PREFIX Vbrdf_unit_sc), by the
+# same brdf_verilate() as every other build (sim/verilate.cmake). The two Verilated libraries
+# each carry their own verilated.cpp (one built for SystemC), so nothing here links brdf_sim or
+# brdf_cli; the eval-format parser and the CLI file helpers are compiled in directly.
 
 add_executable(brdf_sc_pipeline
   sc_main.cpp
@@ -15,15 +15,7 @@ add_executable(brdf_sc_pipeline
   ${PROJECT_SOURCE_DIR}/sim/cli/io.cpp
   ${PROJECT_SOURCE_DIR}/sim/cli/ranges.cpp
 )
-verilate(brdf_sc_pipeline
-  SOURCES ${BRDF_RTL_FILES}
-  TOP_MODULE brdf_unit
-  PREFIX Vbrdf_unit_sc
-  SYSTEMC
-  TRACE_FST
-  OPT_FAST -O3
-  VERILATOR_ARGS --x-assign fast --x-initial fast --noassert -Wno-fatal
-    ${PROJECT_SOURCE_DIR}/rtl/lint/waivers.vlt)
+brdf_verilate(brdf_sc_pipeline PREFIX Vbrdf_unit_sc SYSTEMC PARAMS ${BRDF_ARCH_paper_PARAMS})
 verilator_link_systemc(brdf_sc_pipeline)
 target_include_directories(brdf_sc_pipeline PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(brdf_sc_pipeline PRIVATE brdf_model nlohmann_json::nlohmann_json)

@@ -39,27 +39,27 @@ int main(int argc, char** argv) {
   j["seed"] = seed;
   std::uint64_t mismatches = 0;
 
-  {  // UnitHarness::stream(): the path of `brdfsim eval --engine rtl`, plus the golden check
-    brdf::sim::UnitHarness unit;
+  {  // RtlUnit::stream(): the path of `brdfsim eval --engine rtl`, plus the golden check
+    const auto unit = brdf::sim::make_rtl_unit("paper");
     const auto t0 = Clock::now();
     brdf::sim::StreamStats st;
-    const auto out = unit.stream(in, {}, &st);
+    const auto out = unit->stream(in, {}, &st);
     for (const auto& d : out) {
       if (d.result != brdf::eval(in[d.index].cos_code, in[d.index].n_code)) ++mismatches;
     }
     const double s = std::chrono::duration<double>(Clock::now() - t0).count();
     j["stream"] = {{"wall_s", s}, {"cycles", st.cycles}, {"results_per_s", n / s}};
   }
-  {  // UnitHarness::stream_fast(): the sweep's loop, no allocation per vector
-    brdf::sim::UnitHarness unit;
+  {  // RtlUnit::run_full_rate(): the sweep's loop, no allocation per vector
+    const auto unit = brdf::sim::make_rtl_unit("paper");
+    std::vector<brdf::UnitResult> out(n);
     const auto t0 = Clock::now();
-    unit.stream_fast(
-        n, [&](std::uint64_t i) { return in[i]; },
-        [&](std::uint64_t i, const brdf::UnitResult& r) {
-          if (r != brdf::eval(in[i].cos_code, in[i].n_code)) ++mismatches;
-        });
+    unit->run_full_rate(in.data(), n, out.data());
+    for (std::uint64_t i = 0; i < n; ++i) {
+      if (out[i] != brdf::eval(in[i].cos_code, in[i].n_code)) ++mismatches;
+    }
     const double s = std::chrono::duration<double>(Clock::now() - t0).count();
-    j["stream_fast"] = {{"wall_s", s}, {"cycles", unit.cycles()}, {"results_per_s", n / s}};
+    j["stream_fast"] = {{"wall_s", s}, {"cycles", unit->cycles()}, {"results_per_s", n / s}};
   }
   j["mismatches"] = mismatches;
   std::cout << j.dump() << "\n";

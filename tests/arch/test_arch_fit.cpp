@@ -1,11 +1,9 @@
-// minimax and segmented: their stored fits are current, and each golden model has the property
-// its design promises (exhaustive over cos codes for every n; the RTL loop of test_arch_rtl.cpp
-// and the sweep cover RTL against these models).
+// minimax and segmented: each golden model has the property its design promises (exhaustive
+// over cos codes for every n). `brdfsim gen --check` keeps their stored fits current;
+// tests/rtl/test_stream.cpp and the sweep cover the RTL against these models.
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "model/arch_fit.hpp"
 #include "model/chebyshev.hpp"
@@ -14,13 +12,6 @@
 using namespace brdf;
 
 namespace {
-std::string read(const std::string& path) {
-  std::ifstream f(path);
-  REQUIRE(f);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 Quadratic decoded(const arch::ChebCoef& c) {
   const double one = static_cast<double>(pow2(kCoefFrac));
   return {c.a / one, c.b / one, c.c / one};
@@ -40,14 +31,6 @@ std::pair<double, int> code_error(Core core, int n) {
   return {m, violations};
 }
 }  // namespace
-
-TEST_CASE("model/mmx_table.inc and seg_table.inc equal a fresh fit (brdfsim gen-fit-tables)",
-          "[arch][fit]") {
-  const std::string dir = std::string(BRDF_RTL_DIR) + "/../model/";
-  INFO("regenerate with `brdfsim gen-fit-tables --dir model`, then `brdfsim gen-arch-rtl`");
-  CHECK(read(dir + "mmx_table.inc") == arch::mmx_table_source());
-  CHECK(read(dir + "seg_table.inc") == arch::seg_table_source());
-}
 
 TEST_CASE("minimax's ROM parabola is never worse than cheb-rom's, on a dense psi grid and on codes",
           "[arch][fit]") {

@@ -1,28 +1,14 @@
-// The alternative architectures' golden models: the generated RTL tables are current, the shell
-// contract holds, and each is as accurate as its design says (sampled; the sweep is exhaustive).
+// The architectures' golden models: the shell contract holds, and each is as accurate as its
+// design says (sampled; the sweep is exhaustive).
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "model/arch.hpp"
 #include "sim/arch/knob_report.hpp"
 
 using namespace brdf;
-
-TEST_CASE("rtl/arch generated tables match the model (regenerate: brdfsim gen-arch-rtl)",
-          "[arch][model]") {
-  for (const auto& [name, text] : arch::generated_rtl()) {
-    std::ifstream f(std::string(BRDF_RTL_DIR) + "/arch/" + name);
-    REQUIRE(f);
-    std::ostringstream s;
-    s << f.rdbuf();
-    INFO(name << " differs from the generator: run `brdfsim gen-arch-rtl --dir rtl/arch`");
-    CHECK(s.str() == text);
-  }
-}
 
 TEST_CASE("every architecture keeps brdf_unit's contract", "[arch][model]") {
   for (const auto& a : arch::all()) {
@@ -42,12 +28,13 @@ TEST_CASE("every architecture keeps brdf_unit's contract", "[arch][model]") {
 }
 
 TEST_CASE("sampled accuracy of pow-exact and exp2log2", "[arch][model]") {
+  const arch::E2lDerived& e2l = arch::e2l_derived(arch::find("exp2log2")->e2l);
   double pow_max = 0, e2l_max = 0;
   for (int n = 1; n <= 1000; n += 37) {
     for (std::int32_t c = 1; c <= kCosOne; c += 7) {
       const double ref = std::pow(c / 16384.0, n);
       pow_max = std::max(pow_max, std::fabs(arch::pow_core(c, n) / 32768.0 - ref));
-      e2l_max = std::max(e2l_max, std::fabs(arch::e2l_core(c, n) / 32768.0 - ref));
+      e2l_max = std::max(e2l_max, std::fabs(arch::e2l_eval(e2l, c, n) / 32768.0 - ref));
     }
   }
   CHECK(pow_max < 8.0 / 32768);  // a few output LSB
@@ -55,11 +42,12 @@ TEST_CASE("sampled accuracy of pow-exact and exp2log2", "[arch][model]") {
 }
 
 TEST_CASE("exp2log2 configurations: every intermediate fits its derived width", "[arch][model]") {
-  // The RTL generator sizes each signal from e2l_derive(); sampled here against the golden
+  // brdf_e2l_core sizes each signal by e2l_derive()'s formulas; sampled here against the golden
   // model's own intermediates recomputed in double (the sweep checks every code exactly).
-  for (std::size_t i = 0; i < arch::kE2lConfigCount; ++i) {
-    const arch::E2lDerived& d = arch::e2l_derived(i);
-    INFO(arch::e2l_name(i));
+  for (const auto& a : arch::all()) {
+    if (a.family_id != arch::Family::kE2l) continue;
+    const arch::E2lDerived& d = arch::e2l_derived(a.e2l);
+    INFO(a.name);
     const double one = std::ldexp(1.0, d.cos_frac), q = std::ldexp(1.0, d.cfg.frac);
     // log2 t of the smallest t (1 LSB) and n * log2 t of it at n = 1000 are the extremes.
     CHECK(std::fabs(-d.cos_frac * q) < std::ldexp(1.0, d.l_w - 1));

@@ -19,10 +19,13 @@ expect_error() {
   ok
 }
 
-for sub in "" sweep eval wave merge info coeffs paper gen-rtl borders tradeoff gen-arch-rtl; do
+for sub in "" sweep eval wave merge info coeffs paper gen gen-rtl borders tradeoff gen-arch-rtl; do
   # shellcheck disable=SC2086
   if $b $sub --help > help.txt 2>&1 && grep -qi "usage" help.txt; then ok; else bad "$sub --help"; fi
 done
+
+# gen refuses a root that is not a brdfsim tree, naming it.
+expect_error 2 "no-such-tree: not a brdfsim tree" $b gen --check --root no-such-tree
 
 # info --json carries the formats and the latency.
 $b info --json > info.json || bad "info --json"

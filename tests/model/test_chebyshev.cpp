@@ -2,8 +2,6 @@
 // at high n against the better-conditioned formulation.
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "model/chebyshev.hpp"
 #include "model/coeff_table.hpp"
@@ -87,15 +85,4 @@ TEST_CASE("cos_pow agrees with pow where pow is accurate and is never NaN", "[ch
       if (p > 1e-200) CHECK(std::fabs(a - p) <= 1e-11 * p);
     }
   }
-}
-
-TEST_CASE("committed model/b_table.inc equals a fresh b(n) solve for every n", "[cheb]") {
-  INFO("regenerate with `build/brdfsim gen-btable`");
-  std::ifstream in(std::string(BRDF_MODEL_DIR) + "/b_table.inc");
-  REQUIRE(in);
-  std::stringstream s;
-  s << in.rdbuf();
-  CHECK(s.str() == b_table_source());
-  CHECK(b_table().size() == 1000);
-  CHECK(b_table()[0] == solve_b(1).b);
 }

@@ -11,7 +11,6 @@
 #include "sim/harness.hpp"
 
 using namespace brdf;
-using sim::UnitHarness;
 using sim::Vector;
 
 namespace {
@@ -25,12 +24,11 @@ std::string show(const Vector& v, const UnitResult& rtl, const UnitResult& want)
 
 // Streams `in` (with back-pressure) and requires every result to equal the golden model's.
 void require_golden(const std::vector<Vector>& in, double stall) {
-  UnitHarness unit;
   sim::StreamOpts opts;
   opts.stall = stall;
   opts.gap = stall / 2;
   opts.seed = 4;
-  const auto out = unit.stream(in, opts);
+  const auto out = sim::make_rtl_unit("paper")->stream(in, opts);
   REQUIRE(out.size() == in.size());
   for (const auto& d : out) {
     const Vector& v = in[d.index];
@@ -58,22 +56,21 @@ TEST_CASE("cos corners and root codes for every n code match the golden model", 
 // those n codes is checked (1.9 M vectors at full rate).
 TEST_CASE("every cos code at the clamped and border n codes matches the golden model",
           "[rtl][hard]") {
-  UnitHarness unit;
   const auto ns = hard_n_codes();
   const std::uint64_t per_n = static_cast<std::uint64_t>(kCosMaxCode) - kCosMinCode + 1;
-  auto vec = [&](std::uint64_t i) {
-    return Vector{static_cast<std::int32_t>(kCosMinCode + static_cast<std::int64_t>(i % per_n)),
-                  ns[i / per_n]};
-  };
+  std::vector<Vector> in;
+  for (std::uint32_t n : ns) {
+    for (std::int32_t c = kCosMinCode; c <= kCosMaxCode; ++c) in.push_back({c, n});
+  }
+  REQUIRE(in.size() == ns.size() * per_n);
+  std::vector<UnitResult> out(in.size());
+  sim::make_rtl_unit("paper")->run_full_rate(in.data(), in.size(), out.data());
   std::uint64_t bad = 0;
   std::string first;
-  unit.stream_fast(
-      ns.size() * per_n, [&](std::uint64_t i) { return vec(i); },
-      [&](std::uint64_t i, const UnitResult& r) {
-        const Vector v = vec(i);
-        const UnitResult want = eval(v.cos_code, v.n_code);
-        if (r != want && bad++ == 0) first = show(v, r, want);
-      });
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const UnitResult want = eval(in[i].cos_code, in[i].n_code);
+    if (out[i] != want && bad++ == 0) first = show(in[i], out[i], want);
+  }
   INFO(first);
   CHECK(bad == 0);
 }

@@ -37,7 +37,9 @@ $b scene sc/small.json --out o3 --engine golden --trace-pixel 0,53 > run3.txt ||
 grep -q "sends nothing to the unit" run3.txt || bad "culled trace pixel not explained"
 
 expect_error 2 "available: paper, " $b scene sc/small.json --out o2 --arch fast
-expect_error 2 "paper unit only" $b scene sc/small.json --out o2 --arch exp2log2 --trace-pixel 1,1
+# Every architecture's RTL can be traced (one harness for all).
+$b scene sc/small.json --out o5 --arch exp2log2 --engine rtl --trace-pixel 58,26 > run5.txt || bad "exp2log2 trace run"
+[ -s o5/pixel_58_26.fst ] || bad "exp2log2 trace: no FST written"
 # Another architecture renders through its own RTL.
 $b scene sc/small.json --out o4 --arch exp2log2 > run4.txt || bad "exp2log2 run"
 grep -q "brdf_e2l_unit\|exp2log2" o4/metrics.json || bad "exp2log2 not recorded in metrics.json"

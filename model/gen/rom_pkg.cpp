@@ -1,0 +1,193 @@
+#include "model/gen/rom_pkg.hpp"
+
+#include <algorithm>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "model/acos_frontend.hpp"
+#include "model/arch.hpp"
+#include "model/arch_fit.hpp"
+#include "model/e2l.hpp"
+#include "model/gen/sv_text.hpp"
+
+namespace brdf::gen {
+namespace {
+
+// One table: 2^addr_width words of fields packed LSB first; addresses without a row read as 0.
+struct Table {
+  std::string id;    ///< SystemVerilog name, "TabAcos"
+  std::string what;  ///< one line for the package's index
+  int addr_width = 0;
+  std::vector<int> widths;                       ///< field widths, LSB first
+  std::vector<std::vector<std::int64_t>> rows;   ///< rows[address][field]
+  int e2l_kind = 0;                              ///< 'l', 'e' or 0: an exp2log2 table's key
+  int e2l_bits = 0, e2l_frac = 0;
+  int word_width() const {
+    int w = 0;
+    for (int f : widths) w += f;
+    return w;
+  }
+};
+
+// The field values of `v` masked to their widths, as one packed word's bits (LSB first) at `at`.
+void pack(std::vector<bool>& bits, std::size_t at, const std::vector<int>& widths,
+          const std::vector<std::int64_t>& v) {
+  for (std::size_t f = 0; f < widths.size(); ++f) {
+    for (int b = 0; b < widths[f]; ++b) bits[at++] = ((static_cast<std::uint64_t>(v[f]) >> b) & 1u) != 0;
+  }
+}
+
+// Verilator refuses number literals wider than 64K bits: a table is stored as chunks of
+// kChunkBits bits at most, each holding whole words (chunk_words(id) of them).
+constexpr int kChunkBits = 32768;
+int chunk_words(const Table& t) { return std::max(1, kChunkBits / t.word_width()); }
+
+// The W'h literal of rows [first, first + count) of `t`, MSB first.
+std::string literal(const Table& t, std::size_t first, std::size_t count) {
+  const std::size_t width = count * static_cast<std::size_t>(t.word_width());
+  std::vector<bool> bits(width + 3, false);
+  for (std::size_t a = 0; a < count; ++a) pack(bits, a * t.word_width(), t.widths, t.rows[first + a]);
+  std::string hex;
+  static const char* digits = "0123456789abcdef";
+  for (std::size_t d = (width + 3) / 4; d-- > 0;) {
+    int v = 0;
+    for (int b = 3; b >= 0; --b) v = v * 2 + (bits[d * 4 + b] ? 1 : 0);
+    hex += digits[v];
+  }
+  return std::to_string(width) + "'h" + hex;
+}
+
+Table acos_tab() {
+  Table t{"TabAcos", "arccos segments of brdf_acos: {diff Q0.20, base Q1.20} at (octave, segment)",
+          bits_unsigned(kAcosEntries - 1), {acos_base_width(), acos_diff_width()}, {}};
+  for (const AcosEntry& e : acos_table()) t.rows.push_back({e.base, e.diff});
+  return t;
+}
+
+// The per-n A, B, C tables of cheb-rom and minimax: {C, B, A} Q.16 signed, address n.
+Table coef_tab(const std::string& id, const std::string& what, const arch::ChebCoef& (*coef)(int)) {
+  Table t{id, what, kNWidth, {arch::kChebAWidth, arch::kChebBWidth, arch::kChebCWidth}, {}};
+  t.rows.push_back({0, 0, 0});  // n = 0 never reaches the ROM (the shell clamps n)
+  for (int n = kNMin; n <= kNMax; ++n) {
+    const arch::ChebCoef& c = coef(n);
+    t.rows.push_back({c.a, c.b, c.c});
+  }
+  return t;
+}
+
+Table seg_tab() {
+  Table t{"TabSegmented", "segmented: {K, psie, psi1, B, A} per n",
+          kNWidth,
+          {arch::kSegAWidth, arch::kSegBWidth, arch::kSegPsi1Width, arch::kSegPsieWidth, arch::kSegKWidth},
+          {}};
+  t.rows.push_back({0, 0, 0, 0, 0});
+  for (int n = kNMin; n <= kNMax; ++n) {
+    const arch::SegParam& p = arch::seg_param(n);
+    t.rows.push_back({p.a, p.b, p.psi1, p.psie, p.k});
+  }
+  return t;
+}
+
+// An exp2log2 table T[0..2^bits] as {T[i + 1] - T[i], T[i]} rows.
+Table e2l_tab(int kind, int bits, int frac, const std::vector<std::int64_t>& v, int base_w, int diff_w) {
+  const std::string k = kind == 'l' ? "Log" : "Exp";
+  Table t{"TabE2l" + k + "L" + std::to_string(bits) + "F" + std::to_string(frac),
+          std::string("exp2log2: ") + (kind == 'l' ? "log2(1 + i/2^" : "2^(i/2^") + std::to_string(bits) +
+              ") at Q." + std::to_string(frac) + ", {diff, base}",
+          bits, {base_w, diff_w}, {}, kind, bits, frac};
+  if (kind == 'e') t.id = "TabE2lExpE" + std::to_string(bits) + "F" + std::to_string(frac);
+  for (std::size_t i = 0; i + 1 < v.size(); ++i) t.rows.push_back({v[i], v[i + 1] - v[i]});
+  return t;
+}
+
+// Every table, each once: the exp2log2 ones from the distinct knobs of the registry.
+std::vector<Table> tables() {
+  std::vector<Table> v = {acos_tab(),
+                          coef_tab("TabCheb", "cheb-rom: eq. 3.5 {C, B, A} per n", &arch::cheb_coef),
+                          coef_tab("TabMinimax", "minimax: {C, B, A} per n", &arch::mmx_coef),
+                          seg_tab()};
+  std::map<std::pair<int, int>, bool> seen_log, seen_exp;
+  for (const arch::ArchInfo& a : arch::all()) {
+    if (a.family_id != arch::Family::kE2l) continue;
+    const arch::E2lDerived& d = arch::e2l_derived(a.e2l);
+    if (!seen_log[{a.e2l.log_bits, a.e2l.frac}]) {
+      seen_log[{a.e2l.log_bits, a.e2l.frac}] = true;
+      v.push_back(e2l_tab('l', a.e2l.log_bits, a.e2l.frac, d.log, d.lbase_w, d.ldiff_w));
+    }
+    if (!seen_exp[{a.e2l.exp_bits, a.e2l.frac}]) {
+      seen_exp[{a.e2l.exp_bits, a.e2l.frac}] = true;
+      v.push_back(e2l_tab('e', a.e2l.exp_bits, a.e2l.frac, d.exp, d.ebase_w, d.ediff_w));
+    }
+  }
+  return v;
+}
+
+// A constant function of the table id: `name(table_id)` = value(table).
+template <typename F>
+void id_function(std::ostringstream& o, const char* name, const std::vector<Table>& ts, F value) {
+  o << "  function automatic int " << name << "(input int table_id);\n    case (table_id)\n";
+  for (const Table& t : ts) o << "      " << t.id << ": " << name << " = " << value(t) << ";\n";
+  o << "      default: " << name << " = 0;\n    endcase\n  endfunction\n";
+}
+
+// The id of the exp2log2 table of `kind` for (bits, frac), -1 when there is none.
+void e2l_lookup(std::ostringstream& o, const char* name, const char* bits, int kind,
+                const std::vector<Table>& ts) {
+  o << "  function automatic int " << name << "(input int " << bits << ", input int frac);\n"
+    << "    " << name << " = -1;\n";
+  for (const Table& t : ts) {
+    if (t.e2l_kind != kind) continue;
+    o << "    if (" << bits << " == " << t.e2l_bits << " && frac == " << t.e2l_frac << ") " << name
+      << " = " << t.id << ";\n";
+  }
+  o << "  endfunction\n";
+}
+
+}  // namespace
+
+std::string rom_package() {
+  const std::vector<Table> ts = tables();
+  std::ostringstream o;
+  o << banner("model/gen/rom_pkg.cpp, from the tables of the golden models")
+    << "//\n// brdf_rom_pkg: every table of every architecture, each stored once, read through the one\n"
+       "// ROM primitive brdf_rom #(.Table(id)). A table is 2^addr_width(id) words of\n"
+       "// word_width(id) bits, fields packed LSB first as listed; addresses past the last row read\n"
+       "// as 0. The rows are stored in chunks (Verilator reads no literal over 64K bits): word a is\n"
+       "// word a % chunk_words(id) of chunk(chunk_base(id) + a / chunk_words(id)), LSB first.\n"
+    << "package brdf_rom_pkg;\n";
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    o << "  localparam int " << ts[i].id << " = " << i << ";  // " << ts[i].what << "\n";
+  }
+  o << "  localparam int ChunkBits = " << kChunkBits << ";\n\n";
+  id_function(o, "addr_width", ts, [](const Table& t) { return t.addr_width; });
+  id_function(o, "word_width", ts, [](const Table& t) { return t.word_width(); });
+  // Base + difference tables (arccos, exp2log2): field 0 is the base, field 1 the difference.
+  id_function(o, "base_width", ts, [](const Table& t) { return t.widths[0]; });
+  id_function(o, "diff_width", ts, [](const Table& t) { return t.widths.size() > 1 ? t.widths[1] : 0; });
+  id_function(o, "row_count", ts, [](const Table& t) { return t.rows.size(); });
+  id_function(o, "chunk_words", ts, [](const Table& t) { return chunk_words(t); });
+  std::vector<int> base;
+  int chunks = 0;
+  for (const Table& t : ts) {
+    base.push_back(chunks);
+    chunks += static_cast<int>((t.rows.size() + chunk_words(t) - 1) / chunk_words(t));
+  }
+  std::size_t k = 0;
+  id_function(o, "chunk_base", ts, [&](const Table&) { return base[k++]; });
+  e2l_lookup(o, "e2l_log_table", "log_bits", 'l', ts);
+  e2l_lookup(o, "e2l_exp_table", "exp_bits", 'e', ts);
+  o << "\n  function automatic logic [ChunkBits-1:0] chunk(input int chunk_id);\n    case (chunk_id)\n";
+  int c = 0;
+  for (const Table& t : ts) {
+    const std::size_t per = chunk_words(t);
+    for (std::size_t first = 0; first < t.rows.size(); first += per, ++c) {
+      o << "      " << c << ": chunk = ChunkBits'(" << literal(t, first, std::min(per, t.rows.size() - first))
+        << ");  // " << t.id << "\n";
+    }
+  }
+  o << "      default: chunk = ChunkBits'(0);\n    endcase\n  endfunction\nendpackage\n";
+  return o.str();
+}
+
+}  // namespace brdf::gen

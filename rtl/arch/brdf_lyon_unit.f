@@ -1,7 +1,0 @@
-# brdf_lyon_unit RTL in compile order, relative to rtl/ (read by sim/arch/CMakeLists.txt, lint,
-# Yosys and brdfsim tradeoff).
-brdf_pkg.sv
-brdf_round.sv
-arch/brdf_arch_shell.sv
-arch/brdf_lyon_core.sv
-arch/brdf_lyon_unit.sv

@@ -1,0 +1,69 @@
+# Every Verilated build of brdf_unit goes through brdf_verilate(); one static library
+# brdf_v_<rtl name> per configuration of model/arch_manifest.def (the one manifest the C++
+# registry reads too), from the one file list rtl/brdf.f.
+#
+# Sets BRDF_RTL_FILES (absolute paths, compile order), BRDF_ARCH_NAMES (CLI names),
+# BRDF_ARCH_<name>_RTL (rtl name), BRDF_ARCH_<name>_PARAMS (Verilator -G options) and
+# BRDF_ARCH_LIBS, and writes <build>/sim/brdf_tops.inc (BRDF_TOP("name", Vclass) lines) and
+# brdf_tops_includes.inc (their headers) for sim/arch/arch_units.cpp.
+
+file(STRINGS ${PROJECT_SOURCE_DIR}/rtl/brdf.f BRDF_RTL_FILES REGEX "^[^#].*\\.sv$")
+list(TRANSFORM BRDF_RTL_FILES PREPEND ${PROJECT_SOURCE_DIR}/rtl/)
+set_property(DIRECTORY ${PROJECT_SOURCE_DIR} APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${PROJECT_SOURCE_DIR}/rtl/brdf.f ${PROJECT_SOURCE_DIR}/model/arch_manifest.def)
+
+# brdf_verilate(target PREFIX Vname [PARAMS -GArch=1 ...] [SYSTEMC])
+function(brdf_verilate target)
+  cmake_parse_arguments(V "SYSTEMC" "PREFIX" "PARAMS" ${ARGN})
+  set(systemc "")
+  if(V_SYSTEMC)
+    set(systemc SYSTEMC)
+  endif()
+  verilate(${target} ${systemc}
+    SOURCES ${BRDF_RTL_FILES}
+    TOP_MODULE brdf_unit
+    PREFIX ${V_PREFIX}
+    TRACE_FST
+    OPT_FAST -O3
+    VERILATOR_ARGS --x-assign fast --x-initial fast --noassert -Wno-fatal ${V_PARAMS}
+      ${PROJECT_SOURCE_DIR}/rtl/lint/waivers.vlt)
+endfunction()
+
+# The manifest: BRDF_FAMILY(Name, id) and BRDF_CONFIG("name", Family, CosWidth, LogBits,
+# ExpBits, Frac). brdf_unit's parameters: Arch and CosWidth always, the exp2log2 knobs when set
+# (the rule of brdf::arch::all()).
+file(STRINGS ${PROJECT_SOURCE_DIR}/model/arch_manifest.def manifest REGEX "^BRDF_(FAMILY|CONFIG)\\(")
+set(BRDF_ARCH_NAMES "")
+set(BRDF_ARCH_LIBS "")
+set(tops_inc "")
+set(tops_includes "")
+foreach(line ${manifest})
+  if(line MATCHES "^BRDF_FAMILY\\(([A-Za-z0-9]+), *([0-9]+)\\)")
+    set(family_${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
+  elseif(line MATCHES "^BRDF_CONFIG\\(\"([^\"]+)\", *([A-Za-z0-9]+), *([0-9]+), *([0-9]+), *([0-9]+), *([0-9]+)\\)")
+    set(name ${CMAKE_MATCH_1})
+    set(params -GArch=${family_${CMAKE_MATCH_2}} -GCosWidth=${CMAKE_MATCH_3})
+    if(NOT CMAKE_MATCH_4 EQUAL 0)
+      list(APPEND params -GLogBits=${CMAKE_MATCH_4} -GExpBits=${CMAKE_MATCH_5} -GFrac=${CMAKE_MATCH_6})
+    endif()
+    if(CMAKE_MATCH_2 STREQUAL "Paper")
+      set(rtl brdf_unit)
+    else()
+      string(REGEX REPLACE "[^A-Za-z0-9]" "_" snake ${name})
+      set(rtl brdf_unit_${snake})
+    endif()
+    list(APPEND BRDF_ARCH_NAMES ${name})
+    set(BRDF_ARCH_${name}_RTL ${rtl})
+    set(BRDF_ARCH_${name}_PARAMS ${params})
+    add_library(brdf_v_${rtl} STATIC)
+    brdf_verilate(brdf_v_${rtl} PREFIX V${rtl} PARAMS ${params})
+    set_target_properties(brdf_v_${rtl} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    list(APPEND BRDF_ARCH_LIBS brdf_v_${rtl})
+    string(APPEND tops_inc "BRDF_TOP(\"${name}\", V${rtl})\n")
+    string(APPEND tops_includes "#include \"V${rtl}.h\"\n")
+  else()
+    message(FATAL_ERROR "model/arch_manifest.def: cannot read '${line}'")
+  endif()
+endforeach()
+file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/sim/brdf_tops.inc CONTENT "${tops_inc}")
+file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/sim/brdf_tops_includes.inc CONTENT "${tops_includes}")
