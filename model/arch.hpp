@@ -1,11 +1,10 @@
 // Alternative cos^n architectures of the trade-off (issue 5): a registry of bit-exact golden
 // models, each behind the same top-level contract as brdf_unit.
 //
-// Contract shared by every architecture (and by brdf::eval()): n is clamped to 1..1000
-// (flags bit 0), cos above 1.0 saturates (flags bit 1), cos <= 0 gives 0. Each architecture
-// only defines its core: spec = core(t, n) for t = the saturated cos, Q1.14, 1..16384, and
-// n = 1..1000; arch_shell() wraps it. The RTL tops (rtl/arch/brdf_<arch>_unit.sv) do the same
-// with brdf_arch_shell.sv, so the shell is written once on each side.
+// Contract shared by every architecture (and by brdf::eval()): model/shell.hpp. Each
+// architecture only defines its core, spec = core(t, n), and shell_eval / shell_block wrap it.
+// The RTL tops (rtl/arch/brdf_<arch>_unit.sv) do the same with brdf_arch_shell.sv, so the shell
+// is written once on each side.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +15,7 @@
 #include "formats.hpp"
 #include "e2l.hpp"
 #include "golden.hpp"
+#include "shell.hpp"
 
 namespace brdf::arch {
 
@@ -58,42 +58,11 @@ const ArchInfo* find(const std::string& name);
 std::string names();
 int multiplier_count(const ArchInfo& a);
 
-// ---- The shell (input conditioning of brdf_unit) --------------------------------------------
-struct Conditioned {
-  int n;           ///< clamped, 1..1000
-  std::int32_t t;  ///< saturated cos, Q1.14; meaningful only when !zero
-  bool zero;       ///< cos <= 0: output 0
-  std::uint32_t flags;
-};
-
-/// cos_one: 1.0 in the input format (2^(cos_width - 2)); a knob may change the input width.
-inline Conditioned condition(std::int32_t cos_code, std::uint32_t n_code,
-                             std::int32_t cos_one = kCosOne) {
-  Conditioned c{};
-  c.n = clamp_n(n_code);
-  if (static_cast<std::uint32_t>(c.n) != n_code) c.flags |= kFlagNRange;
-  c.t = cos_code;
-  if (c.t > cos_one) {
-    c.t = cos_one;
-    c.flags |= kFlagCosHigh;
-  }
-  c.zero = c.t <= 0;
-  return c;
-}
-
-/// The block evaluator of a core function (t Q1.14 1..16384, n 1..1000) -> Q1.15 code.
-template <std::uint32_t (*Core)(std::int32_t, int)>
-void shell_block(std::uint32_t n_code, std::int32_t cos_lo, std::uint64_t count, UnitResult* out) {
-  for (std::uint64_t i = 0; i < count; ++i) {
-    const Conditioned c = condition(cos_lo + static_cast<std::int32_t>(i), n_code);
-    out[i] = {c.zero ? 0u : Core(c.t, c.n), c.flags};
-  }
-}
-template <std::uint32_t (*Core)(std::int32_t, int)>
-UnitResult shell_eval(std::int32_t cos_code, std::uint32_t n_code) {
-  const Conditioned c = condition(cos_code, n_code);
-  return {c.zero ? 0u : Core(c.t, c.n), c.flags};
-}
+// ---- The shell: model/shell.hpp (namespace brdf, shared with brdf::eval) ---------------------
+using brdf::Conditioned;
+using brdf::condition;
+using brdf::shell_block;
+using brdf::shell_eval;
 
 // ---- pow-exact: square and multiply, LSB first ------------------------------------------------
 /// Fraction bits of p = t^(2^k) and of the running product r (Q1.PowFrac unsigned).

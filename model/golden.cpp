@@ -19,18 +19,12 @@ UnitTrace eval_trace(std::int32_t cos_code, std::uint32_t n_code) {
     throw std::out_of_range("n code " + std::to_string(n_code) + " outside [0, " +
                             std::to_string(kNCodes - 1) + "]");
   }
+  const Conditioned in = condition(cos_code, n_code);
   UnitTrace t{};
-  std::uint32_t flags = 0;
-  t.n = clamp_n(n_code);
-  if (static_cast<std::uint32_t>(t.n) != n_code) flags |= kFlagNRange;
-  std::int32_t c = cos_code;
-  if (c > kCosOne) {
-    c = kCosOne;
-    flags |= kFlagCosHigh;
-  }
-  t.cos_nonpos = c <= 0;
+  t.n = in.n;
+  t.cos_nonpos = in.zero;
   // For cos <= 0 the front end still runs (on u's low bits, as the RTL does) but is unused.
-  t.u = static_cast<std::uint32_t>(kCosOne - c) & ((1u << kUWidth) - 1);
+  t.u = static_cast<std::uint32_t>(kCosOne - in.t) & ((1u << kUWidth) - 1);
   t.psi = acos_psi_code(t.u);
   t.interval = b_interval(t.n);
   t.a = spec::kA1 * t.n + spec::kA0;
@@ -40,7 +34,7 @@ UnitTrace eval_trace(std::int32_t cos_code, std::uint32_t n_code) {
   t.s2 = t.h1 * t.psi + spec::kC * pow2(kS2Frac - kCoefFrac);
   t.f = round_shift(t.s2, kS2Frac - kOut.frac);
   const std::int64_t spec_code = t.cos_nonpos ? 0 : clamp_i64(t.f, 0, kOutOne);
-  t.out = {static_cast<std::uint32_t>(spec_code), flags};
+  t.out = {static_cast<std::uint32_t>(spec_code), in.flags};
   return t;
 }
 

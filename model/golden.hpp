@@ -9,15 +9,9 @@
 #include <cstdint>
 
 #include "formats.hpp"
+#include "shell.hpp"
 
 namespace brdf {
-
-struct UnitResult {
-  std::uint32_t spec;   ///< Q1.15 code, 0..kOutOne
-  std::uint32_t flags;  ///< kFlagNRange | kFlagCosHigh
-  bool operator==(const UnitResult& o) const { return spec == o.spec && flags == o.flags; }
-  bool operator!=(const UnitResult& o) const { return !(*this == o); }
-};
 
 /// Every intermediate of one evaluation, named as in the RTL (for waveforms, width checks and
 /// the error budget).
@@ -38,12 +32,5 @@ UnitResult eval(std::int32_t cos_code, std::uint32_t n_code);
 
 /// eval() with every intermediate recorded.
 UnitTrace eval_trace(std::int32_t cos_code, std::uint32_t n_code);
-
-/// Clamps an n code to the legal range, as the unit does.
-constexpr int clamp_n(std::uint32_t n_code) {
-  return n_code < static_cast<std::uint32_t>(kNMin) ? kNMin
-         : n_code > static_cast<std::uint32_t>(kNMax) ? kNMax
-                                                       : static_cast<int>(n_code);
-}
 
 }  // namespace brdf
