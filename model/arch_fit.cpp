@@ -112,12 +112,12 @@ const SegParam& seg_param(int n) {
   static const std::vector<SegParam> table = [] {
     std::vector<SegParam> t;
     for (int k = kNMin; k <= kNMax; ++k) {
-      const int i = b_interval(k);
+      const spec::PaperCoef co = spec::paper_coef(k);
       SegParam p{};
-      p.a = spec::kA1 * k + spec::kA0;
-      p.b = spec::kBSlope[i] * k + spec::kBIcpt[i];
+      p.a = co.a;
+      p.b = co.b;
       p.psi1 = quantise(kSegRows[k - kNMin].psi1, kPsi.frac);
-      const Quadratic q = paper_quantised(k);
+      const Quadratic q = co.real();
       const SegShape s = seg_shape(q, decode(p.psi1, kPsi));
       const std::int64_t d = quantise(s.psie - s.psi1, kPsi.frac);
       p.psie = p.psi1 + d;

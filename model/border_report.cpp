@@ -40,8 +40,7 @@ std::vector<BorderJump> measure_border_jumps() {
     j.b_fit_hi = kPaperB[i].at(j.n_hi);
     j.b_fit_jump = j.b_fit_hi - j.b_fit_lo;
     j.b_fit_step = kPaperB[i - 1].slope;
-    j.b_q_jump = (spec::kBSlope[i] * j.n_hi + spec::kBIcpt[i]) -
-                 (spec::kBSlope[i - 1] * j.n_lo + spec::kBIcpt[i - 1]);
+    j.b_q_jump = spec::paper_coef(j.n_hi).b - spec::paper_coef(j.n_lo).b;
     const auto rows = coeff_table({j.n_lo, j.n_hi}, 0.02, 1);
     j.b_exact_lo = rows[0].cheb.B;
     j.b_exact_hi = rows[1].cheb.B;

@@ -22,6 +22,23 @@ constexpr std::int64_t kBIcpt[kBIntervals] = {
     quantise(kPaperB[2].intercept, kCoefFrac), quantise(kPaperB[3].intercept, kCoefFrac)};
 constexpr std::int64_t kC = quantise(kPaperC, kCoefFrac);
 
+/// The coefficients brdf_core computes for a clamped n (1..1000), all Q.kCoefFrac:
+/// A = A1 n + A0, B = slope_i n + icpt_i on n's B(n) interval i, and C.
+struct PaperCoef {
+  int interval;
+  std::int64_t a, b, c;
+  /// The same parabola in real numbers: exact, every code fits a double's mantissa.
+  constexpr Quadratic real() const {
+    const double one = static_cast<double>(pow2(kCoefFrac));
+    return {static_cast<double>(a) / one, static_cast<double>(b) / one,
+            static_cast<double>(c) / one};
+  }
+};
+constexpr PaperCoef paper_coef(int n) {
+  const int i = b_interval(n);
+  return {i, kA1 * n + kA0, kBSlope[i] * n + kBIcpt[i], kC};
+}
+
 constexpr std::int64_t abs64(std::int64_t v) { return v < 0 ? -v : v; }
 constexpr std::int64_t max64(std::int64_t a, std::int64_t b) { return a > b ? a : b; }
 

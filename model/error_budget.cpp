@@ -43,10 +43,7 @@ ErrorBudget measure_error_budget(unsigned threads) {
     ErrorBudget b{};
     for (int n = kNMin + static_cast<int>(tid); n <= kNMax; n += static_cast<int>(threads)) {
       const Quadratic exact = paper_coeffs(n);
-      const int iv = b_interval(n);
-      const Quadratic quant{decode(spec::kA1 * n + spec::kA0, {64, kCoefFrac, true}),
-                            decode(spec::kBSlope[iv] * n + spec::kBIcpt[iv], {64, kCoefFrac, true}),
-                            decode(spec::kC, {64, kCoefFrac, true})};
+      const Quadratic quant = spec::paper_coef(n).real();
       for (int c = 1; c <= kCosOne; ++c) {
         const double ref = ref_pow(ref_t(c), n);
         const double y0 = clamp01(exact.at(psi_exact[c]));

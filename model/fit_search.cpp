@@ -259,13 +259,7 @@ double seg_root(const Quadratic& q) {
   return first;
 }
 
-Quadratic paper_quantised(int n) {
-  const int i = b_interval(n);
-  const double one = static_cast<double>(pow2(kCoefFrac));
-  return {static_cast<double>(spec::kA1 * n + spec::kA0) / one,
-          static_cast<double>(spec::kBSlope[i] * n + spec::kBIcpt[i]) / one,
-          static_cast<double>(spec::kC) / one};
-}
+Quadratic paper_quantised(int n) { return spec::paper_coef(n).real(); }
 
 SegFit seg_fit(int n) {
   const Quadratic q = paper_quantised(n);

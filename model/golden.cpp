@@ -26,12 +26,13 @@ UnitTrace eval_trace(std::int32_t cos_code, std::uint32_t n_code) {
   // For cos <= 0 the front end still runs (on u's low bits, as the RTL does) but is unused.
   t.u = static_cast<std::uint32_t>(kCosOne - in.t) & ((1u << kUWidth) - 1);
   t.psi = acos_psi_code(t.u);
-  t.interval = b_interval(t.n);
-  t.a = spec::kA1 * t.n + spec::kA0;
-  t.b = spec::kBSlope[t.interval] * t.n + spec::kBIcpt[t.interval];
+  const spec::PaperCoef co = spec::paper_coef(t.n);
+  t.interval = co.interval;
+  t.a = co.a;
+  t.b = co.b;
   t.s1 = t.a * t.psi + t.b * pow2(kPsi.frac);
   t.h1 = round_shift(t.s1, kS1Frac - kH1Frac);
-  t.s2 = t.h1 * t.psi + spec::kC * pow2(kS2Frac - kCoefFrac);
+  t.s2 = t.h1 * t.psi + co.c * pow2(kS2Frac - kCoefFrac);
   t.f = round_shift(t.s2, kS2Frac - kOut.frac);
   const std::int64_t spec_code = t.cos_nonpos ? 0 : clamp_i64(t.f, 0, kOutOne);
   t.out = {static_cast<std::uint32_t>(spec_code), in.flags};

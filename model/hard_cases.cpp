@@ -9,16 +9,6 @@ namespace brdf {
 namespace {
 constexpr double kFrontEndErrorRad = 3e-5;  // measured bound, tests/model/test_golden.cpp
 
-struct QuantisedParabola {
-  double a, b, c;
-};
-QuantisedParabola quantised(int n) {
-  const int i = b_interval(n);
-  const double one = static_cast<double>(pow2(kCoefFrac));
-  return {static_cast<double>(spec::kA1 * n + spec::kA0) / one,
-          static_cast<double>(spec::kBSlope[i] * n + spec::kBIcpt[i]) / one,
-          static_cast<double>(spec::kC) / one};
-}
 }  // namespace
 
 std::vector<std::uint32_t> hard_n_codes() {
@@ -32,16 +22,16 @@ std::vector<std::int32_t> cos_corner_codes() {
 }
 
 RootCodes root_codes(int n) {
-  const QuantisedParabola q = quantised(n);
-  // a < 0 < c: one positive root; the form below does not cancel (b < 0).
-  const double psi = 2 * q.c / (-q.b + std::sqrt(q.b * q.b - 4 * q.a * q.c));
+  const Quadratic q = spec::paper_coef(n).real();
+  // A < 0 < C: one positive root; the form below does not cancel (B < 0).
+  const double psi = 2 * q.C / (-q.B + std::sqrt(q.B * q.B - 4 * q.A * q.C));
   const auto code = static_cast<std::int32_t>(std::floor(std::cos(psi) * kCosOne));
   return {psi, code};
 }
 
 double root_tolerance_rad(int n) {
-  const QuantisedParabola q = quantised(n);
-  const double slope = std::fabs(2 * q.a * root_codes(n).psi + q.b);
+  const Quadratic q = spec::paper_coef(n).real();
+  const double slope = std::fabs(2 * q.A * root_codes(n).psi + q.B);
   return kFrontEndErrorRad + 1.0 / (kOutOne * slope);
 }
 
