@@ -40,6 +40,14 @@ constexpr int leading_one(std::uint32_t u) {
 /// psi code (Q1.17) for u code (Q0.14, 0 <= u < 2^14). u = 0 (cos = 1.0) gives psi = 0.
 std::int64_t acos_psi_code(std::uint32_t u_code);
 
+/// u = 1 - t (Q0.14) of a saturated cos t (Q1.14, at most 1.0), cut to u's 14 bits as the
+/// RTL cuts it: exact for t in 1..16384; for t <= 0 it wraps, and the shell discards the output.
+constexpr std::uint32_t u_of_cos(std::int32_t t) {
+  return static_cast<std::uint32_t>(kCosOne - t) & ((1u << kUWidth) - 1);
+}
+/// psi code (Q1.17) of a saturated cos t (Q1.14): the front end of every arccos architecture.
+inline std::int64_t psi_of_cos(std::int32_t t) { return acos_psi_code(u_of_cos(t)); }
+
 /// The same decomposition the RTL uses, for waveforms and tests.
 struct AcosSteps {
   int octave;

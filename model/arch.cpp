@@ -61,7 +61,7 @@ const ChebCoef& cheb_coef(int n) {
 // brdf_core's datapath with the ROM's A, B, C instead of the fits (same widths and roundings):
 // s1 = A*psi + B*2^17, h1 = round(s1, 13), s2 = h1*psi + C*2^21, f = round(s2, 22), clamp.
 std::uint32_t cheb_core(std::int32_t t, int n) {
-  const std::int64_t psi = acos_psi_code(static_cast<std::uint32_t>(kCosOne - t) & ((1u << kUWidth) - 1));
+  const std::int64_t psi = psi_of_cos(t);
   const ChebCoef& co = cheb_coef(n);
   const std::int64_t s1 = co.a * psi + co.b * pow2(kPsi.frac);
   const std::int64_t h1 = round_shift(s1, kS1Frac - kH1Frac);

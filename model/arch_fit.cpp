@@ -54,10 +54,6 @@ std::string hex_lit(std::int64_t v, int w) {
   return h.str();
 }
 
-std::int64_t psi_of(std::int32_t t) {
-  return acos_psi_code(static_cast<std::uint32_t>(kCosOne - t) & ((1u << kUWidth) - 1));
-}
-
 }  // namespace
 
 std::uint32_t horner_core(std::int64_t a, std::int64_t b, std::int64_t c, std::int64_t x,
@@ -100,7 +96,7 @@ double mmx_fit_error(int n) { return kMmxRows[n - kNMin].err; }
 
 std::uint32_t mmx_core(std::int32_t t, int n) {
   const ChebCoef& co = mmx_coef(n);
-  return horner_core(co.a, co.b, co.c, psi_of(t), true);
+  return horner_core(co.a, co.b, co.c, psi_of_cos(t), true);
 }
 
 // ---- segmented ---------------------------------------------------------------------------
@@ -155,7 +151,7 @@ double seg_psi1(int n) { return kSegRows[n - kNMin].psi1; }
 
 std::uint32_t seg_core(std::int32_t t, int n) {
   const SegParam& p = seg_param(n);
-  const std::int64_t psi = psi_of(t);
+  const std::int64_t psi = psi_of_cos(t);
   if (psi < p.psi1) return horner_core(p.a, p.b, spec::kC, psi, false);
   return horner_core(p.k, 0, 0, std::max<std::int64_t>(p.psie - psi, 0), false);
 }

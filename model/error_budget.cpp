@@ -34,7 +34,7 @@ ErrorBudget measure_error_budget(unsigned threads) {
   ErrorBudget total{};
   for (int c = 1; c <= kCosOne; ++c) {
     psi_exact[c] = std::acos(ref_t(c));
-    psi_fx[c] = decode(acos_psi_code(static_cast<std::uint32_t>(kCosOne - c)), kPsi);
+    psi_fx[c] = decode(psi_of_cos(c), kPsi);
     const double e = std::fabs(psi_fx[c] - psi_exact[c]);
     if (e > total.psi_max_abs_rad) total.psi_max_abs_rad = e, total.psi_at_code = c;
   }

@@ -24,7 +24,7 @@ UnitTrace eval_trace(std::int32_t cos_code, std::uint32_t n_code) {
   t.n = in.n;
   t.cos_nonpos = in.zero;
   // For cos <= 0 the front end still runs (on u's low bits, as the RTL does) but is unused.
-  t.u = static_cast<std::uint32_t>(kCosOne - in.t) & ((1u << kUWidth) - 1);
+  t.u = u_of_cos(in.t);
   t.psi = acos_psi_code(t.u);
   const spec::PaperCoef co = spec::paper_coef(t.n);
   t.interval = co.interval;
