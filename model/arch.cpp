@@ -9,6 +9,7 @@
 #include "arch_fit.hpp"
 #include "chebyshev.hpp"
 #include "coeff_table.hpp"
+#include "horner.hpp"
 
 namespace brdf::arch {
 
@@ -58,16 +59,10 @@ const ChebCoef& cheb_coef(int n) {
   return table[static_cast<std::size_t>(n - kNMin)];
 }
 
-// brdf_core's datapath with the ROM's A, B, C instead of the fits (same widths and roundings):
-// s1 = A*psi + B*2^17, h1 = round(s1, 13), s2 = h1*psi + C*2^21, f = round(s2, 22), clamp.
+// brdf_core's datapath (model/horner.hpp) with the ROM's A, B, C instead of the fits.
 std::uint32_t cheb_core(std::int32_t t, int n) {
-  const std::int64_t psi = psi_of_cos(t);
   const ChebCoef& co = cheb_coef(n);
-  const std::int64_t s1 = co.a * psi + co.b * pow2(kPsi.frac);
-  const std::int64_t h1 = round_shift(s1, kS1Frac - kH1Frac);
-  const std::int64_t s2 = h1 * psi + co.c * pow2(kS2Frac - kCoefFrac);
-  const std::int64_t f = round_shift(s2, kS2Frac - kOut.frac);
-  return static_cast<std::uint32_t>(clamp_i64(f, 0, kOutOne));
+  return horner_core(co.a, co.b, co.c, psi_of_cos(t), false);
 }
 
 // ---- schlick --------------------------------------------------------------------------------

@@ -27,19 +27,14 @@ const SegRow kSegRows[] = {
 static_assert(sizeof kMmxRows / sizeof kMmxRows[0] == kNMax, "one minimax row per n");
 static_assert(sizeof kSegRows / sizeof kSegRows[0] == kNMax, "one segmented row per n");
 
-std::int64_t abs64(std::int64_t v) { return v < 0 ? -v : v; }
-
 // brdf_cheb_core's intermediates use brdf_pkg's widths (from the paper's worst case): every
 // entry must keep them, for every x up to x_max, or the RTL would wrap where the model does not.
 void check_widths(const char* arch, int n, std::int64_t a, std::int64_t b, std::int64_t c,
                   std::int64_t x_max) {
-  const std::int64_t s1 = abs64(a) * x_max + abs64(b) * pow2(kPsi.frac);
-  const std::int64_t h1 = (s1 >> (kS1Frac - kH1Frac)) + 1;
-  const std::int64_t s2 = h1 * x_max + abs64(c) * pow2(kS2Frac - kCoefFrac);
-  const std::int64_t f = (s2 >> (kS2Frac - kOut.frac)) + 1;
+  const HornerSteps m = horner_bound(spec::abs64(a), spec::abs64(b), spec::abs64(c), x_max);
   // The vertex rule adds 2 A x + B 2^17: one bit above s1, which the RTL gives it.
-  if (bits_signed(s1) > spec::kS1Width || bits_signed(h1) > spec::kH1Width ||
-      bits_signed(s2) > spec::kS2Width || bits_signed(f) > spec::kFWidth ||
+  if (bits_signed(m.s1) > spec::kS1Width || bits_signed(m.h1) > spec::kH1Width ||
+      bits_signed(m.s2) > spec::kS2Width || bits_signed(m.f) > spec::kFWidth ||
       bits_unsigned(x_max) > kPsi.width) {
     throw std::logic_error(std::string(arch) + ": n = " + std::to_string(n) +
                            " overflows brdf_cheb_core's widths");
@@ -55,17 +50,6 @@ std::string hex_lit(std::int64_t v, int w) {
 }
 
 }  // namespace
-
-std::uint32_t horner_core(std::int64_t a, std::int64_t b, std::int64_t c, std::int64_t x,
-                          bool past_vertex_rule) {
-  const std::int64_t ax = a * x;
-  const std::int64_t s1 = ax + b * pow2(kPsi.frac);
-  if (past_vertex_rule && 2 * ax + b * pow2(kPsi.frac) >= 0) return 0;
-  const std::int64_t h1 = round_shift(s1, kS1Frac - kH1Frac);
-  const std::int64_t s2 = h1 * x + c * pow2(kS2Frac - kCoefFrac);
-  const std::int64_t f = round_shift(s2, kS2Frac - kOut.frac);
-  return static_cast<std::uint32_t>(clamp_i64(f, 0, kOutOne));
-}
 
 // ---- minimax -----------------------------------------------------------------------------
 const ChebCoef& mmx_coef(int n) {

@@ -17,6 +17,7 @@
 #include <string>
 
 #include "arch.hpp"
+#include "horner.hpp"
 
 namespace brdf::arch {
 
@@ -47,11 +48,9 @@ constexpr int kSegAWidth = 26, kSegBWidth = 20, kSegPsi1Width = 18, kSegPsieWidt
               kSegKWidth = 24;
 constexpr int kSegEntryBits = kSegAWidth + kSegBWidth + kSegPsi1Width + kSegPsieWidth + kSegKWidth;
 
-/// The Horner datapath shared by cheb-rom, minimax and segmented (brdf_cheb_core): x Q1.17,
-/// A, B, C Q.16; h1 = round(A x + B 2^17, 13), f = round(h1 x + C 2^21, 22), clamp [0, 1.0].
-/// past_vertex: minimax's rule, f = 0 where 2 A x + B 2^17 >= 0.
-std::uint32_t horner_core(std::int64_t a, std::int64_t b, std::int64_t c, std::int64_t x,
-                          bool past_vertex_rule);
+/// The Horner datapath of cheb-rom, minimax and segmented: model/horner.hpp (namespace brdf,
+/// shared with the paper unit); the name stays here for arch:: callers.
+using brdf::horner_core;
 
 // ---- Generated RTL -----------------------------------------------------------------------
 std::string mmx_rom_sv();

@@ -7,6 +7,7 @@
 
 #include "fixed.hpp"
 #include "formats.hpp"
+#include "horner.hpp"
 #include "paper_fit.hpp"
 
 namespace brdf::spec {
@@ -52,14 +53,15 @@ constexpr std::int64_t b_max() {
   return m;
 }
 constexpr std::int64_t kBMax = b_max();
+constexpr HornerSteps kHornerMax = horner_bound(kAMax, kBMax, abs64(kC), kPsiMax);
 /// s1 = A*psi + B*2^psi.frac, at Q.kS1Frac.
-constexpr std::int64_t kS1Max = kAMax * kPsiMax + kBMax * pow2(kPsi.frac);
+constexpr std::int64_t kS1Max = kHornerMax.s1;
 /// h1 = round(s1) at Q.kH1Frac.
-constexpr std::int64_t kH1Max = (kS1Max >> (kS1Frac - kH1Frac)) + 1;
+constexpr std::int64_t kH1Max = kHornerMax.h1;
 /// s2 = h1*psi + C*2^(kS2Frac-kCoefFrac), at Q.kS2Frac.
-constexpr std::int64_t kS2Max = kH1Max * kPsiMax + abs64(kC) * pow2(kS2Frac - kCoefFrac);
+constexpr std::int64_t kS2Max = kHornerMax.s2;
 /// f = round(s2) at the output's fraction, before clamping to [0, 1.0].
-constexpr std::int64_t kFMax = (kS2Max >> (kS2Frac - kOut.frac)) + 1;
+constexpr std::int64_t kFMax = kHornerMax.f;
 
 constexpr int kNClampWidth = kNWidth;  // clamped n still fits the port width
 constexpr int kAWidth = bits_signed(kAMax);

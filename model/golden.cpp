@@ -6,6 +6,7 @@
 #include "acos_frontend.hpp"
 #include "core_spec.hpp"
 #include "fixed.hpp"
+#include "horner.hpp"
 #include "paper_fit.hpp"
 
 namespace brdf {
@@ -30,12 +31,13 @@ UnitTrace eval_trace(std::int32_t cos_code, std::uint32_t n_code) {
   t.interval = co.interval;
   t.a = co.a;
   t.b = co.b;
-  t.s1 = t.a * t.psi + t.b * pow2(kPsi.frac);
-  t.h1 = round_shift(t.s1, kS1Frac - kH1Frac);
-  t.s2 = t.h1 * t.psi + co.c * pow2(kS2Frac - kCoefFrac);
-  t.f = round_shift(t.s2, kS2Frac - kOut.frac);
-  const std::int64_t spec_code = t.cos_nonpos ? 0 : clamp_i64(t.f, 0, kOutOne);
-  t.out = {static_cast<std::uint32_t>(spec_code), in.flags};
+  HornerSteps h{};
+  const std::uint32_t spec_code = horner_core(co.a, co.b, co.c, t.psi, false, &h);
+  t.s1 = h.s1;
+  t.h1 = h.h1;
+  t.s2 = h.s2;
+  t.f = h.f;
+  t.out = {t.cos_nonpos ? 0u : spec_code, in.flags};
   return t;
 }
 
