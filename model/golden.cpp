@@ -5,13 +5,12 @@
 
 #include "acos_frontend.hpp"
 #include "core_spec.hpp"
-#include "fixed.hpp"
 #include "horner.hpp"
-#include "paper_fit.hpp"
 
 namespace brdf {
+namespace {
 
-UnitTrace eval_trace(std::int32_t cos_code, std::uint32_t n_code) {
+void check_codes(std::int32_t cos_code, std::uint32_t n_code) {
   if (cos_code < kCosMinCode || cos_code > kCosMaxCode) {
     throw std::out_of_range("cos code " + std::to_string(cos_code) + " outside [" +
                             std::to_string(kCosMinCode) + ", " + std::to_string(kCosMaxCode) + "]");
@@ -20,29 +19,51 @@ UnitTrace eval_trace(std::int32_t cos_code, std::uint32_t n_code) {
     throw std::out_of_range("n code " + std::to_string(n_code) + " outside [0, " +
                             std::to_string(kNCodes - 1) + "]");
   }
+}
+
+// brdf_acos then brdf_core on a conditioned input. paper_core and eval_trace both run this one
+// function, so the traced intermediates are always those of the output; trace, when given,
+// receives every step from u on.
+std::uint32_t paper_datapath(std::int32_t t, int n, UnitTrace* trace) {
+  const std::uint32_t u = u_of_cos(t);
+  const std::int64_t psi = acos_psi_code(u);
+  const spec::PaperCoef co = spec::paper_coef(n);
+  HornerSteps h{};
+  const std::uint32_t spec_code =
+      horner_core(co.a, co.b, co.c, psi, false, trace != nullptr ? &h : nullptr);
+  if (trace != nullptr) {
+    trace->u = u;
+    trace->psi = psi;
+    trace->interval = co.interval;
+    trace->a = co.a;
+    trace->b = co.b;
+    trace->s1 = h.s1;
+    trace->h1 = h.h1;
+    trace->s2 = h.s2;
+    trace->f = h.f;
+  }
+  return spec_code;
+}
+
+}  // namespace
+
+std::uint32_t paper_core(std::int32_t t, int n) { return paper_datapath(t, n, nullptr); }
+
+UnitTrace eval_trace(std::int32_t cos_code, std::uint32_t n_code) {
+  check_codes(cos_code, n_code);
   const Conditioned in = condition(cos_code, n_code);
   UnitTrace t{};
   t.n = in.n;
   t.cos_nonpos = in.zero;
-  // For cos <= 0 the front end still runs (on u's low bits, as the RTL does) but is unused.
-  t.u = u_of_cos(in.t);
-  t.psi = acos_psi_code(t.u);
-  const spec::PaperCoef co = spec::paper_coef(t.n);
-  t.interval = co.interval;
-  t.a = co.a;
-  t.b = co.b;
-  HornerSteps h{};
-  const std::uint32_t spec_code = horner_core(co.a, co.b, co.c, t.psi, false, &h);
-  t.s1 = h.s1;
-  t.h1 = h.h1;
-  t.s2 = h.s2;
-  t.f = h.f;
-  t.out = {t.cos_nonpos ? 0u : spec_code, in.flags};
+  // For cos <= 0 the datapath still runs (on u's low bits, as the RTL does) but is unused.
+  const std::uint32_t spec_code = paper_datapath(in.t, in.n, &t);
+  t.out = {in.zero ? 0u : spec_code, in.flags};
   return t;
 }
 
 UnitResult eval(std::int32_t cos_code, std::uint32_t n_code) {
-  return eval_trace(cos_code, n_code).out;
+  check_codes(cos_code, n_code);
+  return shell_eval<paper_core>(cos_code, n_code);
 }
 
 }  // namespace brdf

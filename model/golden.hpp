@@ -1,8 +1,9 @@
 // Bit-exact golden model of brdf_unit: the paper's parabola behind an arccos front end.
 //
 // eval() performs exactly the integer operations of the RTL, in the same order and widths:
-//   n clamp -> u = 1 - cos -> psi (brdf_acos) -> A = a1*n + a0, B = s_i*n + c_i ->
-//   h1 = round(A*psi + B) -> f = round(h1*psi + C) -> clamp to [0, 1.0].
+//   n clamp, cos saturation (shell.hpp) -> u = 1 - cos -> psi (brdf_acos, acos_frontend.hpp) ->
+//   A = a1*n + a0, B = s_i*n + c_i (spec::paper_coef) ->
+//   h1 = round(A*psi + B) -> f = round(h1*psi + C) -> clamp to [0, 1.0] (horner.hpp).
 // It never includes Verilated code; the RTL is checked against it, not the other way round.
 #pragma once
 
@@ -25,6 +26,11 @@ struct UnitTrace {
   std::int64_t s1, h1, s2, f;
   UnitResult out;
 };
+
+/// brdf_acos and brdf_core, the paper unit as an architecture core (model/shell.hpp): t the
+/// saturated cos, Q1.14, 1..16384; n 1..1000. shell_eval<paper_core> is eval() without the
+/// range check, shell_block<paper_core> its block form for sweeps.
+std::uint32_t paper_core(std::int32_t t, int n);
 
 /// The unit's output for a raw cos code (signed, kCosMinCode..kCosMaxCode) and n code
 /// (0..1023). Codes outside those ranges are a caller bug: they throw std::out_of_range.

@@ -1,11 +1,14 @@
-// The golden model's contract: flags, saturation, cos <= 0, monotonicity, output range, and
-// that every intermediate stays inside the width the RTL gives it.
+// The golden model's contract: flags, saturation, cos <= 0, monotonicity, output range, that
+// paper_core behind the shared shell is eval(), and that every intermediate stays inside the
+// width the RTL gives it.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <vector>
 
 #include "model/acos_frontend.hpp"
 #include "model/core_spec.hpp"
 #include "model/golden.hpp"
+#include "model/shell.hpp"
 
 using namespace brdf;
 
@@ -42,6 +45,22 @@ TEST_CASE("flags: n out of range is clamped and flagged, cos above 1.0 saturates
   CHECK(eval(kCosOne, 10) == UnitResult{kOutOne, 0});
   CHECK_THROWS_AS(eval(kCosMaxCode + 1, 1), std::out_of_range);
   CHECK_THROWS_AS(eval(0, 1024), std::out_of_range);
+}
+
+TEST_CASE("paper_core behind the shell is eval(), block and vector forms, every code",
+          "[golden][shell]") {
+  std::vector<UnitResult> block(static_cast<std::size_t>(kCosMaxCode - kCosMinCode + 1));
+  for (std::uint32_t n = 0; n < kNCodes; ++n) {
+    shell_block<paper_core>(n, kCosMinCode, block.size(), block.data());
+    for (std::int32_t c = kCosMinCode; c <= kCosMaxCode; ++c) {
+      const UnitResult want = eval(c, n);
+      const UnitResult got = block[static_cast<std::size_t>(c - kCosMinCode)];
+      if (got != want) FAIL("n " << n << " cos " << c << ": block gives " << got.spec);
+      if (c % 7 == 0 && shell_eval<paper_core>(c, n) != want) {
+        FAIL("n " << n << " cos " << c << ": shell_eval differs");
+      }
+    }
+  }
 }
 
 TEST_CASE("cos <= 0 gives 0, unflagged", "[golden]") {
