@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core_spec.hpp"
 #include "fixed.hpp"
 #include "formats.hpp"
 #include "e2l.hpp"
@@ -82,7 +83,8 @@ std::uint32_t lyon_core(std::int32_t t, int n);
 struct ChebCoef {
   std::int64_t a, b, c;
 };
-constexpr int kChebAWidth = 26, kChebBWidth = 22, kChebCWidth = 18;  ///< ROM fields, signed
+/// ROM fields, signed: brdf_cheb_core is brdf_core's datapath, so A, B, C keep brdf_pkg's widths.
+constexpr int kChebAWidth = spec::kAWidth, kChebBWidth = spec::kBWidth, kChebCWidth = spec::kCWidth;
 constexpr int kChebStages = kAcosStages + 3;  ///< brdf_acos, then ROM / h1 / f as brdf_core
 const ChebCoef& cheb_coef(int n);  ///< n = 1..1000
 std::uint32_t cheb_core(std::int32_t t, int n);
