@@ -53,6 +53,7 @@ constexpr std::int64_t b_max() {
   return m;
 }
 constexpr std::int64_t kBMax = b_max();
+/// The Horner intermediates' bounds, from the ones above (model/horner.hpp).
 constexpr HornerSteps kHornerMax = horner_bound(kAMax, kBMax, abs64(kC), kPsiMax);
 /// s1 = A*psi + B*2^psi.frac, at Q.kS1Frac.
 constexpr std::int64_t kS1Max = kHornerMax.s1;

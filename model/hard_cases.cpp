@@ -8,7 +8,6 @@
 namespace brdf {
 namespace {
 constexpr double kFrontEndErrorRad = 3e-5;  // measured bound, tests/model/test_golden.cpp
-
 }  // namespace
 
 std::vector<std::uint32_t> hard_n_codes() {
