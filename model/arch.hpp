@@ -2,10 +2,11 @@
 // models, one per configuration of model/arch_manifest.def, each behind the same top-level
 // contract (brdf_unit's ports and flags; the shell of model/shell.hpp).
 //
-// Contract shared by every architecture: n is clamped to 1..1000 (flags bit 0), cos above 1.0
-// saturates (flags bit 1), cos <= 0 gives 0. Each architecture only defines its core:
-// spec = core(t, n) for t = the saturated cos, Q1.(cos_width - 2), and n = 1..1000. The RTL is
-// the one top rtl/common/brdf_unit.sv with the configuration's parameters (ArchInfo::params).
+// Contract shared by every architecture (and by brdf::eval()): model/shell.hpp. Each
+// architecture only defines its core, spec = core(t, n) for t = the saturated cos,
+// Q1.(cos_width - 2), and n = 1..1000; shell_eval / shell_block wrap it. The RTL is the one top
+// rtl/common/brdf_unit.sv with the configuration's parameters (ArchInfo::params), around the
+// one shell rtl/common/brdf_shell.sv.
 #pragma once
 
 #include <cstdint>
@@ -14,10 +15,12 @@
 #include <utility>
 #include <vector>
 
+#include "core_spec.hpp"
 #include "fixed.hpp"
 #include "formats.hpp"
 #include "e2l.hpp"
 #include "golden.hpp"
+#include "shell.hpp"
 
 namespace brdf::arch {
 
@@ -81,42 +84,11 @@ const char* family_sv_name(Family f);
 /// Every family, in id order.
 std::vector<Family> families();
 
-// ---- The shell (input conditioning of brdf_unit) --------------------------------------------
-struct Conditioned {
-  int n;           ///< clamped, 1..1000
-  std::int32_t t;  ///< saturated cos, Q1.14; meaningful only when !zero
-  bool zero;       ///< cos <= 0: output 0
-  std::uint32_t flags;
-};
-
-/// cos_one: 1.0 in the input format (2^(cos_width - 2)); a knob may change the input width.
-inline Conditioned condition(std::int32_t cos_code, std::uint32_t n_code,
-                             std::int32_t cos_one = kCosOne) {
-  Conditioned c{};
-  c.n = clamp_n(n_code);
-  if (static_cast<std::uint32_t>(c.n) != n_code) c.flags |= kFlagNRange;
-  c.t = cos_code;
-  if (c.t > cos_one) {
-    c.t = cos_one;
-    c.flags |= kFlagCosHigh;
-  }
-  c.zero = c.t <= 0;
-  return c;
-}
-
-/// The block evaluator of a core function (t Q1.14 1..16384, n 1..1000) -> Q1.15 code.
-template <std::uint32_t (*Core)(std::int32_t, int)>
-void shell_block(std::uint32_t n_code, std::int32_t cos_lo, std::uint64_t count, UnitResult* out) {
-  for (std::uint64_t i = 0; i < count; ++i) {
-    const Conditioned c = condition(cos_lo + static_cast<std::int32_t>(i), n_code);
-    out[i] = {c.zero ? 0u : Core(c.t, c.n), c.flags};
-  }
-}
-template <std::uint32_t (*Core)(std::int32_t, int)>
-UnitResult shell_eval(std::int32_t cos_code, std::uint32_t n_code) {
-  const Conditioned c = condition(cos_code, n_code);
-  return {c.zero ? 0u : Core(c.t, c.n), c.flags};
-}
+// ---- The shell: model/shell.hpp (namespace brdf, shared with brdf::eval) ---------------------
+using brdf::Conditioned;
+using brdf::condition;
+using brdf::shell_block;
+using brdf::shell_eval;
 
 // ---- pow-exact: square and multiply, LSB first ------------------------------------------------
 /// Fraction bits of p = t^(2^k) and of the running product r (Q1.PowFrac unsigned).
@@ -136,7 +108,8 @@ std::uint32_t lyon_core(std::int32_t t, int n);
 struct ChebCoef {
   std::int64_t a, b, c;
 };
-constexpr int kChebAWidth = 26, kChebBWidth = 22, kChebCWidth = 18;  ///< ROM fields, signed
+/// ROM fields, signed: cheb-rom runs the paper's Horner datapath, so A, B, C keep its widths.
+constexpr int kChebAWidth = spec::kAWidth, kChebBWidth = spec::kBWidth, kChebCWidth = spec::kCWidth;
 constexpr int kChebStages = kAcosStages + 3;  ///< brdf_acos, then ROM / h1 / f as the paper's
 const ChebCoef& cheb_coef(int n);  ///< n = 1..1000
 std::uint32_t cheb_core(std::int32_t t, int n);

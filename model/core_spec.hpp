@@ -7,6 +7,7 @@
 
 #include "fixed.hpp"
 #include "formats.hpp"
+#include "horner.hpp"
 #include "paper_fit.hpp"
 
 namespace brdf::spec {
@@ -22,6 +23,23 @@ constexpr std::int64_t kBIcpt[kBIntervals] = {
     quantise(kPaperB[2].intercept, kCoefFrac), quantise(kPaperB[3].intercept, kCoefFrac)};
 constexpr std::int64_t kC = quantise(kPaperC, kCoefFrac);
 
+/// The coefficients brdf_core computes for a clamped n (1..1000), all Q.kCoefFrac:
+/// A = A1 n + A0, B = slope_i n + icpt_i on n's B(n) interval i, and C.
+struct PaperCoef {
+  int interval;
+  std::int64_t a, b, c;
+  /// The same parabola in real numbers: exact, every code fits a double's mantissa.
+  constexpr Quadratic real() const {
+    const double one = static_cast<double>(pow2(kCoefFrac));
+    return {static_cast<double>(a) / one, static_cast<double>(b) / one,
+            static_cast<double>(c) / one};
+  }
+};
+constexpr PaperCoef paper_coef(int n) {
+  const int i = b_interval(n);
+  return {i, kA1 * n + kA0, kBSlope[i] * n + kBIcpt[i], kC};
+}
+
 constexpr std::int64_t abs64(std::int64_t v) { return v < 0 ? -v : v; }
 constexpr std::int64_t max64(std::int64_t a, std::int64_t b) { return a > b ? a : b; }
 
@@ -35,14 +53,16 @@ constexpr std::int64_t b_max() {
   return m;
 }
 constexpr std::int64_t kBMax = b_max();
+/// The Horner intermediates' bounds, from the ones above (model/horner.hpp).
+constexpr HornerSteps kHornerMax = horner_bound(kAMax, kBMax, abs64(kC), kPsiMax);
 /// s1 = A*psi + B*2^psi.frac, at Q.kS1Frac.
-constexpr std::int64_t kS1Max = kAMax * kPsiMax + kBMax * pow2(kPsi.frac);
+constexpr std::int64_t kS1Max = kHornerMax.s1;
 /// h1 = round(s1) at Q.kH1Frac.
-constexpr std::int64_t kH1Max = (kS1Max >> (kS1Frac - kH1Frac)) + 1;
+constexpr std::int64_t kH1Max = kHornerMax.h1;
 /// s2 = h1*psi + C*2^(kS2Frac-kCoefFrac), at Q.kS2Frac.
-constexpr std::int64_t kS2Max = kH1Max * kPsiMax + abs64(kC) * pow2(kS2Frac - kCoefFrac);
+constexpr std::int64_t kS2Max = kHornerMax.s2;
 /// f = round(s2) at the output's fraction, before clamping to [0, 1.0].
-constexpr std::int64_t kFMax = (kS2Max >> (kS2Frac - kOut.frac)) + 1;
+constexpr std::int64_t kFMax = kHornerMax.f;
 
 constexpr int kNClampWidth = kNWidth;  // clamped n still fits the port width
 constexpr int kAWidth = bits_signed(kAMax);
