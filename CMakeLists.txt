@@ -61,8 +61,17 @@ verilate(brdf_vunit
 set_target_properties(brdf_vunit PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # ---- sim/: harness, sweep engine, reports, CLI ------------------------------------------
+# sim/util/: files, processes, timing and the bad-input error; plain C++, so the SystemC
+# executable links it too.
+add_library(brdf_util STATIC
+  sim/util/fs.cpp
+  sim/util/process.cpp
+)
+target_include_directories(brdf_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(brdf_util PRIVATE -Wall -Wextra -Wpedantic)
+
 add_library(brdf_sim STATIC
-  sim/cli/io.cpp
+  sim/bench.cpp
   sim/harness.cpp
   sim/sweep.cpp
   sim/sweep_report.cpp
@@ -71,7 +80,7 @@ add_library(brdf_sim STATIC
   sim/report/plot.cpp
 )
 target_include_directories(brdf_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(brdf_sim PUBLIC brdf_model brdf_vunit nlohmann_json::nlohmann_json)
+target_link_libraries(brdf_sim PUBLIC brdf_model brdf_util brdf_vunit nlohmann_json::nlohmann_json)
 # verilated_types.h trips -Wunused-parameter; the project's own code stays at -Wall -Wextra.
 target_compile_options(brdf_sim PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
@@ -80,7 +89,7 @@ add_subdirectory(sim/arch)
 add_subdirectory(sim/scene)
 add_subdirectory(sim/systemc)
 
-# Input parsing and file helpers of the CLI, in a library so tests and fuzzers link them too.
+# Input parsing of the CLI, in a library so tests and fuzzers link it too.
 add_library(brdf_cli STATIC
   sim/cli/eval_parse.cpp
   sim/cli/ranges.cpp

@@ -14,6 +14,7 @@
 #include "model/fixed.hpp"
 #include "model/reference.hpp"
 #include "sim/harness.hpp"
+#include "sim/util/timer.hpp"
 
 namespace brdf::sim {
 namespace {
@@ -188,7 +189,7 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   for (std::uint32_t n : cfg.n_codes) {
     if (n >= kNCodes) throw std::invalid_argument("bad n code " + std::to_string(n));
   }
-  const auto start = std::chrono::steady_clock::now();
+  const util::Stopwatch start;
   std::vector<double> t(static_cast<std::size_t>(cfg.cos_hi - cfg.cos_lo + 1));
   for (std::size_t i = 0; i < t.size(); ++i) {
     t[i] = ref_t_q(cfg.cos_lo + static_cast<double>(i), cfg.cos_frac);
@@ -247,13 +248,12 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   if (cfg.progress) {
     const bool tty = ::isatty(2);
     const std::uint64_t per_n = t.size();
-    auto last = std::chrono::steady_clock::now();
+    util::Stopwatch since_print;
     while (done < cfg.n_codes.size() && errors.empty()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      const auto now = std::chrono::steady_clock::now();
-      if (now - last < std::chrono::milliseconds(tty ? 250 : 2000)) continue;
-      last = now;
-      const double el = std::chrono::duration<double>(now - start).count();
+      if (since_print.seconds() < (tty ? 0.25 : 2.0)) continue;
+      since_print.restart();
+      const double el = start.seconds();
       const std::size_t d = done;
       const double mv = double(d * per_n) / 1e6;
       const double eta = d ? el * double(cfg.n_codes.size() - d) / double(d) : 0.0;
@@ -273,7 +273,7 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   res.cos_frac = cfg.cos_frac;
   res.threads = threads;
   res.shards = {cfg.shard.str()};
-  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  res.wall_s = start.seconds();
   return res;
 }
 

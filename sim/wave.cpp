@@ -3,7 +3,12 @@
 #include <algorithm>
 #include <map>
 #include <regex>
+#include <cstdio>
 #include <sstream>
+#include <stdexcept>
+
+#include "sim/util/fs.hpp"
+#include "sim/util/process.hpp"
 
 namespace brdf::sim {
 
@@ -139,6 +144,46 @@ void write_wave(const std::vector<Vector>& vectors, const std::string& fst_path)
   opts.seed = 1;
   unit.stream(vectors, opts);
   unit.close_trace();
+}
+
+std::string path_stem(const std::string& path) {
+  const auto dot = path.rfind('.');
+  const auto slash = path.rfind('/');
+  return dot == std::string::npos || (slash != std::string::npos && dot < slash)
+             ? path
+             : path.substr(0, dot);
+}
+
+std::vector<TraceSignal> write_wave_files(const std::vector<Vector>& vectors,
+                                          const std::string& out, bool vcd) {
+  const std::string base = path_stem(out);
+  const std::string fst = vcd ? base + ".fst.tmp" : out + ".tmp";
+  write_wave(vectors, fst);
+  // The signal list for the save file comes from the trace's own header.
+  const std::string header =
+      util::run_cmd("fst2vcd " + util::shell_quote(fst) + " 2>/dev/null | sed '/enddefinitions/q'")
+          .out;
+  const auto signals = vcd_signals(header);
+  if (signals.empty()) {
+    std::remove(fst.c_str());
+    throw std::runtime_error("fst2vcd could not read back " + fst + " (is gtkwave installed?)");
+  }
+  if (vcd) {
+    const std::string tmp = out + ".tmp";
+    const int status =
+        util::run_cmd("fst2vcd " + util::shell_quote(fst) + " > " + util::shell_quote(tmp)).status;
+    std::remove(fst.c_str());
+    if (status != 0) {
+      std::remove(tmp.c_str());
+      throw std::runtime_error("fst2vcd failed writing " + out);
+    }
+    util::replace_file(tmp, out);
+  } else {
+    util::replace_file(fst, out);
+  }
+  const std::string dumpname = out.substr(out.rfind('/') + 1);
+  util::write_file_atomic(base + ".gtkw", gtkw_save_file(dumpname, signals));
+  return signals;
 }
 
 }  // namespace brdf::sim

@@ -26,4 +26,14 @@ std::string gtkw_save_file(const std::string& dumpfile, const std::vector<TraceS
 /// Streams `vectors` through a fresh unit with an FST trace into `fst_path`.
 void write_wave(const std::vector<Vector>& vectors, const std::string& fst_path);
 
+/// `path` without its extension ("a/b.fst" -> "a/b"; a dot in a directory name is not one).
+std::string path_stem(const std::string& path);
+
+/// What `brdfsim wave` writes: the waveform of `vectors` in `out` (FST, or VCD converted with
+/// fst2vcd when `vcd`) and a GTKWave save file `path_stem(out).gtkw` for it, each written whole
+/// or not at all. Returns the signals of the trace. Throws std::runtime_error when fst2vcd
+/// (gtkwave) is missing or fails, InputError when `out` cannot be written.
+std::vector<TraceSignal> write_wave_files(const std::vector<Vector>& vectors,
+                                          const std::string& out, bool vcd);
+
 }  // namespace brdf::sim

@@ -6,7 +6,7 @@
 #include "sim/arch/knob_report.hpp"
 #include "sim/arch/tradeoff.hpp"
 #include "sim/cli/command.hpp"
-#include "sim/cli/io.hpp"
+#include "sim/util/fs.hpp"
 
 namespace brdf::cli {
 
@@ -42,42 +42,26 @@ Runner add_tradeoff(CLI::App& app) {
   sub->add_flag("--no-plots", *no_plots, "Do not draw the PNG plots");
   return [o, archs, devices, no_plots] {
     o->devices.clear();
-    std::string dev;
-    for (char c : *devices + ",") {
-      if (c != ',') {
-        dev += c;
-        continue;
-      }
-      if (dev.empty()) continue;
+    for (const std::string& dev : comma_list(*devices)) {
       if (sim::pnr::find_device(dev) == nullptr) {
         throw InputError("--devices: unknown iCE40 device '" + dev + "' (known: " + sim::pnr::device_names() + ")");
       }
       o->devices.push_back(dev);
-      dev.clear();
     }
     if (o->devices.empty()) throw InputError("--devices '" + *devices + "' names no device");
     o->archs.clear();
-    std::string cur;
-    for (char c : *archs + ",") {
-      if (c != ',') {
-        cur += c;
-        continue;
-      }
-      if (cur.empty()) continue;
-      if (arch::find(cur) == nullptr) {
-        throw InputError("--arch: unknown architecture '" + cur + "' (known: " + arch::names() + ")");
-      }
-      o->archs.push_back(cur);
-      cur.clear();
+    for (const std::string& name : comma_list(*archs)) {
+      arch_option(name);  // refuses an unknown name before any sweep
+      o->archs.push_back(name);
     }
     if (o->quick || o->skip_synth) o->skip_pnr = true;
     o->plots = !*no_plots;
     const auto rows = sim::tradeoff::run(*o);
-    write_file_atomic(o->out + "/tradeoff.json", sim::tradeoff::to_json(rows, *o).dump(1) + "\n");
+    util::write_file_atomic(o->out + "/tradeoff.json", sim::tradeoff::to_json(rows, *o).dump(1) + "\n");
     const std::string knob_md = sim::tradeoff::knob_markdown(rows);
     const std::string md = sim::tradeoff::to_markdown(rows, *o) +
                            (knob_md.empty() ? "" : "\n## exp2log2 knobs\n" + knob_md);
-    write_file_atomic(o->out + "/tradeoff.md", md);
+    util::write_file_atomic(o->out + "/tradeoff.md", md);
     if (o->plots) {
       sim::tradeoff::write_plots(rows, o->out);
       sim::tradeoff::write_knob_plots(rows, o->out);
@@ -98,11 +82,11 @@ Runner add_gen_arch_rtl(CLI::App& app) {
   auto dir = std::make_shared<std::string>("rtl/arch");
   sub->add_option("--dir", *dir, "Output directory")->capture_default_str();
   return [dir] {
-    ensure_dir(*dir);
+    util::ensure_dir(*dir);
     for (const auto& [name, text] : arch::generated_rtl()) {
       const auto slash = name.rfind('/');
-      if (slash != std::string::npos) ensure_dir(*dir + "/" + name.substr(0, slash));  // e2l/
-      write_file_atomic(*dir + "/" + name, text);
+      if (slash != std::string::npos) util::ensure_dir(*dir + "/" + name.substr(0, slash));  // e2l/
+      util::write_file_atomic(*dir + "/" + name, text);
       std::cout << "wrote " << *dir << "/" << name << "\n";
     }
     return 0;

@@ -4,7 +4,7 @@
 
 #include "model/fit_search.hpp"
 #include "sim/cli/command.hpp"
-#include "sim/cli/io.hpp"
+#include "sim/util/fs.hpp"
 
 namespace brdf::cli {
 
@@ -19,14 +19,14 @@ Runner add_gen_fit_tables(CLI::App& app) {
   sub->add_option("--threads", *threads, "Threads (0: all cores); the result does not depend on it")
       ->capture_default_str();
   return [dir, threads] {
-    ensure_dir(*dir);
+    util::ensure_dir(*dir);
     const std::pair<const char*, std::string (*)(unsigned)> tables[] = {
         {"mmx_table.inc", &arch::mmx_table_source}, {"seg_table.inc", &arch::seg_table_source}};
     for (const auto& [name, source] : tables) {
       const std::string path = *dir + "/" + name;
-      check_writable(path);
+      util::check_writable(path);
       std::cerr << "gen-fit-tables: fitting " << name << "...\n";
-      write_file_atomic(path, source(*threads));
+      util::write_file_atomic(path, source(*threads));
       std::cerr << "gen-fit-tables: wrote " << path << "\n";
     }
     return 0;

@@ -15,9 +15,10 @@
 #include "sim/arch/arch_units.hpp"
 #include "sim/arch/pnr_wrapper.hpp"
 #include "sim/arch/tool_run.hpp"
-#include "sim/cli/io.hpp"
 #include "sim/report/plot.hpp"
 #include "sim/sweep.hpp"
+#include "sim/util/fs.hpp"
+#include "sim/util/process.hpp"
 
 namespace brdf::sim::tradeoff {
 namespace {
@@ -40,19 +41,19 @@ Cached cached(const std::string& dir, const std::string& tag, const std::string&
   Cached c;
   c.path = dir + "/cache/" + tag + "-" + hash_hex(key + "\n" + cmd) + ".log";
   std::string text;
-  if (exists(c.path)) {
-    text = read_all(c.path);
+  if (util::exists(c.path)) {
+    text = util::read_file(c.path);
     c.cached = true;
   } else {
-    const CmdResult r = run_cmd(cmd);
+    const util::CmdResult r = util::run_cmd(cmd + " 2>&1", kSynthDone);
     char times[96];
     std::snprintf(times, sizeof times, "%s total_s=%.3f marker_s=%.3f\n", kTime.c_str(), r.total_s,
                   r.marker_s);
     std::string out = r.out;
     if (!out.empty() && out.back() != '\n') out += '\n';
-    text = (r.rc == 0 ? "" : kFailed + "command failed (" + std::to_string(r.rc) + "): " + cmd + "\n") +
+    text = (r.status == 0 ? "" : kFailed + "command failed (" + std::to_string(r.status) + "): " + cmd + "\n") +
            out + times;
-    cli::write_file_atomic(c.path, text);
+    util::write_file_atomic(c.path, text);
   }
   c.ok = text.compare(0, kFailed.size(), kFailed) != 0;
   const std::regex tre(kTime + R"( total_s=([0-9.]+) marker_s=([0-9.]+|nan))");
@@ -153,14 +154,14 @@ PnrResult place_once(const Options& opts, const std::vector<std::string>& files,
   const std::string key = rtl_text + w.text;
   const std::string base = opts.out + "/cache/" + w.module + "-" + hash_hex(key);
   const std::string sv = base + ".sv";
-  if (!exists(sv)) cli::write_file_atomic(sv, w.text);
+  if (!util::exists(sv)) util::write_file_atomic(sv, w.text);
   const std::string json = base + "-" + dev.id + (dsp ? "-dsp" : "") + ".json";
   const std::string cmd = "yosys -q -p " +
-                          shell_quote("read_verilog -sv " + files_joined(files) + sv +
+                          util::shell_quote("read_verilog -sv " + files_joined(files) + sv +
                                       "; synth_ice40 " + (dsp ? "-dsp " : "") + "-top " +
                                       w.module + " -json " + json) +
                           " && echo " + kSynthDone + " && nextpnr-ice40 " + dev.nextpnr +
-                          " --json " + shell_quote(json) + " --freq 12 --seed 1 --timing-allow-fail";
+                          " --json " + util::shell_quote(json) + " --freq 12 --seed 1 --timing-allow-fail";
   const Cached c = cached(opts.out, w.module + "-" + dev.id, key, cmd);
   std::remove(json.c_str());  // the netlist (MBs): only nextpnr's log is kept
   p.cached = c.cached;
@@ -248,8 +249,8 @@ std::vector<Row> run(const Options& opts) {
   }
   for (const std::string& d : opts.devices) device_of(d);  // fail before any sweep
   if (!opts.skip_pnr && opts.devices.empty()) throw std::invalid_argument("no iCE40 device to place on");
-  cli::ensure_dir(opts.out);
-  cli::ensure_dir(opts.out + "/cache");
+  util::ensure_dir(opts.out);
+  util::ensure_dir(opts.out + "/cache");
   std::vector<Row> rows;
   for (const std::string& name : names) {
     const arch::ArchInfo* a = arch::find(name);
@@ -313,10 +314,10 @@ std::vector<Row> run(const Options& opts) {
     if (!opts.skip_synth) {
       const auto files = arch_rtl::rtl_files(name);
       std::string key;
-      for (const auto& f : files) key += read_all(f);
+      for (const auto& f : files) key += util::read_file(f);
       if (opts.progress) std::cerr << "tradeoff: yosys synth " << a->top << "\n";
       const std::string ys = "yosys -q -p " +
-                             shell_quote("read_verilog -sv " + files_joined(files) + "; synth -flatten -top " +
+                             util::shell_quote("read_verilog -sv " + files_joined(files) + "; synth -flatten -top " +
                                          a->top + "; tee -o /dev/stdout stat");
       const Cached syn = cached(opts.out, a->top + "-synth", key, ys);
       if (!syn.ok) throw std::runtime_error("Yosys synthesis of " + a->top + " failed: " + syn.path);

@@ -2,10 +2,8 @@
 // labelled points, a staircase through the frontier, the 1/1024 target; split from tradeoff.cpp,
 // which runs the sweeps, synthesis and place and route and writes the tables.
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <map>
 #include <set>
 #include <sstream>
@@ -14,10 +12,10 @@
 
 #include "model/formats.hpp"
 #include "sim/arch/pnr_wrapper.hpp"
-#include "sim/arch/tool_run.hpp"
-#include "sim/cli/io.hpp"
 #include "sim/arch/tradeoff.hpp"
 #include "sim/report/plot.hpp"
+#include "sim/util/fs.hpp"
+#include "sim/util/process.hpp"
 
 namespace brdf::sim::tradeoff {
 namespace {
@@ -26,12 +24,6 @@ struct Label {
   double x, y;
   std::string text;
 };
-
-std::string gp_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
-  return q + "'";
-}
 
 double decade_below(double v) { return std::pow(10.0, std::floor(std::log10(v))); }
 double decade_above(double v) { return std::pow(10.0, std::ceil(std::log10(v))); }
@@ -100,7 +92,7 @@ std::vector<std::string> label_commands(const std::vector<Label>& labels, const 
     const double k = 9.0 / fig.font_pt;
     std::snprintf(buf, sizeof buf, " at first %.9g, first %.9g offset char %.2f,%.2f %s", l.x, l.y,
                   pick->dx * k, pick->dy * k, pick->right ? "right" : "left");
-    cmds.push_back("set label " + gp_quote(l.text) + buf +
+    cmds.push_back("set label " + report::gp_quote(l.text) + buf +
                    " front font ',9' textcolor rgb '#333333'");
   }
   return cmds;
@@ -158,17 +150,14 @@ void render_labelled(const report::Figure& fig, const std::vector<std::vector<La
     script.insert(at, ls);
   }
   const std::string gp = png + ".tmp.gp";
-  cli::write_file_atomic(gp, script);
-  const CmdResult r = run_cmd("gnuplot " + shell_quote(gp));
+  util::write_file_atomic(gp, script);
+  const util::CmdResult r = util::run_cmd("gnuplot " + util::shell_quote(gp) + " 2>&1");
   std::remove(gp.c_str());
-  if (r.rc != 0 || !exists(tmp)) {
+  if (r.status != 0 || !util::exists(tmp)) {
     std::remove(tmp.c_str());
     throw std::runtime_error("gnuplot failed for " + png + ": " + r.out);
   }
-  if (std::rename(tmp.c_str(), png.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + png + ": " + std::strerror(errno));
-  }
+  util::replace_file(tmp, png);
 }
 
 // The part of a configuration's name that tells it from its family: "exp2log2-w16-l8-e6-f22"

@@ -1,6 +1,5 @@
 // brdfsim eval: "cos_code n_code" lines in, "cos_code n_code spec_code flags" lines out, through
 // the RTL or the golden model; for scripts and for test benches written elsewhere.
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -9,7 +8,7 @@
 #include "sim/arch/arch_units.hpp"
 #include "sim/cli/command.hpp"
 #include "sim/cli/eval_parse.hpp"
-#include "sim/cli/io.hpp"
+#include "sim/util/fs.hpp"
 #include "sim/harness.hpp"
 
 namespace brdf::cli {
@@ -31,10 +30,7 @@ Runner add_eval(CLI::App& app) {
   sub->add_option("--output,-o", o->output, "Output file (default: stdout)");
   sub->add_option("--arch", o->arch, "Architecture: " + arch::names())->capture_default_str();
   return [o] {
-    const arch::ArchInfo* a = arch::find(o->arch);
-    if (a == nullptr) {
-      throw InputError("--arch: unknown architecture '" + o->arch + "' (known: " + arch::names() + ")");
-    }
+    const arch::ArchInfo* a = &arch_option(o->arch);
     if (a->cos_width != kCos.width) {
       // Eval files carry Q1.14 codes; this configuration's port is another width.
       throw InputError("--arch " + o->arch + " takes " + std::to_string(a->cos_width) +
@@ -46,9 +42,9 @@ Runner add_eval(CLI::App& app) {
       s << std::cin.rdbuf();
       text = s.str();
     } else {
-      text = read_file(o->input);
+      text = util::read_file(o->input);
     }
-    if (!o->output.empty()) check_writable(o->output);
+    if (!o->output.empty()) util::check_writable(o->output);
     std::vector<sim::Vector> in;
     try {
       in = parse_eval_input(text);
@@ -68,14 +64,11 @@ Runner add_eval(CLI::App& app) {
     } else {
       for (std::size_t i = 0; i < in.size(); ++i) res[i] = eval(in[i].cos_code, in[i].n_code);
     }
-    std::ostringstream out;
-    for (std::size_t i = 0; i < in.size(); ++i) {
-      out << in[i].cos_code << ' ' << in[i].n_code << ' ' << res[i].spec << ' ' << res[i].flags << '\n';
-    }
+    const std::string out = format_results(in, res);
     if (o->output.empty()) {
-      std::cout << out.str();
+      std::cout << out;
     } else {
-      write_file_atomic(o->output, out.str());
+      util::write_file_atomic(o->output, out);
     }
     return 0;
   };

@@ -5,7 +5,7 @@
 #include "model/coeff_table.hpp"
 #include "model/rtl_gen.hpp"
 #include "sim/cli/command.hpp"
-#include "sim/cli/io.hpp"
+#include "sim/util/fs.hpp"
 
 namespace brdf::cli {
 
@@ -15,9 +15,9 @@ Runner add_gen_rtl(CLI::App& app) {
   auto dir = std::make_shared<std::string>("rtl");
   sub->add_option("--out", *dir, "Directory to write into")->capture_default_str();
   return [dir] {
-    ensure_dir(*dir);
+    util::ensure_dir(*dir);
     for (const auto& [name, text] : generate_rtl_sources()) {
-      write_file_atomic(*dir + "/" + name, text);
+      util::write_file_atomic(*dir + "/" + name, text);
       std::cerr << "gen-rtl: wrote " << *dir << "/" << name << "\n";
     }
     return 0;
@@ -30,9 +30,9 @@ Runner add_gen_btable(CLI::App& app) {
   auto path = std::make_shared<std::string>("model/b_table.inc");
   sub->add_option("--out", *path, "File to write")->capture_default_str();
   return [path] {
-    check_writable(*path);
+    util::check_writable(*path);
     std::cerr << "gen-btable: solving b(n) for 1000 n...\n";
-    write_file_atomic(*path, b_table_source());
+    util::write_file_atomic(*path, b_table_source());
     std::cerr << "gen-btable: wrote " << *path << "\n";
     return 0;
   };

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "sim/cli/command.hpp"
-#include "sim/cli/io.hpp"
+#include "sim/util/fs.hpp"
 #include "sim/sweep_report.hpp"
 
 namespace brdf::cli {
@@ -23,13 +23,13 @@ Runner add_merge(CLI::App& app) {
   sub->add_option("--json", o->json, "Write the merged JSON report here (default: stdout)");
   sub->add_option("--csv", o->csv, "Also write the merged per-n CSV here");
   return [o] {
-    if (!o->json.empty()) check_writable(o->json);
-    if (!o->csv.empty()) check_writable(o->csv);
+    if (!o->json.empty()) util::check_writable(o->json);
+    if (!o->csv.empty()) util::check_writable(o->csv);
     sim::SweepResult all;
     bool first = true;
     std::string arch, arch_path;  // the architecture of the first report, and its file
     for (const std::string& path : o->inputs) {
-      const std::string text = read_file(path);
+      const std::string text = util::read_file(path);
       sim::SweepResult r;
       try {
         const nlohmann::json j = nlohmann::json::parse(text);
@@ -68,9 +68,9 @@ Runner add_merge(CLI::App& app) {
     if (o->json.empty()) {
       std::cout << out;
     } else {
-      write_file_atomic(o->json, out);
+      util::write_file_atomic(o->json, out);
     }
-    if (!o->csv.empty()) write_file_atomic(o->csv, sim::per_n_csv(all));
+    if (!o->csv.empty()) util::write_file_atomic(o->csv, sim::per_n_csv(all));
     std::cerr << sim::summary_table(all);
     return all.mismatches == 0 ? 0 : 1;
   };

@@ -3,7 +3,6 @@
 #include <string>
 
 #include "sim/cli/command.hpp"
-#include "sim/cli/io.hpp"
 #include "sim/report/paper_report.hpp"
 
 namespace brdf::cli {
@@ -30,9 +29,6 @@ Runner add_paper(CLI::App& app) {
   sub->add_option("--out", *out, "Output directory")->required()->type_name("DIR");
   return [out] {
     if (out->empty()) throw InputError("paper: --out needs a directory, got ''");
-    // Also done inside the report; doing it here first makes this file reference io.cpp, so the
-    // static link pulls it in whatever the order of brdf_cli and brdf_sim on the link line.
-    ensure_dir(*out);
     report::write_paper_report(*out);
     return 0;
   };

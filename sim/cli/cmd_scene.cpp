@@ -1,29 +1,21 @@
 // brdfsim scene: render a scene file through the specular unit, simulating only the fragments
 // that need it and each distinct (cos_code, n) input once; reference, hardware, heat-map and
 // side-by-side PNGs plus metrics.json in --out.
-#include <algorithm>
-#include <chrono>
-#include <cstdio>
 #include <iostream>
 #include <memory>
 
-#include "model/fixed.hpp"
-#include "model/formats.hpp"
-#include "model/reference.hpp"
 #include "model/arch.hpp"
+#include "model/formats.hpp"
 #include "sim/cli/command.hpp"
-#include "sim/cli/io.hpp"
+#include "sim/cli/eval_parse.hpp"
 #include "sim/scene/render.hpp"
 #include "sim/scene/scene_parse.hpp"
 #include "sim/scene/scene_report.hpp"
+#include "sim/util/fs.hpp"
+#include "sim/util/timer.hpp"
 
 namespace brdf::cli {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 std::string dir_of(const std::string& path) {
   const auto slash = path.rfind('/');
@@ -84,7 +76,7 @@ Runner add_scene(CLI::App& app) {
       ->check(CLI::Range(0, 16384))
       ->capture_default_str();
   return [o] {
-    const auto t_start = Clock::now();
+    const util::Stopwatch t_start;
     if (const arch::ArchInfo* a = arch::find(o->arch); a != nullptr && a->cos_width != kCos.width) {
       // The renderer quantises cos to Q1.14, the contract of brdf_unit.
       throw InputError("--arch " + o->arch + " takes " + std::to_string(a->cos_width) +
@@ -103,7 +95,7 @@ Runner add_scene(CLI::App& app) {
       throw InputError("--trace-pixel '" + o->trace_pixel +
                        "': expected X,Y (two non-negative integers)");
     }
-    const std::string text = read_file(o->file);
+    const std::string text = util::read_file(o->file);
     scene::Scene s;
     try {
       s = scene::parse_scene(text);
@@ -117,14 +109,14 @@ Runner add_scene(CLI::App& app) {
                        std::to_string(s.width - 1) + ", Y 0.." + std::to_string(s.height - 1) +
                        ")");
     }
-    ensure_dir(o->out);
-    check_writable(o->out + "/metrics.json");
-    if (!o->dump_fragments.empty()) check_writable(o->dump_fragments);
+    util::ensure_dir(o->out);
+    util::check_writable(o->out + "/metrics.json");
+    if (!o->dump_fragments.empty()) util::check_writable(o->dump_fragments);
     scene::RunInfo run;
     run.scene_file = o->file;
     run.engine = o->engine;
     run.arch = o->arch;
-    run.extra_times.emplace_back("parse", since(t_start));
+    run.extra_times.emplace_back("parse", t_start.seconds());
 
     scene::RenderOptions ro;
     ro.engine = o->engine == "rtl" ? scene::Engine::kRtl : scene::Engine::kGolden;
@@ -132,110 +124,55 @@ Runner add_scene(CLI::App& app) {
     const scene::Frame fr = scene::render(s, ro);
 
     if (!o->dump_fragments.empty()) {
-      std::string lines;
-      lines.reserve(fr.terms.size() * 12);
-      for (const auto& t : fr.terms) {
-        lines += std::to_string(t.cos_code) + ' ' + std::to_string(t.n) + '\n';
-      }
-      write_file_atomic(o->dump_fragments, lines);
+      std::vector<sim::Vector> sent;
+      sent.reserve(fr.terms.size());
+      for (const auto& term : fr.terms) sent.push_back({term.cos_code, term.n});
+      util::write_file_atomic(o->dump_fragments, format_fragments(sent));
     }
 
-    auto t0 = Clock::now();
+    util::Stopwatch t;
     const scene::SceneImages im = scene::make_images(fr);
-    run.extra_times.emplace_back("tone_map_metrics", since(t0));
+    run.extra_times.emplace_back("tone_map_metrics", t.seconds());
 
-    t0 = Clock::now();
+    t.restart();
     const std::string hw_label =
         (o->engine == "rtl" ? "RTL " + arch::find(o->arch)->top : std::string("golden model")) +
         " (" + o->arch + ")";
     const std::vector<std::pair<std::string, const scene::Image*>> files = {
         {"reference.png", &im.ref}, {"hardware.png", &im.hw}};
     for (const auto& [name, img] : files) {
-      write_file_atomic(o->out + "/" + name, scene::encode_png(*img));
+      util::write_file_atomic(o->out + "/" + name, scene::encode_png(*img));
       run.outputs.push_back(o->out + "/" + name);
     }
-    write_file_atomic(o->out + "/diff_heatmap.png", scene::encode_png(scene::heat_map_figure(im)));
+    util::write_file_atomic(o->out + "/diff_heatmap.png", scene::encode_png(scene::heat_map_figure(im)));
     run.outputs.push_back(o->out + "/diff_heatmap.png");
-    write_file_atomic(o->out + "/side_by_side.png",
+    util::write_file_atomic(o->out + "/side_by_side.png",
                       scene::encode_png(scene::side_by_side_figure(im, hw_label, o->side_width)));
     run.outputs.push_back(o->out + "/side_by_side.png");
-    run.extra_times.emplace_back("write_images", since(t0));
+    run.extra_times.emplace_back("write_images", t.seconds());
 
     std::string trace_note;
     if (trace) {
-      t0 = Clock::now();
-      const scene::PixelInfo info = scene::inspect_pixel(s, tx, ty);
-      // The pixel's fragments as the frame sent them: the trace must show the same transactions.
-      const std::uint32_t pix = static_cast<std::uint32_t>(ty) * s.width + tx;
-      std::vector<const scene::SpecTerm*> sent;
-      for (const auto& t : fr.terms) {
-        if (t.pixel == pix) sent.push_back(&t);
-      }
-      std::vector<sim::Vector> vec;
-      nlohmann::ordered_json frags = nlohmann::ordered_json::array();
-      for (const auto& f : info.fragments) {
-        nlohmann::ordered_json jf = {{"light", f.light},       {"fate", scene::fate_name(f.fate)},
-                                     {"n_dot_l", f.n_dot_l},   {"t", f.t},
-                                     {"cos_code", f.cos_code}, {"n", f.n}};
-        if (f.fate == scene::Fate::kSent)
-          vec.push_back({f.cos_code, static_cast<std::uint32_t>(f.n)});
-        frags.push_back(jf);
-      }
-      if (vec.size() != sent.size())
-        throw std::runtime_error("trace: pixel re-trace disagrees with the frame");
-      for (std::size_t k = 0; k < vec.size(); ++k) {
-        if (vec[k].cos_code != sent[k]->cos_code || vec[k].n_code != sent[k]->n) {
-          throw std::runtime_error("trace: pixel re-trace disagrees with the frame");
-        }
-      }
-      nlohmann::ordered_json jt = {
-          {"x", tx}, {"y", ty}, {"hit", info.hit}, {"object", info.object}};
-      if (vec.empty()) {
-        jt["fst"] = nullptr;
+      t.restart();
+      const std::string fst =
+          o->out + "/pixel_" + std::to_string(tx) + "_" + std::to_string(ty) + ".fst";
+      const scene::PixelTrace pt = scene::trace_pixel(s, fr, tx, ty, o->arch, fst);
+      if (pt.transactions == 0) {
         trace_note = "trace: pixel " + o->trace_pixel + " sends nothing to the unit" +
-                     (info.hit ? " (every fragment culled, see metrics.json trace_pixel)"
-                               : " (background)") +
+                     (pt.hit ? " (every fragment culled, see metrics.json trace_pixel)"
+                             : " (background)") +
                      "; no FST written\n";
       } else {
-        const std::string fst =
-            o->out + "/pixel_" + std::to_string(tx) + "_" + std::to_string(ty) + ".fst";
-        scene::UnitRunStats st;
-        // Traced into a temporary name and renamed: a failed run leaves no partial FST.
-        std::vector<UnitResult> res;
-        try {
-          res = scene::trace_unit(vec, o->arch, fst + ".tmp", &st);
-        } catch (...) {
-          std::remove((fst + ".tmp").c_str());
-          throw;
-        }
-        if (std::rename((fst + ".tmp").c_str(), fst.c_str()) != 0) {
-          std::remove((fst + ".tmp").c_str());
-          throw InputError("cannot write '" + fst + "'");
-        }
-        std::size_t k = 0;
-        for (auto& jf : frags) {
-          if (jf["fate"] != "sent") continue;
-          if (res[k] != fr.outputs[sent[k]->input])
-            throw std::runtime_error("trace: RTL result differs from the frame's");
-          jf["spec_code"] = res[k].spec;
-          jf["spec"] = decode(res[k].spec, kOut);
-          jf["reference_t_pow_n"] =
-              ref_pow(std::clamp(jf["t"].get<double>(), 0.0, 1.0), jf["n"].get<int>());
-          ++k;
-        }
-        jt["fst"] = fst;
-        jt["cycles"] = st.cycles;
         run.outputs.push_back(fst);
-        trace_note = "trace: " + std::to_string(vec.size()) + " transaction(s) of pixel " +
+        trace_note = "trace: " + std::to_string(pt.transactions) + " transaction(s) of pixel " +
                      o->trace_pixel + " -> " + fst + "\n";
       }
-      jt["fragments"] = frags;
-      run.trace = jt;
-      run.extra_times.emplace_back("trace", since(t0));
+      run.trace = pt.json;
+      run.extra_times.emplace_back("trace", t.seconds());
     }
 
     run.outputs.push_back(o->out + "/metrics.json");
-    write_file_atomic(o->out + "/metrics.json", scene::metrics_json(fr, im, run).dump(1) + "\n");
+    util::write_file_atomic(o->out + "/metrics.json", scene::metrics_json(fr, im, run).dump(1) + "\n");
     std::cout << scene::summary_table(fr, im, run) << "\n"
               << trace_note << "outputs: " << o->out
               << "/{reference,hardware,diff_heatmap,side_by_side}.png, metrics.json\n";

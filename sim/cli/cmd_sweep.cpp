@@ -5,7 +5,7 @@
 #include "model/arch.hpp"
 #include "sim/arch/arch_units.hpp"
 #include "sim/cli/command.hpp"
-#include "sim/cli/io.hpp"
+#include "sim/util/fs.hpp"
 #include "sim/cli/ranges.hpp"
 #include "sim/sweep.hpp"
 #include "sim/sweep_report.hpp"
@@ -44,9 +44,7 @@ Runner add_sweep(CLI::App& app) {
   sub->add_option("--arch", o->arch, "Architecture: " + arch::names())->capture_default_str();
   return [o] {
     sim::SweepConfig cfg;
-    if (arch::find(o->arch) == nullptr) {
-      throw InputError("--arch: unknown architecture '" + o->arch + "' (known: " + arch::names() + ")");
-    }
+    const arch::ArchInfo& info = arch_option(o->arch);
     sim::arch_rtl::configure_sweep(o->arch, cfg);
     try {
       cfg.shard = sim::parse_shard(o->shard);
@@ -55,7 +53,6 @@ Runner add_sweep(CLI::App& app) {
     }
     cfg.n_codes = sim::shard_codes(parse_n_codes(o->n), cfg.shard);
     if (cfg.n_codes.empty()) throw InputError("--shard " + o->shard + " selects no n code");
-    const arch::ArchInfo& info = *arch::find(o->arch);
     if (info.cos_width == kCos.width) {
       std::tie(cfg.cos_lo, cfg.cos_hi) = parse_cos_range(o->cos);
     } else if (o->cos != "all") {
@@ -71,14 +68,14 @@ Runner add_sweep(CLI::App& app) {
     const std::string json_path = o->json.empty() ? o->out + "/sweep.json" : o->json;
     // Fail on an unwritable report path before spending the sweep's time (and, for --json,
     // before creating the --out directory, so a refused run leaves nothing behind).
-    if (!o->json.empty()) check_writable(json_path);
-    ensure_dir(o->out);
-    check_writable(json_path);
+    if (!o->json.empty()) util::check_writable(json_path);
+    util::ensure_dir(o->out);
+    util::check_writable(json_path);
     const sim::SweepResult r = sim::run_sweep(cfg);
     auto json = sim::sweep_to_json(r);
     json["arch"] = o->arch;  // every report names its architecture: merge refuses to mix them
-    write_file_atomic(json_path, json.dump(1) + "\n");
-    write_file_atomic(o->out + "/per_n.csv", sim::per_n_csv(r));
+    util::write_file_atomic(json_path, json.dump(1) + "\n");
+    util::write_file_atomic(o->out + "/per_n.csv", sim::per_n_csv(r));
     if (!o->no_plots) sim::write_sweep_plots(r, psi_ns, o->out, info.eval);
     if (o->arch != "paper") std::cout << "architecture: " << o->arch << "\n";
     std::cout << sim::summary_table(r);

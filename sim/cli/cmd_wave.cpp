@@ -1,10 +1,10 @@
 // brdfsim wave: the waveform of a sweep slice, with a GTKWave save file next to it.
-#include <cstdio>
 #include <iostream>
 #include <memory>
+#include <vector>
 
 #include "sim/cli/command.hpp"
-#include "sim/cli/io.hpp"
+#include "sim/util/fs.hpp"
 #include "sim/cli/ranges.hpp"
 #include "sim/wave.hpp"
 
@@ -12,29 +12,6 @@ namespace brdf::cli {
 namespace {
 
 constexpr std::uint64_t kMaxVectors = 1u << 20;
-
-std::string stem(const std::string& path) {
-  const auto dot = path.rfind('.');
-  const auto slash = path.rfind('/');
-  return dot == std::string::npos || (slash != std::string::npos && dot < slash) ? path
-                                                                                 : path.substr(0, dot);
-}
-
-// Runs a shell command and returns its standard output.
-std::string capture(const std::string& cmd) {
-  std::unique_ptr<FILE, int (*)(FILE*)> p(::popen(cmd.c_str(), "r"), ::pclose);
-  if (!p) throw std::runtime_error("cannot run: " + cmd);
-  std::string out;
-  char buf[4096];
-  for (std::size_t k; (k = std::fread(buf, 1, sizeof buf, p.get())) > 0;) out.append(buf, k);
-  return out;
-}
-
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 
 }  // namespace
 
@@ -65,28 +42,9 @@ Runner add_wave(CLI::App& app) {
     v.reserve(count);
     for (std::uint32_t n : ns)
       for (std::int32_t c = lo; c <= hi; ++c) v.push_back({c, n});
-    check_writable(o->out);
-    const std::string base = stem(o->out);
-    const std::string fst = o->vcd ? base + ".fst.tmp" : o->out + ".tmp";
-    sim::write_wave(v, fst);
-    const std::string header = capture("fst2vcd " + quoted(fst) + " 2>/dev/null | sed '/enddefinitions/q'");
-    const auto signals = sim::vcd_signals(header);
-    if (signals.empty()) {
-      std::remove(fst.c_str());
-      throw std::runtime_error("fst2vcd could not read back " + fst + " (is gtkwave installed?)");
-    }
-    if (o->vcd) {
-      const int rc = std::system(("fst2vcd " + quoted(fst) + " > " + quoted(o->out + ".tmp")).c_str());
-      std::remove(fst.c_str());
-      if (rc != 0 || std::rename((o->out + ".tmp").c_str(), o->out.c_str()) != 0) {
-        std::remove((o->out + ".tmp").c_str());
-        throw std::runtime_error("fst2vcd failed writing " + o->out);
-      }
-    } else if (std::rename(fst.c_str(), o->out.c_str()) != 0) {
-      throw InputError("cannot write '" + o->out + "'");
-    }
-    const std::string dumpname = o->out.substr(o->out.rfind('/') + 1);
-    write_file_atomic(base + ".gtkw", sim::gtkw_save_file(dumpname, signals));
+    util::check_writable(o->out);
+    const auto signals = sim::write_wave_files(v, o->out, o->vcd);
+    const std::string base = sim::path_stem(o->out);
     std::cout << "wave: " << count << " vectors, " << signals.size() << " signals -> " << o->out
               << " and " << base << ".gtkw\n  view: gtkwave " << o->out << " " << base << ".gtkw\n";
     return 0;

@@ -4,17 +4,39 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
-#include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "model/arch.hpp"
+#include "sim/util/error.hpp"  // InputError: main() prints it and exits with code 2
 
 namespace brdf::cli {
 
-/// Bad input from the user (a value, a file, a line): main() prints it and exits with code 2.
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 using Runner = std::function<int()>;
+
+/// The architecture an --arch value names; InputError naming it and the known ones otherwise.
+inline const arch::ArchInfo& arch_option(const std::string& name) {
+  const arch::ArchInfo* a = arch::find(name);
+  if (a == nullptr) {
+    throw InputError("--arch: unknown architecture '" + name + "' (known: " + arch::names() + ")");
+  }
+  return *a;
+}
+
+/// The pieces of a comma-separated option value, empty pieces left out ("a,,b," -> a, b).
+inline std::vector<std::string> comma_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : text + ",") {
+    if (c != ',') {
+      cur += c;
+    } else if (!cur.empty()) {
+      out.push_back(cur);
+      cur.clear();
+    }
+  }
+  return out;
+}
 
 Runner add_info(CLI::App& app);
 Runner add_coeffs(CLI::App& app);

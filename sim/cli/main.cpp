@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
     for (auto& [sub, run] : runners) {
       if (sub->parsed()) return run();
     }
-  } catch (const brdf::cli::InputError& e) {
+  } catch (const brdf::InputError& e) {
     std::cerr << "brdfsim: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

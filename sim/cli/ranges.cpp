@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "model/formats.hpp"
-#include "sim/cli/command.hpp"
+#include "sim/util/error.hpp"
 
 namespace brdf::cli {
 

@@ -12,7 +12,7 @@
 #include "model/chebyshev.hpp"
 #include "model/formats.hpp"
 #include "model/paper_fit.hpp"
-#include "sim/cli/io.hpp"
+#include "sim/util/fs.hpp"
 #include "sim/report/plot.hpp"
 
 namespace brdf::report {
@@ -397,7 +397,7 @@ std::string paper_summary_markdown(const std::vector<CoeffRow>& rows_in,
 
 void write_paper_report(const std::string& out_dir) {
   namespace fs = std::filesystem;
-  cli::ensure_dir(out_dir);
+  util::ensure_dir(out_dir);
   auto emit = [&](const std::string& name, const Figure& fig) {
     Figure f = fig;
     f.enhanced = true;  // cos^n, ψ^2: the titles use superscripts, and no name has an underscore
@@ -428,7 +428,7 @@ void write_paper_report(const std::string& out_dir) {
   emit("maxrel_vs_n.png", maxrel_vs_n(rows));
 
   const std::string summary = paper_summary_markdown(table, "brdfsim paper --out " + out_dir);
-  cli::write_file_atomic((fs::path(out_dir) / "summary.md").string(), summary);
+  util::write_file_atomic((fs::path(out_dir) / "summary.md").string(), summary);
   std::cerr << "paper: wrote summary.md\npaper: done, 8 files in " << out_dir << "\n";
 }
 

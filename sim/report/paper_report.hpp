@@ -33,7 +33,7 @@ std::string paper_summary_markdown(const std::vector<CoeffRow>& rows, const std:
 /// Creates `out_dir` if needed and writes into it fig1_cosn.png, fig3_A.png, fig4_B.png,
 /// fig5_C.png, fig6_parabola.png, fig7_relerr.png, maxrel_vs_n.png and summary.md, each file
 /// atomically. Progress goes to stderr. Needs gnuplot (pngcairo); throws std::runtime_error
-/// when it is missing or fails, cli::InputError when `out_dir` cannot be created or written.
+/// when it is missing or fails, InputError when `out_dir` cannot be created or written.
 void write_paper_report(const std::string& out_dir);
 
 }  // namespace brdf::report

@@ -1,18 +1,19 @@
 #include "sim/report/plot.hpp"
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "sim/util/fs.hpp"
+#include "sim/util/process.hpp"
 
 namespace brdf::report {
 namespace {
@@ -21,33 +22,6 @@ namespace {
 const char* const kPalette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
                                 "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 constexpr int kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
-
-/// A gnuplot single-quoted string: no backslash escapes, '' stands for '.
-std::string gp_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\n') {
-      out += ' ';  // a newline would end the command
-    } else {
-      out += c;
-      if (c == '\'') out += '\'';
-    }
-  }
-  return out + "'";
-}
-
-/// A POSIX shell single-quoted word.
-std::string sh_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'') {
-      out += "'\\''";
-    } else {
-      out += c;
-    }
-  }
-  return out + "'";
-}
 
 std::string num(double v) {
   if (!std::isfinite(v)) return "NaN";
@@ -181,6 +155,19 @@ std::atomic<unsigned> g_script_counter{0};
 
 }  // namespace
 
+std::string gp_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\n') {
+      out += ' ';  // a newline would end the command
+    } else {
+      out += c;
+      if (c == '\'') out += '\'';
+    }
+  }
+  return out + "'";
+}
+
 std::string gnuplot_script(const Figure& fig, const std::string& png_path) {
   validate(fig);
   std::ostringstream o;
@@ -230,7 +217,6 @@ void render_png(const Figure& fig, const std::string& png_path) {
   fs::path tmp_dir = fs::temp_directory_path(ec);
   if (ec) tmp_dir = "/tmp";
   const std::string script_path = (tmp_dir / ("brdf_plot_" + tag + ".gp")).string();
-  const std::string err_path = (tmp_dir / ("brdf_plot_" + tag + ".err")).string();
   {
     std::ofstream out(script_path, std::ios::binary | std::ios::trunc);
     out << script;
@@ -241,28 +227,23 @@ void render_png(const Figure& fig, const std::string& png_path) {
                                "': " + std::strerror(errno));
     }
   }
-  const std::string cmd =
-      "gnuplot " + sh_quote(script_path) + " >/dev/null 2>" + sh_quote(err_path);
-  const int status = std::system(cmd.c_str());
-
-  std::string err_text;
-  {
-    std::ifstream in(err_path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    err_text = s.str();
+  // gnuplot's messages go to stderr: keep those, drop its stdout.
+  util::CmdResult r;
+  try {
+    r = util::run_cmd("gnuplot " + util::shell_quote(script_path) + " 2>&1 >/dev/null");
+  } catch (const std::runtime_error&) {
+    r.status = -1;  // no shell: reported as a failed gnuplot below
   }
   std::remove(script_path.c_str());
-  std::remove(err_path.c_str());
+  std::string err_text = r.out;
   while (!err_text.empty() && (err_text.back() == '\n' || err_text.back() == ' ')) {
     err_text.pop_back();
   }
   err_text.erase(0, err_text.find_first_not_of("\n "));
   if (err_text.size() > 2000) err_text = "..." + err_text.substr(err_text.size() - 2000);
 
-  const bool exited = status != -1 && WIFEXITED(status);
-  const int code = exited ? WEXITSTATUS(status) : -1;
-  if (!exited || code != 0) {
+  const int code = r.exit_code();
+  if (code != 0) {
     std::remove(tmp_png.c_str());
     if (code == 127) {
       throw std::runtime_error(
@@ -278,11 +259,7 @@ void render_png(const Figure& fig, const std::string& png_path) {
     throw std::runtime_error("gnuplot wrote no image for '" + png_path + "'" +
                              (err_text.empty() ? "" : ": " + err_text));
   }
-  if (std::rename(tmp_png.c_str(), png_path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(tmp_png.c_str());
-    throw std::runtime_error("cannot write '" + png_path + "': " + why);
-  }
+  util::replace_file(tmp_png, png_path);
 }
 
 void render_png(const Plot& plot, const std::string& png_path) {

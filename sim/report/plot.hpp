@@ -76,6 +76,10 @@ struct Figure {
   bool enhanced = false;
 };
 
+/// `s` as a gnuplot single-quoted string (no backslash escapes, '' stands for '; a newline,
+/// which would end the command, becomes a blank).
+std::string gp_quote(const std::string& s);
+
 /// The gnuplot script that draws `fig` into `png_path` (exposed for tests and debugging).
 std::string gnuplot_script(const Figure& fig, const std::string& png_path);
 

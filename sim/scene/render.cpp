@@ -1,7 +1,6 @@
 #include "sim/scene/render.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -10,6 +9,7 @@
 #include "model/formats.hpp"
 #include "model/reference.hpp"
 #include "sim/scene/geometry.hpp"
+#include "sim/util/timer.hpp"
 
 namespace brdf::scene {
 
@@ -30,11 +30,6 @@ const char* fate_name(Fate f) {
 }
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 constexpr int kBandRows = 32;  // raster and lighting alternate per band of rows: a small G-buffer
 
@@ -142,17 +137,17 @@ Frame render(const Scene& s, const RenderOptions& opts) {
   Counts& c = fr.counts;
   c.pixels = npix;
 
-  auto t0 = Clock::now();
+  util::Stopwatch t0;
   const Tracer tracer(s);
   const CameraRays cam(s.camera, s.width, s.height);
-  fr.times.raster += since(t0);
+  fr.times.raster += t0.seconds();
 
   std::vector<Sample> band;
   std::vector<std::uint32_t> band_pixel;
   for (int y0 = 0; y0 < s.height; y0 += kBandRows) {
     const int y1 = std::min(s.height, y0 + kBandRows);
     // ---- raster: primary rays, nearest hit ----
-    t0 = Clock::now();
+    t0.restart();
     band.clear();
     band_pixel.clear();
     for (int y = y0; y < y1; ++y) {
@@ -171,9 +166,9 @@ Frame render(const Scene& s, const RenderOptions& opts) {
         }
       }
     }
-    fr.times.raster += since(t0);
+    fr.times.raster += t0.seconds();
     // ---- lighting: diffuse, specular dot products, cull, quantise, the two references ----
-    t0 = Clock::now();
+    t0.restart();
     for (std::size_t k = 0; k < band.size(); ++k) {
       const Sample& f = band[k];
       const std::uint32_t p = band_pixel[k];
@@ -218,12 +213,12 @@ Frame render(const Scene& s, const RenderOptions& opts) {
       put(fr.ref, p, get(base, p) + spec_ref);
       put(fr.ref_q, p, get(base, p) + spec_q);
     }
-    fr.times.lighting += since(t0);
+    fr.times.lighting += t0.seconds();
   }
   c.sent = fr.terms.size();
 
   // ---- dedup: distinct (n, cos_code) keys, sorted, so the stream is ordered by n then cos ----
-  t0 = Clock::now();
+  t0.restart();
   auto key = [](const SpecTerm& t) {
     return (static_cast<std::uint32_t>(t.n) << 16) |
            static_cast<std::uint32_t>(t.cos_code - kCosMinCode);
@@ -249,15 +244,15 @@ Frame render(const Scene& s, const RenderOptions& opts) {
     }
   }
   c.distinct = fr.inputs.size();
-  fr.times.dedup = since(t0);
+  fr.times.dedup = t0.seconds();
 
   // ---- simulate: each distinct input once ----
-  t0 = Clock::now();
+  t0.restart();
   fr.outputs = run_unit(fr.inputs, opts.engine, opts.arch, &fr.unit);
-  fr.times.simulate = since(t0);
+  fr.times.simulate = t0.seconds();
 
   // ---- shade: base + the unit's specular factor (terms arrive grouped by pixel) ----
-  t0 = Clock::now();
+  t0.restart();
   fr.hw = base;
   for (std::size_t k = 0; k < fr.terms.size();) {
     const std::uint32_t p = fr.terms[k].pixel;
@@ -270,7 +265,7 @@ Frame render(const Scene& s, const RenderOptions& opts) {
     }
     put(fr.hw, p, get(base, p) + spec);
   }
-  fr.times.shade = since(t0);
+  fr.times.shade = t0.seconds();
   return fr;
 }
 

@@ -1,10 +1,15 @@
 #include "sim/scene/scene_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
+#include "model/fixed.hpp"
 #include "model/formats.hpp"
+#include "model/reference.hpp"
+#include "sim/util/fs.hpp"
 
 namespace brdf::scene {
 
@@ -61,6 +66,76 @@ nlohmann::ordered_json diff_json(const DiffStats& d) {
   j["pixels_differing"] = d.pixels_differing;
   j["share_pixels_differing"] = d.share_differing;
   return j;
+}
+
+namespace {
+
+// The unit inputs of `info`'s sent fragments, checked against those the frame sent for pixel
+// `pix`, in the same order: the trace must show the frame's own transactions.
+std::vector<sim::Vector> sent_inputs(const PixelInfo& info, const Frame& fr, std::uint32_t pix,
+                                     std::vector<const SpecTerm*>& sent) {
+  for (const auto& t : fr.terms) {
+    if (t.pixel == pix) sent.push_back(&t);
+  }
+  std::vector<sim::Vector> vec;
+  for (const auto& f : info.fragments) {
+    if (f.fate == Fate::kSent) vec.push_back({f.cos_code, static_cast<std::uint32_t>(f.n)});
+  }
+  bool same = vec.size() == sent.size();
+  for (std::size_t k = 0; same && k < vec.size(); ++k) {
+    same = vec[k].cos_code == sent[k]->cos_code && vec[k].n_code == sent[k]->n;
+  }
+  if (!same) throw std::runtime_error("trace: pixel re-trace disagrees with the frame");
+  return vec;
+}
+
+}  // namespace
+
+PixelTrace trace_pixel(const Scene& scene, const Frame& fr, int x, int y, const std::string& arch,
+                       const std::string& fst_path) {
+  const PixelInfo info = inspect_pixel(scene, x, y);
+  const std::uint32_t pix = static_cast<std::uint32_t>(y) * scene.width + x;
+  std::vector<const SpecTerm*> sent;
+  const std::vector<sim::Vector> vec = sent_inputs(info, fr, pix, sent);
+  PixelTrace pt;
+  pt.hit = info.hit;
+  pt.transactions = vec.size();
+  pt.json = {{"x", x}, {"y", y}, {"hit", info.hit}, {"object", info.object}};
+  std::vector<UnitResult> res;
+  if (vec.empty()) {
+    pt.json["fst"] = nullptr;
+  } else {
+    UnitRunStats st;
+    // Traced into a temporary name and renamed: a failed run leaves no partial FST.
+    const std::string tmp = fst_path + ".tmp";
+    try {
+      res = trace_unit(vec, arch, tmp, &st);
+    } catch (...) {
+      std::remove(tmp.c_str());
+      throw;
+    }
+    util::replace_file(tmp, fst_path);
+    pt.json["fst"] = fst_path;
+    pt.json["cycles"] = st.cycles;
+  }
+  nlohmann::ordered_json frags = nlohmann::ordered_json::array();
+  std::size_t k = 0;
+  for (const auto& f : info.fragments) {
+    nlohmann::ordered_json jf = {{"light", f.light},       {"fate", fate_name(f.fate)},
+                                 {"n_dot_l", f.n_dot_l},   {"t", f.t},
+                                 {"cos_code", f.cos_code}, {"n", f.n}};
+    if (f.fate == Fate::kSent) {
+      if (res[k] != fr.outputs[sent[k]->input])
+        throw std::runtime_error("trace: RTL result differs from the frame's");
+      jf["spec_code"] = res[k].spec;
+      jf["spec"] = decode(res[k].spec, kOut);
+      jf["reference_t_pow_n"] = ref_pow(std::clamp(f.t, 0.0, 1.0), f.n);
+      ++k;
+    }
+    frags.push_back(jf);
+  }
+  pt.json["fragments"] = frags;
+  return pt;
 }
 
 nlohmann::ordered_json metrics_json(const Frame& fr, const SceneImages& im, const RunInfo& run) {

@@ -43,6 +43,20 @@ struct RunInfo {
   nlohmann::ordered_json trace;  ///< the --trace-pixel report, or null
 };
 
+/// --trace-pixel: one pixel's fragments re-traced (inspect_pixel), checked against what `fr`
+/// sent for it, and the RTL waveform of its unit transactions.
+struct PixelTrace {
+  nlohmann::ordered_json json;   ///< for RunInfo::trace: the fragments, their fates and results
+  std::size_t transactions = 0;  ///< 0: the pixel sent nothing and no FST was written
+  bool hit = false;              ///< the pixel shows an object (not the background)
+};
+
+/// Traces pixel (x, y) of `fr`, rendered from `scene` through `arch`, into `fst_path` (written
+/// whole or not at all, and only when the pixel sent something to the unit). Throws
+/// std::runtime_error when the re-trace or the traced results disagree with the frame.
+PixelTrace trace_pixel(const Scene& scene, const Frame& fr, int x, int y, const std::string& arch,
+                       const std::string& fst_path);
+
 nlohmann::ordered_json metrics_json(const Frame& fr, const SceneImages& im, const RunInfo& run);
 std::string summary_table(const Frame& fr, const SceneImages& im, const RunInfo& run);
 

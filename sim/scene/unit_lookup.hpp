@@ -17,8 +17,8 @@ enum class Engine {
   kGolden,  ///< brdf::eval, the bit-exact C++ model
 };
 
-/// Architectures the renderer can send fragments to. Only the paper's unit exists so far; the
-/// trade-off issue's architectures are added here (and in run_unit) when they land.
+/// Architectures the renderer can send fragments to: every one of the registry (model/arch.hpp)
+/// whose input is brdf_unit's 16-bit Q1.14 cos, "paper" first.
 const std::vector<std::string>& available_archs();
 bool is_arch(const std::string& name);
 

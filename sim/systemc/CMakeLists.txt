@@ -4,15 +4,13 @@
 # The unit is Verilated a second time, as a SystemC module (PREFIX Vbrdf_unit_sc), from the same
 # file list and waivers as brdf_vunit. The two Verilated libraries each carry their own
 # verilated.cpp (one built for SystemC), so nothing here links brdf_vunit, brdf_sim or brdf_cli;
-# the eval-format parser and the CLI file helpers are compiled in directly.
+# the eval-format parser is compiled in directly and brdf_util (plain C++) is linked.
 
 add_executable(brdf_sc_pipeline
   sc_main.cpp
-  fragment_file.cpp
   report.cpp
   scoreboard.cpp
   ${PROJECT_SOURCE_DIR}/sim/cli/eval_parse.cpp
-  ${PROJECT_SOURCE_DIR}/sim/cli/io.cpp
   ${PROJECT_SOURCE_DIR}/sim/cli/ranges.cpp
 )
 verilate(brdf_sc_pipeline
@@ -26,7 +24,7 @@ verilate(brdf_sc_pipeline
     ${PROJECT_SOURCE_DIR}/rtl/lint/waivers.vlt)
 verilator_link_systemc(brdf_sc_pipeline)
 target_include_directories(brdf_sc_pipeline PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(brdf_sc_pipeline PRIVATE brdf_model nlohmann_json::nlohmann_json)
+target_link_libraries(brdf_sc_pipeline PRIVATE brdf_model brdf_util nlohmann_json::nlohmann_json)
 # verilated_types.h and the SystemC headers trip -Wunused-parameter.
 target_compile_options(brdf_sc_pipeline PRIVATE -Wall -Wextra -Wno-unused-parameter)
 

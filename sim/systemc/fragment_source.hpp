@@ -11,7 +11,7 @@
 #include <systemc>
 #include <vector>
 
-#include "sim/systemc/fragment_file.hpp"
+#include "sim/vector.hpp"
 #include "sim/systemc/random_fragments.hpp"
 #include "sim/systemc/transaction.hpp"
 

@@ -4,7 +4,6 @@
 // (scripts/bench_systemc.sh). A benchmark: it prints its figures and asserts no time.
 //
 // Usage: brdf_harness_bench N [SEED]. Prints one JSON object.
-#include <chrono>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -15,9 +14,9 @@
 #include "model/golden.hpp"
 #include "sim/harness.hpp"
 #include "sim/systemc/random_fragments.hpp"
+#include "sim/util/timer.hpp"
 
 int main(int argc, char** argv) {
-  using Clock = std::chrono::steady_clock;
   if (argc < 2 || argc > 3) {
     std::cerr << "usage: brdf_harness_bench N [SEED]\n";
     return 2;
@@ -41,24 +40,24 @@ int main(int argc, char** argv) {
 
   {  // UnitHarness::stream(): the path of `brdfsim eval --engine rtl`, plus the golden check
     brdf::sim::UnitHarness unit;
-    const auto t0 = Clock::now();
+    const brdf::util::Stopwatch clock;
     brdf::sim::StreamStats st;
     const auto out = unit.stream(in, {}, &st);
     for (const auto& d : out) {
       if (d.result != brdf::eval(in[d.index].cos_code, in[d.index].n_code)) ++mismatches;
     }
-    const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double s = clock.seconds();
     j["stream"] = {{"wall_s", s}, {"cycles", st.cycles}, {"results_per_s", n / s}};
   }
   {  // UnitHarness::stream_fast(): the sweep's loop, no allocation per vector
     brdf::sim::UnitHarness unit;
-    const auto t0 = Clock::now();
+    const brdf::util::Stopwatch clock;
     unit.stream_fast(
         n, [&](std::uint64_t i) { return in[i]; },
         [&](std::uint64_t i, const brdf::UnitResult& r) {
           if (r != brdf::eval(in[i].cos_code, in[i].n_code)) ++mismatches;
         });
-    const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double s = clock.seconds();
     j["stream_fast"] = {{"wall_s", s}, {"cycles", unit.cycles()}, {"results_per_s", n / s}};
   }
   j["mismatches"] = mismatches;

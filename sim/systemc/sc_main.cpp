@@ -4,7 +4,6 @@
 // Exit code: 0 all transactions delivered once and bit-exact; 1 a mismatch, a lost, duplicated
 // or reordered transaction, or a stuck pipeline; 2 bad options or input.
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -12,18 +11,16 @@
 #include <sstream>
 #include <systemc>
 
-#include "sim/cli/command.hpp"
 #include "sim/cli/eval_parse.hpp"
-#include "sim/cli/io.hpp"
-#include "sim/systemc/fragment_file.hpp"
+#include "sim/util/error.hpp"
+#include "sim/util/fs.hpp"
+#include "sim/util/timer.hpp"
 #include "sim/systemc/pipeline.hpp"
 #include "sim/systemc/report.hpp"
 #include "verilated.h"
 #include "verilated_fst_sc.h"
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 struct Options {
   std::uint64_t transactions = 100000;
@@ -40,10 +37,6 @@ struct Options {
   std::string fault = "none";
 };
 
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
 int run(const Options& o) {
   using namespace brdf;
   using namespace brdf::sc;
@@ -51,22 +44,22 @@ int run(const Options& o) {
   // Inputs and outputs are checked before the (long) run.
   std::vector<sim::Vector> frags;
   if (!o.fragments.empty()) {
-    const std::string text = cli::read_file(o.fragments);
+    const std::string text = util::read_file(o.fragments);
     try {
       frags = cli::parse_eval_input(text);
     } catch (const std::invalid_argument& e) {
-      throw cli::InputError(o.fragments + ": " + e.what());
+      throw InputError(o.fragments + ": " + e.what());
     }
   }
   for (const auto* p : {&o.dump_fragments, &o.out_results, &o.fst, &o.json}) {
-    if (!p->empty()) cli::check_writable(*p);
+    if (!p->empty()) util::check_writable(*p);
   }
   // Whole, even picoseconds: sc_clock's two half periods must be representable.
   const double half_ps = std::round(0.5e6 / o.clock_mhz);
   if (half_ps < 1.0) {
     std::ostringstream v;
     v << o.clock_mhz;
-    throw cli::InputError("bad --clock-mhz value " + v.str() +
+    throw InputError("bad --clock-mhz value " + v.str() +
                           ": the period must be at least 2 ps");
   }
   const auto period_ps = static_cast<std::uint64_t>(2 * half_ps);
@@ -94,7 +87,7 @@ int run(const Options& o) {
   cfg.source.gap = o.gap;
   cfg.source.record = !o.dump_fragments.empty();
 
-  const auto t_elab = Clock::now();
+  const util::Stopwatch t_elab;
   auto top = std::make_unique<Pipeline>("top", cfg);
   sc_core::sc_start(sc_core::SC_ZERO_TIME);  // elaboration; traces may open only after it
   std::unique_ptr<VerilatedFstSc> fst;
@@ -102,13 +95,13 @@ int run(const Options& o) {
     fst = std::make_unique<VerilatedFstSc>();
     for (auto& u : top->unit) u.rtl().trace(fst.get(), 99);
     fst->open(o.fst.c_str());
-    if (!fst->isOpen()) throw cli::InputError("cannot open FST file '" + o.fst + "'");
+    if (!fst->isOpen()) throw InputError("cannot open FST file '" + o.fst + "'");
   }
-  const double elab_s = seconds_since(t_elab);
+  const double elab_s = t_elab.seconds();
 
-  const auto t_run = Clock::now();
+  const util::Stopwatch t_run;
   sc_core::sc_start();  // until the supervisor calls sc_stop(): all delivered, or the watchdog
-  const double wall_s = seconds_since(t_run);
+  const double wall_s = t_run.seconds();
   top->scoreboard.finish();
   if (fst) fst->close();
 
@@ -154,15 +147,15 @@ int run(const Options& o) {
   r.wall_s = wall_s;
 
   std::cout << r.to_text() << std::flush;
-  if (!o.json.empty()) cli::write_file_atomic(o.json, r.to_json().dump(2) + "\n");
+  if (!o.json.empty()) util::write_file_atomic(o.json, r.to_json().dump(2) + "\n");
   if (!o.dump_fragments.empty()) {
-    cli::write_file_atomic(o.dump_fragments, format_fragments(top->source.recorded()));
+    util::write_file_atomic(o.dump_fragments, cli::format_fragments(top->source.recorded()));
   }
   if (!o.out_results.empty()) {
     if (!r.pass()) {
       std::cerr << "brdf_sc_pipeline: run failed: --out-results not written\n";
     } else {
-      cli::write_file_atomic(o.out_results, format_results(sb.inputs(), sb.results()));
+      util::write_file_atomic(o.out_results, cli::format_results(sb.inputs(), sb.results()));
     }
   }
   return r.pass() ? 0 : 1;
@@ -234,7 +227,7 @@ int sc_main(int argc, char* argv[]) {
   }
   try {
     return run(o);
-  } catch (const brdf::cli::InputError& e) {
+  } catch (const brdf::InputError& e) {
     std::cerr << "brdf_sc_pipeline: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

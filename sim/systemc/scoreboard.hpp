@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "model/golden.hpp"
-#include "sim/systemc/fragment_file.hpp"
+#include "sim/vector.hpp"
 #include "sim/systemc/transaction.hpp"
 
 namespace brdf::sc {

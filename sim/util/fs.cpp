@@ -1,4 +1,7 @@
-#include "sim/cli/io.hpp"
+#include "sim/util/fs.hpp"
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -6,11 +9,22 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <unistd.h>
 
-#include "sim/cli/command.hpp"
+#include "sim/util/error.hpp"
 
-namespace brdf::cli {
+namespace brdf::util {
+
+std::string read_file(const std::string& path) {
+  // stdio rather than ifstream: a directory opens fine and then reads as empty through a
+  // filebuf, with no error to see; fread reports EISDIR (or EIO) through ferror.
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!f) throw InputError("cannot read '" + path + "': " + std::strerror(errno));
+  std::string out;
+  char buf[1 << 16];
+  for (std::size_t k; (k = std::fread(buf, 1, sizeof buf, f.get())) > 0;) out.append(buf, k);
+  if (std::ferror(f.get())) throw InputError("cannot read '" + path + "': " + std::strerror(errno));
+  return out;
+}
 
 void write_file_atomic(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
@@ -24,6 +38,10 @@ void write_file_atomic(const std::string& path, const std::string& content) {
       throw InputError("cannot write '" + path + "': write failed");
     }
   }
+  replace_file(tmp, path);
+}
+
+void replace_file(const std::string& tmp, const std::string& path) {
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     std::remove(tmp.c_str());
@@ -48,16 +66,9 @@ void ensure_dir(const std::string& dir) {
   }
 }
 
-std::string read_file(const std::string& path) {
-  // stdio rather than ifstream: a directory opens fine and then reads as empty through a
-  // filebuf, with no error to see; fread reports EISDIR (or EIO) through ferror.
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!f) throw InputError("cannot read '" + path + "': " + std::strerror(errno));
-  std::string out;
-  char buf[1 << 16];
-  for (std::size_t k; (k = std::fread(buf, 1, sizeof buf, f.get())) > 0;) out.append(buf, k);
-  if (std::ferror(f.get())) throw InputError("cannot read '" + path + "': " + std::strerror(errno));
-  return out;
+bool exists(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0;
 }
 
-}  // namespace brdf::cli
+}  // namespace brdf::util

@@ -1,0 +1,211 @@
+#include "sim/bench.hpp"
+
+#include <algorithm>
+#include <cstdarg>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <thread>
+#include <vector>
+
+#include "model/formats.hpp"
+#include "sim/sweep.hpp"
+#include "sim/util/fs.hpp"
+#include "sim/util/process.hpp"
+
+namespace brdf::sim {
+namespace {
+
+double timed_sweep(bool rtl, unsigned threads, const std::vector<std::uint32_t>& ns,
+                   bool pow_per_vector, SweepResult* keep = nullptr) {
+  SweepConfig cfg;
+  cfg.n_codes = ns;
+  cfg.rtl = rtl;
+  cfg.threads = threads;
+  cfg.progress = false;
+  cfg.ref_pow_per_vector = pow_per_vector;
+  const SweepResult r = run_sweep(cfg);
+  if (keep != nullptr) *keep = r;
+  return r.wall_s;
+}
+
+std::vector<std::uint32_t> codes(std::uint32_t lo, std::uint32_t hi) {
+  std::vector<std::uint32_t> v;
+  for (std::uint32_t n = lo; n <= hi; ++n) v.push_back(n);
+  return v;
+}
+
+// Icarus on `count` random vectors through tests/rtl/brdf_unit_tb.sv; returns the vvp wall time
+// (compilation excluded) or a negative value when Icarus is unavailable or fails.
+double icarus_seconds(const BenchOptions& o, const std::string& work) {
+  util::ensure_dir(work);
+  std::mt19937_64 rng(2024);
+  std::ofstream hex(work + "/vectors.hex");
+  for (std::uint64_t i = 0; i < o.icarus_vectors; ++i) {
+    const std::uint32_t c = static_cast<std::uint32_t>(rng() & 0xffff);
+    const std::uint32_t n = static_cast<std::uint32_t>(rng() % kNCodes);
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%07x\n", (c << 10) | n);
+    hex << buf;
+  }
+  hex.close();
+  const std::string& src = o.source_dir;
+  const util::CmdResult compile =
+      util::run_cmd("cd " + src + "/rtl && iverilog -g2012 -o " + work +
+                    "/tb.vvp -s brdf_unit_tb $(grep -v '^#' brdf.f) " + src +
+                    "/tests/rtl/brdf_unit_tb.sv");
+  std::cout << compile.out;  // what iverilog prints, as if it shared our stdout
+  if (compile.status != 0) return -1;
+  const util::CmdResult run = util::run_cmd(
+      "vvp -n " + work + "/tb.vvp +vectors=" + work + "/vectors.hex +count=" +
+      std::to_string(o.icarus_vectors) + " +out=" + work + "/out.txt > /dev/null");
+  return run.status == 0 ? run.total_s : -1;
+}
+
+SliceRun icarus_run(const BenchOptions& o) {
+  std::cerr << "bench: Icarus, " << o.icarus_vectors << " vectors...\n";
+  SliceRun r;
+  const double s = icarus_seconds(o, o.work + "/icarus");
+  if (s > 0) {
+    r.vectors = o.icarus_vectors;
+    r.wall_s = s;
+  } else {
+    r.error = "iverilog/vvp failed or missing";
+  }
+  return r;
+}
+
+SliceRun systemc_run(const BenchOptions& o) {
+  std::cerr << "bench: SystemC pipeline, " << o.systemc_vectors << " transactions...\n";
+  const util::CmdResult c = util::run_cmd(
+      "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1 " + o.systemc + " --transactions " +
+      std::to_string(o.systemc_vectors) + " --stall 0 --gap 0 > /dev/null");
+  SliceRun r;
+  if (c.status == 0) {
+    r.vectors = o.systemc_vectors;
+    r.wall_s = c.total_s;
+  } else {
+    r.error = "exit status " + std::to_string(c.status);
+  }
+  return r;
+}
+
+bool ok(const std::optional<SliceRun>& r) { return r && r->error.empty(); }
+
+std::string format(const char* fmt, ...) {
+  char buf[256];
+  va_list ap;
+  va_start(ap, fmt);
+  std::vsnprintf(buf, sizeof buf, fmt, ap);
+  va_end(ap);
+  return buf;
+}
+
+}  // namespace
+
+double BenchFigures::icarus_mvps() const {
+  return ok(icarus) ? double(icarus->vectors) / icarus->wall_s / 1e6 : 0.0;
+}
+
+BenchFigures run_bench(const BenchOptions& opts) {
+  BenchFigures f;
+  f.hardware_threads = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned hw = f.hardware_threads;
+  const auto all = codes(0, kNCodes - 1);
+  f.full_vectors = double(all.size()) * 65536.0;
+  std::cerr << "bench: golden-only sweep, all codes, " << hw << " threads...\n";
+  f.golden_s = timed_sweep(false, hw, all, false);
+  std::cerr << "bench: co-simulation sweep, all codes, " << hw << " threads...\n";
+  SweepResult c;
+  f.cosim_s = timed_sweep(true, hw, all, false, &c);
+  f.vectors = c.vectors;
+  f.mismatches = c.mismatches;
+  // A slice for the single-thread and per-technique figures.
+  const auto slice = codes(1, 128);
+  f.slice_vectors = double(slice.size()) * 65536.0;
+  std::cerr << "bench: slices (128 n codes): one thread, pow per vector...\n";
+  f.cosim_1thread_s = timed_sweep(true, 1, slice, false);
+  f.golden_1thread_s = timed_sweep(false, 1, slice, false);
+  f.golden_1thread_pow_s = timed_sweep(false, 1, slice, true);
+  if (!opts.skip_icarus) f.icarus = icarus_run(opts);
+  if (!opts.systemc.empty()) f.systemc = systemc_run(opts);
+  return f;
+}
+
+nlohmann::ordered_json bench_json(const BenchFigures& f) {
+  nlohmann::ordered_json j;
+  j["machine"] = {{"hardware_threads", f.hardware_threads}};
+  j["vectors"] = f.vectors;
+  j["mismatches"] = f.mismatches;
+  j["golden_s"] = f.golden_s;
+  j["cosim_s"] = f.cosim_s;
+  j["golden_mvps"] = f.golden_mvps();
+  j["cosim_mvps"] = f.cosim_mvps();
+  j["ratio_cosim_golden"] = f.cosim_s / f.golden_s;
+  j["cosim_1thread_mvps"] = f.slice_vectors / f.cosim_1thread_s / 1e6;
+  j["thread_scaling"] = (f.full_vectors / f.cosim_s) / (f.slice_vectors / f.cosim_1thread_s);
+  j["golden_1thread_series_mvps"] = f.slice_vectors / f.golden_1thread_s / 1e6;
+  j["golden_1thread_pow_mvps"] = f.slice_vectors / f.golden_1thread_pow_s / 1e6;
+  j["series_speedup"] = f.golden_1thread_pow_s / f.golden_1thread_s;
+  const double icarus_mvps = f.icarus_mvps();
+  if (ok(f.icarus)) {
+    j["icarus_vectors"] = f.icarus->vectors;
+    j["icarus_s"] = f.icarus->wall_s;
+    j["icarus_mvps"] = icarus_mvps;
+    j["icarus_full_sweep_s_extrapolated"] = f.full_vectors / (icarus_mvps * 1e6);
+    j["ratio_icarus"] = f.cosim_mvps() / icarus_mvps;
+  } else if (f.icarus) {
+    j["icarus_error"] = f.icarus->error;
+  }
+  if (ok(f.systemc)) {
+    const double per_s = double(f.systemc->vectors) / f.systemc->wall_s;
+    j["systemc_vectors"] = f.systemc->vectors;
+    j["systemc_s"] = f.systemc->wall_s;
+    j["systemc_mvps"] = per_s / 1e6;
+    j["ratio_cosim_systemc"] = (f.full_vectors / f.cosim_s) / per_s;
+  } else if (f.systemc) {
+    j["systemc_error"] = f.systemc->error;
+  }
+  j["targets"] = {{"full_sweep_within_2s", f.cosim_s <= 2.0},
+                  {"cosim_within_3x_golden", f.cosim_s <= 3.0 * f.golden_s},
+                  {"icarus_100x", icarus_mvps > 0 && f.cosim_mvps() >= 100 * icarus_mvps}};
+  return j;
+}
+
+std::string bench_table(const BenchFigures& f) {
+  const char* const row = "%-44s %10.2f %12.1f\n";
+  std::string t = format("%-44s %10s %12s\n", "measurement", "wall s", "M vectors/s");
+  t += format(row, "golden model only, full sweep", f.golden_s, f.golden_mvps());
+  t += format(row, "co-simulation (RTL + golden), full sweep", f.cosim_s, f.cosim_mvps());
+  t += format(row, "co-simulation, 1 thread, 128 n", f.cosim_1thread_s,
+              f.slice_vectors / f.cosim_1thread_s / 1e6);
+  t += format(row, "golden, 1 thread, 128 n, PowSeries", f.golden_1thread_s,
+              f.slice_vectors / f.golden_1thread_s / 1e6);
+  t += format(row, "golden, 1 thread, 128 n, pow per vector", f.golden_1thread_pow_s,
+              f.slice_vectors / f.golden_1thread_pow_s / 1e6);
+  const double icarus_mvps = f.icarus_mvps();
+  if (ok(f.icarus)) {
+    t += format("%-44s %10.2f %12.3f\n", "Icarus Verilog, random slice", f.icarus->wall_s,
+                icarus_mvps);
+  }
+  const double systemc_per_s = ok(f.systemc) ? double(f.systemc->vectors) / f.systemc->wall_s : 0;
+  if (ok(f.systemc)) {
+    t += format("%-44s %10.2f %12.2f\n", "SystemC pipeline, random slice", f.systemc->wall_s,
+                systemc_per_s / 1e6);
+  }
+  t += format("\nco-simulation / golden-only: %.2fx (target <= 3x)\n", f.cosim_s / f.golden_s);
+  t += format("full sweep: %.2f s (target <= 2 s), %llu mismatches\n", f.cosim_s,
+              static_cast<unsigned long long>(f.mismatches));
+  if (icarus_mvps > 0) {
+    t += format("Verilator / Icarus: %.0fx (target >= 100x)\n", f.cosim_mvps() / icarus_mvps);
+  }
+  if (ok(f.systemc)) {
+    t += format("C++ harness / SystemC: %.1fx\n", (f.full_vectors / f.cosim_s) / systemc_per_s);
+  }
+  t += format("PowSeries instead of pow per vector: %.2fx faster golden sweep\n",
+              f.golden_1thread_pow_s / f.golden_1thread_s);
+  return t;
+}
+
+}  // namespace brdf::sim

@@ -1,0 +1,53 @@
+// `brdfsim bench`: how close the exhaustive co-simulation runs to its limit, measured in one run
+// on one machine: the golden model alone, the Verilated co-simulation, the SystemC pipeline on a
+// slice and Icarus Verilog on a slice, with the ratios the targets are stated in. Figures, not
+// pass/fail: the machine may be shared.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+namespace brdf::sim {
+
+struct BenchOptions {
+  std::string source_dir;  ///< the checkout: rtl/brdf.f and tests/rtl/brdf_unit_tb.sv for Icarus
+  std::string work;        ///< absolute scratch directory
+  std::uint64_t icarus_vectors = 1000000;
+  bool skip_icarus = false;
+  std::string systemc;  ///< the brdf_sc_pipeline executable; empty: leave SystemC out
+  std::uint64_t systemc_vectors = 1000000;
+};
+
+/// A timed run of an external simulator on a slice; `error` set when it failed.
+struct SliceRun {
+  std::uint64_t vectors = 0;
+  double wall_s = 0;
+  std::string error;
+};
+
+struct BenchFigures {
+  unsigned hardware_threads = 1;
+  std::uint64_t vectors = 0, mismatches = 0;  ///< of the full co-simulation sweep
+  double full_vectors = 0, slice_vectors = 0;  ///< all codes x 65536; the 128-n slice
+  double golden_s = 0, cosim_s = 0;            ///< full sweeps, every thread
+  double cosim_1thread_s = 0, golden_1thread_s = 0, golden_1thread_pow_s = 0;  ///< the slice
+  std::optional<SliceRun> icarus, systemc;  ///< unset: not run
+
+  double golden_mvps() const { return full_vectors / golden_s / 1e6; }
+  double cosim_mvps() const { return full_vectors / cosim_s / 1e6; }
+  /// 0 when Icarus did not run or failed.
+  double icarus_mvps() const;
+};
+
+/// Runs every measurement, with progress on stderr.
+BenchFigures run_bench(const BenchOptions& opts);
+
+/// The figures and the targets as `brdfsim bench --json` writes them.
+nlohmann::ordered_json bench_json(const BenchFigures& f);
+
+/// The table and the ratios `brdfsim bench` prints.
+std::string bench_table(const BenchFigures& f);
+
+}  // namespace brdf::sim
