@@ -124,7 +124,7 @@ constexpr int kSchlickStages = 2;
 /// rounded to nearest (ties down), both operands positive, as the RTL's unsigned divider.
 std::uint32_t schlick_core(std::int32_t t, int n);
 
-// ---- Generated RTL (rtl/arch/, checked by tests/arch/test_arch_tables.cpp) -------------------
+// ---- Generated RTL (rtl/arch/, checked by tests/arch/test_arch_model.cpp) -------------------
 /// file name -> contents of every generated rtl/arch file.
 std::vector<std::pair<std::string, std::string>> generated_rtl();
 

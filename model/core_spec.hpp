@@ -1,6 +1,7 @@
 // The fixed-point design of brdf_core: quantised constants and every internal width, derived
 // from the formats and from the constants' worst cases. rtl/brdf_pkg.sv is generated from these,
-// and the golden model checks each intermediate against them (tests/model/test_widths.cpp).
+// and the golden model's intermediates are checked against them (tests/model/test_golden.cpp,
+// [widths]; measured ranges in tests/model/test_border_report.cpp).
 #pragma once
 
 #include <cstdint>
@@ -44,7 +45,6 @@ constexpr std::int64_t kS2Max = kH1Max * kPsiMax + abs64(kC) * pow2(kS2Frac - kC
 /// f = round(s2) at the output's fraction, before clamping to [0, 1.0].
 constexpr std::int64_t kFMax = (kS2Max >> (kS2Frac - kOut.frac)) + 1;
 
-constexpr int kNClampWidth = kNWidth;  // clamped n still fits the port width
 constexpr int kAWidth = bits_signed(kAMax);
 constexpr int kBWidth = bits_signed(kBMax);
 constexpr int kCWidth = bits_signed(abs64(kC));

@@ -1,7 +1,7 @@
 // Error metrics of paper-model.md section 4, for one n, accumulated over cos codes.
 //
 // Accumulators merge exactly: counts and maxima trivially, the squared error as a 128-bit
-// fixed-point sum (2^-80 units) so that addition is associative, and monotonicity through the
+// fixed-point sum (2^-62 units) so that addition is associative, and monotonicity through the
 // first and last output of each code range, so shards and threads can be joined in any order.
 #pragma once
 
