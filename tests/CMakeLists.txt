@@ -32,7 +32,6 @@ target_link_libraries(test_rtl PRIVATE brdf_sim brdf_catch_main)
 catch_discover_tests(test_rtl PROPERTIES LABELS "rtl")
 
 # ---- tool-level tests: lint, Icarus, Yosys, the CLI -------------------------------------
-set(BRDF_RTL_FILES_STR "${BRDF_RTL_FILES}")
 add_test(NAME rtl_lint
   COMMAND verilator --lint-only -Wall ${PROJECT_SOURCE_DIR}/rtl/lint/waivers.vlt
           ${BRDF_RTL_FILES} --top-module brdf_unit)
@@ -59,19 +58,24 @@ set_tests_properties(sweep_exhaustive PROPERTIES LABELS "exhaustive" TIMEOUT 180
 add_subdirectory(scene)
 
 # libFuzzer on the input parsers: built with Debian's clang (ASan + UBSan) by a script, apart
-# from the g++ build, and run for a bounded time on the seed corpus in tests/fuzz/.
+# from the g++ build. Label `fuzz`: every seed of tests/fuzz/corpus_* run once (seconds);
+# label `fuzz-timed`: 20 s of fuzzing from those seeds (scripts/test leaves it out).
 find_program(BRDF_CLANGXX NAMES clang++ clang++-14)
 if(BRDF_CLANGXX)
-  add_test(NAME fuzz_eval_parse
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh eval_parse ${CMAKE_CURRENT_BINARY_DIR}/fuzz 20)
-  set_tests_properties(fuzz_eval_parse PROPERTIES LABELS "fuzz" TIMEOUT 300
-                       ENVIRONMENT "BRDF_FUZZ_CXX=${BRDF_CLANGXX}")
+  set(fuzz_targets eval_parse)
   if(EXISTS ${PROJECT_SOURCE_DIR}/sim/scene/scene_parse.cpp)
-    add_test(NAME fuzz_scene_parse
-      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh scene_parse ${CMAKE_CURRENT_BINARY_DIR}/fuzz 20)
-    set_tests_properties(fuzz_scene_parse PROPERTIES LABELS "fuzz" TIMEOUT 300
-                         ENVIRONMENT "BRDF_FUZZ_CXX=${BRDF_CLANGXX}")
+    list(APPEND fuzz_targets scene_parse)
   endif()
+  foreach(t ${fuzz_targets})
+    add_test(NAME fuzz_${t}_corpus
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${t} ${CMAKE_CURRENT_BINARY_DIR}/fuzz replay)
+    add_test(NAME fuzz_${t}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${t} ${CMAKE_CURRENT_BINARY_DIR}/fuzz 20)
+    set_tests_properties(fuzz_${t}_corpus PROPERTIES LABELS "fuzz" TIMEOUT 300
+                         ENVIRONMENT "BRDF_FUZZ_CXX=${BRDF_CLANGXX}")
+    set_tests_properties(fuzz_${t} PROPERTIES LABELS "fuzz-timed" TIMEOUT 300
+                         ENVIRONMENT "BRDF_FUZZ_CXX=${BRDF_CLANGXX}")
+  endforeach()
 else()
   message(STATUS "clang++ not found: the fuzz tests are skipped (scripts/install-deps.sh installs it)")
 endif()

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds a libFuzzer target with Debian's clang (ASan + UBSan) and runs it for a bounded time on
-# the seed corpus kept in the repo. Fails on any crash, leak, sanitizer report or timeout.
-# Usage: run_fuzz.sh TARGET WORK_DIR [SECONDS]   (TARGET: eval_parse or scene_parse)
+# the seed corpus kept in the repo, or (SECONDS = replay) runs each corpus file through it once.
+# Fails on any crash, leak, sanitizer report or timeout.
+# Usage: run_fuzz.sh TARGET WORK_DIR [SECONDS|replay]   (TARGET: eval_parse or scene_parse)
 # New inputs the fuzzer finds go to WORK_DIR/corpus, never into the repo; to keep a useful one,
 # copy it into tests/fuzz/corpus_<target>/ by hand. A crash leaves WORK_DIR/crash-*: replay it
 # with WORK_DIR/fuzz_<target> WORK_DIR/crash-<hash>.
@@ -25,8 +26,12 @@ bin="$work/fuzz_$target"
 if [ ! -x "$bin" ] || [ -n "$(find "${sources[@]}" "$root/sim/cli" "$root/sim/scene" "$root/model" -newer "$bin" -print -quit)" ]; then
   echo "run_fuzz: building $bin with $cxx"
   "$cxx" -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
-    -fno-omit-frame-pointer -I"$root" "${sources[@]}" -o "$bin.tmp"
-  mv "$bin.tmp" "$bin"
+    -fno-omit-frame-pointer -I"$root" "${sources[@]}" -o "$bin.tmp.$$"
+  mv "$bin.tmp.$$" "$bin"  # a private temporary: the timed run and the replay may build at once
+fi
+if [ "$secs" = replay ]; then
+  echo "run_fuzz: $target over the seeds in $corpus, once each"
+  exec "$bin" -timeout=10 -rss_limit_mb=2048 -artifact_prefix="$work/" "$corpus"/*
 fi
 echo "run_fuzz: $target for ${secs}s, seeds from $corpus"
 "$bin" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 \
