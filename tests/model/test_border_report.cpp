@@ -2,6 +2,7 @@
 // quotes: the B(n) border jumps, the output steps in n, and each internal width used.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <iterator>
 
 #include "model/border_report.hpp"
 #include "model/core_spec.hpp"
@@ -12,8 +13,8 @@ using namespace brdf;
 // really takes, and a changed table or fit shows up here first.
 TEST_CASE("border report: B(n) jumps of the fit, the RTL and exact eq. 3.5", "[border]") {
   const auto bs = measure_border_jumps();
-  REQUIRE(bs.size() == 3);
   const int lo[] = {31, 63, 255};
+  REQUIRE(bs.size() == std::size(lo));
   const double fit_jump[] = {+0.016, -0.010, +0.007};  // paper-model.md's fit, by hand
   for (std::size_t i = 0; i < bs.size(); ++i) {
     const BorderJump& b = bs[i];

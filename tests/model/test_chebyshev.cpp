@@ -96,6 +96,8 @@ TEST_CASE("committed model/b_table.inc equals a fresh b(n) solve for every n", "
   std::stringstream s;
   s << in.rdbuf();
   CHECK(s.str() == b_table_source());
-  CHECK(b_table().size() == 1000);
-  CHECK(b_table()[0] == solve_b(1).b);
+  // The compiled table covers the unit's n range, first and last entry solved afresh.
+  REQUIRE(b_table().size() == static_cast<std::size_t>(kNMax));
+  CHECK(b_table()[kNMin - 1] == solve_b(kNMin).b);
+  CHECK(b_table()[kNMax - 1] == solve_b(kNMax).b);
 }

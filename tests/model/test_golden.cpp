@@ -2,6 +2,8 @@
 // that every intermediate stays inside the width the RTL gives it.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
+#include <iterator>
 
 #include "model/acos_frontend.hpp"
 #include "model/core_spec.hpp"
@@ -10,25 +12,50 @@
 using namespace brdf;
 
 namespace {
-bool fits_signed(std::int64_t v, int width) {
-  return v >= -pow2(width - 1) && v <= pow2(width - 1) - 1;
-}
-bool fits_unsigned(std::int64_t v, int width) { return v >= 0 && v < pow2(width); }
 
-// Checks every intermediate of one evaluation against its declared width.
-void check_widths(std::int32_t c, std::uint32_t n) {
-  const UnitTrace t = eval_trace(c, n);
-  INFO("cos " << c << " n " << n);
-  REQUIRE(fits_unsigned(t.u, kUWidth));
-  REQUIRE(fits_unsigned(t.psi, kPsi.width));
-  REQUIRE(fits_signed(t.a, spec::kAWidth));
-  REQUIRE(fits_signed(t.b, spec::kBWidth));
-  REQUIRE(fits_signed(t.s1, spec::kS1Width));
-  REQUIRE(fits_signed(t.h1, spec::kH1Width));
-  REQUIRE(fits_signed(t.s2, spec::kS2Width));
-  REQUIRE(fits_signed(t.f, spec::kFWidth));
-  REQUIRE(t.out.spec <= kOutOne);
-}
+// The range one intermediate reaches over many evaluations, and the vector that set each end.
+struct Range {
+  const char* name;
+  int width;
+  bool is_signed;
+  std::int64_t lo = INT64_MAX, hi = INT64_MIN;
+  std::int32_t lo_cos = 0, hi_cos = 0;
+  std::uint32_t lo_n = 0, hi_n = 0;
+  void add(std::int64_t v, std::int32_t c, std::uint32_t n) {
+    if (v < lo) lo = v, lo_cos = c, lo_n = n;
+    if (v > hi) hi = v, hi_cos = c, hi_n = n;
+  }
+};
+
+// Every intermediate of the datapath with its declared width: accumulated over all the vectors,
+// checked once per intermediate at the end (a REQUIRE per vector costs more than the model).
+class WidthRanges {
+ public:
+  void add(std::int32_t c, std::uint32_t n) {
+    const UnitTrace t = eval_trace(c, n);
+    const std::int64_t v[] = {t.u, t.psi, t.a, t.b, t.s1, t.h1, t.s2, t.f, t.out.spec};
+    for (std::size_t k = 0; k < std::size(v); ++k) r_[k].add(v[k], c, n);
+  }
+  void check() const {
+    for (const Range& r : r_) {
+      INFO(r.name << ": min " << r.lo << " (cos " << r.lo_cos << " n " << r.lo_n << "), max "
+                  << r.hi << " (cos " << r.hi_cos << " n " << r.hi_n << ")");
+      const std::int64_t min = r.is_signed ? -pow2(r.width - 1) : 0;
+      const std::int64_t max = r.is_signed ? pow2(r.width - 1) - 1 : pow2(r.width) - 1;
+      CHECK(r.lo >= min);
+      CHECK(r.hi <= max);
+    }
+    CHECK(r_[8].hi <= kOutOne);  // the output never exceeds 1.0
+  }
+
+ private:
+  Range r_[9] = {{"u", kUWidth, false},          {"psi", kPsi.width, false},
+                 {"A", spec::kAWidth, true},     {"B", spec::kBWidth, true},
+                 {"s1", spec::kS1Width, true},   {"h1", spec::kH1Width, true},
+                 {"s2", spec::kS2Width, true},   {"f", spec::kFWidth, true},
+                 {"out", kOut.width, false}};
+};
+
 }  // namespace
 
 TEST_CASE("flags: n out of range is clamped and flagged, cos above 1.0 saturates", "[golden]") {
@@ -96,14 +123,18 @@ TEST_CASE("acos front end: accuracy and monotonicity over every code", "[golden]
 
 TEST_CASE("every intermediate fits its RTL width (sampled: every n code, every 7th cos code)",
           "[golden][widths]") {
+  WidthRanges w;
   for (std::uint32_t n = 0; n < kNCodes; ++n) {
-    for (std::int32_t c = kCosMinCode; c <= kCosMaxCode; c += 7) check_widths(c, n);
-    for (std::int32_t c : {kCosMinCode, -1, 0, 1, 2, kCosOne - 1, kCosOne, kCosMaxCode}) check_widths(c, n);
+    for (std::int32_t c = kCosMinCode; c <= kCosMaxCode; c += 7) w.add(c, n);
+    for (std::int32_t c : {kCosMinCode, -1, 0, 1, 2, kCosOne - 1, kCosOne, kCosMaxCode}) w.add(c, n);
   }
+  w.check();
 }
 
 TEST_CASE("every intermediate fits its RTL width (exhaustive)", "[golden][widths][.exhaustive]") {
+  WidthRanges w;
   for (std::uint32_t n = 0; n < kNCodes; ++n) {
-    for (std::int32_t c = kCosMinCode; c <= kCosMaxCode; ++c) check_widths(c, n);
+    for (std::int32_t c = kCosMinCode; c <= kCosMaxCode; ++c) w.add(c, n);
   }
+  w.check();
 }

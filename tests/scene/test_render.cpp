@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "model/arch.hpp"
 #include "model/formats.hpp"
 #include "sim/scene/image.hpp"
 #include "sim/scene/render.hpp"
@@ -191,7 +192,11 @@ TEST_CASE("every architecture renders the same image through its RTL and its gol
     CHECK(r.outputs == g.outputs);
     CHECK(r.hw == g.hw);
   }
-  CHECK(available_archs().size() >= 6);
+  // The loop above covers every architecture eval takes: all with brdf_unit's 16-bit input.
+  for (const auto& a : arch::all()) {
+    INFO(a.name);
+    CHECK(is_arch(a.name) == (a.cos_width == kCos.width));
+  }
 }
 
 TEST_CASE("image helpers: sRGB codes, difference statistics", "[scene][image]") {
