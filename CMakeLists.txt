@@ -52,8 +52,17 @@ target_link_libraries(brdf_model PUBLIC Threads::Threads)
 include(sim/verilate.cmake)
 
 # ---- sim/: harness, sweep engine, reports, CLI ------------------------------------------
+# sim/util/: files, processes, timing and the bad-input error; plain C++, so the SystemC
+# executable links it too.
+add_library(brdf_util STATIC
+  sim/util/fs.cpp
+  sim/util/process.cpp
+)
+target_include_directories(brdf_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(brdf_util PRIVATE -Wall -Wextra -Wpedantic)
+
 add_library(brdf_sim STATIC
-  sim/cli/io.cpp
+  sim/bench.cpp
   sim/rtl_units.cpp
   sim/sweep.cpp
   sim/sweep_report.cpp
@@ -62,7 +71,7 @@ add_library(brdf_sim STATIC
   sim/report/plot.cpp
 )
 target_include_directories(brdf_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(brdf_sim PUBLIC brdf_model ${BRDF_ARCH_LIBS} nlohmann_json::nlohmann_json)
+target_link_libraries(brdf_sim PUBLIC brdf_model brdf_util ${BRDF_ARCH_LIBS} nlohmann_json::nlohmann_json)
 target_include_directories(brdf_sim PRIVATE ${PROJECT_BINARY_DIR}/sim)  # brdf_tops*.inc
 target_compile_definitions(brdf_sim PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl")
 # verilated_types.h trips -Wunused-parameter; the project's own code stays at -Wall -Wextra.
@@ -73,7 +82,7 @@ add_subdirectory(sim/arch)
 add_subdirectory(sim/scene)
 add_subdirectory(sim/systemc)
 
-# Input parsing and file helpers of the CLI, in a library so tests and fuzzers link them too.
+# Input parsing of the CLI, in a library so tests and fuzzers link it too.
 add_library(brdf_cli STATIC
   sim/cli/eval_parse.cpp
   sim/cli/ranges.cpp

@@ -39,10 +39,6 @@ const FamilyName kFamilies[] = {
 std::int64_t acos_rom_bits() { return std::int64_t{kAcosEntries} * (acos_base_width() + acos_diff_width()); }
 constexpr std::int64_t kCoefRomBits = std::int64_t{kNMax} * (kChebAWidth + kChebBWidth + kChebCWidth);
 
-void paper_block(std::uint32_t n_code, std::int32_t cos_lo, std::uint64_t count, UnitResult* out) {
-  for (std::uint64_t i = 0; i < count; ++i) out[i] = eval(cos_lo + static_cast<std::int32_t>(i), n_code);
-}
-
 // exp2log2 with knobs `k` behind the shell, with its own input width.
 ArchInfo e2l_info(const E2lConfig& k) {
   const E2lDerived& d = e2l_derived(k);
@@ -80,7 +76,7 @@ ArchInfo family_info(Family f, const E2lConfig& k) {
               // acos diff*frac, A1*n (constant), slope*n, A*psi, h1*psi
               {{15, 8, 1}, {26, 10, 1}, {22, 10, 1}, {26, 19, 1}, {30, 19, 1}},
               // arccos ROM + B(n) table (4 x 2 x 22)
-              acos_rom_bits() + kBIntervals * 2 * 22, &brdf::eval, &paper_block};
+              acos_rom_bits() + kBIntervals * 2 * 22, &brdf::eval, &shell_block<paper_core>};
     case Family::kPow:
       return {"", "Q1.20 intermediates, LSB-first square and multiply", "",
               "t^n by repeated squaring, one stage per bit of n", kPowStages, 1,

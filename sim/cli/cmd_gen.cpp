@@ -6,7 +6,7 @@
 
 #include "model/gen/generated.hpp"
 #include "sim/cli/command.hpp"
-#include "sim/cli/io.hpp"
+#include "sim/util/fs.hpp"
 
 namespace brdf::cli {
 namespace {
@@ -22,10 +22,10 @@ int write_generated(const std::string& root, const std::vector<std::string>& pre
     for (const auto& p : prefixes) wanted = wanted || g.path.compare(0, p.size(), p) == 0;
     if (!wanted || (fast && g.slow)) continue;
     const std::string path = into.empty() ? root + "/" + g.path : into + "/" + fs::path(g.path).filename().string();
-    ensure_dir(fs::path(path).parent_path().string());
-    check_writable(path);
+    util::ensure_dir(fs::path(path).parent_path().string());
+    util::check_writable(path);
     if (g.slow) std::cerr << cmd << ": solving " << g.from << "...\n";
-    write_file_atomic(path, g.text(threads));
+    util::write_file_atomic(path, g.text(threads));
     std::cerr << cmd << ": wrote " << path << "\n";
   }
   return 0;

@@ -17,7 +17,8 @@ enum class Engine {
   kGolden,  ///< the architecture's bit-exact C++ model
 };
 
-/// Architectures the renderer can send fragments to: every one with a 16-bit cos input.
+/// Architectures the renderer can send fragments to: every one of the registry (model/arch.hpp)
+/// whose input is brdf_unit's 16-bit Q1.14 cos, "paper" first.
 const std::vector<std::string>& available_archs();
 bool is_arch(const std::string& name);
 

@@ -13,9 +13,16 @@ fresh() { rm -rf "$work/tree" && mkdir -p "$work/tree" && cp -r "$src/rtl" "$src
 fresh
 "$brdfsim" gen --check --fast --root "$work/tree" > "$work/ok.txt" 2>&1 || { bad "a clean copy fails"; cat "$work/ok.txt"; }
 
-# One table entry changed: the first hex digit of the arccos table's literal.
-sed -i -E '0,/TabAcos: table_data = MaxBits.\([0-9]+.h[0-9a-f]/ s/(TabAcos: table_data = MaxBits.\([0-9]+.h)([0-9a-f])/\1f/' \
-  "$work/tree/rtl/common/brdf_rom_pkg.sv"
+# One table entry changed: one hex digit of the arccos table's first chunk (word 0's base).
+python3 - "$work/tree/rtl/common/brdf_rom_pkg.sv" <<'PY'
+import re, sys
+p = sys.argv[1]
+s = open(p).read()
+m = re.search(r"      0: chunk = ChunkBits'\(\d+'h[0-9a-f]*([0-9a-f])\);  // TabAcos", s)
+d = m.group(1)
+s = s[:m.start(1)] + ("1" if d == "0" else "0") + s[m.end(1):]
+open(p, "w").write(s)
+PY
 cmp -s "$src/rtl/common/brdf_rom_pkg.sv" "$work/tree/rtl/common/brdf_rom_pkg.sv" && bad "the edit did not change the table"
 rc=0; "$brdfsim" gen --check --fast --root "$work/tree" > "$work/entry.txt" 2>&1 || rc=$?
 [ "$rc" = 1 ] || bad "a changed table entry: exit $rc, want 1"

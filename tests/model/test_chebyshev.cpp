@@ -86,3 +86,10 @@ TEST_CASE("cos_pow agrees with pow where pow is accurate and is never NaN", "[ch
     }
   }
 }
+
+TEST_CASE("the compiled b(n) table covers the unit's n range, its ends solved afresh", "[cheb]") {
+  // `brdfsim gen --check` (label exhaustive) compares model/b_table.inc with a full solve.
+  REQUIRE(b_table().size() == static_cast<std::size_t>(kNMax));
+  CHECK(b_table()[kNMin - 1] == solve_b(kNMin).b);
+  CHECK(b_table()[kNMax - 1] == solve_b(kNMax).b);
+}
