@@ -31,13 +31,13 @@ add_library(brdf_model STATIC
   model/arch_fit.cpp
   model/arch_registry.cpp
   model/e2l.cpp
-  model/border_report.cpp
+  model/analysis/border_report.cpp
   model/chebyshev.cpp
   model/coeff_table.cpp
-  model/error_budget.cpp
-  model/fit_search.cpp
+  model/analysis/error_budget.cpp
+  model/analysis/fit_search.cpp
   model/golden.cpp
-  model/hard_cases.cpp
+  model/analysis/hard_cases.cpp
   model/metrics.cpp
   model/reference.cpp
   model/gen/generated.cpp
@@ -77,8 +77,8 @@ target_compile_definitions(brdf_sim PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/
 # verilated_types.h trips -Wunused-parameter; the project's own code stays at -Wall -Wextra.
 target_compile_options(brdf_sim PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
-# Subsystems with their own lists: alternative architectures, the scene renderer, SystemC.
-add_subdirectory(sim/arch)
+# Subsystems with their own lists: the trade-off flow, the scene renderer, SystemC.
+add_subdirectory(sim/flow)
 add_subdirectory(sim/scene)
 add_subdirectory(sim/systemc)
 
@@ -104,8 +104,9 @@ add_executable(brdfsim
   sim/cli/cmd_budget.cpp
   sim/cli/cmd_borders.cpp
   sim/cli/cmd_scene.cpp
+  sim/cli/cmd_tradeoff.cpp
 )
-target_link_libraries(brdfsim PRIVATE brdf_cli brdf_scene brdf_arch)
+target_link_libraries(brdfsim PRIVATE brdf_cli brdf_scene brdf_flow)
 target_compile_options(brdfsim PRIVATE -Wall -Wextra -Wno-unused-parameter)
 set_target_properties(brdfsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # bench finds the Icarus test bench and the SystemC executable through these.

@@ -6,7 +6,7 @@
 
 #include "acos_frontend.hpp"
 #include "core_spec.hpp"
-#include "fit_search.hpp"
+#include "analysis/fit_search.hpp"
 
 namespace brdf::arch {
 namespace {

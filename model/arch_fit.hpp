@@ -9,7 +9,7 @@
 //              becomes x = max(psi_e - psi, 0) and (A, B, C) become (K, 0, 0) in the tail.
 //
 // Per-n constants come from fits stored in model/mmx_table.inc and model/seg_table.inc (written
-// by `brdfsim gen-fit-tables`, model/fit_search.cpp), quantised here; rtl/arch/brdf_mmx_rom.sv
+// by `brdfsim gen-fit-tables`, model/analysis/fit_search.cpp), quantised here; rtl/arch/brdf_mmx_rom.sv
 // and brdf_seg_rom.sv are generated from the quantised values.
 #pragma once
 

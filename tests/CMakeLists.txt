@@ -6,11 +6,11 @@ target_link_libraries(brdf_catch_main PUBLIC Catch2::Catch2)
 
 # ---- model tests: no Verilator ------------------------------------------------------------
 add_executable(test_model
+  model/analysis/test_border_report.cpp
+  model/analysis/test_hard_cases.cpp
   model/test_chebyshev.cpp
   model/test_fixed.cpp
-  model/test_border_report.cpp
   model/test_golden.cpp
-  model/test_hard_cases.cpp
   model/test_metrics.cpp
   model/test_paper_fit.cpp
   model/test_reference.cpp
@@ -21,13 +21,15 @@ add_test(NAME model_widths_exhaustive COMMAND test_model "[widths][.exhaustive]"
 set_tests_properties(model_widths_exhaustive PROPERTIES LABELS "exhaustive")
 
 # The architectures' golden models (minimax and segmented fits, the shell contract, exp2log2's
-# derived widths, the knob series of the trade-off's figures).
+# derived widths) and the trade-off's flow (the knob series of its figures, the
+# place-and-route harnesses).
 add_executable(test_arch
-  arch/test_arch_fit.cpp
-  arch/test_arch_model.cpp
-  arch/test_pnr_wrapper.cpp
+  model/test_arch_fit.cpp
+  model/test_arch_model.cpp
+  sim/flow/test_knob_report.cpp
+  sim/flow/test_pnr_wrapper.cpp
 )
-target_link_libraries(test_arch PRIVATE brdf_arch brdf_catch_main)
+target_link_libraries(test_arch PRIVATE brdf_flow brdf_catch_main)
 target_compile_definitions(test_arch PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl")
 catch_discover_tests(test_arch PROPERTIES LABELS "arch")
 

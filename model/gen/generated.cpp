@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "model/coeff_table.hpp"
-#include "model/fit_search.hpp"
+#include "model/analysis/fit_search.hpp"
 #include "model/gen/rom_pkg.hpp"
 #include "model/gen/rtl_pkg.hpp"
 
@@ -19,9 +19,9 @@ const std::vector<GeneratedFile>& generated_files() {
   static const std::vector<GeneratedFile> v = {
       {"model/b_table.inc", "b(n) solved for n = 1..1000 (model/coeff_table.cpp)",
        [](unsigned t) { return b_table_source(t); }, true},
-      {"model/mmx_table.inc", "the minimax fits (model/fit_search.cpp)",
+      {"model/mmx_table.inc", "the minimax fits (model/analysis/fit_search.cpp)",
        [](unsigned t) { return arch::mmx_table_source(t); }, true},
-      {"model/seg_table.inc", "the segmented joins (model/fit_search.cpp)",
+      {"model/seg_table.inc", "the segmented joins (model/analysis/fit_search.cpp)",
        [](unsigned t) { return arch::seg_table_source(t); }, true},
       {"rtl/common/brdf_pkg.sv", "the formats (model/gen/rtl_pkg.cpp)",
        [](unsigned) { return rtl_package(); }},

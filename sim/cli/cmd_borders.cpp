@@ -4,7 +4,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "model/border_report.hpp"
+#include "model/analysis/border_report.hpp"
 #include "sim/cli/command.hpp"
 
 namespace brdf::cli {

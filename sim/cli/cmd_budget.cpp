@@ -3,7 +3,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "model/error_budget.hpp"
+#include "model/analysis/error_budget.hpp"
 #include "model/formats.hpp"
 #include "sim/cli/command.hpp"
 

@@ -52,7 +52,7 @@ Runner add_bench(CLI::App& app);
 Runner add_budget(CLI::App& app);
 Runner add_borders(CLI::App& app);
 Runner add_scene(CLI::App& app);
-Runner add_tradeoff(CLI::App& app);     // sim/arch/cmd_arch.cpp
+Runner add_tradeoff(CLI::App& app);     // sim/flow/cmd_arch.cpp
 Runner add_gen_arch_rtl(CLI::App& app);
 Runner add_gen_fit_tables(CLI::App& app);
 

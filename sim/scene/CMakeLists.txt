@@ -14,6 +14,6 @@ add_library(brdf_scene STATIC
   scene_report.cpp
   unit_lookup.cpp
 )
-target_link_libraries(brdf_scene PUBLIC brdf_scene_parse brdf_sim brdf_arch)
+target_link_libraries(brdf_scene PUBLIC brdf_scene_parse brdf_sim)
 # verilated_types.h (through sim/harness.hpp) trips -Wunused-parameter.
 target_compile_options(brdf_scene PRIVATE -Wall -Wextra -Wno-unused-parameter)

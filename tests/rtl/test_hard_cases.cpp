@@ -4,10 +4,10 @@
 #include <catch2/catch.hpp>
 #include <sstream>
 
-#include "model/border_report.hpp"
+#include "model/analysis/border_report.hpp"
 #include "model/formats.hpp"
 #include "model/golden.hpp"
-#include "model/hard_cases.hpp"
+#include "model/analysis/hard_cases.hpp"
 #include "sim/harness.hpp"
 
 using namespace brdf;
@@ -76,7 +76,7 @@ TEST_CASE("every cos code at the clamped and border n codes matches the golden m
 }
 
 // Why: a width narrower than brdf_pkg declares wraps first where the value is largest; these
-// are the inputs the width analysis (model/border_report.hpp) found for each intermediate.
+// are the inputs the width analysis (model/analysis/border_report.hpp) found for each intermediate.
 TEST_CASE("inputs at each intermediate's extreme match the golden model", "[rtl][hard][widths]") {
   std::vector<Vector> in;
   for (const WidthUse& w : measure_widths()) {

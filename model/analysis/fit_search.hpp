@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "paper_fit.hpp"
+#include "model/paper_fit.hpp"
 
 namespace brdf::arch {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/arch/tradeoff.hpp"
+#include "sim/flow/tradeoff.hpp"
 
 namespace brdf::sim::tradeoff {
 

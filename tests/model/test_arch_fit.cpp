@@ -7,7 +7,7 @@
 
 #include "model/arch_fit.hpp"
 #include "model/chebyshev.hpp"
-#include "model/fit_search.hpp"
+#include "model/analysis/fit_search.hpp"
 
 using namespace brdf;
 

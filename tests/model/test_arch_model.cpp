@@ -3,10 +3,8 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <map>
 
 #include "model/arch.hpp"
-#include "sim/arch/knob_report.hpp"
 
 using namespace brdf;
 
@@ -67,26 +65,4 @@ TEST_CASE("exp2log2 configurations: every intermediate fits its derived width", 
 TEST_CASE("exp2log2: a configuration the datapath cannot hold is refused with its name", "[arch][model]") {
   CHECK_THROWS_WITH(arch::e2l_derive({16, 14, 6, 20}), Catch::Contains("w16-l14-e6-f20"));
   CHECK_THROWS_WITH(arch::e2l_derive({16, 6, 6, 12}), Catch::Contains("fraction bits"));
-}
-
-TEST_CASE("the knob figures find one series per exp2log2 knob in the registry", "[arch][model]") {
-  std::vector<sim::tradeoff::Row> rows;
-  for (const auto& a : arch::all()) {
-    sim::tradeoff::Row r;
-    r.arch = a.name;
-    r.family = a.family_name();
-    r.knobs = a.knobs;
-    rows.push_back(r);
-  }
-  std::map<std::string, std::vector<std::string>> got;
-  for (const auto& s : sim::tradeoff::knob_series(rows)) {
-    for (const auto* r : s.rows) got[s.knob].push_back(r->arch);
-  }
-  REQUIRE(got.size() == 4);
-  CHECK(got["cos_width"] == std::vector<std::string>{"exp2log2-w12-l8-e6-f22", "exp2log2-w14-l8-e6-f22",
-                                                      "exp2log2-w16-l8-e6-f22", "exp2log2-w18-l8-e6-f22"});
-  CHECK(got["log_bits"].size() == 6);
-  CHECK(got["log_bits"][2] == "exp2log2");  // the default sits on the table-size series
-  CHECK(got["frac"].size() == 5);
-  CHECK(got["exp_bits"].size() == 4);
 }

@@ -2,9 +2,9 @@
 #include <iostream>
 
 #include "model/arch.hpp"
-#include "sim/arch/pnr_wrapper.hpp"
-#include "sim/arch/knob_report.hpp"
-#include "sim/arch/tradeoff.hpp"
+#include "sim/flow/pnr_wrapper.hpp"
+#include "sim/flow/knob_report.hpp"
+#include "sim/flow/tradeoff.hpp"
 #include "sim/cli/command.hpp"
 #include "sim/util/fs.hpp"
 

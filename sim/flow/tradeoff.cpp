@@ -1,4 +1,4 @@
-#include "sim/arch/tradeoff.hpp"
+#include "sim/flow/tradeoff.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,8 +13,8 @@
 
 #include "model/arch.hpp"
 #include "sim/harness.hpp"
-#include "sim/arch/pnr_wrapper.hpp"
-#include "sim/arch/tool_run.hpp"
+#include "sim/flow/pnr_wrapper.hpp"
+#include "sim/flow/tool_run.hpp"
 #include "sim/report/plot.hpp"
 #include "sim/sweep.hpp"
 #include "sim/util/fs.hpp"

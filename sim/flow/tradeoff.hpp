@@ -3,7 +3,7 @@
 // DSPs and Fmax per device, and from the primary device's Fmax latency in ns and throughput),
 // written as tradeoff.json, tradeoff.md and Pareto plots.
 //
-// Place and route runs on a generated harness around the unit (sim/arch/pnr_wrapper.hpp: one
+// Place and route runs on a generated harness around the unit (sim/flow/pnr_wrapper.hpp: one
 // flop stage on every port), so Fmax is register to register. Synthesis and place-and-route
 // results are cached in OUT/cache by a hash of the RTL files, the harness and the command, so a
 // rerun after a C++-only change costs only the sweeps.

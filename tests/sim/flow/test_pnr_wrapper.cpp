@@ -1,4 +1,4 @@
-// The place-and-route harnesses of `brdfsim tradeoff` (sim/arch/pnr_wrapper.cpp) are generated
+// The place-and-route harnesses of `brdfsim tradeoff` (sim/flow/pnr_wrapper.cpp) are generated
 // C++-side and only ever read by Yosys inside the trade-off: lint them here, both forms, around
 // a 16-bit and an 18-bit configuration of brdf_unit.
 #include <catch2/catch.hpp>
@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "model/arch.hpp"
-#include "sim/arch/pnr_wrapper.hpp"
+#include "sim/flow/pnr_wrapper.hpp"
 #include "sim/harness.hpp"
 
 using namespace brdf;

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "coeff_table.hpp"
-#include "core_spec.hpp"
-#include "golden.hpp"
-#include "paper_fit.hpp"
-#include "reference.hpp"
+#include "model/coeff_table.hpp"
+#include "model/core_spec.hpp"
+#include "model/golden.hpp"
+#include "model/paper_fit.hpp"
+#include "model/reference.hpp"
 
 namespace brdf {
 namespace {

@@ -6,7 +6,7 @@
 #include "model/coeff_table.hpp"
 #include "model/core_spec.hpp"
 #include "model/golden.hpp"
-#include "model/hard_cases.hpp"
+#include "model/analysis/hard_cases.hpp"
 #include "model/reference.hpp"
 
 using namespace brdf;

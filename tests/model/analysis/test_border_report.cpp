@@ -1,10 +1,10 @@
-// The numerical-stability report (model/border_report.hpp) holds the numbers docs/stability.md
+// The numerical-stability report (model/analysis/border_report.hpp) holds the numbers docs/stability.md
 // quotes: the B(n) border jumps, the output steps in n, and each internal width used.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <iterator>
 
-#include "model/border_report.hpp"
+#include "model/analysis/border_report.hpp"
 #include "model/core_spec.hpp"
 
 using namespace brdf;

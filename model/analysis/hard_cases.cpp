@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "core_spec.hpp"
-#include "paper_fit.hpp"
+#include "model/core_spec.hpp"
+#include "model/paper_fit.hpp"
 
 namespace brdf {
 namespace {

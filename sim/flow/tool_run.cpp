@@ -1,4 +1,4 @@
-#include "sim/arch/tool_run.hpp"
+#include "sim/flow/tool_run.hpp"
 
 #include <cstdint>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "sim/arch/knob_report.hpp"
+#include "sim/flow/knob_report.hpp"
 
 #include <algorithm>
 #include <cmath>

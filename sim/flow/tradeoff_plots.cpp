@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "model/formats.hpp"
-#include "sim/arch/pnr_wrapper.hpp"
-#include "sim/arch/tradeoff.hpp"
+#include "sim/flow/pnr_wrapper.hpp"
+#include "sim/flow/tradeoff.hpp"
 #include "sim/report/plot.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/util/process.hpp"

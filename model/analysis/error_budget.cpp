@@ -6,10 +6,10 @@
 #include <thread>
 #include <vector>
 
-#include "acos_frontend.hpp"
-#include "core_spec.hpp"
-#include "golden.hpp"
-#include "reference.hpp"
+#include "model/acos_frontend.hpp"
+#include "model/core_spec.hpp"
+#include "model/golden.hpp"
+#include "model/reference.hpp"
 
 namespace brdf {
 namespace {
