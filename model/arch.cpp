@@ -57,7 +57,8 @@ const ChebCoef& cheb_coef(int n) {
   return table[static_cast<std::size_t>(n - kNMin)];
 }
 
-// brdf_core's datapath (model/horner.hpp) with the ROM's A, B, C instead of the fits.
+// The paper's Horner datapath (model/horner.hpp; brdf_horner_core in the RTL) with the ROM's
+// A, B, C instead of the fits.
 std::uint32_t cheb_core(std::int32_t t, int n) {
   const ChebCoef& co = cheb_coef(n);
   return horner_core(co.a, co.b, co.c, psi_of_cos(t), false);

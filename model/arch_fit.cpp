@@ -26,7 +26,7 @@ const SegRow kSegRows[] = {
 static_assert(sizeof kMmxRows / sizeof kMmxRows[0] == kNMax, "one minimax row per n");
 static_assert(sizeof kSegRows / sizeof kSegRows[0] == kNMax, "one segmented row per n");
 
-// brdf_cheb_core's intermediates use brdf_pkg's widths (from the paper's worst case): every
+// brdf_horner_core's intermediates use brdf_pkg's widths (from the paper's worst case): every
 // entry must keep them, for every x up to x_max, or the RTL would wrap where the model does not.
 void check_widths(const char* arch, int n, std::int64_t a, std::int64_t b, std::int64_t c,
                   std::int64_t x_max) {

@@ -1,5 +1,5 @@
 // Two more architectures of the trade-off (issue 5), both on cheb-rom's datapath (brdf_acos,
-// then h1 = round(A x + B), f = round(h1 x + C), clamp to [0, 1]; brdf_cheb_core in the RTL):
+// then h1 = round(A x + B), f = round(h1 x + C), clamp to [0, 1]; brdf_horner_core in the RTL):
 //
 //   minimax    per-n A, B, C minimising the max abs error against cos^n over all of [0, pi/2],
 //              with one rule added: f = 0 at and past the vertex (where 2 A psi + B >= 0), so a
@@ -9,8 +9,8 @@
 //              becomes x = max(psi_e - psi, 0) and (A, B, C) become (K, 0, 0) in the tail.
 //
 // Per-n constants come from fits stored in model/mmx_table.inc and model/seg_table.inc (written
-// by `brdfsim gen-fit-tables`, model/analysis/fit_search.cpp), quantised here; rtl/arch/brdf_mmx_rom.sv
-// and brdf_seg_rom.sv are generated from the quantised values.
+// by `brdfsim gen`, from model/analysis/fit_search.cpp), quantised here; their tables in
+// rtl/common/brdf_rom_pkg.sv (TabMinimax, TabSegmented) are generated from the quantised values.
 #pragma once
 
 #include <cstdint>
@@ -30,7 +30,7 @@ std::uint32_t mmx_core(std::int32_t t, int n);
 
 // ---- segmented ---------------------------------------------------------------------------
 struct SegParam {
-  std::int64_t a, b;  ///< the paper's A(n), B(n), Q.16 signed (brdf_core's values); C = 1.0
+  std::int64_t a, b;  ///< the paper's A(n), B(n), Q.16 signed (spec::paper_coef's values); C = 1.0
   std::int64_t psi1;  ///< join, Q1.17: the tail starts at psi >= psi1
   std::int64_t psie;  ///< tail end, Q1.17: 0 from here on
   std::int64_t k;     ///< tail coefficient K, Q.16 unsigned
@@ -42,8 +42,9 @@ std::uint32_t seg_core(std::int32_t t, int n);
 /// The unquantised per-n join of model/seg_table.inc.
 double seg_psi1(int n);
 
-/// brdf_seg_rom's fields (A, B signed; the rest unsigned): the smallest that hold every entry
-/// (the model checks each), psi1 at psi's width so the compare is psi's.
+/// The fields of segmented's ROM table, brdf_rom_pkg::TabSegmented (A, B signed; the rest
+/// unsigned): the smallest that hold every entry (the model checks each), psi1 at psi's width
+/// so the compare is psi's.
 constexpr int kSegAWidth = 26, kSegBWidth = 20, kSegPsi1Width = 18, kSegPsieWidth = 19,
               kSegKWidth = 24;
 constexpr int kSegEntryBits = kSegAWidth + kSegBWidth + kSegPsi1Width + kSegPsieWidth + kSegKWidth;

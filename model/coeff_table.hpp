@@ -24,8 +24,9 @@ std::vector<CoeffRow> coeff_table(const std::vector<int>& ns, double target = 0.
                                   unsigned threads = 0);
 
 /// b(n) at the default 2 % target for n = 1..kNMax, index n - 1, as solve_b() computes it
-/// (about 6 s of CPU for all n). Read from model/b_table.inc, which `brdfsim gen-btable`
-/// writes; tests/model/test_chebyshev.cpp recomputes every entry and fails on any difference.
+/// (about 6 s of CPU for all n). Read from model/b_table.inc, which `brdfsim gen` writes;
+/// `brdfsim gen --check` without --fast (test gen_check_full, label exhaustive) recomputes every
+/// entry and fails on any difference, and tests/model/test_chebyshev.cpp solves the two ends.
 const std::vector<double>& b_table();
 
 /// The text of model/b_table.inc for the current solver: one hexadecimal double per n.

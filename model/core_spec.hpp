@@ -1,7 +1,8 @@
-// The fixed-point design of brdf_core: quantised constants and every internal width, derived
-// from the formats and from the constants' worst cases. rtl/brdf_pkg.sv is generated from these,
-// and the golden model's intermediates are checked against them (tests/model/test_golden.cpp,
-// [widths]; measured ranges in tests/model/test_border_report.cpp).
+// The fixed-point design of the paper's datapath (brdf_paper_coef and brdf_horner_core):
+// quantised constants and every internal width, derived from the formats and from the constants'
+// worst cases. rtl/common/brdf_pkg.sv is generated from these (`brdfsim gen`), and the golden
+// model's intermediates are checked against them (tests/model/test_golden.cpp, [widths];
+// measured ranges in tests/model/analysis/test_border_report.cpp).
 #pragma once
 
 #include <cstdint>
@@ -24,7 +25,7 @@ constexpr std::int64_t kBIcpt[kBIntervals] = {
     quantise(kPaperB[2].intercept, kCoefFrac), quantise(kPaperB[3].intercept, kCoefFrac)};
 constexpr std::int64_t kC = quantise(kPaperC, kCoefFrac);
 
-/// The coefficients brdf_core computes for a clamped n (1..1000), all Q.kCoefFrac:
+/// The coefficients brdf_paper_coef computes for a clamped n (1..1000), all Q.kCoefFrac:
 /// A = A1 n + A0, B = slope_i n + icpt_i on n's B(n) interval i, and C.
 struct PaperCoef {
   int interval;

@@ -1,8 +1,9 @@
 // Rounding, saturation and code conversion helpers shared by the golden model and its reports.
 //
-// These mirror rtl/brdf_round.sv bit for bit: rounding is "add half, arithmetic shift right",
-// i.e. round half towards +infinity for both signs (-2.5 -> -2, 2.5 -> 3). C++ '/' is never used
-// for rounding because it truncates towards zero, which the RTL's add-and-shift does not do.
+// These mirror rtl/common/brdf_round.sv bit for bit: rounding is "add half, arithmetic shift
+// right", i.e. round half towards +infinity for both signs (-2.5 -> -2, 2.5 -> 3). C++ '/' is
+// never used for rounding because it truncates towards zero, which the RTL's add-and-shift does
+// not do.
 #pragma once
 
 #include <cstdint>

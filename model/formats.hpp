@@ -1,7 +1,8 @@
 // Fixed-point formats of the brdfsim unit: the single source of truth.
 //
 // Every width, fraction length and legal range used by the golden model, the RTL package
-// generator (rtl/brdf_pkg.sv is written from this file), the reports and the CLI comes from here.
+// generator (rtl/common/brdf_pkg.sv is written from this file by model/gen/rtl_pkg.cpp), the
+// reports and the CLI comes from here.
 // Derived widths are computed from integer bounds so that changing a fraction length changes
 // every width that depends on it.
 #pragma once
@@ -62,7 +63,7 @@ constexpr int kAcosGuard = 3;            ///< extra table bits below the psi LSB
 constexpr FixedFormat kPsi{18, 17, false};
 constexpr int kAcosBaseFrac = kPsi.frac + kAcosGuard;  ///< table entries' fraction bits
 
-// ---- Coefficients (brdf_core) -----------------------------------------------------------
+// ---- Coefficients (brdf_horner_core) ----------------------------------------------------
 /// Fraction bits of the A(n) and B(n) fit constants and of A and B themselves.
 constexpr int kCoefFrac = 16;
 /// Fraction bits of the Horner intermediate h1 = A*psi + B.
@@ -76,9 +77,10 @@ constexpr int kBIntervals = 4;
 constexpr int kBIntervalLo[kBIntervals] = {1, 32, 64, 256};
 
 // ---- Pipeline ------------------------------------------------------------------------------
-/// Register stages of brdf_acos (ROM lookup, interpolation) and of brdf_core (coefficients,
-/// h1 = A*psi + B, f = h1*psi + C with clamp). brdf_unit adds no stage of its own, so a
-/// transfer accepted in cycle c leaves in cycle c + kLatencyCycles when out_ready_i is held.
+/// Register stages of brdf_acos (ROM lookup, interpolation) and of brdf_horner_core after it
+/// (coefficients, h1 = A*psi + B, f = h1*psi + C with clamp). brdf_unit and its shell add no
+/// stage of their own, so a transfer the paper's unit accepts in cycle c leaves in cycle
+/// c + kLatencyCycles when out_ready_i is held.
 constexpr int kAcosStages = 2;
 constexpr int kCoreStages = 3;
 constexpr int kLatencyCycles = kAcosStages + kCoreStages;

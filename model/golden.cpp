@@ -21,9 +21,9 @@ void check_codes(std::int32_t cos_code, std::uint32_t n_code) {
   }
 }
 
-// brdf_acos then brdf_core on a conditioned input. paper_core and eval_trace both run this one
-// function, so the traced intermediates are always those of the output; trace, when given,
-// receives every step from u on.
+// brdf_acos then brdf_horner_core with brdf_paper_coef's A, B, C, on a conditioned input.
+// paper_core and eval_trace both run this one function, so the traced intermediates are always
+// those of the output; trace, when given, receives every step from u on.
 std::uint32_t paper_datapath(std::int32_t t, int n, UnitTrace* trace) {
   const std::uint32_t u = u_of_cos(t);
   const std::int64_t psi = acos_psi_code(u);

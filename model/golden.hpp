@@ -27,7 +27,7 @@ struct UnitTrace {
   UnitResult out;
 };
 
-/// brdf_acos and brdf_core, the paper unit as an architecture core (model/shell.hpp): t the
+/// brdf_acos and brdf_horner_core, the paper unit as an architecture core (model/shell.hpp): t the
 /// saturated cos, Q1.14, 1..16384; n 1..1000. shell_eval<paper_core> is eval() without the
 /// range check, shell_block<paper_core> its block form for sweeps.
 std::uint32_t paper_core(std::int32_t t, int n);

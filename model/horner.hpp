@@ -1,10 +1,11 @@
-// brdf_core's Horner datapath, written once for the paper unit (brdf::eval) and for the per-n
-// architectures on brdf_cheb_core (cheb-rom, minimax, segmented), which differ only in where
-// A, B, C and x come from:
+// The Horner datapath of brdf_horner_core (rtl/paper/), written once for the paper unit
+// (brdf::eval) and for the per-n architectures on the same core (cheb-rom, minimax, segmented),
+// which differ only in where A, B, C and x come from:
 //   s1 = A x + B 2^17 (Q.33), h1 = round(s1, 13) (Q.20), s2 = h1 x + C 2^21 (Q.37),
 //   f = round(s2, 22) (Q.15), spec = clamp(f, 0, 1.0)
 // with x Q1.17 unsigned (psi, or segmented's tail variable) and A, B, C Q.16 signed.
-// Inline because the sweep calls it once per vector from three translation units.
+// Inline because three translation units (golden.cpp, arch.cpp, arch_fit.cpp) call it once per
+// vector of a sweep.
 #pragma once
 
 #include <cstdint>

@@ -5,7 +5,8 @@
 #   1. the SystemC pipeline (brdf_sc_pipeline, 1 unit): source, FIFOs, dispatcher, Verilated
 #      SystemC model, golden reference, scoreboard, sink;
 #   2. the plain C++ harness (brdf_harness_bench): RtlUnit::stream(), the path of
-#      `brdfsim eval --engine rtl`, and RtlUnit::run_full_rate(), the sweep's loop.
+#      `brdfsim eval --engine rtl`, and RtlUnit::run_full_rate(), the sweep's loop (printed
+#      and keyed as stream_fast(), its name before the one harness).
 # Wall times are of the simulation loops only (no elaboration, no file I/O). A benchmark: it
 # prints its figures and asserts no time.
 # Usage: scripts/bench_systemc.sh [N] [BUILD_DIR]   (default N = 1000000, BUILD_DIR = build)

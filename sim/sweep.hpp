@@ -2,7 +2,7 @@
 // bit with the golden model, with the error against cos^n accumulated per legal n.
 //
 // One path for every architecture: per n code, the golden model's block and the RTL's block
-// (RtlUnit::run_block) are compared in order. Work is split by n code: each thread owns one
+// (RtlUnit::run_full_rate) are compared in order. Work is split by n code: each thread owns one
 // RtlUnit (context and model created inside the thread) and takes the next n code from a shared
 // counter; per-n statistics are merged exactly, so the result does not depend on the thread
 // count or on sharding.

@@ -5,7 +5,7 @@
 # Sets BRDF_RTL_FILES (absolute paths, compile order), BRDF_ARCH_NAMES (CLI names),
 # BRDF_ARCH_<name>_RTL (rtl name), BRDF_ARCH_<name>_PARAMS (Verilator -G options) and
 # BRDF_ARCH_LIBS, and writes <build>/sim/brdf_tops.inc (BRDF_TOP("name", Vclass) lines) and
-# brdf_tops_includes.inc (their headers) for sim/flow/arch_units.cpp.
+# brdf_tops_includes.inc (their headers) for sim/rtl_units.cpp.
 
 file(STRINGS ${PROJECT_SOURCE_DIR}/rtl/brdf.f BRDF_RTL_FILES REGEX "^[^#].*\\.sv$")
 list(TRANSFORM BRDF_RTL_FILES PREPEND ${PROJECT_SOURCE_DIR}/rtl/)

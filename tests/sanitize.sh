@@ -3,7 +3,9 @@
 # separate build with -DBRDF_SANITIZE=ON, builds only test_model and test_rtl, and runs them
 # (the exhaustive tests are hidden tags and stay out). Any sanitizer report fails the run.
 # Usage: tests/sanitize.sh [BUILD_DIR]   (default: build-asan next to build/)
-# The first build compiles the Verilated model with ASan: about 4 minutes on 2 cores.
+# The first build compiles the Verilated brdf_unit of every configuration of
+# model/arch_manifest.def with ASan (about 4 minutes on 2 cores when it was the paper's unit
+# alone, before the one architecture framework).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 dir=${1:-$root/build-asan}

@@ -1,6 +1,6 @@
 // Numerical-stability reports of the fixed-point unit: what happens at the B(n) interval borders
 // (31/32, 63/64, 255/256), and how much of each internal width the golden model really uses.
-// `brdfsim borders` prints both; tests/model/test_border_report.cpp holds them to bounds.
+// `brdfsim borders` prints both; tests/model/analysis/test_border_report.cpp holds them to bounds.
 #pragma once
 
 #include <cstdint>

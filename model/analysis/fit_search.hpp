@@ -1,9 +1,10 @@
 // Offline fits of the minimax and segmented architectures (issue 5), in real arithmetic.
 //
-// Slow (seconds for all n): `brdfsim gen-fit-tables` runs them and writes model/mmx_table.inc
-// and model/seg_table.inc, which model/arch_fit.cpp reads, so no program refits at start-up;
-// tests/arch/test_arch_fit.cpp regenerates both and fails on any difference. Deterministic: the
-// same bits on every run and for any thread count (the n are cut into fixed chunks).
+// Slow (seconds for all n): `brdfsim gen` runs them and writes model/mmx_table.inc and
+// model/seg_table.inc, which model/arch_fit.cpp reads, so no program refits at start-up;
+// `brdfsim gen --check` without --fast (test gen_check_full, label exhaustive) regenerates both
+// and fails on any difference. Deterministic: the same bits on every run and for any thread
+// count (the n are cut into fixed chunks).
 #pragma once
 
 #include <string>
@@ -60,7 +61,7 @@ SegFit seg_fit(int n);
 /// The text of model/seg_table.inc.
 std::string seg_table_source(unsigned threads = 0);
 
-/// The paper unit's quantised A(n), B(n) and C = 1 (brdf_core's values), as reals.
+/// The paper unit's quantised A(n), B(n) and C = 1 (spec::paper_coef's values), as reals.
 Quadratic paper_quantised(int n);
 
 /// Points of the dense grid the tables' errors and the tests use.

@@ -1,4 +1,5 @@
-// brdfsim tradeoff and gen-arch-rtl: the alternative-architecture commands (issue 5).
+// brdfsim tradeoff: the alternative-architecture command (issue 5); the flow it drives (sweeps,
+// Yosys, nextpnr, plots) is in sim/flow/.
 #include <iostream>
 
 #include "model/arch.hpp"

@@ -40,7 +40,7 @@ inline std::vector<std::string> comma_list(const std::string& text) {
 
 Runner add_info(CLI::App& app);
 Runner add_coeffs(CLI::App& app);
-Runner add_gen(CLI::App& app);            // sim/cli/cmd_gen.cpp, with the four below
+Runner add_gen(CLI::App& app);            // sim/cli/cmd_gen.cpp, as are the other add_gen_*()
 Runner add_gen_rtl(CLI::App& app);
 Runner add_gen_btable(CLI::App& app);
 Runner add_paper(CLI::App& app);
@@ -52,7 +52,7 @@ Runner add_bench(CLI::App& app);
 Runner add_budget(CLI::App& app);
 Runner add_borders(CLI::App& app);
 Runner add_scene(CLI::App& app);
-Runner add_tradeoff(CLI::App& app);     // sim/flow/cmd_arch.cpp
+Runner add_tradeoff(CLI::App& app);     // sim/cli/cmd_tradeoff.cpp
 Runner add_gen_arch_rtl(CLI::App& app);
 Runner add_gen_fit_tables(CLI::App& app);
 

@@ -4,7 +4,7 @@
 //
 // Series are found, not listed: for each knob, the rows of one family that agree on every other
 // knob form a series, and the largest such group (at least three rows) is drawn. Adding a
-// configuration to kE2lConfigs (model/e2l.hpp) is enough to extend a curve.
+// configuration line to model/arch_manifest.def is enough to extend a curve.
 #pragma once
 
 #include <string>

@@ -49,7 +49,8 @@ int main(int argc, char** argv) {
     const double s = clock.seconds();
     j["stream"] = {{"wall_s", s}, {"cycles", st.cycles}, {"results_per_s", n / s}};
   }
-  {  // RtlUnit::run_full_rate(): the sweep's loop, no allocation per vector
+  {  // RtlUnit::run_full_rate(): the sweep's loop, no allocation per vector. Its JSON key stays
+     // "stream_fast", the loop's name before the one harness; scripts/bench_systemc.sh reads it.
     const auto unit = brdf::sim::make_rtl_unit("paper");
     std::vector<brdf::UnitResult> out(n);
     const brdf::util::Stopwatch clock;

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# The same RTL under Icarus Verilog (four-state): random and corner vectors, compared line by
-# line with `brdfsim eval --engine golden`. Usage: icarus_run.sh BRDFSIM RTL_DIR WORK_DIR [COUNT]
+# The same RTL under Icarus Verilog (four-state): brdf_unit with its default parameters (the
+# paper's unit) through brdf_unit_tb.sv, random and corner vectors, compared line by line with
+# `brdfsim eval --engine golden` (the paper's golden model).
+# Usage: icarus_run.sh BRDFSIM RTL_DIR WORK_DIR [COUNT]
 set -euo pipefail
 brdfsim=$1 rtl=$2 work=$3 count=${4:-20000}
 here=$(cd "$(dirname "$0")" && pwd)

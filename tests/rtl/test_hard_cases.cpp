@@ -41,7 +41,8 @@ void require_golden(const std::vector<Vector>& in, double stall) {
 }  // namespace
 
 // Why: the cos corners and the codes around the parabola's root, for all 1024 n codes,
-// through the RTL (the golden model's own behaviour there is tests/model/test_hard_cases.cpp).
+// through the RTL (the golden model's own behaviour there is
+// tests/model/analysis/test_hard_cases.cpp).
 TEST_CASE("cos corners and root codes for every n code match the golden model", "[rtl][hard]") {
   std::vector<Vector> in;
   for (std::uint32_t n = 0; n < kNCodes; ++n) {
