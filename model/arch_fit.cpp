@@ -36,7 +36,7 @@ void check_widths(const char* arch, int n, std::int64_t a, std::int64_t b, std::
       bits_signed(m.s2) > spec::kS2Width || bits_signed(m.f) > spec::kFWidth ||
       bits_unsigned(x_max) > kPsi.width) {
     throw std::logic_error(std::string(arch) + ": n = " + std::to_string(n) +
-                           " overflows brdf_cheb_core's widths");
+                           " overflows brdf_horner_core's widths");
   }
 }
 

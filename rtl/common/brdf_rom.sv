@@ -3,9 +3,9 @@
 //
 // Every table of every architecture (the arccos segments, the per-n coefficient tables, the
 // exp2log2 log2 and exp2 tables) is data in brdf_rom_pkg, stored once however many
-// configurations read it; this module turns one of them into constant words at elaboration,
-// read by a mux on addr_i. The word count is 2^AddrWidth: addresses past the table's rows read
-// as 0.
+// configurations read it; this module turns one of them into a memory filled at elaboration
+// (Yosys infers a ROM; Verilator and Icarus fill it at time 0). The word count is
+// 2^AddrWidth: addresses past the table's rows read as 0.
 // Latency: combinational, no state. Formats: the table's fields, packed LSB first as
 // brdf_rom_pkg documents them.
 // Not guaranteed: anything for a Table id brdf_rom_pkg does not define (elaboration fails on
@@ -26,13 +26,16 @@ module brdf_rom #(
 
   logic [Width-1:0] mem [Words];
 
-  // Constant drivers, evaluated at elaboration: no table function runs in simulation.
+  // Each chunk is a constant of elaboration; the loops only copy its words. (Verilator 5.006
+  // miscomputes a wide function called inside a loop it does not unroll, so the table
+  // function is called here, per chunk, not per word.)
   for (genvar c = 0; c < Chunks; c++) begin : gen_chunk
     localparam logic [brdf_rom_pkg::ChunkBits-1:0] Data = brdf_rom_pkg::chunk(Base + c);
-    for (genvar w = 0; w < PerChunk; w++) begin : gen_word
-      localparam int Addr = c * PerChunk + w;
-      if (Addr < Words) begin : gen_used
-        assign mem[Addr] = (Addr < Rows) ? Data[w*Width +: Width] : '0;
+    initial begin
+      for (int w = 0; w < PerChunk; w++) begin
+        if (c * PerChunk + w < Words) begin
+          mem[c*PerChunk+w] = (c * PerChunk + w < Rows) ? Data[w*Width +: Width] : '0;
+        end
       end
     end
   end

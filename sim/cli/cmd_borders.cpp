@@ -56,7 +56,7 @@ Runner add_borders(CLI::App& app) {
       "borders",
       "Numerical stability: the jump of B(n) (paper fit, RTL, exact eq. 3.5) and of the output "
       "at the B(n) interval borders 31/32, 63/64, 255/256, and every internal width used "
-      "(measured over all inputs) against the width declared in rtl/brdf_pkg.sv");
+      "(measured over all inputs) against the width declared in rtl/common/brdf_pkg.sv");
   auto json = std::make_shared<bool>(false);
   sub->add_flag("--json", *json, "Print JSON instead of tables");
   return [json] {
