@@ -5,8 +5,8 @@
 // Contract shared by every architecture (and by brdf::eval()): model/shell.hpp. Each
 // architecture only defines its core, spec = core(t, n) for t = the saturated cos,
 // Q1.(cos_width - 2), and n = 1..1000; shell_eval / shell_block wrap it. The RTL is the one top
-// rtl/common/brdf_unit.sv with the configuration's parameters (ArchInfo::params), around the
-// one shell rtl/common/brdf_shell.sv.
+// rtl/common/brdf_unit.sv with the configuration's parameters (ArchInfo::params), whose one
+// stream shell mirrors model/shell.hpp.
 #pragma once
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 // The shell of every cos^n unit: brdf_unit's input conditioning, written once for the paper
-// unit (brdf::eval) and every alternative architecture (model/arch.hpp). The one stream shell
-// rtl/common/brdf_shell.sv is its RTL twin.
+// unit (brdf::eval) and every alternative architecture (model/arch.hpp). The stream shell of
+// rtl/common/brdf_unit.sv is its RTL twin.
 //
 // Contract: n is clamped to 1..1000 (flags bit 0), cos above 1.0 saturates (flags bit 1),
 // cos <= 0 gives 0. An architecture only defines its core: spec = core(t, n) for t = the

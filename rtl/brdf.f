@@ -6,7 +6,6 @@ common/brdf_pkg.sv
 common/brdf_rom_pkg.sv
 common/brdf_round.sv
 common/brdf_rom.sv
-common/brdf_shell.sv
 paper/brdf_acos.sv
 paper/brdf_paper_coef.sv
 paper/brdf_horner_core.sv

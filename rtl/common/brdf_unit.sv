@@ -1,26 +1,40 @@
 // brdf_unit: the brdfsim top, cos^n(psi) from cos psi and n as a valid/ready stream, for every
-// architecture of the trade-off: the parameter Arch picks the core behind one shell.
+// architecture of the trade-off: one stream shell (flow control, input conditioning, side-band
+// delay lines, output forcing) around the core the parameter Arch picks.
 //
 // The default (Arch = ArchPaper) is the unit of Romanyuk et al. (2022): brdf_acos, then the
-// parabola (A(n) psi + B(n)) psi + C with the paper's fitted A(n), B(n) and C. The other
-// architectures are selected the way ibex selects its implementations: one parameter, one
-// interface, a named generate branch each (model/arch_manifest.def lists the configurations;
-// brdf::arch::all() holds their golden models):
+// parabola (A(n) psi + B(n)) psi + C with the paper's fitted A(n), B(n) and C. The others are
+// selected the way ibex selects its implementations: one parameter, one interface, a named
+// generate branch each (model/arch_manifest.def lists the configurations; brdf::arch::all()
+// holds their golden models):
 //   ArchPaper, ArchCheb, ArchMinimax, ArchSegmented  brdf_horner_core with the family's
 //                                  coefficient source (paper fits, eq. 3.5 ROM, minimax ROM,
 //                                  segmented select)
 //   ArchE2l      brdf_e2l_core, knobs CosWidth, LogBits, ExpBits, Frac
 //   ArchPow      brdf_pow_core     ArchLyon  brdf_lyon_core     ArchSchlick  brdf_schlick_core
-// Bit for bit the architecture's golden model behind brdf::shell_eval() (model/shell.hpp).
+// Bit for bit the architecture's core behind brdf::shell_eval() (model/shell.hpp), which the
+// shell here mirrors: the core sees only t and n,
+//   n    -> clamped to [NMin, NMax]; flags[0] = n was out of range
+//   cos  -> t saturated to 1.0 (2^(CosWidth-2)), unsigned; flags[1] = cos was above 1.0
+//   zero =  saturated cos <= 0 (t is then meaningless) or a bubble: out_spec_o = 0.
 //
-// Latency: brdf_pkg::latency_cycles(Arch) (5 for the paper's unit), fully pipelined: a transfer
-// accepted in cycle c leaves in cycle c + latency when out_ready_i is held high.
-// Flow control, reset and combinational paths: brdf_shell (in_ready_o is combinational from
-// out_ready_i; no other input reaches an output within the cycle; out_spec_o and out_flags_o
-// are 0 whenever out_valid_o is 0).
-// Formats: in_cos_i Q1.(CosWidth - 2) two's complement (Q1.14 by default: 1.0 = 16384; codes
-// above 1.0 saturate, flag bit 1); in_n_i unsigned, legal NMin..NMax (others clamp, flag bit 0);
-// out_spec_o Q1.15 unsigned, 0..32768 (= 1.0); cos <= 0 gives 0.
+// Latency: LatencyCycles = brdf_pkg::latency_cycles(Arch) (5 for the paper's unit), fully
+// pipelined, one result per clock. A transfer accepted in cycle c (in_valid_i && in_ready_o at
+// the rising edge ending cycle c) leaves in cycle c + LatencyCycles when out_ready_i is held.
+// Flow control: one global enable, en = !out_valid_o || out_ready_i, which is also in_ready_o.
+// The whole pipe, valid bits included, advances when en is high and holds while a result
+// waits, so nothing is lost, duplicated or reordered and a waiting result stays stable.
+// Bubbles inside the pipe are not squeezed out during a stall.
+// Combinational paths: in_ready_o from out_ready_i (and out_valid_o, a register). out_valid_o
+// and out_flags_o are registers; out_spec_o is the core's result (registered in the core, or
+// one rounding adder after its last register) forced to 0 by a register: no input reaches an
+// output within the cycle.
+// Reset: rst_ni clears every register; the delay lines reset to bubbles, so out_spec_o and
+// out_flags_o are 0 whenever out_valid_o is 0, from reset on (a 4-state simulation shows no X
+// on the outputs after reset even while the inputs are X).
+// Formats: in_cos_i Q1.(CosWidth - 2) two's complement (Q1.14 by default: 1.0 = 16384);
+// in_n_i unsigned, legal NMin..NMax; out_spec_o Q1.15 unsigned, 0..32768 (= 1.0); out_flags_o
+// bit 0 n out of range, bit 1 cos above 1.0.
 // Not guaranteed: Arch values brdf_pkg does not define; CosWidth other than 16 except for
 // ArchE2l; exp2log2 knobs without a table in brdf_rom_pkg (elaboration fails).
 module brdf_unit #(
@@ -42,32 +56,73 @@ module brdf_unit #(
   output brdf_pkg::flags_t    out_flags_o   /// bit 0: n out of range, 1: cos above 1.0
 );
   localparam int LatencyCycles = brdf_pkg::latency_cycles(Arch);
+  localparam int NWidth        = brdf_pkg::NWidth;
+  localparam int FlagWidth     = brdf_pkg::FlagWidth;
+  localparam logic [NWidth-1:0]          NMinCode = NWidth'(brdf_pkg::NMin);
+  localparam logic [NWidth-1:0]          NMaxCode = NWidth'(brdf_pkg::NMax);
+  localparam logic signed [CosWidth-1:0] CosOne   = CosWidth'(2 ** (CosWidth - 2));  // 1.0
 
-  logic                en;    // advance every stage of the core
-  logic [CosWidth-2:0] t;     // saturated cos, Q1.(CosWidth - 2) unsigned
+  logic [CosWidth-2:0] t;     // saturated cos, Q1.(CosWidth - 2) unsigned, > 0 unless zero
   brdf_pkg::n_t        n;     // clamped n
-  brdf_pkg::spec_t     spec;  // the core's result, forced to 0 by the shell where cos <= 0
+  brdf_pkg::spec_t     spec;  // the core's result, LatencyCycles after t and n
 
-  brdf_shell #(
-    .LatencyCycles(LatencyCycles),
-    .CosWidth     (CosWidth)
-  ) u_shell (
-    .clk_i      (clk_i),
-    .rst_ni     (rst_ni),
-    .in_valid_i (in_valid_i),
-    .in_ready_o (in_ready_o),
-    .in_cos_i   (in_cos_i),
-    .in_n_i     (in_n_i),
-    .out_valid_o(out_valid_o),
-    .out_ready_i(out_ready_i),
-    .out_spec_o (out_spec_o),
-    .out_flags_o(out_flags_o),
-    .en_o       (en),
-    .t_o        (t),
-    .n_o        (n),
-    .core_spec_i(spec)
-  );
+  // ---- Flow control: one global enable ---------------------------------------------------
+  logic en;  // advance every stage of the core and of the delay lines
+  assign en         = !out_valid_o || out_ready_i;
+  assign in_ready_o = en;
 
+  // ---- Input conditioning (combinational, in front of the core's first stage) -----------------
+  logic                       n_low, n_high, cos_high, cos_nonpos;
+  logic signed [CosWidth-1:0] cos_sat;   // Q1.(CosWidth - 2), -2..1.0
+  logic [FlagWidth-1:0]       flags_in;  // flags of an accepted transfer, 0 in a bubble
+  logic                       zero_in;   // output forced to 0: cos <= 0, or a bubble
+  logic                       unused_cos_sign;  // cos_sat > 0 whenever t is used
+
+  assign n_low           = in_n_i < NMinCode;
+  assign n_high          = in_n_i > NMaxCode;
+  assign n               = n_low ? NMinCode : (n_high ? NMaxCode : in_n_i);
+  assign cos_high        = $signed(in_cos_i) > CosOne;
+  assign cos_sat         = cos_high ? CosOne : $signed(in_cos_i);
+  assign cos_nonpos      = cos_sat[CosWidth-1] || (cos_sat == '0);
+  assign t               = cos_sat[CosWidth-2:0];
+  assign unused_cos_sign = cos_sat[CosWidth-1];
+
+  always_comb begin
+    flags_in = '0;
+    if (in_valid_i) begin
+      flags_in[0] = n_low || n_high;
+      flags_in[1] = cos_high;
+    end
+  end
+  assign zero_in = !in_valid_i || cos_nonpos;
+
+  // ---- Side-band delay lines, aligned with the core's stages ---------------------------------
+  // Bit (field) k of each line is the transfer in register stage k + 1. A bubble enters with
+  // zero = 1 and flags = 0, so it leaves as spec = 0, flags = 0.
+  logic [LatencyCycles-1:0]           valid_d, valid_q, zero_d, zero_q;
+  logic [LatencyCycles*FlagWidth-1:0] flags_d, flags_q;
+
+  assign valid_d = en ? {valid_q[LatencyCycles-2:0], in_valid_i} : valid_q;
+  assign zero_d  = en ? {zero_q[LatencyCycles-2:0], zero_in} : zero_q;
+  assign flags_d = en ? {flags_q[(LatencyCycles-1)*FlagWidth-1:0], flags_in} : flags_q;
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      valid_q <= '0;
+      zero_q  <= '1;  // reset contents are bubbles: forced to 0
+      flags_q <= '0;
+    end else begin
+      valid_q <= valid_d;
+      zero_q  <= zero_d;
+      flags_q <= flags_d;
+    end
+  end
+
+  assign out_valid_o = valid_q[LatencyCycles-1];
+  assign out_flags_o = flags_q[LatencyCycles*FlagWidth-1 -: FlagWidth];
+  assign out_spec_o  = zero_q[LatencyCycles-1] ? '0 : spec;
+
+  // ---- The core: LatencyCycles register stages, every one enabled by en --------------------
   if (Arch == brdf_pkg::ArchPaper || Arch == brdf_pkg::ArchCheb ||
       Arch == brdf_pkg::ArchMinimax || Arch == brdf_pkg::ArchSegmented) begin : gen_horner
     // The paper's datapath; the family chooses A, B, C and the Horner variable x in its
