@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "model/formats.hpp"
+#include "sim/harness.hpp"
 #include "sim/sweep.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/util/process.hpp"
@@ -50,11 +51,11 @@ double icarus_seconds(const BenchOptions& o, const std::string& work) {
     hex << buf;
   }
   hex.close();
-  const std::string& src = o.source_dir;
+  std::string files;
+  for (const std::string& f : rtl_sources()) files += util::shell_quote(f) + " ";
   const util::CmdResult compile =
-      util::run_cmd("cd " + src + "/rtl && iverilog -g2012 -o " + work +
-                    "/tb.vvp -s brdf_unit_tb $(grep -v '^#' brdf.f) " + src +
-                    "/tests/rtl/brdf_unit_tb.sv");
+      util::run_cmd("iverilog -g2012 -o " + util::shell_quote(work + "/tb.vvp") + " -s brdf_unit_tb " + files +
+                    util::shell_quote(o.source_dir + "/tests/rtl/brdf_unit_tb.sv"));
   std::cout << compile.out;  // what iverilog prints, as if it shared our stdout
   if (compile.status != 0) return -1;
   const util::CmdResult run = util::run_cmd(

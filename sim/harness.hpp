@@ -72,6 +72,10 @@ class RtlUnit {
 /// std::invalid_argument naming the known architectures for an unknown name.
 std::unique_ptr<RtlUnit> make_rtl_unit(const std::string& arch);
 
+/// The architectures this build has a Verilated model of, in the manifest's order: every one,
+/// unless CMake's BRDF_RTL_CONFIGS chose some (the sanitizer build).
+std::vector<std::string> rtl_archs();
+
 /// The unit's results for `in`, in input order (reset first, full rate, no back-pressure).
 /// Throws std::runtime_error if the RTL loses or reorders a transaction.
 std::vector<UnitResult> run_in_order(RtlUnit& unit, const std::vector<Vector>& in,

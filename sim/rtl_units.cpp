@@ -41,6 +41,16 @@ std::unique_ptr<RtlUnit> make_rtl_unit(const std::string& arch_name) {
   throw std::logic_error("architecture '" + arch_name + "': no Verilated model (sim/verilate.cmake)");
 }
 
+std::vector<std::string> rtl_archs() {
+  std::vector<std::string> v;
+  for (const arch::ArchInfo& a : arch::all()) {
+    for (const TopEntry& t : kTops) {
+      if (a.name == t.arch) v.push_back(a.name);
+    }
+  }
+  return v;
+}
+
 std::vector<UnitResult> run_in_order(RtlUnit& unit, const std::vector<Vector>& in, StreamStats* stats) {
   StreamStats st;
   const auto got = unit.stream(in, {}, &st);

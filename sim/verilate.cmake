@@ -7,6 +7,11 @@
 # BRDF_ARCH_LIBS, and writes <build>/sim/brdf_tops.inc (BRDF_TOP("name", Vclass) lines) and
 # brdf_tops_includes.inc (their headers) for sim/rtl_units.cpp.
 
+# BRDF_RTL_CONFIGS (a list of CLI names) builds only those configurations' models; empty: all.
+# The sanitizer pass (tests/sanitize.sh) uses it: the harness and the model, not the 23 copies
+# of Verilator's output, are what it checks.
+set(BRDF_RTL_CONFIGS "" CACHE STRING "Configurations to verilate (empty: every one of the manifest)")
+
 file(STRINGS ${PROJECT_SOURCE_DIR}/rtl/brdf.f BRDF_RTL_FILES REGEX "^[^#].*\\.sv$")
 list(TRANSFORM BRDF_RTL_FILES PREPEND ${PROJECT_SOURCE_DIR}/rtl/)
 set_property(DIRECTORY ${PROJECT_SOURCE_DIR} APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
@@ -55,6 +60,9 @@ foreach(line ${manifest})
     list(APPEND BRDF_ARCH_NAMES ${name})
     set(BRDF_ARCH_${name}_RTL ${rtl})
     set(BRDF_ARCH_${name}_PARAMS ${params})
+    if(BRDF_RTL_CONFIGS AND NOT name IN_LIST BRDF_RTL_CONFIGS)
+      continue()
+    endif()
     add_library(brdf_v_${rtl} STATIC)
     brdf_verilate(brdf_v_${rtl} PREFIX V${rtl} PARAMS ${params})
     set_target_properties(brdf_v_${rtl} PROPERTIES POSITION_INDEPENDENT_CODE ON)

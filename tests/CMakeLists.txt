@@ -39,6 +39,12 @@ add_executable(test_rtl
   rtl/test_stream.cpp
 )
 target_link_libraries(test_rtl PRIVATE brdf_sim brdf_catch_main)
+# 1 when BRDF_RTL_CONFIGS chose some configurations (the sanitizer build): the others are absent.
+if(BRDF_RTL_CONFIGS)
+  target_compile_definitions(test_rtl PRIVATE BRDF_RTL_SUBSET=1)
+else()
+  target_compile_definitions(test_rtl PRIVATE BRDF_RTL_SUBSET=0)
+endif()
 catch_discover_tests(test_rtl PROPERTIES LABELS "rtl")
 
 # ---- tool-level tests: lint and Icarus for every configuration, Yosys, the CLI ------------

@@ -3,9 +3,9 @@
 # separate build with -DBRDF_SANITIZE=ON, builds only test_model and test_rtl, and runs them
 # (the exhaustive tests are hidden tags and stay out). Any sanitizer report fails the run.
 # Usage: tests/sanitize.sh [BUILD_DIR]   (default: build-asan next to build/)
-# The first build compiles the Verilated brdf_unit of every configuration of
-# model/arch_manifest.def with ASan (about 4 minutes on 2 cores when it was the paper's unit
-# alone, before the one architecture framework).
+# It verilates two configurations (BRDF_RTL_CONFIGS): the paper's unit and the 18-bit-input
+# exp2log2, so the one harness runs under the sanitizers with both port widths and both
+# kinds of core; the other 21 share that harness code.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 dir=${1:-$root/build-asan}
@@ -14,7 +14,8 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_strin
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 t0=$(date +%s)
 mkdir -p "$dir"
-cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DBRDF_SANITIZE=ON > "$dir/configure.log" 2>&1 ||
+cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DBRDF_SANITIZE=ON \
+  "-DBRDF_RTL_CONFIGS=paper;exp2log2-w18-l8-e6-f22" > "$dir/configure.log" 2>&1 ||
   { cat "$dir/configure.log"; exit 1; }
 cmake --build "$dir" -j "$jobs" --target test_model test_rtl
 t1=$(date +%s)

@@ -1,4 +1,5 @@
-// Every architecture's Verilated brdf_unit against its golden model under realistic streaming:
+// Every architecture's Verilated brdf_unit (every one this build verilated: all but in the
+// sanitizer build) against its golden model under realistic streaming:
 // corner and random vectors, random input gaps and output back-pressure, reset in mid-stream,
 // long stalls, the exact latency and one result per clock. The seeds are printed.
 #include <catch2/catch.hpp>
@@ -42,7 +43,8 @@ std::vector<Vector> stimulus(const arch::ArchInfo& a, std::size_t random, std::u
 }  // namespace
 
 TEST_CASE("every architecture at full rate: golden results, exact latency, one per clock", "[rtl]") {
-  for (const auto& a : arch::all()) {
+  for (const auto& name : sim::rtl_archs()) {
+    const arch::ArchInfo& a = *arch::find(name);
     SECTION(a.name) {
       const std::uint64_t seed = 20261212;
       INFO("arch " << a.name << " seed " << seed);
@@ -57,7 +59,8 @@ TEST_CASE("every architecture at full rate: golden results, exact latency, one p
 
 TEST_CASE("every architecture under random gaps and back-pressure", "[rtl]") {
   const double stall = GENERATE(0.3, 0.9);
-  for (const auto& a : arch::all()) {
+  for (const auto& name : sim::rtl_archs()) {
+    const arch::ArchInfo& a = *arch::find(name);
     SECTION(a.name) {
       const std::uint64_t seed = 11 + static_cast<std::uint64_t>(stall * 10);
       INFO("arch " << a.name << " seed " << seed << " stall " << stall);
@@ -75,7 +78,8 @@ TEST_CASE("every architecture under random gaps and back-pressure", "[rtl]") {
 
 TEST_CASE("every architecture: reset in mid-stream drops what is in flight, the stream resumes",
           "[rtl]") {
-  for (const auto& a : arch::all()) {
+  for (const auto& name : sim::rtl_archs()) {
+    const arch::ArchInfo& a = *arch::find(name);
     SECTION(a.name) {
       INFO("arch " << a.name << " seed 7");
       const auto in = stimulus(a, 3000, 7);
@@ -93,7 +97,8 @@ TEST_CASE("every architecture: reset in mid-stream drops what is in flight, the 
 
 TEST_CASE("every architecture: back-pressure held for long stretches, then the pipe drains",
           "[rtl]") {
-  for (const auto& a : arch::all()) {
+  for (const auto& name : sim::rtl_archs()) {
+    const arch::ArchInfo& a = *arch::find(name);
     SECTION(a.name) {
       INFO("arch " << a.name << " seed 99");
       const auto in = in_format(testvec::random_vectors(300, 99), a.cos_width);
@@ -105,6 +110,15 @@ TEST_CASE("every architecture: back-pressure held for long stretches, then the p
       CHECK(st.stall_cycles > 10 * in.size());
     }
   }
+}
+
+TEST_CASE("the build has the Verilated unit of every configuration of the manifest", "[rtl]") {
+  // The loops above cover what rtl_archs() lists: it must be everything, but in the sanitizer
+  // build (BRDF_RTL_CONFIGS), which verilates a chosen few.
+  std::vector<std::string> all;
+  for (const auto& a : arch::all()) all.push_back(a.name);
+  if (BRDF_RTL_SUBSET == 0) CHECK(sim::rtl_archs() == all);
+  CHECK_FALSE(sim::rtl_archs().empty());
 }
 
 TEST_CASE("unknown architecture names are refused with the known list", "[rtl]") {
