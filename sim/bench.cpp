@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "model/arch.hpp"
 #include "model/formats.hpp"
 #include "sim/harness.hpp"
 #include "sim/sweep.hpp"
@@ -20,7 +21,7 @@ namespace {
 
 double timed_sweep(bool rtl, unsigned threads, const std::vector<std::uint32_t>& ns,
                    bool pow_per_vector, SweepResult* keep = nullptr) {
-  SweepConfig cfg;
+  SweepConfig cfg = sweep_config(*arch::find("paper"));  // the README's sweep: the paper's unit
   cfg.n_codes = ns;
   cfg.rtl = rtl;
   cfg.threads = threads;
