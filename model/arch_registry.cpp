@@ -60,10 +60,8 @@ ArchInfo e2l_info(const E2lConfig& k) {
                return r;
              },
              block};
-  a.cos_width = k.cos_width;
   a.family = "exp2log2";
   a.knobs = {{"cos_width", k.cos_width}, {"log_bits", k.log_bits}, {"exp_bits", k.exp_bits}, {"frac", k.frac}};
-  a.params = {{"CosWidth", k.cos_width}, {"LogBits", k.log_bits}, {"ExpBits", k.exp_bits}, {"Frac", k.frac}};
   return a;
 }
 
@@ -129,7 +127,15 @@ const std::vector<ArchInfo>& all() {
       a.top = "brdf_unit";
       a.family_id = c.family;
       a.e2l = c.knobs;
-      a.params.insert(a.params.begin(), {"Arch", static_cast<int>(c.family)});
+      a.cos_width = c.knobs.cos_width;
+      // brdf_unit's parameters, by the rule sim/verilate.cmake applies to the same manifest line:
+      // Arch and CosWidth always, the exp2log2 knobs when set.
+      a.params = {{"Arch", static_cast<int>(c.family)}, {"CosWidth", c.knobs.cos_width}};
+      if (c.knobs.log_bits != 0) {
+        a.params.insert(a.params.end(), {{"LogBits", c.knobs.log_bits},
+                                         {"ExpBits", c.knobs.exp_bits},
+                                         {"Frac", c.knobs.frac}});
+      }
       a.rtl_name = c.family == Family::kPaper ? "brdf_unit" : "brdf_unit_" + snake(a.name);
       out.push_back(std::move(a));
     }

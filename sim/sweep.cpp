@@ -122,19 +122,19 @@ void sweep_one_n(std::uint32_t n_code, const SweepConfig& cfg, RefPowers& ref, R
   const bool legal = static_cast<std::uint32_t>(n) == n_code;
   const double core_t = legal ? core_cos_threshold(n) : 2.0;
   const int from = ref.n_now;
-  thread_local std::vector<UnitResult> want, got;
+  thread_local std::vector<UnitResult> want, rtl_out;
   want.resize(count);
-  got.resize(count);
   cfg.golden_block(n_code, cfg.cos_lo, count, want.data());
+  // Golden only: the golden outputs stand in for the RTL's (compared with themselves).
+  const std::vector<UnitResult>& got = unit != nullptr ? rtl_out : want;
   if (unit != nullptr) {
+    rtl_out.resize(count);
     thread_local std::vector<Vector> in;
     in.resize(count);
     for (std::uint64_t i = 0; i < count; ++i) in[i] = {cfg.cos_lo + static_cast<std::int32_t>(i), n_code};
     const std::uint64_t before = unit->cycles();
-    unit->run_full_rate(in.data(), count, got.data());
+    unit->run_full_rate(in.data(), count, rtl_out.data());
     tr.cycles += unit->cycles() - before;
-  } else {
-    got = want;
   }
   // Cell edges (c -+ 1/2 LSB) to the power n: edge i is the lower edge of code i.
   thread_local std::vector<double> edge_pow;

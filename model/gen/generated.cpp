@@ -46,8 +46,9 @@ std::set<std::string> listed(const fs::path& root) {
   return {v.begin(), v.end()};
 }
 
-std::vector<std::string> orphans(const fs::path& root) {
-  std::set<std::string> known = listed(root);
+// Files under rtl/ and model/*.inc that are neither generated nor in `listed` (rtl/brdf.f).
+std::vector<std::string> orphans(const fs::path& root, const std::set<std::string>& listed) {
+  std::set<std::string> known = listed;
   for (const GeneratedFile& g : generated_files()) known.insert(g.path);
   known.insert("rtl/brdf.f");
   known.insert("rtl/lint/waivers.vlt");
@@ -86,9 +87,10 @@ CheckResult check(const std::string& root, bool fast, unsigned threads) {
     }
     if (read(fs::path(root) / g.path) != g.text(threads)) r.differ.push_back(g.path);
   }
-  r.orphans = orphans(root);
+  const std::set<std::string> in_list = listed(root);
+  r.orphans = orphans(root, in_list);
   // A listed source that does not exist is an error of the list, reported with the orphans.
-  for (const std::string& f : listed(root)) {
+  for (const std::string& f : in_list) {
     if (!fs::exists(fs::path(root) / f)) r.orphans.push_back(f + " (listed in rtl/brdf.f, missing)");
   }
   return r;
