@@ -63,6 +63,7 @@ target_compile_options(brdf_util PRIVATE -Wall -Wextra -Wpedantic)
 
 add_library(brdf_sim STATIC
   sim/bench.cpp
+  sim/regression.cpp
   sim/rtl_units.cpp
   sim/sweep.cpp
   sim/sweep_report.cpp
@@ -105,6 +106,8 @@ add_executable(brdfsim
   sim/cli/cmd_borders.cpp
   sim/cli/cmd_scene.cpp
   sim/cli/cmd_tradeoff.cpp
+  sim/cli/cmd_formal.cpp
+  sim/cli/cmd_mutate.cpp
 )
 target_link_libraries(brdfsim PRIVATE brdf_cli brdf_scene brdf_flow)
 target_compile_options(brdfsim PRIVATE -Wall -Wextra -Wno-unused-parameter)

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
-  verilator iverilog yosys nextpnr-ice40 fpga-icestorm
+  verilator iverilog yosys nextpnr-ice40 fpga-icestorm z3
   libsystemc-dev catch2 libcli11-dev nlohmann-json3-dev libstb-dev
   gnuplot-nox gtkwave python3
   clang libclang-rt-14-dev

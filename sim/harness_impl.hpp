@@ -1,9 +1,11 @@
-// BasicHarness<Top>: the RtlUnit of one Verilated class (sim/harness.hpp). Included only by
-// sim/rtl_units.cpp, which instantiates it once per configuration of model/arch_manifest.def.
+// BasicHarness<Top>: the RtlUnit of one Verilated class (sim/harness.hpp). Included by
+// sim/rtl_units.cpp, which instantiates it once per configuration of model/arch_manifest.def,
+// and by the mutant plug-in `brdfsim mutate` compiles (sim/flow/mutant_plugin.cpp).
 #pragma once
 
 #include <algorithm>
 #include <deque>
+#include <functional>
 #include <random>
 #include <stdexcept>
 #include <type_traits>
@@ -20,7 +22,8 @@ template <class Top>
 class BasicHarness final : public RtlUnit {
  public:
   /// cos_width: in_cos_i bits of Top (a knob of some architectures); codes are masked to it.
-  explicit BasicHarness(int cos_width);
+  /// setup: drives Top's other inputs once, before the reset (a mutant netlist's mutsel).
+  explicit BasicHarness(int cos_width, const std::function<void(Top&)>& setup = nullptr);
   ~BasicHarness() override;
   BasicHarness(const BasicHarness&) = delete;
   BasicHarness& operator=(const BasicHarness&) = delete;
@@ -52,10 +55,11 @@ class BasicHarness final : public RtlUnit {
 };
 
 template <class Top>
-BasicHarness<Top>::BasicHarness(int cos_width)
+BasicHarness<Top>::BasicHarness(int cos_width, const std::function<void(Top&)>& setup)
     : ctx_(std::make_unique<VerilatedContext>()), cos_width_(cos_width) {
   ctx_->traceEverOn(true);
   top_ = std::make_unique<Top>(ctx_.get(), "TOP");
+  if (setup) setup(*top_);
   top_->clk_i = 0;
   top_->rst_ni = 1;
   top_->in_valid_i = 0;
@@ -188,14 +192,19 @@ std::vector<Delivered> BasicHarness<Top>::stream(const std::vector<Vector>& in, 
 // With out_ready_i high the unit never stalls, so every valid input is accepted.
 template <class Top>
 void BasicHarness<Top>::run_full_rate(const Vector* in, std::uint64_t count, UnitResult* out) {
-  std::uint64_t sent = 0, got = 0;
+  std::uint64_t sent = 0, got = 0, idle = 0;
   while (got < count) {
     const bool valid = sent < count;
     // Between the last input and the last result the input is held (in_valid_i low).
     drive(valid, in[valid ? sent : count - 1], true);
     settle();
     if (valid) ++sent;
-    if (out_valid()) out[got++] = this->out();
+    if (out_valid()) {
+      out[got++] = this->out();
+      idle = 0;
+    } else if (++idle > 1000) {  // a broken unit (a mutant) fails instead of hanging the run
+      throw std::runtime_error("run_full_rate: unit stopped producing results");
+    }
     rising_edge();
   }
 }

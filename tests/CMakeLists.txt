@@ -26,6 +26,7 @@ set_tests_properties(model_widths_exhaustive PROPERTIES LABELS "exhaustive")
 add_executable(test_arch
   model/test_arch_fit.cpp
   model/test_arch_model.cpp
+  sim/flow/test_formal_mutate.cpp
   sim/flow/test_knob_report.cpp
   sim/flow/test_pnr_wrapper.cpp
 )
@@ -35,7 +36,6 @@ catch_discover_tests(test_arch PROPERTIES LABELS "arch")
 
 # ---- RTL tests: every architecture's Verilated unit against its golden model --------------
 add_executable(test_rtl
-  rtl/test_hard_cases.cpp
   rtl/test_stream.cpp
 )
 target_link_libraries(test_rtl PRIVATE brdf_sim brdf_catch_main)
@@ -93,6 +93,26 @@ set_tests_properties(gen_check_fails PROPERTIES LABELS "gen")
 add_test(NAME gen_check_full
   COMMAND $<TARGET_FILE:brdfsim> gen --check --root ${PROJECT_SOURCE_DIR})
 set_tests_properties(gen_check_full PROPERTIES LABELS "exhaustive" TIMEOUT 1800)
+
+# ---- trust: the stream contract proven, the quick suite graded by mutation ----------------
+# Label `formal`: P1..P5 by k-induction for every configuration, and the proof failing (with a
+# counterexample VCD) on protocol bugs planted in a scratch copy of rtl/.
+add_test(NAME formal_stream_contract
+  COMMAND brdfsim formal --arch all --out ${CMAKE_CURRENT_BINARY_DIR}/formal)
+add_test(NAME formal_planted_bug
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/formal/planted_bug_test.sh $<TARGET_FILE:brdfsim>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/formal_bug)
+set_tests_properties(formal_stream_contract formal_planted_bug PROPERTIES LABELS "formal" TIMEOUT 1200)
+# Label `mutation`: a small run keeps the flow working (no test gap may appear); label
+# `mutation-full`: the graded runs of the README (scripts/test leaves them out).
+add_test(NAME mutate_quick
+  COMMAND brdfsim mutate --arch paper --mutants 50 --seed 7 --out ${CMAKE_CURRENT_BINARY_DIR}/mutate_quick)
+set_tests_properties(mutate_quick PROPERTIES LABELS "mutation" TIMEOUT 1200)
+foreach(name paper exp2log2-w16-l8-e6-f18)
+  add_test(NAME mutate_full_${name}
+    COMMAND brdfsim mutate --arch ${name} --mutants 600 --out ${CMAKE_CURRENT_BINARY_DIR}/mutate_${name})
+  set_tests_properties(mutate_full_${name} PROPERTIES LABELS "mutation-full" TIMEOUT 7200)
+endforeach()
 
 # ---- the trade-off and every architecture's exhaustive sweep ------------------------------
 # The fast path of `brdfsim tradeoff`: a slice of n codes, no synthesis.

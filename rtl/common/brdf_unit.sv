@@ -205,4 +205,126 @@ module brdf_unit #(
       .clk_i(clk_i), .rst_ni(rst_ni), .en_i(en), .t_i(t), .n_i(n), .spec_o(spec)
     );
   end
+
+`ifdef FORMAL
+  // ---- Formal properties of the stream contract (read_verilog -formal; `brdfsim formal`) ----
+  // Port-level properties P1..P5 plus the invariants that make k-induction go through. They
+  // speak only of the shell and the core's enables, so the arithmetic may be cut (every $mul a
+  // free value): the tag of P4 is the side band (flags, zero) the shell carries beside the core.
+  logic f_past_valid = 1'b0;  // a clock edge has happened since the initial state
+  always_ff @(posedge clk_i) f_past_valid <= 1'b1;
+  always_comb if (!f_past_valid) assume (!rst_ni);
+
+  // The transfer's side band, computed here from the ports, not by the shell's signals.
+  logic [FlagWidth-1:0] f_flags_in;
+  logic                 f_zero_in, f_accept, f_deliver;
+  assign f_flags_in = {$signed(in_cos_i) > CosOne, (in_n_i < NMinCode) || (in_n_i > NMaxCode)};
+  assign f_zero_in  = ($signed(in_cos_i) <= $signed(CosWidth'(0)));
+  assign f_accept   = rst_ni && in_valid_i && in_ready_o;
+  assign f_deliver  = rst_ni && out_valid_o && out_ready_i;
+
+  // History: the previous cycle's outputs, a stall, and since how long reset is released.
+  logic                 f_stall_q = 1'b0, f_rst_q = 1'b1;
+  brdf_pkg::spec_t      f_spec_q;
+  brdf_pkg::flags_t     f_flags_q;
+  logic [7:0]           f_since_rst_q = 8'd0;  // cycles since reset was released, saturating
+  // f_run_q[k]: a transfer accepted k + 1 cycles ago with out_ready_i high in every cycle since.
+  logic [LatencyCycles-1:0] f_run_q = '0;
+  always_ff @(posedge clk_i) begin
+    f_stall_q     <= rst_ni && out_valid_o && !out_ready_i;
+    f_rst_q       <= !rst_ni;
+    f_spec_q      <= out_spec_o;
+    f_flags_q     <= out_flags_o;
+    f_since_rst_q <= !rst_ni ? 8'd0 : (f_since_rst_q == 8'hff ? 8'hff : f_since_rst_q + 8'd1);
+    f_run_q       <= !rst_ni ? '0 : {f_run_q[LatencyCycles-2:0] & {(LatencyCycles-1){out_ready_i}},
+                                     f_accept};
+  end
+
+  // P4's tracked transfer: the solver picks it (f_track_i high at its acceptance), one per trace.
+  (* anyseq *) logic f_track_i;
+  logic                 f_pend_q = 1'b0, f_done_q = 1'b0, f_tag_zero_q;
+  logic [FlagWidth-1:0] f_tag_flags_q;
+  logic [7:0]           f_pos_q;    // the register stage (index of valid_q) that holds it
+  logic [7:0]           f_ahead_q;  // transfers that must leave before it
+  logic [7:0]           f_in_pipe, f_in_front;
+  logic                 f_mine;        // this delivery is the tracked transfer
+  logic                 f_bad_bubble;  // a bubble in the pipe with flags or without zero
+  logic                 f_at_valid, f_at_zero;  // the stage f_pos_q holds: its side band
+  logic [FlagWidth-1:0] f_at_flags;
+  always_comb begin
+    f_in_pipe    = '0;
+    f_in_front   = '0;
+    f_bad_bubble = 1'b0;
+    f_at_valid   = 1'b0;
+    f_at_zero    = 1'b0;
+    f_at_flags   = '0;
+    for (int k = 0; k < LatencyCycles; k++) begin
+      if (8'(k) == f_pos_q) begin
+        f_at_valid = valid_q[k];
+        f_at_zero  = zero_q[k];
+        f_at_flags = flags_q[k*FlagWidth +: FlagWidth];
+      end
+      f_in_pipe = f_in_pipe + 8'(valid_q[k]);
+      if (8'(k) > f_pos_q) f_in_front = f_in_front + 8'(valid_q[k]);
+      if (!valid_q[k] && (!zero_q[k] || flags_q[k*FlagWidth +: FlagWidth] != '0)) begin
+        f_bad_bubble = 1'b1;
+      end
+    end
+  end
+  assign f_mine = f_pend_q && f_deliver && (f_ahead_q == 8'd0);
+  always_ff @(posedge clk_i) begin
+    if (!rst_ni) begin
+      f_pend_q <= 1'b0;  // a reset drops whatever is in flight, by design
+    end else if (f_accept && f_track_i && !f_pend_q && !f_done_q) begin
+      f_pend_q      <= 1'b1;
+      f_pos_q       <= 8'd0;
+      f_tag_flags_q <= f_flags_in;
+      f_tag_zero_q  <= f_zero_in;
+      f_ahead_q     <= f_in_pipe - 8'(f_deliver);
+    end else if (f_pend_q) begin
+      if (f_mine) begin
+        f_pend_q <= 1'b0;
+        f_done_q <= 1'b1;
+      end else begin
+        if (en) f_pos_q <= f_pos_q + 8'd1;
+        if (f_deliver) f_ahead_q <= f_ahead_q - 8'd1;
+      end
+    end
+  end
+
+  always_comb begin
+    // P2: in_ready_o is the global enable.
+    p2_ready: assert (in_ready_o == (!out_valid_o || out_ready_i));
+    // P5: during reset, and whenever no result is offered, the outputs are 0; no result before
+    // an input can have crossed the pipe.
+    if (!rst_ni) p5_reset: assert (!out_valid_o);
+    if (!out_valid_o) p5_idle_zero: assert (out_spec_o == '0 && out_flags_o == '0);
+    if (f_past_valid && f_since_rst_q < 8'(LatencyCycles)) p5_after_reset: assert (!out_valid_o);
+    if (f_past_valid && rst_ni) begin
+      // P1: a waiting result stays, unchanged, until it is taken.
+      if (f_stall_q) p1_stable: assert (out_valid_o && out_spec_o == f_spec_q && out_flags_o == f_flags_q);
+      // P3: with out_ready_i held, an accepted transfer leaves exactly LatencyCycles later.
+      if (f_run_q[LatencyCycles-1]) p3_latency: assert (out_valid_o);
+    end
+    // P4: the tracked transfer leaves once, after all those before it, with its own tag.
+    if (f_mine) begin
+      p4_in_order: assert (f_pos_q == 8'(LatencyCycles - 1));
+      p4_tag: assert (out_flags_o == f_tag_flags_q);
+      if (f_tag_zero_q) p4_tag_zero: assert (out_spec_o == '0);
+    end
+    // Invariants tying the tracker to the pipe (k-induction needs them; each is true anyway).
+    if (f_pend_q && rst_ni) begin  // a reset clears the pipe at once, the tracker at the edge
+      p4_no_loss: assert (f_pos_q < 8'(LatencyCycles));
+      inv_valid: assert (f_at_valid && f_at_zero == f_tag_zero_q);
+      inv_flags: assert (f_at_flags == f_tag_flags_q);
+      inv_ahead: assert (f_ahead_q == f_in_front);
+    end
+    inv_bubble: assert (!f_bad_bubble);
+    // Covers: every trigger is reachable.
+    c1_stall: cover (f_past_valid && rst_ni && f_stall_q);
+    c3_latency: cover (f_past_valid && rst_ni && f_run_q[LatencyCycles-1] && out_flags_o != '0);
+    c4_full_pipe: cover (f_mine && f_ahead_q == 8'd0 && f_in_pipe == 8'(LatencyCycles));
+    c5_reset: cover (f_past_valid && f_rst_q && rst_ni);
+  end
+`endif
 endmodule

@@ -2,11 +2,16 @@
 # nextpnr on generated harnesses, the tables and plots. The Verilated models come from
 # sim/verilate.cmake.
 add_library(brdf_flow STATIC
+  formal.cpp
+  mutate.cpp
   knob_report.cpp
   pnr_wrapper.cpp
   tradeoff.cpp
   tradeoff_plots.cpp
   tool_run.cpp
 )
-target_link_libraries(brdf_flow PUBLIC brdf_sim)
+target_link_libraries(brdf_flow PUBLIC brdf_sim ${CMAKE_DL_LIBS})
+# mutate compiles sim/flow/mutant_plugin.cpp at run time with this compiler and these headers.
+target_compile_definitions(brdf_flow PRIVATE BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             BRDF_CXX="${CMAKE_CXX_COMPILER}")
 target_compile_options(brdf_flow PRIVATE -Wall -Wextra -Wno-unused-parameter)

@@ -19,7 +19,7 @@ expect_error() {
   ok
 }
 
-for sub in "" sweep eval wave merge info coeffs paper gen gen-rtl borders tradeoff gen-arch-rtl; do
+for sub in "" sweep eval wave merge info coeffs paper gen gen-rtl borders tradeoff gen-arch-rtl formal mutate; do
   # shellcheck disable=SC2086
   if $b $sub --help > help.txt 2>&1 && grep -qi "usage" help.txt; then ok; else bad "$sub --help"; fi
 done
@@ -64,6 +64,14 @@ expect_error 2 "bad shard 'x'" $b sweep --shard x --out s
 expect_error 2 "threads" $b sweep --threads abc --out s
 expect_error 2 "cannot" $b sweep --n 1 --cos 0:10 --out /proc/brdfsim-no
 expect_error 2 "--n" $b coeffs --n 0
+# formal and mutate: the configuration, the folder and the counts are checked before any tool runs.
+expect_error 2 "unknown architecture 'nope'" $b formal --arch nope --out f
+expect_error 2 "no brdf.f in 'no-such-rtl'" $b formal --arch paper --rtl-dir no-such-rtl --out f
+[ ! -e f ] && ok || bad "a refused formal left its --out directory behind"
+expect_error 2 "unknown architecture 'nope'" $b mutate --arch nope --out m
+expect_error 2 "mutants" $b mutate --mutants 0 --out m
+expect_error 2 "out" $b mutate --arch paper
+[ ! -e m ] && ok || bad "a refused mutate left its --out directory behind"
 # ... and the rest of issue 4's list: non-numeric and out-of-range values, bad shard specs,
 # unreadable and unwritable paths. None of them may leave the --out directory behind.
 expect_error 2 "Value 0.9" $b coeffs --n 5 --target 0.9

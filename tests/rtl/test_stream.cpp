@@ -1,77 +1,52 @@
 // Every architecture's Verilated brdf_unit (every one this build verilated: all but in the
-// sanitizer build) against its golden model under realistic streaming:
-// corner and random vectors, random input gaps and output back-pressure, reset in mid-stream,
-// long stalls, the exact latency and one result per clock. The seeds are printed.
+// sanitizer build) against its golden model: every set of the regression (sim/regression.hpp:
+// corners and seeded random vectors at full rate and under gaps and back-pressure, long stalls,
+// the hard cases, the intermediates' extremes), the exact latency and one result per clock,
+// reset in mid-stream. `brdfsim mutate` grades these same sets.
 #include <catch2/catch.hpp>
 
 #include "model/arch.hpp"
 #include "sim/harness.hpp"
+#include "sim/regression.hpp"
 #include "tests/rtl/rtl_check.hpp"
-#include "tests/rtl/test_vectors.hpp"
 
 using namespace brdf;
-using sim::Vector;
 using testvec::check_delivery;
 
-namespace {
-
-std::vector<Vector> corner_vectors() {
-  return testvec::corner_vectors({0, 1, 2, 3, 7, 8, 9, 31, 32, 63, 64, 255, 256, 511, 512, 999,
-                                  1000, 1001, 1023});
-}
-
-// The shared stimulus is in Q1.14; an architecture with another input width (an exp2log2 knob)
-// gets it rescaled to its Q1.(w-2), plus the corners of its own format.
-std::vector<Vector> in_format(std::vector<Vector> v, int cos_width) {
-  if (cos_width == kCos.width) return v;
-  const int k = cos_width - kCos.width;
-  for (Vector& x : v) x.cos_code = k < 0 ? x.cos_code >> -k : x.cos_code * (1 << k) + (x.cos_code & ((1 << k) - 1));
-  const auto one = static_cast<std::int32_t>(pow2(cos_width - 2));
-  for (std::int32_t c : {-2 * one, -1, 0, 1, 2, one - 1, one, one + 1, 2 * one - 1}) {
-    for (std::uint32_t n : {0u, 1u, 2u, 255u, 1000u, 1023u}) v.push_back({c, n});
-  }
-  return v;
-}
-
-std::vector<Vector> stimulus(const arch::ArchInfo& a, std::size_t random, std::uint64_t seed) {
-  auto in = corner_vectors();
-  const auto rnd = testvec::random_vectors(random, seed);
-  in.insert(in.end(), rnd.begin(), rnd.end());
-  return in_format(std::move(in), a.cos_width);
-}
-
-}  // namespace
-
-TEST_CASE("every architecture at full rate: golden results, exact latency, one per clock", "[rtl]") {
+TEST_CASE("every architecture passes every regression set", "[rtl]") {
   for (const auto& name : sim::rtl_archs()) {
     const arch::ArchInfo& a = *arch::find(name);
-    SECTION(a.name) {
-      const std::uint64_t seed = 20261212;
-      INFO("arch " << a.name << " seed " << seed);
-      const auto in = stimulus(a, 20000, seed);
-      sim::StreamStats st;
-      check_delivery(a, in, sim::make_rtl_unit(a.name)->stream(in, {}, &st), 0);
-      CHECK(st.first_latency == static_cast<std::uint64_t>(a.latency_cycles));
-      CHECK(st.cycles == in.size() + a.latency_cycles);
+    const auto unit = sim::make_rtl_unit(a.name);
+    for (const sim::StimulusSet& s : sim::regression_sets(a)) {
+      INFO("arch " << a.name << ", set '" << s.name << "', seed " << s.opts.seed << ", stall " << s.opts.stall);
+      CHECK(sim::first_failure(*unit, a, s).empty());
     }
   }
 }
 
-TEST_CASE("every architecture under random gaps and back-pressure", "[rtl]") {
-  const double stall = GENERATE(0.3, 0.9);
+TEST_CASE("every architecture at full rate: exact latency, one result per clock", "[rtl]") {
   for (const auto& name : sim::rtl_archs()) {
     const arch::ArchInfo& a = *arch::find(name);
     SECTION(a.name) {
-      const std::uint64_t seed = 11 + static_cast<std::uint64_t>(stall * 10);
-      INFO("arch " << a.name << " seed " << seed << " stall " << stall);
-      const auto in = stimulus(a, 5000, seed);
-      sim::StreamOpts opts;
-      opts.gap = 0.25;
-      opts.stall = stall;
-      opts.seed = seed;
+      const sim::StimulusSet s = sim::regression_sets(a).front();
+      REQUIRE(s.opts.stall == 0.0);
       sim::StreamStats st;
-      check_delivery(a, in, sim::make_rtl_unit(a.name)->stream(in, opts, &st), 0);
-      CHECK(st.stall_cycles > 0);
+      check_delivery(a, s.in, sim::make_rtl_unit(a.name)->stream(s.in, {}, &st), 0);
+      CHECK(st.first_latency == static_cast<std::uint64_t>(a.latency_cycles));
+      CHECK(st.cycles == s.in.size() + a.latency_cycles);
+    }
+  }
+}
+
+TEST_CASE("the back-pressure sets really stall every architecture", "[rtl]") {
+  for (const auto& name : sim::rtl_archs()) {
+    const arch::ArchInfo& a = *arch::find(name);
+    for (const sim::StimulusSet& s : sim::regression_sets(a)) {
+      if (s.opts.stall < 0.9) continue;
+      INFO("arch " << a.name << ", set '" << s.name << "'");
+      sim::StreamStats st;
+      sim::make_rtl_unit(a.name)->stream(s.in, s.opts, &st);
+      CHECK(st.stall_cycles > 5 * s.in.size());
     }
   }
 }
@@ -82,7 +57,8 @@ TEST_CASE("every architecture: reset in mid-stream drops what is in flight, the 
     const arch::ArchInfo& a = *arch::find(name);
     SECTION(a.name) {
       INFO("arch " << a.name << " seed 7");
-      const auto in = stimulus(a, 3000, 7);
+      auto in = sim::regression_sets(a).front().in;
+      in.resize(3000);
       sim::StreamOpts opts;
       opts.stall = 0.5;
       opts.reset_at_cycle = 1234;
@@ -95,21 +71,13 @@ TEST_CASE("every architecture: reset in mid-stream drops what is in flight, the 
   }
 }
 
-TEST_CASE("every architecture: back-pressure held for long stretches, then the pipe drains",
-          "[rtl]") {
-  for (const auto& name : sim::rtl_archs()) {
-    const arch::ArchInfo& a = *arch::find(name);
-    SECTION(a.name) {
-      INFO("arch " << a.name << " seed 99");
-      const auto in = in_format(testvec::random_vectors(300, 99), a.cos_width);
-      sim::StreamOpts opts;
-      opts.stall = 0.995;  // out_ready_i low for about 200 cycles at a time
-      opts.seed = 99;
-      sim::StreamStats st;
-      check_delivery(a, in, sim::make_rtl_unit(a.name)->stream(in, opts, &st), 0);
-      CHECK(st.stall_cycles > 10 * in.size());
-    }
-  }
+TEST_CASE("a regression set that differs from the golden model is reported, naming the input", "[rtl]") {
+  // The check itself can fail: the paper's RTL against exp2log2's golden model differs.
+  const arch::ArchInfo& paper = *arch::find("paper");
+  const arch::ArchInfo& other = *arch::find("exp2log2");
+  const auto unit = sim::make_rtl_unit(paper.name);
+  const std::string why = sim::first_failure(*unit, other, sim::regression_sets(paper).front());
+  CHECK_THAT(why, Catch::Contains("cos ") && Catch::Contains("golden 0x"));
 }
 
 TEST_CASE("the build has the Verilated unit of every configuration of the manifest", "[rtl]") {

@@ -1,0 +1,308 @@
+#include "sim/flow/mutate.hpp"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "sim/harness.hpp"
+#include "sim/regression.hpp"
+#include "sim/sweep.hpp"
+#include "sim/util/fs.hpp"
+#include "sim/util/process.hpp"
+#include "sim/util/timer.hpp"
+
+namespace brdf::sim::mutate {
+namespace {
+
+void run_or_throw(const std::string& what, const std::string& cmd, const std::string& log) {
+  const util::CmdResult r = util::run_cmd(cmd + " > " + util::shell_quote(log) + " 2>&1");
+  if (r.exit_code() != 0) throw std::runtime_error(what + " failed (exit " + std::to_string(r.exit_code()) + "): see " + log);
+}
+
+// The design as mutate sees it: flattened, word-level cells. The ROMs stay memories (their
+// contents are checked by `gen --check`; as multiplexer trees they would slow every mutant's
+// simulation about tenfold).
+std::string yosys_prefix(const arch::ArchInfo& a) {
+  std::string s = "read_verilog -sv";
+  for (const auto& f : rtl_sources()) s += " " + f;
+  s += "; chparam";
+  for (const auto& [k, v] : a.params) s += " -set " + k + " " + std::to_string(v);
+  return s + " " + a.top + "; prep -flatten -top " + a.top + "; opt -fast; ";
+}
+
+// OUT/work/mutant.v: every mutant of the list behind mutsel (0: none).
+void build_netlist(const Options& o, const std::string& dir, std::vector<Mutant>& list) {
+  const std::string prefix = yosys_prefix(*o.arch);
+  const std::string list_file = dir + "/list.ys";
+  run_or_throw("yosys mutate -list",
+               "yosys -q -p " + util::shell_quote(prefix + "mutate -list " + std::to_string(o.mutants) +
+                                                 " -seed " + std::to_string(o.seed) + " -o " + list_file),
+               dir + "/yosys_list.log");
+  list = parse_list(util::read_file(list_file));
+  const int width = static_cast<int>(std::ceil(std::log2(static_cast<double>(list.size()) + 1.0)));
+  std::string apply;
+  for (const Mutant& m : list) {
+    apply += "mutate -ctrl mutsel " + std::to_string(width) + " " + std::to_string(m.id) + " " + m.options + "\n";
+  }
+  util::write_file_atomic(dir + "/apply.ys", apply);
+  run_or_throw("yosys mutate -ctrl",
+               "yosys -q -p " + util::shell_quote(prefix + "script " + dir + "/apply.ys; opt_clean; " +
+                                                 "write_verilog -noattr " + dir + "/mutant.v"),
+               dir + "/yosys_apply.log");
+}
+
+// OUT/work/libmutant.so: the Verilated netlist, the Verilator runtime and the plug-in.
+std::string build_plugin(const std::string& dir, unsigned jobs) {
+  const std::string obj = dir + "/obj";
+  run_or_throw("verilator",
+               "verilator --cc -O3 --x-assign fast --x-initial fast --noassert --trace-fst -Wno-fatal "
+               "-Wno-lint -Wno-style -Wno-UNOPTFLAT --prefix Vmutant --top-module brdf_unit --Mdir " +
+                   obj + " -CFLAGS -fPIC -MAKEFLAGS OPT_FAST=-O2 --build -j " + std::to_string(jobs) + " " + dir +
+                   "/mutant.v",
+               dir + "/verilator.log");
+  const std::string vr = util::run_cmd("verilator --getenv VERILATOR_ROOT").out;
+  const std::string inc = vr.substr(0, vr.find_last_not_of("\n") + 1) + "/include";
+  const std::string so = dir + "/libmutant.so";
+  // Hidden and -Bsymbolic: the plug-in's Verilator runtime stays apart from brdfsim's own.
+  run_or_throw("compiling the mutant plug-in",
+               std::string(BRDF_CXX) + " -std=c++17 -O2 -fPIC -shared -fvisibility=hidden -Wl,-Bsymbolic " +
+                   "-DVM_TRACE=1 -DVM_TRACE_FST=1 -I" + obj + " -I" + inc + " -I" + inc + "/vltstd -I" +
+                   BRDF_SOURCE_DIR + " -o " + so + " " + BRDF_SOURCE_DIR + "/sim/flow/mutant_plugin.cpp " +
+                   inc + "/verilated.cpp " + inc + "/verilated_fst_c.cpp " + inc + "/verilated_threads.cpp " +
+                   obj + "/Vmutant__ALL.a -lz -pthread",
+               dir + "/plugin.log");
+  return so;
+}
+
+// The loaded plug-in: a unit of the netlist with any one mutant switched on.
+class Plugin {
+ public:
+  explicit Plugin(const std::string& so) : handle_(dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL)) {
+    if (handle_ == nullptr) throw std::runtime_error(std::string("cannot load ") + so + ": " + dlerror());
+    make_ = reinterpret_cast<Make>(dlsym(handle_, "brdf_make_mutant_unit"));
+    if (make_ == nullptr) throw std::runtime_error(so + " has no brdf_make_mutant_unit");
+  }
+  ~Plugin() { dlclose(handle_); }
+  Plugin(const Plugin&) = delete;
+  Plugin& operator=(const Plugin&) = delete;
+  std::unique_ptr<RtlUnit> make(int cos_width, int mutsel) const {
+    return std::unique_ptr<RtlUnit>(make_(cos_width, mutsel));
+  }
+
+ private:
+  using Make = RtlUnit* (*)(int, int);
+  void* handle_;
+  Make make_ = nullptr;
+};
+
+// The first set mutant `id` fails, and how ("" / "": it survives them all).
+std::pair<std::string, std::string> first_kill(const Plugin& p, const arch::ArchInfo& a,
+                                               const std::vector<StimulusSet>& sets, int id) {
+  const auto unit = p.make(a.cos_width, id);
+  for (const StimulusSet& s : sets) {
+    std::string why = first_failure(*unit, a, s);
+    if (!why.empty()) return {s.name, why};
+  }
+  return {"", ""};
+}
+
+template <class F>
+void parallel_for(std::size_t count, unsigned threads, F f) {
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < std::max(1u, threads); ++t) {
+    pool.emplace_back([&] {
+      for (std::size_t k; (k = next++) < count;) f(k);
+    });
+  }
+  for (auto& t : pool) t.join();
+}
+
+void grade(const Options& o, const Plugin& p, const std::vector<StimulusSet>& sets, Report& r,
+           const std::function<void(const std::string&)>& progress) {
+  const auto base = first_kill(p, *o.arch, sets, 0);
+  if (!base.first.empty()) {
+    throw std::runtime_error("the unmutated netlist fails '" + base.first + "': " + base.second);
+  }
+  std::mutex mu;
+  std::size_t done = 0;
+  parallel_for(r.list.size(), o.threads, [&](std::size_t k) {
+    Mutant& m = r.list[k];
+    std::tie(m.killed_by, m.detail) = first_kill(p, *o.arch, sets, m.id);
+    m.verdict = m.killed_by.empty() ? "survived" : "killed";
+    const std::lock_guard<std::mutex> lock(mu);
+    if (++done % 50 == 0 || done == r.list.size()) {
+      progress("graded " + std::to_string(done) + "/" + std::to_string(r.list.size()) + " mutants");
+    }
+  });
+}
+
+// A survivor differs somewhere (a test gap) or nowhere (equivalent): every input at full rate,
+// then a long stream under gaps and back-pressure for what only a stall can show.
+void classify(const Options& o, const Plugin& p, Mutant& m) {
+  SweepConfig cfg = sweep_config(*o.arch);
+  cfg.threads = o.threads;
+  cfg.progress = false;
+  cfg.keep_mismatches = 1;
+  const int id = m.id, width = o.arch->cos_width;
+  cfg.make_unit = [&p, id, width] { return p.make(width, id); };
+  const SweepResult s = run_sweep(cfg);
+  if (s.mismatches > 0) {
+    const Mismatch& x = s.first_mismatches.front();
+    std::ostringstream d;
+    d << s.mismatches << " of " << s.vectors << " vectors differ, first cos " << x.cos_code << " n " << x.n_code
+      << ": rtl 0x" << std::hex << x.rtl.spec << "/" << x.rtl.flags << " golden 0x" << x.golden.spec << "/"
+      << x.golden.flags;
+    m.verdict = "test_gap";
+    m.detail = d.str();
+    return;
+  }
+  StimulusSet stalls{"exhaustive: 200000 random under back-pressure", in_format(random_vectors(200000, 7), width), {}, false};
+  stalls.opts.gap = 0.2;
+  stalls.opts.stall = 0.5;
+  stalls.opts.seed = 7;
+  const std::string why = first_failure(*p.make(width, id), *o.arch, stalls);
+  m.verdict = why.empty() ? "equivalent" : "test_gap";
+  m.detail = why;
+}
+
+void tally(Report& r, const std::vector<StimulusSet>& sets) {
+  r.kills_per_set.assign(sets.size(), 0);
+  for (const Mutant& m : r.list) {
+    if (m.verdict == "killed") {
+      ++r.killed;
+      for (std::size_t k = 0; k < sets.size(); ++k) r.kills_per_set[k] += sets[k].name == m.killed_by;
+    } else {
+      ++r.survived;
+      r.equivalent += m.verdict == "equivalent";
+      r.test_gaps += m.verdict == "test_gap";
+    }
+  }
+  const int live = r.mutants - r.equivalent;
+  r.score = live > 0 ? static_cast<double>(r.killed) / live : 1.0;
+}
+
+}  // namespace
+
+std::vector<Mutant> parse_list(const std::string& text) {
+  static const std::regex opt(R"(-(mode|module|cell|src) (\S+))");
+  std::vector<Mutant> list;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) continue;
+    if (line.rfind("mutate ", 0) != 0) throw std::runtime_error("not a mutate line: '" + line + "'");
+    Mutant m;
+    m.id = static_cast<int>(list.size()) + 1;
+    m.options = line.substr(7);
+    for (auto it = std::sregex_iterator(line.begin(), line.end(), opt); it != std::sregex_iterator(); ++it) {
+      const std::string key = (*it)[1], val = (*it)[2];
+      if (key == "mode") m.mode = val;
+      if (key == "module") m.module = val;
+      if (key == "cell") m.cell = val;
+      if (key == "src" && m.src.empty()) m.src = val;  // the innermost source line first
+    }
+    if (m.mode.empty() || m.cell.empty()) throw std::runtime_error("mutate line without -mode/-cell: '" + line + "'");
+    // The source as the repository names it (rtl/...), and its module: one module per file.
+    if (const auto at = m.src.rfind("rtl/"); at != std::string::npos) m.src = m.src.substr(at);
+    if (!m.src.empty()) {
+      const std::string file = m.src.substr(0, m.src.find(':'));
+      const std::string stem = file.substr(file.rfind('/') + 1);
+      m.module = stem.substr(0, stem.find('.'));
+    }
+    list.push_back(std::move(m));
+  }
+  return list;
+}
+
+Report run(const Options& o, const std::function<void(const std::string&)>& progress) {
+  Report r;
+  r.arch = o.arch->name;
+  r.seed = o.seed;
+  const std::string dir = o.out + "/work";
+  util::ensure_dir(dir);
+  const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  util::Stopwatch sw;
+  progress("yosys: " + std::to_string(o.mutants) + " mutations of " + r.arch + ", one netlist");
+  build_netlist(o, dir, r.list);
+  r.mutants = static_cast<int>(r.list.size());
+  progress("verilator + c++: the mutant netlist (a minute or two)");
+  const Plugin plugin(build_plugin(dir, threads));
+  r.build_s = sw.seconds();
+  const std::vector<StimulusSet> sets = regression_sets(*o.arch);
+  for (const StimulusSet& s : sets) r.sets.emplace_back(s.name, s.in.size());
+  sw.restart();
+  Options go = o;
+  go.threads = threads;
+  grade(go, plugin, sets, r, progress);
+  r.grade_s = sw.seconds();
+  sw.restart();
+  if (o.classify) {
+    std::size_t k = 0, n = 0;
+    for (const Mutant& m : r.list) n += m.verdict == "survived";
+    for (Mutant& m : r.list) {
+      if (m.verdict != "survived") continue;
+      progress("exhaustive sweep of survivor " + std::to_string(++k) + "/" + std::to_string(n) + " (mutant " +
+               std::to_string(m.id) + ")");
+      classify(go, plugin, m);
+    }
+    r.classified = true;
+  }
+  r.classify_s = sw.seconds();
+  tally(r, sets);
+  return r;
+}
+
+std::string to_json(const Report& r) {
+  nlohmann::ordered_json j{{"arch", r.arch},           {"mutants", r.mutants},       {"killed", r.killed},
+                           {"survived", r.survived},   {"equivalent", r.equivalent}, {"test_gaps", r.test_gaps},
+                           {"score", r.score},         {"classified", r.classified}, {"seed", r.seed}};
+  j["score_exhaustive"] = r.classified && r.mutants > r.equivalent
+                              ? static_cast<double>(r.killed + r.test_gaps) / (r.mutants - r.equivalent)
+                              : 1.0;
+  for (std::size_t k = 0; k < r.sets.size(); ++k) {
+    j["sets"].push_back({{"name", r.sets[k].first}, {"vectors", r.sets[k].second}, {"kills", r.kills_per_set[k]}});
+  }
+  j["seconds"] = {{"build", r.build_s}, {"grade", r.grade_s}, {"classify", r.classify_s}};
+  j["survivors"] = nlohmann::ordered_json::array();
+  for (const Mutant& m : r.list) {
+    if (m.verdict == "killed") continue;
+    j["survivors"].push_back({{"id", m.id}, {"mode", m.mode}, {"src", m.src}, {"module", m.module},
+                              {"cell", m.cell}, {"verdict", m.verdict}, {"difference", m.detail}});
+  }
+  return j.dump(2) + "\n";
+}
+
+std::string to_table(const Report& r) {
+  std::ostringstream s;
+  char line[512];
+  std::snprintf(line, sizeof line, "%s: %d mutants, %d killed, %d survived (%d equivalent, %d test gaps), score %.4f\n",
+                r.arch.c_str(), r.mutants, r.killed, r.survived, r.equivalent, r.test_gaps, r.score);
+  s << line << "\n";
+  std::snprintf(line, sizeof line, "%-44s %9s %6s\n", "regression set (in order)", "vectors", "kills");
+  s << line;
+  for (std::size_t k = 0; k < r.sets.size(); ++k) {
+    std::snprintf(line, sizeof line, "%-44s %9zu %6d\n", r.sets[k].first.c_str(), r.sets[k].second, r.kills_per_set[k]);
+    s << line;
+  }
+  s << "\n";
+  std::snprintf(line, sizeof line, "%5s %-10s %-7s %-18s %s\n", "id", "verdict", "mode", "module", "source / difference");
+  s << line;
+  for (const Mutant& m : r.list) {
+    if (m.verdict == "killed") continue;
+    std::snprintf(line, sizeof line, "%5d %-10s %-7s %-18s %s %s\n", m.id, m.verdict.c_str(), m.mode.c_str(),
+                  m.module.c_str(), m.src.c_str(), m.detail.c_str());
+    s << line;
+  }
+  return s.str();
+}
+
+}  // namespace brdf::sim::mutate

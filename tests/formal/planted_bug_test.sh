@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# The proof can fail: a protocol bug planted in a scratch copy of rtl/ must make `brdfsim formal`
+# exit 1 with a counterexample trace (VCD), naming the broken property. Two bugs, one at a time:
+#   drop:  the valid line shifts on a stall, so a waiting result is lost (P1, P5, P4);
+#   tag:   the flags line shifts on a stall, so a result leaves with another's tag (P4, P1).
+# Usage: planted_bug_test.sh BRDFSIM SOURCE_DIR WORK_DIR
+set -euo pipefail
+brdfsim=$1 src=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+unit=rtl/common/brdf_unit.sv
+
+plant() {  # name, sed expression, the property that must fail
+  local name=$1 expr=$2 prop=$3 dir="$work/$1"
+  mkdir -p "$dir" && cp -r "$src/rtl" "$dir/rtl"
+  sed -i "$expr" "$dir/$unit"
+  if cmp -s "$src/$unit" "$dir/$unit"; then
+    echo "FAIL $name: the sed expression changed nothing (brdf_unit.sv moved on?)"; exit 1
+  fi
+  set +e
+  "$brdfsim" formal --arch paper --rtl-dir "$dir/rtl" --out "$dir/out" > "$dir/formal.out" 2>&1
+  local rc=$?
+  set -e
+  if [ "$rc" -ne 1 ]; then echo "FAIL $name: formal exited $rc, want 1"; cat "$dir/formal.out"; exit 1; fi
+  if ! ls "$dir"/out/paper/*_cex.vcd > /dev/null 2>&1; then echo "FAIL $name: no counterexample VCD"; exit 1; fi
+  if ! grep -q "\"$prop\"" "$dir/out/formal.json"; then
+    echo "FAIL $name: $prop is not among the failed properties"; cat "$dir/out/formal.txt"; exit 1
+  fi
+  echo "ok $name: proof fails on $prop with $(ls "$dir"/out/paper/*_cex.vcd | xargs -n1 basename | tr '\n' ' ')"
+}
+
+plant drop 's/assign valid_d = en ? {valid_q\[LatencyCycles-2:0\], in_valid_i} : valid_q;/assign valid_d = {valid_q[LatencyCycles-2:0], in_valid_i};/' p1_stable
+plant tag 's/assign flags_d = en ? {flags_q\[(LatencyCycles-1)\*FlagWidth-1:0\], flags_in} : flags_q;/assign flags_d = {flags_q[(LatencyCycles-1)*FlagWidth-1:0], flags_in};/' p4_tag
