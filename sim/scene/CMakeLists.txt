@@ -1,10 +1,19 @@
-# The scene renderer (issue 6): scene/OBJ parsing, ray casting, culling, dedup, shading through the
-# unit, images and reports. The parser is pure (text in, Scene out) so a fuzzer can link it alone.
+# The scene renderer (issues 6, 13): scene, OBJ and MTL parsing, ray casting through Embree,
+# culling, dedup, shading through the unit, images and reports. The parsers do no rendering, so a
+# fuzzer can link them alone.
+find_package(tinyobjloader REQUIRED)  # Debian libtinyobjloader-dev
+find_package(embree 3 REQUIRED)       # Debian libembree-dev
+
 add_library(brdf_scene_parse STATIC
+  obj_check.cpp
+  obj_load.cpp
+  scene_args.cpp
   scene_parse.cpp
 )
 target_include_directories(brdf_scene_parse PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(brdf_scene_parse PUBLIC nlohmann_json::nlohmann_json)
+# The double-precision build of tinyobjloader: vertices reach the renderer as written.
+target_link_libraries(brdf_scene_parse PUBLIC nlohmann_json::nlohmann_json
+                      tinyobjloader::tinyobjloader_double)
 target_compile_options(brdf_scene_parse PRIVATE -Wall -Wextra -Wpedantic)
 
 add_library(brdf_scene STATIC
@@ -12,8 +21,9 @@ add_library(brdf_scene STATIC
   image.cpp
   render.cpp
   scene_report.cpp
+  sequence.cpp
   unit_lookup.cpp
 )
-target_link_libraries(brdf_scene PUBLIC brdf_scene_parse brdf_sim)
+target_link_libraries(brdf_scene PUBLIC brdf_scene_parse brdf_sim PRIVATE embree Threads::Threads)
 # verilated_types.h (through sim/harness.hpp) trips -Wunused-parameter.
 target_compile_options(brdf_scene PRIVATE -Wall -Wextra -Wno-unused-parameter)

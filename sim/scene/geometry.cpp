@@ -1,21 +1,42 @@
 #include "sim/scene/geometry.hpp"
 
-#include <algorithm>
+#include <embree3/rtcore.h>
+
 #include <cmath>
 #include <limits>
-#include <numeric>
+#include <stdexcept>
+#include <string>
 
 namespace brdf::scene {
 
 namespace {
 
-constexpr std::uint32_t kLeafSize = 4;
+// The box Embree gets for an (infinite) plane: the parser bounds coordinates to 1e9.
+constexpr float kPlaneExtent = 1e9f;
 
+// One Embree device for the process: creating one starts its thread pool, and inspect_pixel
+// builds a Tracer per call.
+RTCDevice device() {
+  static const RTCDevice dev = [] {
+    RTCDevice d = rtcNewDevice(nullptr);
+    if (!d) throw std::runtime_error("Embree: rtcNewDevice failed");
+    return d;
+  }();
+  return dev;
+}
+
+void check(const char* what) {
+  const RTCError e = rtcGetDeviceError(device());
+  if (e != RTC_ERROR_NONE)
+    throw std::runtime_error(std::string("Embree: ") + what + " failed (error " +
+                             std::to_string(static_cast<int>(e)) + ")");
+}
+
+// The sphere's nearest root past tmin, in double.
 bool hit_sphere(const Object& s, const Ray& r, double tmin, double* t) {
   const Vec3 oc = r.o - s.center;
   const double b = dot(oc, r.d);
-  const double c = dot(oc, oc) - s.radius * s.radius;
-  const double disc = b * b - c;
+  const double disc = b * b - (dot(oc, oc) - s.radius * s.radius);
   if (disc < 0) return false;
   const double q = std::sqrt(disc);
   double x = -b - q;
@@ -25,164 +46,193 @@ bool hit_sphere(const Object& s, const Ray& r, double tmin, double* t) {
   return true;
 }
 
-bool hit_plane(const Object& p, const Ray& r, double tmin, double* t) {
-  const double denom = dot(p.normal, r.d);
-  if (std::fabs(denom) < 1e-12) return false;
-  const double x = dot(p.point - r.o, p.normal) / denom;
-  if (!(x > tmin)) return false;
-  *t = x;
+double plane_t(const Object& p, const Vec3& o, const Vec3& d) {
+  return dot(p.point - o, p.normal) / dot(p.normal, d);
+}
+
+// ---- the plane as Embree user geometry: bounds, intersect and occluded callbacks ----------
+void plane_bounds(const RTCBoundsFunctionArguments* a) {
+  *a->bounds_o = {-kPlaneExtent, -kPlaneExtent, -kPlaneExtent, 0,
+                  kPlaneExtent,  kPlaneExtent,  kPlaneExtent,  0};
+}
+
+// The plane's t for ray i of a packet of N, if it lies in the ray's (tnear, tfar).
+bool plane_hit(const Object& p, RTCRayN* ray, unsigned n, unsigned i, float* t) {
+  const Vec3 o{RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i)};
+  const Vec3 d{RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i)};
+  if (std::fabs(dot(p.normal, d)) < 1e-12) return false;
+  const double x = plane_t(p, o, d);
+  if (!(x > RTCRayN_tnear(ray, n, i)) || !(x < RTCRayN_tfar(ray, n, i))) return false;
+  *t = static_cast<float>(x);
   return true;
 }
 
-// Slab test; true if the box overlaps (tmin, tmax) along the ray.
-bool hit_box(const Vec3& lo, const Vec3& hi, const Vec3& o, const Vec3& inv, double tmin,
-             double tmax) {
-  for (int a = 0; a < 3; ++a) {
-    double t0 = (lo[a] - o[a]) * inv[a];
-    double t1 = (hi[a] - o[a]) * inv[a];
-    if (t0 > t1) std::swap(t0, t1);
-    // NaN (0 * inf on a slab plane) leaves the interval unchanged: fmax/fmin drop NaN.
-    tmin = std::fmax(tmin, t0);
-    tmax = std::fmin(tmax, t1);
-    if (tmin > tmax) return false;
+void plane_intersect(const RTCIntersectFunctionNArguments* a) {
+  const auto& p = *static_cast<const Object*>(a->geometryUserPtr);
+  RTCRayN* ray = RTCRayHitN_RayN(a->rayhit, a->N);
+  RTCHitN* hit = RTCRayHitN_HitN(a->rayhit, a->N);
+  for (unsigned i = 0; i < a->N; ++i) {
+    float t;
+    if (a->valid[i] != -1 || !plane_hit(p, ray, a->N, i, &t)) continue;
+    RTCRayN_tfar(ray, a->N, i) = t;
+    RTCHitN_Ng_x(hit, a->N, i) = static_cast<float>(p.normal.x);
+    RTCHitN_Ng_y(hit, a->N, i) = static_cast<float>(p.normal.y);
+    RTCHitN_Ng_z(hit, a->N, i) = static_cast<float>(p.normal.z);
+    RTCHitN_u(hit, a->N, i) = 0;
+    RTCHitN_v(hit, a->N, i) = 0;
+    RTCHitN_primID(hit, a->N, i) = a->primID;
+    RTCHitN_geomID(hit, a->N, i) = a->geomID;
+    RTCHitN_instID(hit, a->N, i, 0) = a->context->instID[0];
   }
+}
+
+void plane_occluded(const RTCOccludedFunctionNArguments* a) {
+  const auto& p = *static_cast<const Object*>(a->geometryUserPtr);
+  for (unsigned i = 0; i < a->N; ++i) {
+    float t;
+    if (a->valid[i] == -1 && plane_hit(p, a->ray, a->N, i, &t))
+      RTCRayN_tfar(a->ray, a->N, i) = -std::numeric_limits<float>::infinity();
+  }
+}
+
+RTCGeometry plane_geometry(const Object& o) {
+  RTCGeometry g = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_USER);
+  rtcSetGeometryUserPrimitiveCount(g, 1);
+  rtcSetGeometryUserData(g, const_cast<Object*>(&o));
+  rtcSetGeometryBoundsFunction(g, plane_bounds, nullptr);
+  rtcSetGeometryIntersectFunction(g, plane_intersect);
+  rtcSetGeometryOccludedFunction(g, plane_occluded);
+  return g;
+}
+
+RTCGeometry sphere_geometry(const Object& o) {
+  RTCGeometry g = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_SPHERE_POINT);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                        RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));
+  v[0] = static_cast<float>(o.center.x);
+  v[1] = static_cast<float>(o.center.y);
+  v[2] = static_cast<float>(o.center.z);
+  v[3] = static_cast<float>(o.radius);
+  return g;
+}
+
+RTCGeometry mesh_geometry(const Object& o) {
+  RTCGeometry g = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
+  const std::size_t n = o.triangles.size();
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * n));
+  auto* ix = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), n));
+  for (std::size_t k = 0; k < n; ++k) {
+    for (int c = 0; c < 3; ++c) {
+      const Vec3& p = o.triangles[k].p[c];
+      float* dst = v + 3 * (3 * k + c);
+      dst[0] = static_cast<float>(p.x);
+      dst[1] = static_cast<float>(p.y);
+      dst[2] = static_cast<float>(p.z);
+      ix[3 * k + c] = static_cast<unsigned>(3 * k + c);
+    }
+  }
+  return g;
+}
+
+RTCRay embree_ray(const Ray& r, double tmin, double tmax) {
+  RTCRay ray{};
+  ray.org_x = static_cast<float>(r.o.x);
+  ray.org_y = static_cast<float>(r.o.y);
+  ray.org_z = static_cast<float>(r.o.z);
+  ray.dir_x = static_cast<float>(r.d.x);
+  ray.dir_y = static_cast<float>(r.d.y);
+  ray.dir_z = static_cast<float>(r.d.z);
+  ray.tnear = static_cast<float>(tmin);
+  ray.tfar = static_cast<float>(tmax);
+  ray.mask = 0xFFFFFFFFu;
+  return ray;
+}
+
+// Triangle k's hit in double (Moeller-Trumbore) for the ray Embree found it on: t and the
+// barycentric u, v (Embree's convention: p = (1-u-v) p0 + u p1 + v p2). False if the double
+// test misses (a ray through an edge Embree counted, in float, as inside).
+bool hit_triangle(const Triangle& tri, const Ray& r, double* t, double* u, double* v) {
+  const Vec3 e1 = tri.p[1] - tri.p[0], e2 = tri.p[2] - tri.p[0];
+  const Vec3 pv = cross(r.d, e2);
+  const double det = dot(e1, pv);
+  if (std::fabs(det) < 1e-300) return false;
+  const double id = 1.0 / det;
+  const Vec3 tv = r.o - tri.p[0];
+  const Vec3 qv = cross(tv, e1);
+  *u = dot(tv, pv) * id;
+  *v = dot(r.d, qv) * id;
+  *t = dot(e2, qv) * id;
   return true;
 }
 
 }  // namespace
 
-Tracer::Tracer(const Scene& scene) : scene_(scene) {
-  std::vector<Tri> all;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> ranges;  // per mesh object
+struct Tracer::Impl {
+  RTCScene scene = nullptr;
+};
+
+Tracer::Tracer(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()) {
+  impl_->scene = rtcNewScene(device());
+  check("rtcNewScene");
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const Object& o = scene.objects[i];
-    if (o.type != ObjectType::kMesh) continue;
-    const auto first = static_cast<std::uint32_t>(all.size());
-    for (const Triangle& t : o.triangles) {
-      all.push_back(
-          {t.p[0], t.p[1] - t.p[0], t.p[2] - t.p[0], t.n[0], t.n[1], t.n[2], static_cast<int>(i)});
-    }
-    ranges.emplace_back(first, static_cast<std::uint32_t>(all.size()) - first);
+    const bool mesh = o.type == ObjectType::kMesh || o.type == ObjectType::kObj;
+    RTCGeometry g = o.type == ObjectType::kSphere  ? sphere_geometry(o)
+                    : o.type == ObjectType::kPlane ? plane_geometry(o)
+                                                   : mesh_geometry(o);
+    if (mesh) triangles_ += o.triangles.size();
+    rtcCommitGeometry(g);
+    const unsigned id = rtcAttachGeometry(impl_->scene, g);
+    rtcReleaseGeometry(g);
+    if (geom_object_.size() <= id) geom_object_.resize(id + 1, -1);
+    geom_object_[id] = static_cast<int>(i);
   }
-  tris_ = std::move(all);
-  std::vector<Vec3> centroids(tris_.size());
-  for (std::size_t k = 0; k < tris_.size(); ++k) {
-    const Tri& t = tris_[k];
-    centroids[k] = t.p0 + (t.e1 + t.e2) * (1.0 / 3.0);
-  }
-  for (const auto& [first, count] : ranges) meshes_.push_back({build(first, count, centroids)});
+  rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
+  rtcCommitScene(impl_->scene);
+  check("building the scene");
 }
 
-// Median split on the widest centroid axis; triangles are reordered in place.
-std::uint32_t Tracer::build(std::uint32_t first, std::uint32_t count,
-                            std::vector<Vec3>& centroids) {
-  const auto me = static_cast<std::uint32_t>(nodes_.size());
-  nodes_.push_back({});
-  const double inf = std::numeric_limits<double>::infinity();
-  Vec3 lo{inf, inf, inf}, hi{-inf, -inf, -inf}, clo = lo, chi = hi;
-  for (std::uint32_t k = first; k < first + count; ++k) {
-    const Tri& t = tris_[k];
-    for (const Vec3& p : {t.p0, t.p0 + t.e1, t.p0 + t.e2}) lo = vmin(lo, p), hi = vmax(hi, p);
-    clo = vmin(clo, centroids[k]), chi = vmax(chi, centroids[k]);
-  }
-  if (count <= kLeafSize) {
-    nodes_[me] = {lo, hi, first, count};
-    return me;
-  }
-  const Vec3 ext = chi - clo;
-  const int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : (ext.y >= ext.z ? 1 : 2);
-  std::vector<std::uint32_t> idx(count);
-  std::iota(idx.begin(), idx.end(), first);
-  const std::uint32_t half = count / 2;
-  std::nth_element(
-      idx.begin(), idx.begin() + half, idx.end(),
-      [&](std::uint32_t a, std::uint32_t b) { return centroids[a][axis] < centroids[b][axis]; });
-  std::vector<Tri> t(count);
-  std::vector<Vec3> c(count);
-  for (std::uint32_t k = 0; k < count; ++k) t[k] = tris_[idx[k]], c[k] = centroids[idx[k]];
-  std::copy(t.begin(), t.end(), tris_.begin() + first);
-  std::copy(c.begin(), c.end(), centroids.begin() + first);
-  build(first, half, centroids);  // the left child is node me + 1
-  const std::uint32_t right = build(first + half, count - half, centroids);
-  nodes_[me] = {lo, hi, right, 0};
-  return me;
+Tracer::~Tracer() {
+  if (impl_->scene) rtcReleaseScene(impl_->scene);
 }
 
-template <bool AnyHit>
-long Tracer::trace_mesh(const Mesh& m, const Ray& r, double tmin, double* tmax, double* bu,
-                        double* bv) const {
-  const Vec3 inv{1.0 / r.d.x, 1.0 / r.d.y, 1.0 / r.d.z};
-  std::uint32_t stack[64];
-  int sp = 0;
-  stack[sp++] = m.root;
-  long best = -1;
-  while (sp > 0) {
-    const std::uint32_t ni = stack[--sp];
-    const Node& n = nodes_[ni];
-    if (!hit_box(n.lo, n.hi, r.o, inv, tmin, *tmax)) continue;
-    if (n.count == 0) {
-      stack[sp++] = n.first;
-      stack[sp++] = ni + 1;
-      continue;
-    }
-    for (std::uint32_t k = n.first; k < n.first + n.count; ++k) {
-      // Moeller-Trumbore.
-      const Tri& t = tris_[k];
-      const Vec3 pv = cross(r.d, t.e2);
-      const double det = dot(t.e1, pv);
-      if (std::fabs(det) < 1e-14) continue;
-      const double id = 1.0 / det;
-      const Vec3 tv = r.o - t.p0;
-      const double u = dot(tv, pv) * id;
-      if (u < 0 || u > 1) continue;
-      const Vec3 qv = cross(tv, t.e1);
-      const double v = dot(r.d, qv) * id;
-      if (v < 0 || u + v > 1) continue;
-      const double x = dot(t.e2, qv) * id;
-      if (x <= tmin || x >= *tmax) continue;
-      *tmax = x;
-      *bu = u;
-      *bv = v;
-      best = static_cast<long>(k);
-      if (AnyHit) return best;
-    }
-  }
-  return best;
-}
-
-bool Tracer::nearest(const Ray& r, Hit* hit, double tmin) const {
-  double best = std::numeric_limits<double>::infinity();
-  int obj = -1;
-  for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
-    const Object& o = scene_.objects[i];
-    double t;
-    if (o.type == ObjectType::kSphere && hit_sphere(o, r, tmin, &t) && t < best)
-      best = t, obj = static_cast<int>(i);
-    if (o.type == ObjectType::kPlane && hit_plane(o, r, tmin, &t) && t < best)
-      best = t, obj = static_cast<int>(i);
-  }
-  long tri = -1;
-  double bu = 0, bv = 0;
-  for (const Mesh& m : meshes_) {
-    const long k = trace_mesh<false>(m, r, tmin, &best, &bu, &bv);
-    if (k >= 0) tri = k, obj = tris_[k].object;
-  }
-  if (obj < 0) return false;
-  hit->t = best;
-  hit->object = obj;
-  hit->p = r.o + r.d * best;
+bool Tracer::nearest(const Ray& r, Hit* hit, double tmin, bool coherent) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  if (coherent) ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  RTCRayHit rh{};
+  rh.ray = embree_ray(r, tmin, std::numeric_limits<double>::infinity());
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->scene, &ctx, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  const int obj = geom_object_[rh.hit.geomID];
   const Object& o = scene_.objects[obj];
-  if (tri >= 0 && o.type == ObjectType::kMesh) {
-    const Tri& t = tris_[tri];
-    hit->n_geo = normalize(cross(t.e1, t.e2));
-    hit->n = normalize(t.n0 * (1 - bu - bv) + t.n1 * bu + t.n2 * bv);
+  double t = rh.ray.tfar;  // refined in double below where the primitive allows
+  hit->object = obj;
+  hit->material = o.material;
+  if (o.type == ObjectType::kSphere) {
+    hit_sphere(o, r, tmin, &t);
+    hit->p = r.o + r.d * t;
+    hit->n_geo = hit->n = normalize(hit->p - o.center);
+  } else if (o.type == ObjectType::kPlane) {
+    t = plane_t(o, r.o, r.d);
+    hit->p = r.o + r.d * t;
+    hit->n_geo = hit->n = o.normal;
+  } else {
+    const Triangle& tri = o.triangles[rh.hit.primID];
+    double u = rh.hit.u, v = rh.hit.v, td;
+    if (hit_triangle(tri, r, &td, &u, &v)) t = td;
+    hit->p = r.o + r.d * t;
+    hit->material = tri.material;
+    hit->n_geo = normalize(cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0]));
+    hit->n = normalize(tri.n[0] * (1 - u - v) + tri.n[1] * u + tri.n[2] * v);
     // Keep the shading normal on the side the vertex normals describe relative to the face.
     if (dot(hit->n, hit->n_geo) < 0) hit->n = -hit->n;
-  } else if (o.type == ObjectType::kSphere) {
-    hit->n_geo = hit->n = normalize(hit->p - o.center);
-  } else {
-    hit->n_geo = hit->n = o.normal;
   }
+  hit->t = t;
   if (dot(hit->n_geo, r.d) > 0) {  // two-sided: face the viewer
     hit->n_geo = -hit->n_geo;
     hit->n = -hit->n;
@@ -191,16 +241,11 @@ bool Tracer::nearest(const Ray& r, Hit* hit, double tmin) const {
 }
 
 bool Tracer::occluded(const Ray& r, double tmin, double tmax) const {
-  for (const Object& o : scene_.objects) {
-    double t;
-    if (o.type == ObjectType::kSphere && hit_sphere(o, r, tmin, &t) && t < tmax) return true;
-    if (o.type == ObjectType::kPlane && hit_plane(o, r, tmin, &t) && t < tmax) return true;
-  }
-  for (const Mesh& m : meshes_) {
-    double tm = tmax, bu, bv;
-    if (trace_mesh<true>(m, r, tmin, &tm, &bu, &bv) >= 0) return true;
-  }
-  return false;
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRay ray = embree_ray(r, tmin, tmax);
+  rtcOccluded1(impl_->scene, &ctx, &ray);
+  return ray.tfar < 0;
 }
 
 }  // namespace brdf::scene

@@ -1,8 +1,14 @@
-// Ray casting against the scene's spheres, planes and triangle meshes (one BVH per mesh).
-// Surfaces are two-sided: a hit's normals always face the incoming ray.
+// Ray casting against the scene's spheres, planes and triangle meshes through Embree 3 (Debian
+// libembree-dev): triangles and spheres (RTC_GEOMETRY_TYPE_SPHERE_POINT) are Embree primitives,
+// a plane is Embree user geometry. Surfaces are two-sided: a hit's normals face the ray.
+//
+// Embree finds the hit in float. The hit point and normals are then computed in double on the
+// primitive Embree found (the sphere's, plane's or triangle's own equation), so the shading
+// inputs keep double precision: only which primitive is hit is decided in float.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "sim/scene/scene.hpp"
@@ -15,49 +21,37 @@ struct Ray {
 };
 
 struct Hit {
-  double t = 0;     ///< distance along the ray
-  int object = -1;  ///< index into Scene::objects
-  Vec3 p;           ///< hit point
-  Vec3 n_geo;       ///< geometric normal, unit, facing the ray
-  Vec3 n;           ///< shading normal (interpolated on smooth meshes), unit, same side as n_geo
+  double t = 0;                ///< distance along the ray
+  int object = -1;             ///< index into Scene::objects
+  std::uint32_t material = 0;  ///< index into Scene::materials
+  Vec3 p;                      ///< hit point
+  Vec3 n_geo;                  ///< geometric normal, unit, facing the ray
+  Vec3 n;  ///< shading normal (interpolated from vertex normals on meshes), same side as n_geo
 };
 
 class Tracer {
  public:
-  /// Keeps a reference to `scene` (which must outlive the tracer) and builds the mesh BVHs.
+  /// Keeps a reference to `scene` (which must outlive the tracer) and builds Embree's BVH over
+  /// every object. Throws std::runtime_error when Embree reports an error.
   explicit Tracer(const Scene& scene);
+  ~Tracer();
+  Tracer(const Tracer&) = delete;
+  Tracer& operator=(const Tracer&) = delete;
 
-  /// The nearest hit with t > tmin, if any.
-  bool nearest(const Ray& r, Hit* hit, double tmin = 1e-9) const;
+  /// The nearest hit with t > tmin, if any. `coherent`: one of a bundle of neighbouring rays
+  /// (primary rays in raster order), which Embree traverses faster.
+  bool nearest(const Ray& r, Hit* hit, double tmin = 1e-9, bool coherent = false) const;
   /// Whether anything lies on the ray at tmin < t < tmax (shadow rays).
   bool occluded(const Ray& r, double tmin, double tmax) const;
 
-  std::size_t triangle_count() const { return tris_.size(); }
+  std::size_t triangle_count() const { return triangles_; }
 
  private:
-  struct Node {
-    Vec3 lo, hi;
-    std::uint32_t first;  ///< leaf: first triangle; inner: index of the right child
-    std::uint32_t count;  ///< leaf: triangle count; inner: 0 (the left child is the next node)
-  };
-  struct Tri {
-    Vec3 p0, e1, e2;
-    Vec3 n0, n1, n2;
-    int object;
-  };
-  struct Mesh {
-    std::uint32_t root;
-  };
-  std::uint32_t build(std::uint32_t first, std::uint32_t count, std::vector<Vec3>& centroids);
-  // Returns the nearest triangle hit of mesh `m` closer than *tmax (updating it), or -1.
-  template <bool AnyHit>
-  long trace_mesh(const Mesh& m, const Ray& r, double tmin, double* tmax, double* bu,
-                  double* bv) const;
-
+  struct Impl;
   const Scene& scene_;
-  std::vector<Tri> tris_;
-  std::vector<Node> nodes_;
-  std::vector<Mesh> meshes_;
+  std::unique_ptr<Impl> impl_;
+  std::vector<int> geom_object_;  ///< Embree geometry id -> index into Scene::objects
+  std::size_t triangles_ = 0;
 };
 
 }  // namespace brdf::scene

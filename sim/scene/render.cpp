@@ -1,9 +1,11 @@
 #include "sim/scene/render.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include "model/fixed.hpp"
 #include "model/formats.hpp"
@@ -31,15 +33,15 @@ const char* fate_name(Fate f) {
 
 namespace {
 
-constexpr int kBandRows = 32;  // raster and lighting alternate per band of rows: a small G-buffer
+constexpr int kBandRows = 16;  // rows a thread takes at a time: neighbouring rays, little waiting
 
 // Primary rays of a pinhole camera through pixel centres.
 class CameraRays {
  public:
   CameraRays(const Camera& c, int w, int h) : o_(c.position), w_(w), h_(h) {
     fwd_ = normalize(c.look_at - c.position);
-    right_ = normalize(cross(c.up, fwd_));
-    up_ = cross(fwd_, right_);
+    right_ = normalize(c.right_handed ? cross(fwd_, c.up) : cross(c.up, fwd_));
+    up_ = c.right_handed ? cross(right_, fwd_) : cross(fwd_, right_);
     ty_ = std::tan(c.fov_y_deg * 0.5 * M_PI / 180.0);
     tx_ = ty_ * static_cast<double>(w) / static_cast<double>(h);
   }
@@ -69,9 +71,13 @@ struct Lit {
   std::int32_t code;
 };
 
+// Shadow rays leave the surface by this much (relative to the hit's distance from the origin):
+// Embree intersects in float, so the offset must clear float rounding of the hit point.
+constexpr double kShadowOffset = 1e-5;
+
 Lit classify(const Scene& s, const Tracer& tracer, const Sample& f, int l) {
   const Light& light = s.lights[l];
-  const Material& m = s.objects[f.hit.object].material;
+  const Material& m = s.materials[f.hit.material];
   const Vec3& n = f.hit.n;
   Vec3 L;
   double dist = std::numeric_limits<double>::infinity();
@@ -96,8 +102,9 @@ Lit classify(const Scene& s, const Tracer& tracer, const Sample& f, int l) {
   if (r.nl <= 0) {
     r.fate = Fate::kLightBehind;
   } else if (s.shadows &&
-             tracer.occluded({f.hit.p + f.hit.n_geo * (1e-7 * (1.0 + length(f.hit.p))), L}, 0.0,
-                             dist)) {
+             tracer.occluded(
+                 {f.hit.p + f.hit.n_geo * (kShadowOffset * (1.0 + length(f.hit.p))), L}, 0.0,
+                 dist)) {
     r.fate = Fate::kShadow;
   } else if (!m.specular_on) {
     r.fate = Fate::kSpecularOff;
@@ -121,12 +128,176 @@ Vec3 get(const std::vector<float>& img, std::size_t p) {
   return {img[3 * p], img[3 * p + 1], img[3 * p + 2]};
 }
 
+void count_culled(Fate f, Counts& c) {
+  switch (f) {
+    case Fate::kSent:
+      break;
+    case Fate::kLightBehind:
+      ++c.light_behind;
+      break;
+    case Fate::kShadow:
+      ++c.shadow;
+      break;
+    case Fate::kSpecularOff:
+      ++c.specular_off;
+      break;
+    case Fate::kCosNonpositive:
+      ++c.cos_nonpositive;
+      break;
+  }
+}
+
+// What one band of rows produced; bands are merged in order, so the result does not depend on
+// which thread rendered which band.
+struct Band {
+  std::vector<SpecTerm> terms;
+  Counts counts;
+  std::vector<std::uint64_t> fragments;  // per material
+};
+
+struct Images {
+  std::vector<float>& base;  // ambient + diffuse: what the hardware image adds its specular to
+  std::vector<float>& ref;
+  std::vector<float>& ref_q;
+};
+
+// One hit pixel: its diffuse colour, the two references, and the fragments for the unit.
+void light_pixel(const Scene& s, const Tracer& tracer, const Sample& f, std::uint32_t p,
+                 bool cull, Images im, Band* out) {
+  const Material& m = s.materials[f.hit.material];
+  Vec3 col = s.ambient * m.diffuse;
+  Vec3 spec_ref, spec_q;
+  for (int l = 0; l < static_cast<int>(s.lights.size()); ++l) {
+    const Lit r = classify(s, tracer, f, l);
+    const Vec3& lc = s.lights[l].color;
+    ++out->counts.fragments;
+    ++out->fragments[f.hit.material];
+    if (lit(r.fate)) col += m.diffuse * lc * r.nl;
+    if (lit_specular(r.fate)) {
+      spec_ref += m.specular * lc * ref_pow(std::clamp(r.t, 0.0, 1.0), m.n);
+      spec_q += m.specular * lc * ref_pow(ref_t(r.code), m.n);
+    }
+    if (cull && r.fate != Fate::kSent) {
+      count_culled(r.fate, out->counts);
+      continue;
+    }
+    out->terms.push_back({p, static_cast<std::uint16_t>(f.hit.material),
+                          static_cast<std::uint8_t>(l), lit_specular(r.fate), r.code,
+                          static_cast<std::uint32_t>(m.n), 0});
+  }
+  ++out->counts.hit_pixels;
+  put(im.base, p, col);
+  // The references add their specular term to the same float base the hardware image uses,
+  // so that a pixel whose specular terms agree is identical in both.
+  put(im.ref, p, get(im.base, p) + spec_ref);
+  put(im.ref_q, p, get(im.base, p) + spec_q);
+}
+
+void render_band(const Scene& s, const Tracer& tracer, const CameraRays& cam, int y0, bool cull,
+                 Images im, Band* out) {
+  out->fragments.assign(s.materials.size(), 0);
+  const int y1 = std::min(s.height, y0 + kBandRows);
+  for (int y = y0; y < y1; ++y) {
+    for (int x = 0; x < s.width; ++x) {
+      const Ray r = cam.at(x, y);
+      const auto p = static_cast<std::uint32_t>(static_cast<std::size_t>(y) * s.width + x);
+      Sample smp;
+      if (tracer.nearest(r, &smp.hit, 1e-9, /*coherent=*/true)) {
+        smp.v = -r.d;
+        light_pixel(s, tracer, smp, p, cull, im, out);
+      } else {
+        put(im.base, p, s.background);
+        put(im.ref, p, s.background);
+        put(im.ref_q, p, s.background);
+      }
+    }
+  }
+}
+
+// Every band, on `threads` threads taking the next band as they finish one.
+std::vector<Band> render_bands(const Scene& s, const Tracer& tracer, bool cull, int threads,
+                               Images im) {
+  const CameraRays cam(s.camera, s.width, s.height);
+  std::vector<Band> bands((s.height + kBandRows - 1) / kBandRows);
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t b; (b = next++) < bands.size();)
+      render_band(s, tracer, cam, static_cast<int>(b) * kBandRows, cull, im, &bands[b]);
+  };
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (int k = 1; k < threads; ++k) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  return bands;
+}
+
+// Distinct (n, cos_code) keys, sorted, so the stream is ordered by n then cos; every term gets
+// the index of its key. Without dedup, one input per term.
+void dedup(Frame& fr, bool on) {
+  if (!on) {
+    fr.inputs.reserve(fr.terms.size());
+    for (std::size_t k = 0; k < fr.terms.size(); ++k) {
+      fr.inputs.push_back({fr.terms[k].cos_code, fr.terms[k].n});
+      fr.terms[k].input = static_cast<std::uint32_t>(k);
+    }
+    return;
+  }
+  std::vector<std::uint32_t> keys(fr.terms.size());
+  for (std::size_t k = 0; k < keys.size(); ++k)
+    keys[k] = input_key(fr.terms[k].cos_code, fr.terms[k].n);
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  fr.inputs.reserve(keys.size());
+  for (std::uint32_t kk : keys)
+    fr.inputs.push_back({static_cast<std::int32_t>(kk & 0xFFFFu) + kCosMinCode, kk >> 16});
+  for (SpecTerm& t : fr.terms) {
+    t.input = static_cast<std::uint32_t>(
+        std::lower_bound(keys.begin(), keys.end(), input_key(t.cos_code, t.n)) - keys.begin());
+  }
+}
+
+// Per material: fragments sent and the distinct inputs among them.
+void material_stats(Frame& fr, const std::vector<std::uint64_t>& fragments) {
+  fr.materials.assign(fragments.size(), {});
+  std::vector<std::uint64_t> pairs;  // (material, input) keys
+  pairs.reserve(fr.terms.size());
+  for (const SpecTerm& t : fr.terms) {
+    ++fr.materials[t.material].sent;
+    pairs.push_back((static_cast<std::uint64_t>(t.material) << 32) | t.input);
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  for (std::uint64_t k : pairs) ++fr.materials[k >> 32].distinct;
+  for (std::size_t m = 0; m < fragments.size(); ++m) fr.materials[m].fragments = fragments[m];
+}
+
+void merge(Counts& into, const Counts& c) {
+  into.hit_pixels += c.hit_pixels;
+  into.fragments += c.fragments;
+  into.light_behind += c.light_behind;
+  into.shadow += c.shadow;
+  into.specular_off += c.specular_off;
+  into.cos_nonpositive += c.cos_nonpositive;
+}
+
 }  // namespace
 
 Frame render(const Scene& s, const RenderOptions& opts) {
   if (!is_arch(opts.arch)) throw std::invalid_argument("unknown architecture '" + opts.arch + "'");
-  if (s.objects.size() > 65535 || s.lights.size() > 255)
-    throw std::invalid_argument("too many objects or lights");
+  util::Stopwatch t0;
+  const Tracer tracer(s);
+  const double bvh = t0.seconds();
+  ResultCache cache(opts.engine, opts.arch);
+  Frame fr = render(s, tracer, opts, cache);
+  fr.times.bvh = bvh;
+  return fr;
+}
+
+Frame render(const Scene& s, const Tracer& tracer, const RenderOptions& opts,
+             ResultCache& cache) {
+  if (s.materials.size() > 65535 || s.lights.size() > 255)
+    throw std::invalid_argument("too many materials or lights");
   Frame fr;
   fr.width = s.width;
   fr.height = s.height;
@@ -137,118 +308,33 @@ Frame render(const Scene& s, const RenderOptions& opts) {
   Counts& c = fr.counts;
   c.pixels = npix;
 
+  // ---- ray casting and lighting: diffuse, dot products, cull, quantise, the references ----
   util::Stopwatch t0;
-  const Tracer tracer(s);
-  const CameraRays cam(s.camera, s.width, s.height);
-  fr.times.raster += t0.seconds();
-
-  std::vector<Sample> band;
-  std::vector<std::uint32_t> band_pixel;
-  for (int y0 = 0; y0 < s.height; y0 += kBandRows) {
-    const int y1 = std::min(s.height, y0 + kBandRows);
-    // ---- raster: primary rays, nearest hit ----
-    t0.restart();
-    band.clear();
-    band_pixel.clear();
-    for (int y = y0; y < y1; ++y) {
-      for (int x = 0; x < s.width; ++x) {
-        const Ray r = cam.at(x, y);
-        const std::size_t p = static_cast<std::size_t>(y) * s.width + x;
-        Sample smp;
-        if (tracer.nearest(r, &smp.hit)) {
-          smp.v = -r.d;
-          band.push_back(smp);
-          band_pixel.push_back(static_cast<std::uint32_t>(p));
-        } else {
-          put(base, p, s.background);
-          put(fr.ref, p, s.background);
-          put(fr.ref_q, p, s.background);
-        }
-      }
-    }
-    fr.times.raster += t0.seconds();
-    // ---- lighting: diffuse, specular dot products, cull, quantise, the two references ----
-    t0.restart();
-    for (std::size_t k = 0; k < band.size(); ++k) {
-      const Sample& f = band[k];
-      const std::uint32_t p = band_pixel[k];
-      const Material& m = s.objects[f.hit.object].material;
-      Vec3 col = s.ambient * m.diffuse;
-      Vec3 spec_ref, spec_q;
-      for (int l = 0; l < static_cast<int>(s.lights.size()); ++l) {
-        const Lit r = classify(s, tracer, f, l);
-        const Vec3& lc = s.lights[l].color;
-        ++c.fragments;
-        if (lit(r.fate)) col += m.diffuse * lc * r.nl;
-        if (lit_specular(r.fate)) {
-          spec_ref += m.specular * lc * ref_pow(std::clamp(r.t, 0.0, 1.0), m.n);
-          spec_q += m.specular * lc * ref_pow(ref_t(r.code), m.n);
-        }
-        if (opts.cull) {
-          switch (r.fate) {
-            case Fate::kSent:
-              break;
-            case Fate::kLightBehind:
-              ++c.light_behind;
-              continue;
-            case Fate::kShadow:
-              ++c.shadow;
-              continue;
-            case Fate::kSpecularOff:
-              ++c.specular_off;
-              continue;
-            case Fate::kCosNonpositive:
-              ++c.cos_nonpositive;
-              continue;
-          }
-        }
-        fr.terms.push_back({p, static_cast<std::uint16_t>(f.hit.object),
-                            static_cast<std::uint8_t>(l), lit_specular(r.fate), r.code,
-                            static_cast<std::uint32_t>(m.n), 0});
-      }
-      ++c.hit_pixels;
-      put(base, p, col);
-      // The references add their specular term to the same float base the hardware image uses,
-      // so that a pixel whose specular terms agree is identical in both.
-      put(fr.ref, p, get(base, p) + spec_ref);
-      put(fr.ref_q, p, get(base, p) + spec_q);
-    }
-    fr.times.lighting += t0.seconds();
+  std::vector<Band> bands =
+      render_bands(s, tracer, opts.cull, opts.threads, {base, fr.ref, fr.ref_q});
+  std::vector<std::uint64_t> fragments(s.materials.size(), 0);
+  std::size_t nterms = 0;
+  for (const Band& b : bands) nterms += b.terms.size();
+  fr.terms.reserve(nterms);
+  for (Band& b : bands) {
+    merge(c, b.counts);
+    for (std::size_t m = 0; m < fragments.size(); ++m) fragments[m] += b.fragments[m];
+    fr.terms.insert(fr.terms.end(), b.terms.begin(), b.terms.end());
+    std::vector<SpecTerm>().swap(b.terms);
   }
   c.sent = fr.terms.size();
+  fr.times.ray_cast_lighting = t0.seconds();
 
-  // ---- dedup: distinct (n, cos_code) keys, sorted, so the stream is ordered by n then cos ----
   t0.restart();
-  auto key = [](const SpecTerm& t) {
-    return (static_cast<std::uint32_t>(t.n) << 16) |
-           static_cast<std::uint32_t>(t.cos_code - kCosMinCode);
-  };
-  if (opts.dedup) {
-    std::vector<std::uint32_t> keys(fr.terms.size());
-    for (std::size_t k = 0; k < keys.size(); ++k) keys[k] = key(fr.terms[k]);
-    std::sort(keys.begin(), keys.end());
-    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-    fr.inputs.reserve(keys.size());
-    for (std::uint32_t kk : keys) {
-      fr.inputs.push_back({static_cast<std::int32_t>(kk & 0xFFFFu) + kCosMinCode, kk >> 16});
-    }
-    for (SpecTerm& t : fr.terms) {
-      t.input = static_cast<std::uint32_t>(std::lower_bound(keys.begin(), keys.end(), key(t)) -
-                                           keys.begin());
-    }
-  } else {
-    fr.inputs.reserve(fr.terms.size());
-    for (std::size_t k = 0; k < fr.terms.size(); ++k) {
-      fr.inputs.push_back({fr.terms[k].cos_code, fr.terms[k].n});
-      fr.terms[k].input = static_cast<std::uint32_t>(k);
-    }
-  }
+  dedup(fr, opts.dedup);
   c.distinct = fr.inputs.size();
+  material_stats(fr, fragments);
   fr.times.dedup = t0.seconds();
 
-  // ---- simulate: each distinct input once ----
+  // ---- simulate: each distinct input the cache does not hold yet ----
   t0.restart();
-  fr.outputs = run_unit(fr.inputs, opts.engine, opts.arch, &fr.unit);
+  fr.outputs = cache.lookup(fr.inputs, &fr.unit, &c.new_inputs);
+  c.cache_hits = c.distinct - c.new_inputs;
   fr.times.simulate = t0.seconds();
 
   // ---- shade: base + the unit's specular factor (terms arrive grouped by pixel) ----
@@ -261,7 +347,7 @@ Frame render(const Scene& s, const RenderOptions& opts) {
       const SpecTerm& t = fr.terms[k];
       if (!t.contributes) continue;
       const double y = decode(fr.outputs[t.input].spec, kOut);
-      spec += s.objects[t.object].material.specular * s.lights[t.light].color * y;
+      spec += s.materials[t.material].specular * s.lights[t.light].color * y;
     }
     put(fr.hw, p, get(base, p) + spec);
   }
@@ -282,7 +368,7 @@ PixelInfo inspect_pixel(const Scene& s, int x, int y) {
   for (int l = 0; l < static_cast<int>(s.lights.size()); ++l) {
     const Lit lt = classify(s, tracer, smp, l);
     info.fragments.push_back(
-        {l, lt.fate, lt.nl, lt.t, lt.code, s.objects[smp.hit.object].material.n});
+        {l, lt.fate, lt.nl, lt.t, lt.code, s.materials[smp.hit.material].n});
   }
   return info;
 }

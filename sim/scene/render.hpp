@@ -3,7 +3,8 @@
 // the specular effect on and cos > 0 reach the unit, and each distinct (cos_code, n) input is
 // simulated once; everything else (ambient, diffuse, the reference) stays in C++.
 //
-// Pipeline (render()): raster -> lighting (cull + quantise) -> dedup -> simulate -> shade.
+// Pipeline (render()): ray casting + lighting (cull + quantise; bands of rows on every core) ->
+// dedup -> simulate (only what the result cache does not hold) -> shade.
 // A fragment is one (hit pixel, light) pair. Culling reasons, tested in this order:
 //   light_behind   N.L <= 0 (no diffuse, no specular)
 //   shadow         a shadow ray to the light is blocked (scene "shadows": true)
@@ -29,6 +30,7 @@ struct RenderOptions {
   std::string arch = "paper";
   bool cull = true;   ///< false: every fragment is sent (and masked in shading); for tests
   bool dedup = true;  ///< false: one unit transaction per sent fragment; for tests
+  int threads = 0;    ///< ray casting and lighting threads; 0: one per core
 };
 
 enum class Fate : std::uint8_t { kSent, kLightBehind, kShadow, kSpecularOff, kCosNonpositive };
@@ -37,7 +39,7 @@ const char* fate_name(Fate f);
 /// One fragment that went to the unit.
 struct SpecTerm {
   std::uint32_t pixel;  ///< y * width + x
-  std::uint16_t object;
+  std::uint16_t material;  ///< index into Scene::materials
   std::uint8_t light;
   bool contributes;       ///< lit with specular on; false only for fragments sent with cull off
   std::int32_t cos_code;  ///< Q1.14
@@ -51,14 +53,24 @@ struct Counts {
   std::uint64_t fragments = 0;  ///< hit pixels x lights
   std::uint64_t light_behind = 0, shadow = 0, specular_off = 0, cos_nonpositive = 0;
   std::uint64_t sent = 0;      ///< fragments that needed the unit
-  std::uint64_t distinct = 0;  ///< distinct (cos_code, n) inputs among them: what was simulated
+  std::uint64_t distinct = 0;  ///< distinct (cos_code, n) inputs among them
+  std::uint64_t new_inputs = 0;  ///< of those, simulated in this frame (not in the cache before)
+  std::uint64_t cache_hits = 0;  ///< of those, answered by the result cache
   std::uint64_t culled() const { return light_behind + shadow + specular_off + cos_nonpositive; }
 };
 
-/// Wall time of each stage in seconds.
+/// Wall time of each stage in seconds. ray_cast_lighting: primary and shadow rays, lighting,
+/// culling and quantisation, on every thread (the figure the speed target is about).
 struct StageTimes {
-  double raster = 0, lighting = 0, dedup = 0, simulate = 0, shade = 0;
-  double total() const { return raster + lighting + dedup + simulate + shade; }
+  double bvh = 0, ray_cast_lighting = 0, dedup = 0, simulate = 0, shade = 0;
+  double total() const { return bvh + ray_cast_lighting + dedup + simulate + shade; }
+};
+
+/// What one material did in a frame (index = Scene::materials).
+struct MaterialStats {
+  std::uint64_t fragments = 0;  ///< hit pixel x light on a surface of this material
+  std::uint64_t sent = 0;       ///< of those, sent to the unit
+  std::uint64_t distinct = 0;   ///< distinct (cos_code, n) inputs among them
 };
 
 /// Linear RGB images (3 floats a pixel, row-major, top row first) and the bookkeeping.
@@ -71,12 +83,20 @@ struct Frame {
   std::vector<sim::Vector> inputs;  ///< distinct inputs in the order simulated (sorted by n, cos)
   std::vector<UnitResult> outputs;  ///< one per input
   Counts counts;
-  UnitRunStats unit;
+  std::vector<MaterialStats> materials;
+  UnitRunStats unit;  ///< the unit's run for this frame's new inputs
   StageTimes times;
 };
 
-/// Renders `scene` (meshes loaded). Throws std::invalid_argument for an unknown arch.
+class Tracer;
+
+/// Renders `scene` (meshes loaded) with a fresh tracer and result cache. Throws
+/// std::invalid_argument for an unknown arch.
 Frame render(const Scene& scene, const RenderOptions& opts);
+/// Renders `scene` through `tracer` (built on a scene with the same objects) and `cache` (its
+/// engine and arch are the ones used; opts.engine and opts.arch are not read).
+Frame render(const Scene& scene, const Tracer& tracer, const RenderOptions& opts,
+             ResultCache& cache);
 
 /// What happened to one pixel's fragments (for --trace-pixel), recomputed with the same code.
 struct PixelFragment {

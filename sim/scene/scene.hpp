@@ -1,5 +1,6 @@
-// The scene description the renderer consumes: what scene_parse.cpp builds from a JSON file
-// (schema in docs/scene.md). Plain data; meshes carry their triangles once load_meshes() ran.
+// The scene description the renderer consumes: what scene_parse.cpp builds from a JSON file and
+// obj_load.cpp from a Wavefront OBJ/MTL (schema and MTL rules in docs/scene.md). Plain data;
+// meshes carry their triangles once load_meshes() ran.
 #pragma once
 
 #include <cstdint>
@@ -16,30 +17,39 @@ enum class SpecModel {
 };
 
 struct Material {
+  std::string name;              ///< JSON: the materials key or "objects[i]"; MTL: newmtl
   Vec3 diffuse{0.5, 0.5, 0.5};   ///< linear RGB albedo, 0..1
   Vec3 specular{1.0, 1.0, 1.0};  ///< linear RGB specular colour k_s, 0..1
   int n = 32;                    ///< specular exponent, 1..1000 (the unit's legal range)
   SpecModel model = SpecModel::kPhong;
   bool specular_on = true;  ///< off: the fragment never reaches the unit
+  // Where an MTL decided the above (reported per material in metrics.json):
+  double ns = 0;           ///< MTL Ns as written (JSON: n)
+  int illum = -1;          ///< MTL illum as it counts (a missing line with Ks > 0: 2); -1: JSON
+  std::string reason_off;  ///< why specular_on is false ("" when on)
+  int ns_clamp = 0;        ///< -1: Ns below 1 gave n = 1; +1: Ns above 1000 gave n = 1000
 };
 
 struct Triangle {
   Vec3 p[3];
-  Vec3 n[3];  ///< vertex normals (unit length); the face normal on each vertex when flat
+  Vec3 n[3];                  ///< vertex normals (unit length); the face normal when flat
+  std::uint32_t material = 0;  ///< index into Scene::materials (after load_meshes)
 };
 
-enum class ObjectType { kSphere, kPlane, kMesh };
+/// kMesh: an OBJ whose triangles all take the object's JSON material; kObj: an OBJ whose faces
+/// take their MTL materials (`usemtl`).
+enum class ObjectType { kSphere, kPlane, kMesh, kObj };
 
 struct Object {
   ObjectType type = ObjectType::kSphere;
-  Material material;
+  std::uint32_t material = 0;  ///< index into Scene::materials (kObj: per triangle instead)
   // sphere
   Vec3 center;
   double radius = 1.0;
   // plane: the points p with dot(p - point, normal) = 0; normal has unit length
   Vec3 point;
   Vec3 normal{0, 1, 0};
-  // mesh: the OBJ file as written in the scene (relative to the scene file), its placement,
+  // mesh, obj: the OBJ file as written in the scene (relative to the scene file), its placement,
   // and (after load_meshes) the transformed triangles
   std::string file;
   Vec3 translate;
@@ -62,6 +72,9 @@ struct Camera {
   Vec3 look_at{0, 0, 0};
   Vec3 up{0, 1, 0};
   double fov_y_deg = 40.0;  ///< vertical field of view
+  /// false (JSON scenes): +x is right when looking along +z (left-handed, as the bundled JSON
+  /// scenes are written); true (an OBJ file rendered directly): right-handed, the OBJ convention.
+  bool right_handed = false;
 };
 
 struct Scene {
@@ -71,8 +84,12 @@ struct Scene {
   Vec3 background{0, 0, 0};
   Vec3 ambient{0, 0, 0};  ///< ambient light; the ambient term is ambient * diffuse
   bool shadows = true;
+  std::vector<Material> materials;  ///< every material an object or triangle refers to
   std::vector<Object> objects;
   std::vector<Light> lights;
+  /// What the loaders noticed once: MTL/OBJ features the unit does not model (ignored), Ns
+  /// values clamped to the unit's range. Reported in metrics.json and the table.
+  std::vector<std::string> notes;
 };
 
 }  // namespace brdf::scene

@@ -1,5 +1,8 @@
 #include "sim/scene/scene_parse.hpp"
 
+#include "sim/scene/obj_check.hpp"
+#include "sim/scene/obj_load.hpp"
+
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -112,9 +115,10 @@ Vec3 direction(const json& j, const std::string& path) {
 
 Vec3 colour(const json& j, const std::string& path) { return vec3(j, path, 0.0, 1.0); }
 
-Material material(const json& j, const std::string& path) {
+Material material(const json& j, const std::string& path, const std::string& name) {
   Fields f(j, path, {"diffuse", "specular", "n", "model", "specular_on"});
   Material m;
+  m.name = name;
   m.diffuse = colour(f.need("diffuse"), f.at("diffuse"));
   if (auto* v = f.find("specular")) m.specular = colour(*v, f.at("specular"));
   m.n = integer(f.need("n"), f.at("n"), 1, 1000);
@@ -128,12 +132,19 @@ Material material(const json& j, const std::string& path) {
       fail(f.at("model"), "expected \"phong\" (R.V) or \"blinn\" (N.H), " + got(*v));
   }
   if (auto* v = f.find("specular_on")) m.specular_on = boolean(*v, f.at("specular_on"));
+  m.ns = m.n;
+  if (!m.specular_on) m.reason_off = "specular_on false";
   return m;
 }
 
-Material material_ref(const json& j, const std::string& path,
-                      const std::map<std::string, Material>& named) {
-  if (!j.is_string()) return material(j, path);
+// The named materials are the first entries of Scene::materials; an inline material is appended.
+std::uint32_t material_ref(const json& j, const std::string& path,
+                           const std::map<std::string, std::uint32_t>& named,
+                           std::vector<Material>* materials) {
+  if (!j.is_string()) {
+    materials->push_back(material(j, path, path.substr(0, path.rfind('.'))));
+    return static_cast<std::uint32_t>(materials->size() - 1);
+  }
   const std::string name = j.get<std::string>();
   auto it = named.find(name);
   if (it == named.end()) {
@@ -145,12 +156,21 @@ Material material_ref(const json& j, const std::string& path,
   return it->second;
 }
 
+// The fields of a mesh or obj object: the OBJ file and its placement.
+void mesh_fields(const Fields& f, Object* o) {
+  o->file = string(f.need("file"), f.at("file"));
+  if (o->file.empty()) fail(f.at("file"), "expected a file name, got \"\"");
+  if (auto* v = f.find("translate")) o->translate = vec3(*v, f.at("translate"));
+  if (auto* v = f.find("scale")) o->scale = number(*v, f.at("scale"), 0.0, 1e9, true);
+  if (auto* v = f.find("smooth")) o->smooth = boolean(*v, f.at("smooth"));
+}
+
 Object object(const json& j, const std::string& path,
-              const std::map<std::string, Material>& named) {
+              const std::map<std::string, std::uint32_t>& named, std::vector<Material>* mats) {
   if (!j.is_object()) fail(path, "expected an object, " + got(j));
   auto t = j.find("type");
   if (t == j.end())
-    fail(path + ".type", "required field missing (\"sphere\", \"plane\" or \"mesh\")");
+    fail(path + ".type", "required field missing (\"sphere\", \"plane\", \"mesh\" or \"obj\")");
   const std::string type = string(*t, path + ".type");
   Object o;
   if (type == "sphere") {
@@ -158,24 +178,24 @@ Object object(const json& j, const std::string& path,
     o.type = ObjectType::kSphere;
     o.center = vec3(f.need("center"), f.at("center"));
     o.radius = number(f.need("radius"), f.at("radius"), 0.0, 1e9, true);
-    o.material = material_ref(f.need("material"), f.at("material"), named);
+    o.material = material_ref(f.need("material"), f.at("material"), named, mats);
   } else if (type == "plane") {
     Fields f(j, path, {"type", "point", "normal", "material"});
     o.type = ObjectType::kPlane;
     o.point = vec3(f.need("point"), f.at("point"));
     o.normal = direction(f.need("normal"), f.at("normal"));
-    o.material = material_ref(f.need("material"), f.at("material"), named);
+    o.material = material_ref(f.need("material"), f.at("material"), named, mats);
   } else if (type == "mesh") {
     Fields f(j, path, {"type", "file", "translate", "scale", "smooth", "material"});
     o.type = ObjectType::kMesh;
-    o.file = string(f.need("file"), f.at("file"));
-    if (o.file.empty()) fail(f.at("file"), "expected a file name, got \"\"");
-    if (auto* v = f.find("translate")) o.translate = vec3(*v, f.at("translate"));
-    if (auto* v = f.find("scale")) o.scale = number(*v, f.at("scale"), 0.0, 1e9, true);
-    if (auto* v = f.find("smooth")) o.smooth = boolean(*v, f.at("smooth"));
-    o.material = material_ref(f.need("material"), f.at("material"), named);
+    mesh_fields(f, &o);
+    o.material = material_ref(f.need("material"), f.at("material"), named, mats);
+  } else if (type == "obj") {
+    Fields f(j, path, {"type", "file", "translate", "scale", "smooth"});
+    o.type = ObjectType::kObj;  // its faces take their MTL materials (load_meshes)
+    mesh_fields(f, &o);
   } else {
-    fail(path + ".type", "expected \"sphere\", \"plane\" or \"mesh\", " + got(*t));
+    fail(path + ".type", "expected \"sphere\", \"plane\", \"mesh\" or \"obj\", " + got(*t));
   }
   return o;
 }
@@ -234,10 +254,12 @@ Scene parse_scene(const std::string& json_text) {
     s.height = integer(f.need("height"), f.at("height"), 1, kMaxImageSide);
   }
   {
-    Fields f(top.need("camera"), "camera", {"position", "look_at", "up", "fov_y_deg"});
+    Fields f(top.need("camera"), "camera",
+             {"position", "look_at", "up", "fov_y_deg", "right_handed"});
     s.camera.position = vec3(f.need("position"), f.at("position"));
     s.camera.look_at = vec3(f.need("look_at"), f.at("look_at"));
     if (auto* v = f.find("up")) s.camera.up = direction(*v, f.at("up"));
+    if (auto* v = f.find("right_handed")) s.camera.right_handed = boolean(*v, f.at("right_handed"));
     if (auto* v = f.find("fov_y_deg")) {
       const double fov = number(*v, f.at("fov_y_deg"), 0.0, 179.0, true);
       s.camera.fov_y_deg = fov;
@@ -251,12 +273,13 @@ Scene parse_scene(const std::string& json_text) {
   if (auto* v = top.find("ambient")) s.ambient = colour(*v, "ambient");
   if (auto* v = top.find("shadows")) s.shadows = boolean(*v, "shadows");
 
-  std::map<std::string, Material> named;
+  std::map<std::string, std::uint32_t> named;
   if (auto* v = top.find("materials")) {
     if (!v->is_object()) fail("materials", "expected an object of named materials, " + got(*v));
     for (const auto& [name, m] : v->items()) {
       if (!name.empty() && name[0] == '_') continue;
-      named[name] = material(m, "materials." + name);
+      named[name] = static_cast<std::uint32_t>(s.materials.size());
+      s.materials.push_back(material(m, "materials." + name, name));
     }
   }
 
@@ -266,7 +289,7 @@ Scene parse_scene(const std::string& json_text) {
   if (objs.size() > kMaxObjects)
     fail("objects", "more than " + std::to_string(kMaxObjects) + " objects");
   for (std::size_t i = 0; i < objs.size(); ++i) {
-    s.objects.push_back(object(objs[i], "objects[" + std::to_string(i) + "]", named));
+    s.objects.push_back(object(objs[i], "objects[" + std::to_string(i) + "]", named, &s.materials));
   }
 
   const json& lights = top.need("lights");
@@ -280,129 +303,32 @@ Scene parse_scene(const std::string& json_text) {
   return s;
 }
 
-// ---- OBJ ------------------------------------------------------------------------------------
-
-namespace {
-
-// One index of an 'f' corner: 1-based, or negative (relative to the end); 0 is invalid.
-int obj_index(const std::string& tok, std::size_t count, int line, const char* what) {
-  std::size_t used = 0;
-  long v = 0;
-  try {
-    v = std::stol(tok, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != tok.size() || tok.empty()) {
-    throw std::invalid_argument("line " + std::to_string(line) + ": bad " + what + " index '" +
-                                tok + "'");
-  }
-  const long n = static_cast<long>(count);
-  const long idx = v > 0 ? v - 1 : n + v;
-  if (v == 0 || idx < 0 || idx >= n) {
-    throw std::invalid_argument("line " + std::to_string(line) + ": " + what + " index " + tok +
-                                " out of range (" + std::to_string(count) + " defined so far)");
-  }
-  return static_cast<int>(idx);
-}
-
-}  // namespace
-
-std::vector<Triangle> parse_obj(const std::string& text, bool smooth) {
-  std::vector<Vec3> v, vn;
-  struct Corner {
-    int v, vn;
-  };
-  std::vector<std::array<Corner, 3>> faces;
-  std::istringstream in(text);
-  std::string raw;
-  int line = 0;
-  while (std::getline(in, raw)) {
-    ++line;
-    if (auto h = raw.find('#'); h != std::string::npos) raw.resize(h);
-    std::istringstream ls(raw);
-    std::string kw;
-    if (!(ls >> kw)) continue;
-    const std::string where = "line " + std::to_string(line) + ": ";
-    if (kw == "v" || kw == "vn") {
-      double c[3];
-      for (double& x : c) {
-        std::string tok;
-        if (!(ls >> tok)) throw std::invalid_argument(where + "'" + kw + "' needs 3 numbers");
-        std::size_t used = 0;
-        try {
-          x = std::stod(tok, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != tok.size() || !std::isfinite(x) || std::fabs(x) > 1e9) {
-          throw std::invalid_argument(where + "bad number '" + tok + "'");
-        }
-      }
-      (kw == "v" ? v : vn).push_back({c[0], c[1], c[2]});
-    } else if (kw == "f") {
-      std::vector<Corner> poly;
-      std::string tok;
-      while (ls >> tok) {
-        const auto s1 = tok.find('/');
-        Corner c{obj_index(tok.substr(0, s1), v.size(), line, "vertex"), -1};
-        if (s1 != std::string::npos) {
-          const auto s2 = tok.find('/', s1 + 1);
-          if (s2 != std::string::npos && s2 + 1 < tok.size()) {
-            c.vn = obj_index(tok.substr(s2 + 1), vn.size(), line, "normal");
-          }
-        }
-        poly.push_back(c);
-      }
-      if (poly.size() < 3) throw std::invalid_argument(where + "a face needs at least 3 vertices");
-      for (std::size_t k = 1; k + 1 < poly.size(); ++k)
-        faces.push_back({poly[0], poly[k], poly[k + 1]});
-      if (faces.size() > kMaxTriangles) {
-        throw std::invalid_argument(where + "more than " + std::to_string(kMaxTriangles) +
-                                    " triangles");
-      }
-    }
-    // vt, o, g, s, usemtl, mtllib, l, p: not needed for shading here.
-  }
-  if (faces.empty()) throw std::invalid_argument("no faces ('f' lines) in the file");
-  std::vector<Triangle> tris;
-  tris.reserve(faces.size());
-  for (const auto& f : faces) {
-    Triangle t;
-    for (int k = 0; k < 3; ++k) t.p[k] = v[f[k].v];
-    const Vec3 fn = cross(t.p[1] - t.p[0], t.p[2] - t.p[0]);
-    if (!(length(fn) > 0)) continue;  // degenerate: can never be hit
-    const Vec3 face_n = normalize(fn);
-    for (int k = 0; k < 3; ++k) {
-      const bool has = smooth && f[k].vn >= 0 && length(vn[f[k].vn]) > 0;
-      t.n[k] = has ? normalize(vn[f[k].vn]) : face_n;
-    }
-    tris.push_back(t);
-  }
-  if (tris.empty()) throw std::invalid_argument("every face is degenerate");
-  return tris;
-}
-
 void load_meshes(Scene& scene, const std::string& scene_dir) {
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     Object& o = scene.objects[i];
-    if (o.type != ObjectType::kMesh) continue;
-    const std::string field = "objects[" + std::to_string(i) + "].file";
+    if (o.type != ObjectType::kMesh && o.type != ObjectType::kObj) continue;
     const std::string path =
         (o.file[0] == '/' || scene_dir.empty()) ? o.file : scene_dir + "/" + o.file;
-    std::ifstream in(path, std::ios::binary);
-    if (!in) fail(field, "cannot read '" + path + "'");
-    std::ostringstream ss;
-    ss << in.rdbuf();
+    ObjMesh mesh;
     try {
-      o.triangles = parse_obj(ss.str(), o.smooth);
+      mesh = load_obj(path, o.type == ObjectType::kObj, o.smooth);
     } catch (const std::invalid_argument& e) {
-      fail(field, "'" + path + "': " + e.what());
+      fail("objects[" + std::to_string(i) + "].file", e.what());
     }
-    for (auto& t : o.triangles) {
+    // kObj: its MTL materials join the scene's; kMesh: every triangle takes the JSON material.
+    const auto first = static_cast<std::uint32_t>(scene.materials.size());
+    if (o.type == ObjectType::kObj) {
+      scene.materials.insert(scene.materials.end(), mesh.materials.begin(), mesh.materials.end());
+    }
+    for (const auto& note : mesh.notes) add_note(&scene.notes, note);
+    for (auto& t : mesh.triangles) {
       for (auto& p : t.p) p = p * o.scale + o.translate;
+      t.material = o.type == ObjectType::kObj ? first + t.material : o.material;
     }
+    o.triangles = std::move(mesh.triangles);
   }
+  if (scene.materials.size() > kMaxMaterials)
+    fail("materials", "more than " + std::to_string(kMaxMaterials) + " materials");
 }
 
 }  // namespace brdf::scene

@@ -138,7 +138,40 @@ PixelTrace trace_pixel(const Scene& scene, const Frame& fr, int x, int y, const 
   return pt;
 }
 
-nlohmann::ordered_json metrics_json(const Frame& fr, const SceneImages& im, const RunInfo& run) {
+nlohmann::ordered_json materials_json(const Scene& s, const Frame& fr) {
+  nlohmann::ordered_json all = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < s.materials.size(); ++k) {
+    const Material& m = s.materials[k];
+    const MaterialStats st = k < fr.materials.size() ? fr.materials[k] : MaterialStats{};
+    nlohmann::ordered_json j;
+    j["name"] = m.name;
+    j["ns"] = m.ns;
+    j["n"] = m.n;
+    j["illum"] = m.illum >= 0 ? nlohmann::ordered_json(m.illum) : nlohmann::ordered_json();
+    j["ks"] = {m.specular.x, m.specular.y, m.specular.z};
+    j["specular_on"] = m.specular_on;
+    if (!m.specular_on) j["reason_off"] = m.reason_off;
+    if (m.ns_clamp != 0) j["ns_clamped"] = m.ns_clamp < 0 ? "below 1" : "above 1000";
+    j["fragments"] = st.fragments;
+    j["fragments_sent"] = st.sent;
+    j["distinct_inputs"] = st.distinct;
+    all.push_back(j);
+  }
+  return all;
+}
+
+std::vector<std::uint32_t> n_values(const Frame& fr) {
+  std::vector<std::uint32_t> n;
+  for (const auto& v : fr.inputs) {
+    if (n.empty() || n.back() != v.n_code) n.push_back(v.n_code);
+  }
+  std::sort(n.begin(), n.end());  // inputs are sorted by n already, unless dedup was off
+  n.erase(std::unique(n.begin(), n.end()), n.end());
+  return n;
+}
+
+nlohmann::ordered_json metrics_json(const Scene& s, const Frame& fr, const SceneImages& im,
+                                    const RunInfo& run) {
   const Counts& c = fr.counts;
   nlohmann::ordered_json j;
   j["scene"] = run.scene_file;
@@ -155,10 +188,18 @@ nlohmann::ordered_json metrics_json(const Frame& fr, const SceneImages& im, cons
                     {"specular_off", c.specular_off},
                     {"cos_nonpositive", c.cos_nonpositive}};
   f["sent"] = c.sent;
-  f["distinct_inputs_simulated"] = c.distinct;
+  f["distinct_inputs"] = c.distinct;
+  f["distinct_inputs_simulated"] = c.new_inputs;
+  f["cache_hits"] = c.cache_hits;
   f["reuse_factor"] =
       c.distinct ? static_cast<double>(c.sent) / static_cast<double>(c.distinct) : 0.0;
   j["fragments"] = f;
+  j["materials"] = materials_json(s, fr);
+  std::uint64_t below = 0, above = 0;
+  for (const Material& m : s.materials) (m.ns_clamp < 0 ? below : above) += m.ns_clamp != 0;
+  j["ns_clamped"] = {{"below_1", below}, {"above_1000", above}};
+  j["n_values_seen"] = n_values(fr);
+  j["ignored"] = s.notes;
   j["unit"] = {{"transactions", fr.unit.transactions},
                {"cycles", run.engine == "rtl" ? nlohmann::ordered_json(fr.unit.cycles)
                                               : nlohmann::ordered_json()},
@@ -176,8 +217,8 @@ nlohmann::ordered_json metrics_json(const Frame& fr, const SceneImages& im, cons
   for (const auto& [name, s] : run.extra_times) {
     if (name == "parse") t[name] = s;
   }
-  t["raster"] = fr.times.raster;
-  t["lighting_cull_quantise"] = fr.times.lighting;
+  t["bvh_build"] = fr.times.bvh;
+  t["ray_cast_lighting"] = fr.times.ray_cast_lighting;
   t["dedup"] = fr.times.dedup;
   t["simulate"] = fr.times.simulate;
   t["shade"] = fr.times.shade;
@@ -218,7 +259,36 @@ std::string diff_line(const DiffStats& d) {
 
 }  // namespace
 
-std::string summary_table(const Frame& fr, const SceneImages& im, const RunInfo& run) {
+std::string materials_table(const Scene& s, const Frame& fr) {
+  std::ostringstream o;
+  char b[256];
+  std::snprintf(b, sizeof b, "  %-24s %8s %5s %5s %-16s %-28s %10s %10s %9s\n", "material", "Ns",
+                "n", "illum", "Ks", "specular", "fragments", "sent", "distinct");
+  o << b;
+  const auto j = materials_json(s, fr);
+  for (const auto& m : j) {
+    char ks[48], ns[16];
+    std::snprintf(ks, sizeof ks, "%.2f,%.2f,%.2f", m["ks"][0].get<double>(),
+                  m["ks"][1].get<double>(), m["ks"][2].get<double>());
+    std::snprintf(ns, sizeof ns, "%g", m["ns"].get<double>());
+    const std::string on = m["specular_on"].get<bool>()
+                               ? "on"
+                               : "off: " + m["reason_off"].get<std::string>();
+    const std::string illum = m["illum"].is_null() ? "-" : std::to_string(m["illum"].get<int>());
+    std::string name = m["name"].get<std::string>();
+    if (name.size() > 24) name = name.substr(0, 21) + "...";
+    std::snprintf(b, sizeof b, "  %-24s %8s %5d %5s %-16s %-28s %10s %10s %9s\n", name.c_str(),
+                  ns, m["n"].get<int>(), illum.c_str(), ks, on.c_str(),
+                  grouped(m["fragments"].get<std::uint64_t>()).c_str(),
+                  grouped(m["fragments_sent"].get<std::uint64_t>()).c_str(),
+                  grouped(m["distinct_inputs"].get<std::uint64_t>()).c_str());
+    o << b;
+  }
+  return o.str();
+}
+
+std::string summary_table(const Scene& s, const Frame& fr, const SceneImages& im,
+                          const RunInfo& run) {
   const Counts& c = fr.counts;
   std::ostringstream o;
   char b[200];
@@ -239,16 +309,23 @@ std::string summary_table(const Frame& fr, const SceneImages& im, const RunInfo&
   row("sent (needed the unit)", grouped(c.sent), pct(c.sent, c.fragments));
   std::snprintf(b, sizeof b, "each reused %.1f times",
                 c.distinct ? double(c.sent) / c.distinct : 0.0);
-  row("distinct (cos_code, n) simulated", grouped(c.distinct), b);
+  row("distinct (cos_code, n)", grouped(c.distinct), b);
+  row("distinct (cos_code, n) simulated", grouped(c.new_inputs),
+      grouped(c.cache_hits) + " from the result cache");
   row("unit transactions", grouped(fr.unit.transactions));
   row("unit cycles", run.engine == "rtl" ? grouped(fr.unit.cycles) : "-",
       run.engine == "rtl" ? "" : "(golden engine)");
+  o << "\nmaterials\n" << materials_table(s, fr);
+  std::string ns;
+  for (std::uint32_t n : n_values(fr)) ns += (ns.empty() ? "" : " ") + std::to_string(n);
+  o << "  n values the unit saw: " << (ns.empty() ? "none" : ns) << "\n";
+  for (const auto& note : s.notes) o << "  note: " << note << "\n";
   o << "\ndifference (8-bit sRGB)\n";
   o << "  hardware vs reference cos^n(t)      " << diff_line(im.hw_vs_ref) << "\n";
   o << "    of which input quantisation       " << diff_line(im.ref_q_vs_ref) << "\n";
   o << "    of which the unit alone           " << diff_line(im.hw_vs_ref_q) << "\n";
   o << "\nwall time (s)\n";
-  const auto j = metrics_json(fr, im, run);
+  const auto j = metrics_json(s, fr, im, run);
   for (const auto& [name, s] : j["wall_time_s"].items()) {
     std::snprintf(b, sizeof b, "  %-24s %8.3f\n", name.c_str(), s.get<double>());
     o << b;

@@ -57,7 +57,17 @@ struct PixelTrace {
 PixelTrace trace_pixel(const Scene& scene, const Frame& fr, int x, int y, const std::string& arch,
                        const std::string& fst_path);
 
-nlohmann::ordered_json metrics_json(const Frame& fr, const SceneImages& im, const RunInfo& run);
-std::string summary_table(const Frame& fr, const SceneImages& im, const RunInfo& run);
+/// Per material of `s`: name, ns, n, illum, ks, specular_on, reason_off (when off), fragments,
+/// fragments_sent, distinct_inputs (from fr.materials).
+nlohmann::ordered_json materials_json(const Scene& s, const Frame& fr);
+/// The same as a table.
+std::string materials_table(const Scene& s, const Frame& fr);
+/// The distinct n values among the unit's inputs of `fr`, ascending.
+std::vector<std::uint32_t> n_values(const Frame& fr);
+
+nlohmann::ordered_json metrics_json(const Scene& s, const Frame& fr, const SceneImages& im,
+                                    const RunInfo& run);
+std::string summary_table(const Scene& s, const Frame& fr, const SceneImages& im,
+                          const RunInfo& run);
 
 }  // namespace brdf::scene

@@ -1,6 +1,7 @@
 #include "sim/scene/unit_lookup.hpp"
 
 #include <stdexcept>
+#include <utility>
 
 #include "model/arch.hpp"
 #include "sim/harness.hpp"
@@ -41,6 +42,29 @@ std::vector<UnitResult> run_unit(const std::vector<sim::Vector>& in, Engine engi
   sim::StreamStats st;
   auto out = sim::evaluate(arch, in, engine == Engine::kRtl, &st);
   if (stats) *stats = {in.size(), st.cycles};
+  return out;
+}
+
+ResultCache::ResultCache(Engine engine, std::string arch)
+    : engine_(engine), arch_(std::move(arch)) {
+  check_arch(arch_);
+}
+
+std::vector<UnitResult> ResultCache::lookup(const std::vector<sim::Vector>& distinct,
+                                            UnitRunStats* stats, std::uint64_t* fresh) {
+  std::vector<sim::Vector> missing;
+  for (const auto& v : distinct) {
+    if (!known_.count(input_key(v.cos_code, v.n_code))) missing.push_back(v);
+  }
+  const std::vector<UnitResult> got =
+      missing.empty() ? std::vector<UnitResult>() : run_unit(missing, engine_, arch_, stats);
+  if (missing.empty() && stats) *stats = {};
+  for (std::size_t k = 0; k < missing.size(); ++k)
+    known_.emplace(input_key(missing[k].cos_code, missing[k].n_code), got[k]);
+  if (fresh) *fresh = missing.size();
+  std::vector<UnitResult> out;
+  out.reserve(distinct.size());
+  for (const auto& v : distinct) out.push_back(known_.at(input_key(v.cos_code, v.n_code)));
   return out;
 }
 

@@ -5,8 +5,10 @@
 
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
+#include "model/formats.hpp"
 #include "model/golden.hpp"
 #include "sim/vector.hpp"
 
@@ -31,6 +33,28 @@ struct UnitRunStats {
 /// std::runtime_error if the RTL loses or reorders a transaction.
 std::vector<UnitResult> run_unit(const std::vector<sim::Vector>& in, Engine engine,
                                  const std::string& arch, UnitRunStats* stats = nullptr);
+
+/// The key of one unit input, ordered by n then cos code (the order the unit is fed in).
+inline std::uint32_t input_key(std::int32_t cos_code, std::uint32_t n) {
+  return (n << 16) | static_cast<std::uint32_t>(cos_code - kCosMinCode);
+}
+
+/// The unit's results by input, kept across the frames of a sequence: each distinct
+/// (cos_code, n) is simulated once, the first time a frame asks for it.
+class ResultCache {
+ public:
+  ResultCache(Engine engine, std::string arch);
+  /// Results for `distinct` (no input twice), in its order; only the inputs not seen before go
+  /// to the unit, in `distinct`'s order. `stats` counts that run; `fresh` how many were new.
+  std::vector<UnitResult> lookup(const std::vector<sim::Vector>& distinct, UnitRunStats* stats,
+                                 std::uint64_t* fresh);
+  std::size_t size() const { return known_.size(); }
+
+ private:
+  Engine engine_;
+  std::string arch_;
+  std::unordered_map<std::uint32_t, UnitResult> known_;
+};
 
 /// Streams `in` through a fresh RTL unit with an FST trace open at `fst_path` (for
 /// --trace-pixel); returns the results in input order.

@@ -1,6 +1,7 @@
-// libFuzzer target for the scene renderer's parsers (sim/scene/scene_parse.hpp): the same text
-// as a scene file and as OBJ. Neither may crash, hang or throw anything but
-// std::invalid_argument; what parse_scene accepts must be within the limits it promises.
+// libFuzzer target for the scene renderer's parsers (sim/scene/scene_parse.hpp, obj_load.hpp):
+// the same text as a scene file, as an OBJ and as the MTL it names. None may crash, hang or
+// throw anything but std::invalid_argument; what they accept must be within the limits they
+// promise.
 // Built and run by run_fuzz.sh.
 #include <cmath>
 #include <cstddef>
@@ -9,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/scene/obj_load.hpp"
 #include "sim/scene/scene_parse.hpp"
 
 namespace {
@@ -27,18 +29,24 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const Scene s = parse_scene(text);
     require(s.width >= 1 && s.width <= kMaxImageSide && s.height >= 1 && s.height <= kMaxImageSide);
     require(s.objects.size() <= kMaxObjects && s.lights.size() <= kMaxLights);
+    for (const Material& m : s.materials) require(m.n >= 1 && m.n <= 1000);
     for (const Object& o : s.objects) {
-      require(o.material.n >= 1 && o.material.n <= 1000);
+      require(o.material < s.materials.size() || o.type == ObjectType::kObj);
       require(finite(o.center) && finite(o.point) && finite(o.normal) && std::isfinite(o.radius));
     }
     for (const Light& l : s.lights)
       require(finite(l.position) && finite(l.direction) && finite(l.color));
   } catch (const std::invalid_argument&) {
   }
+  // Every mtllib the text names reads as the text itself: the MTL checker and tinyobjloader's
+  // MTL parser see the same bytes.
+  const FileText same = [&text](const std::string&) { return text; };
   for (bool smooth : {false, true}) {
     try {
-      const auto tris = parse_obj(text, smooth);
-      require(tris.size() <= kMaxTriangles);
+      const ObjMesh m = parse_obj("fuzz.obj", text, same, /*use_mtl=*/true, smooth);
+      require(m.triangles.size() <= kMaxTriangles && !m.materials.empty());
+      for (const Triangle& t : m.triangles) require(t.material < m.materials.size());
+      for (const Material& mat : m.materials) require(mat.n >= 1 && mat.n <= 1000);
     } catch (const std::invalid_argument&) {
     }
   }

@@ -14,9 +14,11 @@ cxx=${BRDF_FUZZ_CXX:-clang++}
 case "$target" in
   eval_parse)
     sources=("$here/fuzz_eval_parse.cpp" "$root/sim/cli/eval_parse.cpp" "$root/sim/cli/ranges.cpp")
-    corpus="$here/corpus_eval" dict="$here/eval.dict" ;;
+    corpus="$here/corpus_eval" dict="$here/eval.dict" libs=() ;;
   scene_parse)
-    sources=("$here/fuzz_scene_parse.cpp" "$root/sim/scene/scene_parse.cpp")
+    sources=("$here/fuzz_scene_parse.cpp" "$root/sim/scene/scene_parse.cpp"
+             "$root/sim/scene/obj_check.cpp" "$root/sim/scene/obj_load.cpp")
+    libs=(-DTINYOBJLOADER_USE_DOUBLE -ltinyobjloader_double)
     corpus="$here/corpus_scene" dict="$here/scene.dict" ;;
   *) echo "run_fuzz: unknown target '$target'" >&2; exit 2 ;;
 esac
@@ -26,7 +28,7 @@ bin="$work/fuzz_$target"
 if [ ! -x "$bin" ] || [ -n "$(find "${sources[@]}" "$root/sim/cli" "$root/sim/scene" "$root/model" -newer "$bin" -print -quit)" ]; then
   echo "run_fuzz: building $bin with $cxx"
   "$cxx" -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
-    -fno-omit-frame-pointer -I"$root" "${sources[@]}" -o "$bin.tmp.$$"
+    -fno-omit-frame-pointer -I"$root" "${sources[@]}" "${libs[@]}" -o "$bin.tmp.$$"
   mv "$bin.tmp.$$" "$bin"  # a private temporary: the timed run and the replay may build at once
 fi
 if [ "$secs" = replay ]; then

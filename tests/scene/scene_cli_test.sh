@@ -49,8 +49,53 @@ expect_error 2 "engine" $b scene sc/small.json --out o2 --engine verilog
 sed 's/"n": 64/"n": 0/' sc/small.json > sc/bad.json
 expect_error 2 "objects\[1\].material.n: expected an integer 1..1000" $b scene sc/bad.json --out o2
 sed 's#meshes/torus.obj#meshes/none.obj#' sc/small.json > sc/bad2.json
-expect_error 2 "objects\[1\].file: cannot read" $b scene sc/bad2.json --out o2
-[ ! -e o2/metrics.json ] || bad "a failed run left o2/metrics.json"
+expect_error 2 "objects\[1\].file: sc/meshes/none.obj: cannot read the OBJ file" $b scene sc/bad2.json --out o2
+[ ! -e o2 ] || bad "a failed run left the directory o2"
+
+# ---- an OBJ/MTL file directly: default camera and lights, per-material report ----
+$b scene "$scenes/obj/showcase.obj" --out obj --size 96x54 --engine rtl > obj.txt || { bad "obj run"; cat obj.txt; }
+for key in '"materials"' '"reason_off": "illum 1 has no highlight"' '"reason_off": "Ks = 0"' \
+           '"fragments_sent"' '"distinct_inputs"' '"n_values_seen"' '"ray_cast_lighting"' '"ignored"'; do
+  grep -q -- "$key" obj/metrics.json || bad "obj metrics.json lacks $key"
+done
+grep -q "matte_by_illum .* off: illum 1 has no highlight" obj.txt || bad "obj table: per-material line"
+grep -q "n values the unit saw: 1 10 30 100 301 1000" obj.txt || bad "obj table: n values"
+# --camera and --light override the defaults.
+$b scene "$scenes/obj/showcase.obj" --out obj2 --size 96x54 --engine golden \
+  --camera "0,3,14:0,0,0:35" --light "point:-5,8,10" --light "dir:0,-1,-1:0.3,0.3,0.3" > obj2.txt || bad "obj overrides"
+cmp -s obj/hardware.png obj2/hardware.png && bad "--camera/--light changed nothing"
+# A JSON scene that includes the OBJ with its MTL materials.
+$b scene "$scenes/obj_in_json.json" --out objj --size 96x54 > objj.txt || bad "obj in json"
+grep -q '"name": "ns1000"' objj/metrics.json || bad "obj in json: MTL materials missing"
+
+# ---- bad OBJ/MTL input: exit 2 naming file and line, no output directory ----
+mkdir -p bad && cp "$scenes/obj/showcase.obj" bad/nomtl.obj
+expect_error 2 "bad/nomtl.obj:2: mtllib 'showcase.mtl': cannot read 'bad/showcase.mtl'" $b scene bad/nomtl.obj --out x1
+expect_error 2 "bad/none.obj: cannot read the OBJ file" $b scene bad/none.obj --out x1
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0,5 1\nf 1 2 3\n' > bad/num.obj
+expect_error 2 "bad/num.obj:4: bad number '0,5' in 'v'" $b scene bad/num.obj --out x1
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n' > bad/index.obj
+expect_error 2 "bad/index.obj:5: vertex index 9 out of range (3 defined so far)" $b scene bad/index.obj --out x1
+printf 'v 0 0 0\nv 1 0 0\n' > bad/empty.obj
+expect_error 2 "bad/empty.obj: empty mesh" $b scene bad/empty.obj --out x1
+printf 'mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > bad/badmtl.obj
+printf 'newmtl a\nKs 1 1 1\nillum two\n' > bad/m.mtl
+expect_error 2 "bad/m.mtl:3: illum expects an integer 0..10, got 'two'" $b scene bad/badmtl.obj --out x1
+expect_error 2 "\-\-camera '1,2:0,0,0:30'" $b scene "$scenes/obj/showcase.obj" --out x1 --camera 1,2:0,0,0:30
+expect_error 2 "\-\-light 'spot:1,2,3'" $b scene "$scenes/obj/showcase.obj" --out x1 --light spot:1,2,3
+expect_error 2 "\-\-size '64'" $b scene "$scenes/obj/showcase.obj" --out x1 --size 64
+[ ! -e x1 ] || bad "a failed OBJ run left the directory x1"
+
+# ---- a sequence: frames, contact sheet, per-frame cache figures, per-frame streams ----
+$b scene "$scenes/obj/showcase.obj" --out seq --size 64x36 --engine rtl --frames 3 --orbit 10 \
+  --dump-fragments seq/f.txt > seq.txt || { bad "sequence run"; cat seq.txt; }
+for f in frame_000.png frame_001.png frame_002.png frames.png metrics.json f_000.txt f_002.txt; do
+  [ -s "seq/$f" ] || bad "missing seq/$f"
+done
+for key in '"per_frame"' '"new_inputs_simulated"' '"cache_hits"' '"distinct_inputs_simulated_total"'; do
+  grep -q -- "$key" seq/metrics.json || bad "sequence metrics.json lacks $key"
+done
+expect_error 2 "trace-pixel traces one frame" $b scene "$scenes/obj/showcase.obj" --out x2 --frames 2 --trace-pixel 1,1
 
 [ "$fails" -eq 0 ] && echo "scene cli: all passed" && exit 0
 exit 1

@@ -1,6 +1,7 @@
-// The renderer's promises: culled fragments never reach the unit and culling changes no pixel;
-// each distinct (cos_code, n) input is simulated exactly once and dedup changes no pixel; the
-// RTL image equals the golden-model image bit for bit.
+// The renderer's promises: culled fragments never reach the unit and culling changes no pixel
+// (per material too); each distinct (cos_code, n) input is simulated exactly once, in a frame
+// and across a sequence, and dedup changes no pixel; the RTL image equals the golden-model image
+// bit for bit.
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <map>
@@ -11,7 +12,9 @@
 #include "model/formats.hpp"
 #include "sim/scene/image.hpp"
 #include "sim/scene/render.hpp"
+#include "sim/scene/scene_args.hpp"
 #include "sim/scene/scene_parse.hpp"
+#include "sim/scene/sequence.hpp"
 
 using namespace brdf;
 using namespace brdf::scene;
@@ -214,4 +217,97 @@ TEST_CASE("image helpers: sRGB codes, difference statistics", "[scene][image]") 
   CHECK(d.share_differing == 0.25);
   CHECK(d.mean == Approx(10.0 / 12));
   CHECK(std::isinf(diff_stats(a, a).psnr_db));
+}
+
+namespace {
+
+Scene showcase(int w, int h) {
+  Scene s = obj_scene(std::string(BRDF_SCENES_DIR) + "/obj/showcase.obj");
+  s.width = w;
+  s.height = h;
+  s.camera = frame_camera(scene_bounds(s), static_cast<double>(w) / h, true);
+  s.lights = default_lights(s.camera, scene_bounds(s));
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("OBJ scene: a material whose highlight is off sends nothing to the unit",
+          "[scene][cull][obj]") {
+  const Scene s = showcase(160, 90);
+  const Frame f = render(s, golden());
+  REQUIRE(f.materials.size() == s.materials.size());
+  std::uint64_t sent = 0, fragments = 0;
+  std::set<std::uint32_t> n_on;
+  for (std::size_t k = 0; k < s.materials.size(); ++k) {
+    const Material& m = s.materials[k];
+    const MaterialStats& st = f.materials[k];
+    INFO(m.name);
+    CHECK(st.fragments > 0);  // every material is in view
+    CHECK(st.distinct <= st.sent);
+    if (m.specular_on) {
+      CHECK(st.sent > 0);
+      n_on.insert(static_cast<std::uint32_t>(m.n));
+    } else {
+      CHECK(st.sent == 0);
+      CHECK(st.distinct == 0);
+    }
+    sent += st.sent;
+    fragments += st.fragments;
+  }
+  CHECK(sent == f.counts.sent);
+  CHECK(fragments == f.counts.fragments);
+  // One off by illum, one by Ks: the bundled scene has both.
+  std::set<std::string> reasons;
+  for (const auto& m : s.materials) reasons.insert(m.reason_off);
+  CHECK(reasons.count("illum 1 has no highlight") == 1);
+  CHECK(reasons.count("Ks = 0") == 1);
+  // The unit saw exactly the n of the materials that are on.
+  std::set<std::uint32_t> seen;
+  for (const auto& v : f.inputs) seen.insert(v.n_code);
+  CHECK(seen == n_on);
+}
+
+TEST_CASE("OBJ scenes: the RTL image equals the golden image bit for bit", "[scene][rtl][obj]") {
+  for (const char* name : {"showcase.obj", "obj_in_json.json"}) {
+    INFO(name);
+    const Scene s = std::string(name) == "showcase.obj" ? showcase(160, 90)
+                                                         : bundled("obj_in_json", 160, 90);
+    RenderOptions rtl;
+    rtl.engine = Engine::kRtl;
+    const Frame r = render(s, rtl);
+    const Frame g = render(s, golden());
+    CHECK(r.counts.sent > 0);
+    CHECK(r.unit.cycles == r.counts.distinct + static_cast<std::uint64_t>(kLatencyCycles));
+    CHECK(r.outputs == g.outputs);
+    CHECK(r.hw == g.hw);
+  }
+}
+
+TEST_CASE("sequence: one result cache, each distinct input simulated once", "[scene][sequence]") {
+  const Scene s = showcase(96, 54);
+  std::set<std::uint32_t> all;
+  std::uint64_t simulated = 0, distinct_sum = 0;
+  std::vector<Frame> frames;
+  const std::size_t total = render_sequence(s, golden(), 3, 8.0, [&](int k, const Scene& fs,
+                                                                     const Frame& fr) {
+    INFO("frame " << k);
+    CHECK(fr.counts.new_inputs + fr.counts.cache_hits == fr.counts.distinct);
+    CHECK(fr.unit.transactions == fr.counts.new_inputs);
+    std::uint64_t fresh = 0;
+    for (const auto& v : fr.inputs) fresh += all.insert(input_key(v.cos_code, v.n_code)).second;
+    CHECK(fresh == fr.counts.new_inputs);  // new = not in any earlier frame
+    if (k == 0) CHECK(fr.counts.cache_hits == 0);
+    if (k > 0) CHECK(fr.counts.cache_hits > 0);
+    simulated += fr.counts.new_inputs;
+    distinct_sum += fr.counts.distinct;
+    // The cache changes no pixel: the frame alone, with its own fresh cache, is the same image.
+    const Frame alone = render(fs, golden());
+    CHECK(alone.hw == fr.hw);
+    frames.push_back(fr);
+  });
+  CHECK(total == all.size());
+  CHECK(simulated == all.size());
+  CHECK(simulated < distinct_sum);
+  CHECK(frames[1].hw != frames[0].hw);  // the camera moved
 }

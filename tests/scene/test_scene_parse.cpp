@@ -1,5 +1,5 @@
-// Scene and OBJ parsing: a bad file is rejected with the path of the offending field, so a user
-// can fix it without reading the parser; good files produce what they say.
+// Scene parsing: a bad file is rejected with the path of the offending field, so a user can fix
+// it without reading the parser; good files produce what they say. (OBJ/MTL: test_obj.cpp.)
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <sstream>
@@ -47,10 +47,15 @@ TEST_CASE("a valid scene parses into what it says", "[scene][parse]") {
   CHECK(s.width == 16);
   CHECK(s.height == 9);
   REQUIRE(s.objects.size() == 2);
-  CHECK(s.objects[0].material.n == 64);
-  CHECK(s.objects[0].material.model == SpecModel::kBlinn);
-  CHECK(s.objects[0].material.specular.x == 1.0);  // default
-  CHECK_FALSE(s.objects[1].material.specular_on);
+  const Material& shiny = s.materials[s.objects[0].material];
+  CHECK(shiny.name == "shiny");
+  CHECK(shiny.n == 64);
+  CHECK(shiny.model == SpecModel::kBlinn);
+  CHECK(shiny.specular.x == 1.0);  // default
+  const Material& inline_m = s.materials[s.objects[1].material];
+  CHECK(inline_m.name == "objects[1]");
+  CHECK_FALSE(inline_m.specular_on);
+  CHECK(inline_m.reason_off == "specular_on false");
   CHECK(s.objects[1].type == ObjectType::kPlane);
   REQUIRE(s.lights.size() == 2);
   CHECK(s.lights[0].color.x == 0.5);  // colour x intensity
@@ -72,7 +77,7 @@ TEST_CASE("scene errors name the field", "[scene][parse]") {
       {with("\"radius\": 1", "\"radius\": -1"), "objects[0].radius: expected a number > 0"},
       {with("\"radius\": 1", "\"radus\": 1"), "objects[0].radus: unknown field"},
       {with("\"type\": \"sphere\"", "\"type\": \"cube\""),
-       "objects[0].type: expected \"sphere\", \"plane\" or \"mesh\""},
+       "objects[0].type: expected \"sphere\", \"plane\", \"mesh\" or \"obj\""},
       {with("\"model\": \"blinn\"", "\"model\": \"phng\""),
        "materials.shiny.model: expected \"phong\""},
       {with("\"material\": \"shiny\"", "\"material\": \"dull\""),
@@ -117,34 +122,8 @@ TEST_CASE("keys starting with _ are comments; // comments are allowed", "[scene]
   CHECK_NOTHROW(parse_scene(with("\"image\"", "\"_note\": \"hi\", // a comment\n \"image\"")));
 }
 
-TEST_CASE("OBJ faces: indices, negative indices, quads and errors with line numbers",
-          "[scene][parse]") {
-  const std::string quad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1 4//1\n";
-  const auto t = parse_obj(quad, true);
-  CHECK(t.size() == 2);  // fanned
-  CHECK(t[0].n[0].z == 1.0);
-  const auto neg = parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n", true);
-  REQUIRE(neg.size() == 1);
-  CHECK(neg[0].n[0].z == Approx(1.0));  // face normal without vn
-  auto err = [](const std::string& text) {
-    try {
-      parse_obj(text, true);
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no error)");
-  };
-  CHECK(err("v 0 0 0\nv 1 0 0\nf 1 2 3\n").find("line 3: vertex index 3 out of range") !=
-        std::string::npos);
-  CHECK(err("v 0 0\n").find("line 1: 'v' needs 3 numbers") != std::string::npos);
-  CHECK(err("v 0 x 0\n").find("line 1: bad number 'x'") != std::string::npos);
-  CHECK(err("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n").find("line 4: a face needs at least 3") !=
-        std::string::npos);
-  CHECK(err("v 0 0 0\n").find("no faces") != std::string::npos);
-}
-
 TEST_CASE("every bundled scene parses and its meshes load", "[scene][parse]") {
-  for (const char* name : {"default", "plane_blinn", "meshes", "phong_vs_blinn"}) {
+  for (const char* name : {"default", "plane_blinn", "meshes", "phong_vs_blinn", "obj_in_json"}) {
     INFO(name);
     std::ifstream in(std::string(BRDF_SCENES_DIR) + "/" + name + ".json");
     REQUIRE(in);
@@ -153,7 +132,7 @@ TEST_CASE("every bundled scene parses and its meshes load", "[scene][parse]") {
     Scene s = parse_scene(ss.str());
     REQUIRE_NOTHROW(load_meshes(s, BRDF_SCENES_DIR));
     for (const auto& o : s.objects) {
-      if (o.type == ObjectType::kMesh) CHECK(!o.triangles.empty());
+      if (o.type == ObjectType::kMesh || o.type == ObjectType::kObj) CHECK(!o.triangles.empty());
     }
   }
 }
