@@ -158,7 +158,6 @@ struct Band {
 struct Images {
   std::vector<float>& base;  // ambient + diffuse: what the hardware image adds its specular to
   std::vector<float>& ref;
-  std::vector<float>& ref_q;
 };
 
 // One hit pixel: its diffuse colour, the two references, and the fragments for the unit.
@@ -166,17 +165,14 @@ void light_pixel(const Scene& s, const Tracer& tracer, const Sample& f, std::uin
                  bool cull, Images im, Band* out) {
   const Material& m = s.materials[f.hit.material];
   Vec3 col = s.ambient * m.diffuse;
-  Vec3 spec_ref, spec_q;
+  Vec3 spec_ref;
   for (int l = 0; l < static_cast<int>(s.lights.size()); ++l) {
     const Lit r = classify(s, tracer, f, l);
     const Vec3& lc = s.lights[l].color;
     ++out->counts.fragments;
     ++out->fragments[f.hit.material];
     if (lit(r.fate)) col += m.diffuse * lc * r.nl;
-    if (lit_specular(r.fate)) {
-      spec_ref += m.specular * lc * ref_pow(std::clamp(r.t, 0.0, 1.0), m.n);
-      spec_q += m.specular * lc * ref_pow(ref_t(r.code), m.n);
-    }
+    if (lit_specular(r.fate)) spec_ref += m.specular * lc * ref_pow(std::clamp(r.t, 0.0, 1.0), m.n);
     if (cull && r.fate != Fate::kSent) {
       count_culled(r.fate, out->counts);
       continue;
@@ -188,15 +184,16 @@ void light_pixel(const Scene& s, const Tracer& tracer, const Sample& f, std::uin
   ++out->counts.hit_pixels;
   put(im.base, p, col);
   // The references add their specular term to the same float base the hardware image uses,
-  // so that a pixel whose specular terms agree is identical in both.
+  // so that a pixel whose specular terms agree is identical in both. (The quantised-input
+  // reference depends only on the unit's input: shade() adds it once per distinct input.)
   put(im.ref, p, get(im.base, p) + spec_ref);
-  put(im.ref_q, p, get(im.base, p) + spec_q);
 }
 
 void render_band(const Scene& s, const Tracer& tracer, const CameraRays& cam, int y0, bool cull,
                  Images im, Band* out) {
   out->fragments.assign(s.materials.size(), 0);
   const int y1 = std::min(s.height, y0 + kBandRows);
+  out->terms.reserve(static_cast<std::size_t>(y1 - y0) * s.width * s.lights.size());
   for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const Ray r = cam.at(x, y);
@@ -208,7 +205,6 @@ void render_band(const Scene& s, const Tracer& tracer, const CameraRays& cam, in
       } else {
         put(im.base, p, s.background);
         put(im.ref, p, s.background);
-        put(im.ref_q, p, s.background);
       }
     }
   }
@@ -272,6 +268,29 @@ void material_stats(Frame& fr, const std::vector<std::uint64_t>& fragments) {
   for (std::size_t m = 0; m < fragments.size(); ++m) fr.materials[m].fragments = fragments[m];
 }
 
+// base + the unit's specular factor (hw) and base + cos^n of the decoded input (ref_q), both
+// looked up per distinct input; terms arrive grouped by pixel.
+void shade(const Scene& s, const std::vector<float>& base, Frame& fr) {
+  std::vector<double> pow_q(fr.inputs.size());
+  for (std::size_t k = 0; k < fr.inputs.size(); ++k)
+    pow_q[k] = ref_pow(ref_t(fr.inputs[k].cos_code), static_cast<int>(fr.inputs[k].n_code));
+  fr.hw = base;
+  fr.ref_q = base;
+  for (std::size_t k = 0; k < fr.terms.size();) {
+    const std::uint32_t p = fr.terms[k].pixel;
+    Vec3 spec, spec_q;
+    for (; k < fr.terms.size() && fr.terms[k].pixel == p; ++k) {
+      const SpecTerm& t = fr.terms[k];
+      if (!t.contributes) continue;
+      const Vec3 kl = s.materials[t.material].specular * s.lights[t.light].color;
+      spec += kl * decode(fr.outputs[t.input].spec, kOut);
+      spec_q += kl * pow_q[t.input];
+    }
+    put(fr.hw, p, get(base, p) + spec);
+    put(fr.ref_q, p, get(base, p) + spec_q);
+  }
+}
+
 void merge(Counts& into, const Counts& c) {
   into.hit_pixels += c.hit_pixels;
   into.fragments += c.fragments;
@@ -304,14 +323,17 @@ Frame render(const Scene& s, const Tracer& tracer, const RenderOptions& opts,
   const std::size_t npix = static_cast<std::size_t>(s.width) * s.height;
   std::vector<float> base(3 * npix);
   fr.ref.resize(3 * npix);
-  fr.ref_q.resize(3 * npix);
   Counts& c = fr.counts;
   c.pixels = npix;
 
   // ---- ray casting and lighting: diffuse, dot products, cull, quantise, the references ----
   util::Stopwatch t0;
   std::vector<Band> bands =
-      render_bands(s, tracer, opts.cull, opts.threads, {base, fr.ref, fr.ref_q});
+      render_bands(s, tracer, opts.cull, opts.threads, {base, fr.ref});
+  fr.times.ray_cast_lighting = t0.seconds();
+
+  // ---- gather the bands' fragments in raster order, dedup ----
+  t0.restart();
   std::vector<std::uint64_t> fragments(s.materials.size(), 0);
   std::size_t nterms = 0;
   for (const Band& b : bands) nterms += b.terms.size();
@@ -323,9 +345,6 @@ Frame render(const Scene& s, const Tracer& tracer, const RenderOptions& opts,
     std::vector<SpecTerm>().swap(b.terms);
   }
   c.sent = fr.terms.size();
-  fr.times.ray_cast_lighting = t0.seconds();
-
-  t0.restart();
   dedup(fr, opts.dedup);
   c.distinct = fr.inputs.size();
   material_stats(fr, fragments);
@@ -337,20 +356,8 @@ Frame render(const Scene& s, const Tracer& tracer, const RenderOptions& opts,
   c.cache_hits = c.distinct - c.new_inputs;
   fr.times.simulate = t0.seconds();
 
-  // ---- shade: base + the unit's specular factor (terms arrive grouped by pixel) ----
   t0.restart();
-  fr.hw = base;
-  for (std::size_t k = 0; k < fr.terms.size();) {
-    const std::uint32_t p = fr.terms[k].pixel;
-    Vec3 spec;
-    for (; k < fr.terms.size() && fr.terms[k].pixel == p; ++k) {
-      const SpecTerm& t = fr.terms[k];
-      if (!t.contributes) continue;
-      const double y = decode(fr.outputs[t.input].spec, kOut);
-      spec += s.materials[t.material].specular * s.lights[t.light].color * y;
-    }
-    put(fr.hw, p, get(base, p) + spec);
-  }
+  shade(s, base, fr);
   fr.times.shade = t0.seconds();
   return fr;
 }

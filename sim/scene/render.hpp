@@ -60,7 +60,8 @@ struct Counts {
 };
 
 /// Wall time of each stage in seconds. ray_cast_lighting: primary and shadow rays, lighting,
-/// culling and quantisation, on every thread (the figure the speed target is about).
+/// culling and quantisation, on every thread (the figure the speed target is about); dedup:
+/// gathering the bands' fragments in raster order, the distinct inputs, per-material counts.
 struct StageTimes {
   double bvh = 0, ray_cast_lighting = 0, dedup = 0, simulate = 0, shade = 0;
   double total() const { return bvh + ray_cast_lighting + dedup + simulate + shade; }

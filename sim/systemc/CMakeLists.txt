@@ -61,6 +61,12 @@ add_test(NAME systemc_scene_vs_harness
           ${PROJECT_SOURCE_DIR}/scenes/plane_blinn.json ${_out}/scene)
 set_tests_properties(systemc_scene_vs_harness PROPERTIES LABELS "systemc")
 
+# A sequence's per-frame streams (brdfsim scene --frames) through the pipeline: a frame time
+# for each frame, every result checked against the golden reference.
+add_test(NAME systemc_sequence_frame_times
+  COMMAND sh -c "$<TARGET_FILE:brdfsim> scene ${PROJECT_SOURCE_DIR}/scenes/obj/showcase.obj --engine golden --size 160x90 --frames 3 --orbit 15 --out ${_out}/sequence --dump-fragments ${_out}/sequence/f.txt > ${_out}/sequence.log && ${CMAKE_CURRENT_SOURCE_DIR}/sequence_frame_times.sh ${_sc} ${_out}/sequence 2")
+set_tests_properties(systemc_sequence_frame_times PROPERTIES LABELS "systemc;scene")
+
 # An FST of a short run is readable and holds the output port.
 add_test(NAME systemc_fst
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fst_check.sh ${_sc} ${_out}/fst)
@@ -74,5 +80,6 @@ set_tests_properties(systemc_bad_options PROPERTIES LABELS "systemc")
 # SystemC prints its banner to stderr before sc_main; keep the test logs to the reports.
 set_tests_properties(systemc_random_1e6 systemc_4units_first_free systemc_4units_rr
                      systemc_fragments_vs_harness systemc_scene_vs_harness systemc_fst
+                     systemc_sequence_frame_times
                      systemc_bad_options
   PROPERTIES ENVIRONMENT "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1")
