@@ -198,19 +198,55 @@ Tracer::~Tracer() {
   if (impl_->scene) rtcReleaseScene(impl_->scene);
 }
 
-bool Tracer::nearest(const Ray& r, Hit* hit, double tmin, bool coherent) const {
+bool Tracer::nearest(const Ray& r, Hit* hit, double tmin) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
-  if (coherent) ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   RTCRayHit rh{};
   rh.ray = embree_ray(r, tmin, std::numeric_limits<double>::infinity());
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(impl_->scene, &ctx, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
-  const int obj = geom_object_[rh.hit.geomID];
+  finish(r, tmin, {rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar}, hit);
+  return true;
+}
+
+void Tracer::nearest8(const Ray* r, int count, Hit* hits, bool* found) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  RTCRayHit8 rh{};
+  int valid[8];
+  for (int i = 0; i < 8; ++i) {
+    valid[i] = i < count ? -1 : 0;
+    const RTCRay one =
+        embree_ray(r[i < count ? i : 0], 1e-9, std::numeric_limits<double>::infinity());
+    rh.ray.org_x[i] = one.org_x;
+    rh.ray.org_y[i] = one.org_y;
+    rh.ray.org_z[i] = one.org_z;
+    rh.ray.dir_x[i] = one.dir_x;
+    rh.ray.dir_y[i] = one.dir_y;
+    rh.ray.dir_z[i] = one.dir_z;
+    rh.ray.tnear[i] = one.tnear;
+    rh.ray.tfar[i] = one.tfar;
+    rh.ray.mask[i] = one.mask;
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  rtcIntersect8(valid, impl_->scene, &ctx, &rh);
+  for (int i = 0; i < count; ++i) {
+    found[i] = rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+    if (found[i])
+      finish(r[i], 1e-9,
+             {rh.hit.geomID[i], rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i], rh.ray.tfar[i]},
+             &hits[i]);
+  }
+}
+
+void Tracer::finish(const Ray& r, double tmin, const EmbreeHit& e, Hit* hit) const {
+  const int obj = geom_object_[e.geom];
   const Object& o = scene_.objects[obj];
-  double t = rh.ray.tfar;  // refined in double below where the primitive allows
+  double t = e.tfar;  // refined in double below where the primitive allows
   hit->object = obj;
   hit->material = o.material;
   if (o.type == ObjectType::kSphere) {
@@ -222,8 +258,8 @@ bool Tracer::nearest(const Ray& r, Hit* hit, double tmin, bool coherent) const {
     hit->p = r.o + r.d * t;
     hit->n_geo = hit->n = o.normal;
   } else {
-    const Triangle& tri = o.triangles[rh.hit.primID];
-    double u = rh.hit.u, v = rh.hit.v, td;
+    const Triangle& tri = o.triangles[e.prim];
+    double u = e.u, v = e.v, td;
     if (hit_triangle(tri, r, &td, &u, &v)) t = td;
     hit->p = r.o + r.d * t;
     hit->material = tri.material;
@@ -237,7 +273,6 @@ bool Tracer::nearest(const Ray& r, Hit* hit, double tmin, bool coherent) const {
     hit->n_geo = -hit->n_geo;
     hit->n = -hit->n;
   }
-  return true;
 }
 
 bool Tracer::occluded(const Ray& r, double tmin, double tmax) const {

@@ -38,9 +38,11 @@ class Tracer {
   Tracer(const Tracer&) = delete;
   Tracer& operator=(const Tracer&) = delete;
 
-  /// The nearest hit with t > tmin, if any. `coherent`: one of a bundle of neighbouring rays
-  /// (primary rays in raster order), which Embree traverses faster.
-  bool nearest(const Ray& r, Hit* hit, double tmin = 1e-9, bool coherent = false) const;
+  /// The nearest hit with t > tmin, if any.
+  bool nearest(const Ray& r, Hit* hit, double tmin = 1e-9) const;
+  /// nearest() for `count` (1..8) neighbouring rays at once (one Embree packet, coherent), tmin
+  /// 1e-9: the same hits as eight nearest() calls. found[i]: ray i hit something.
+  void nearest8(const Ray* r, int count, Hit* hits, bool* found) const;
   /// Whether anything lies on the ray at tmin < t < tmax (shadow rays).
   bool occluded(const Ray& r, double tmin, double tmax) const;
 
@@ -48,6 +50,12 @@ class Tracer {
 
  private:
   struct Impl;
+  struct EmbreeHit {
+    unsigned geom, prim;
+    float u, v, tfar;
+  };
+  // The Hit of ray r on what Embree found, computed in double on that primitive.
+  void finish(const Ray& r, double tmin, const EmbreeHit& e, Hit* hit) const;
   const Scene& scene_;
   std::unique_ptr<Impl> impl_;
   std::vector<int> geom_object_;  ///< Embree geometry id -> index into Scene::objects

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <stdexcept>
 #include <thread>
@@ -194,17 +195,22 @@ void render_band(const Scene& s, const Tracer& tracer, const CameraRays& cam, in
   out->fragments.assign(s.materials.size(), 0);
   const int y1 = std::min(s.height, y0 + kBandRows);
   out->terms.reserve(static_cast<std::size_t>(y1 - y0) * s.width * s.lights.size());
+  Ray rays[8];
+  bool found[8];
   for (int y = y0; y < y1; ++y) {
-    for (int x = 0; x < s.width; ++x) {
-      const Ray r = cam.at(x, y);
-      const auto p = static_cast<std::uint32_t>(static_cast<std::size_t>(y) * s.width + x);
-      Sample smp;
-      if (tracer.nearest(r, &smp.hit, 1e-9, /*coherent=*/true)) {
-        smp.v = -r.d;
-        light_pixel(s, tracer, smp, p, cull, im, out);
-      } else {
-        put(im.base, p, s.background);
-        put(im.ref, p, s.background);
+    for (int x0 = 0; x0 < s.width; x0 += 8) {  // primary rays in packets of 8 along the row
+      const int n = std::min(8, s.width - x0);
+      for (int i = 0; i < n; ++i) rays[i] = cam.at(x0 + i, y);
+      Hit hits[8];
+      tracer.nearest8(rays, n, hits, found);
+      for (int i = 0; i < n; ++i) {
+        const auto p = static_cast<std::uint32_t>(static_cast<std::size_t>(y) * s.width + x0 + i);
+        if (found[i]) {
+          light_pixel(s, tracer, {hits[i], -rays[i].d}, p, cull, im, out);
+        } else {
+          put(im.base, p, s.background);
+          put(im.ref, p, s.background);
+        }
       }
     }
   }
@@ -328,9 +334,11 @@ Frame render(const Scene& s, const Tracer& tracer, const RenderOptions& opts,
 
   // ---- ray casting and lighting: diffuse, dot products, cull, quantise, the references ----
   util::Stopwatch t0;
+  const std::clock_t cpu0 = std::clock();
   std::vector<Band> bands =
       render_bands(s, tracer, opts.cull, opts.threads, {base, fr.ref});
   fr.times.ray_cast_lighting = t0.seconds();
+  fr.times.ray_cast_lighting_cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
 
   // ---- gather the bands' fragments in raster order, dedup ----
   t0.restart();

@@ -64,6 +64,9 @@ struct Counts {
 /// gathering the bands' fragments in raster order, the distinct inputs, per-material counts.
 struct StageTimes {
   double bvh = 0, ray_cast_lighting = 0, dedup = 0, simulate = 0, shade = 0;
+  /// CPU seconds of the process (every thread) during ray_cast_lighting: with the machine
+  /// shared, this over the thread count is what the stage would take on idle cores.
+  double ray_cast_lighting_cpu = 0;
   double total() const { return bvh + ray_cast_lighting + dedup + simulate + shade; }
 };
 

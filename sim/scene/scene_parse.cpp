@@ -291,6 +291,8 @@ Scene parse_scene(const std::string& json_text) {
   for (std::size_t i = 0; i < objs.size(); ++i) {
     s.objects.push_back(object(objs[i], "objects[" + std::to_string(i) + "]", named, &s.materials));
   }
+  if (s.materials.size() > kMaxMaterials)
+    fail("materials", "more than " + std::to_string(kMaxMaterials) + " materials");
 
   const json& lights = top.need("lights");
   if (!lights.is_array() || lights.empty())

@@ -229,6 +229,7 @@ nlohmann::ordered_json metrics_json(const Scene& s, const Frame& fr, const Scene
   }
   t["total"] = total;
   j["wall_time_s"] = t;
+  j["cpu_time_s"] = {{"ray_cast_lighting", fr.times.ray_cast_lighting_cpu}};
   j["trace_pixel"] = run.trace;
   j["outputs"] = run.outputs;
   return j;
@@ -330,6 +331,9 @@ std::string summary_table(const Scene& s, const Frame& fr, const SceneImages& im
     std::snprintf(b, sizeof b, "  %-24s %8.3f\n", name.c_str(), s.get<double>());
     o << b;
   }
+  std::snprintf(b, sizeof b, "  (ray_cast_lighting: %.3f CPU s over every thread)\n",
+                fr.times.ray_cast_lighting_cpu);
+  o << b;
   return o.str();
 }
 
