@@ -216,7 +216,7 @@ void Tracer::nearest8(const Ray* r, int count, Hit* hits, bool* found) const {
   rtcInitIntersectContext(&ctx);
   ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   RTCRayHit8 rh{};
-  int valid[8];
+  alignas(32) int valid[8];  // Embree wants the mask aligned as the packet
   for (int i = 0; i < 8; ++i) {
     valid[i] = i < count ? -1 : 0;
     const RTCRay one =
