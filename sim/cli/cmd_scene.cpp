@@ -47,6 +47,12 @@ std::string arch_list() {
   return s;
 }
 
+// Material names come from MTL files as written, not always UTF-8 (assimp's regr01.mtl has a
+// Latin-1 name): invalid bytes become U+FFFD rather than failing the run.
+std::string json_text(const nlohmann::ordered_json& j) {
+  return j.dump(1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
+}
+
 struct SceneOpts {
   std::string file, out, arch = "paper", engine = "rtl", trace_pixel, dump_fragments;
   std::string camera, size;
@@ -149,7 +155,7 @@ int run_sequence(const SceneOpts& o, const scene::Scene& s, const scene::RenderO
   j["per_frame"] = frames;
   j["ignored"] = s.notes;
   j["outputs"] = run.outputs;
-  util::write_file_atomic(o.out + "/metrics.json", j.dump(1) + "\n");
+  util::write_file_atomic(o.out + "/metrics.json", json_text(j));
   std::cout << "\n" << total << " distinct (cos_code, n) simulated over " << o.frames
             << " frames; outputs: " << o.out << "/{frame_NNN.png, frames.png, metrics.json}\n";
   return 0;
@@ -201,7 +207,7 @@ int run_frame(const SceneOpts& o, const scene::Scene& s, const scene::RenderOpti
 
   run.outputs.push_back(o.out + "/metrics.json");
   util::write_file_atomic(o.out + "/metrics.json",
-                          scene::metrics_json(s, fr, im, run).dump(1) + "\n");
+                          json_text(scene::metrics_json(s, fr, im, run)));
   std::cout << scene::summary_table(s, fr, im, run) << "\n"
             << trace_note << "outputs: " << o.out
             << "/{reference,hardware,diff_heatmap,side_by_side}.png, metrics.json\n";

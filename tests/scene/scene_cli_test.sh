@@ -68,6 +68,16 @@ cmp -s obj/hardware.png obj2/hardware.png && bad "--camera/--light changed nothi
 $b scene "$scenes/obj_in_json.json" --out objj --size 96x54 > objj.txt || bad "obj in json"
 grep -q '"name": "ns1000"' objj/metrics.json || bad "obj in json: MTL materials missing"
 
+# Real files nobody here wrote (Debian's assimp-testmodels): spider's materials all have Ks 0
+# (nothing may reach the unit), regr01's have Ns 0 with illum 2 (n = 1, highlights on).
+assimp=/usr/share/assimp/models/OBJ
+$b scene "$assimp/spider.obj" --out spider --size 96x54 > spider.txt || bad "spider.obj run"
+grep -q '"sent": 0,' spider/metrics.json || bad "spider.obj: fragments sent with every Ks = 0"
+grep -q "map_Kd ignored (texture)" spider.txt || bad "spider.obj: ignored textures not listed"
+$b scene "$assimp/regr01.obj" --out regr --size 96x54 > regr.txt || bad "regr01.obj run"
+grep -q "n values the unit saw: 1$" regr.txt || bad "regr01.obj: Ns 0 must reach the unit as n = 1"
+grep -q '"below_1": [1-9]' regr/metrics.json || bad "regr01.obj: Ns clamps not counted"
+
 # ---- bad OBJ/MTL input: exit 2 naming file and line, no output directory ----
 mkdir -p bad && cp "$scenes/obj/showcase.obj" bad/nomtl.obj
 expect_error 2 "bad/nomtl.obj:2: mtllib 'showcase.mtl': cannot read 'bad/showcase.mtl'" $b scene bad/nomtl.obj --out x1
