@@ -161,7 +161,7 @@ struct Images {
   std::vector<float>& ref;
 };
 
-// One hit pixel: its diffuse colour, the two references, and the fragments for the unit.
+// One hit pixel: its diffuse colour, the reference, and the fragments for the unit.
 void light_pixel(const Scene& s, const Tracer& tracer, const Sample& f, std::uint32_t p,
                  bool cull, Images im, Band* out) {
   const Material& m = s.materials[f.hit.material];

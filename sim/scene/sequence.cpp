@@ -50,7 +50,8 @@ nlohmann::ordered_json frame_json(int index, const Scene& s, const Frame& fr) {
 
 Image contact_sheet(const std::vector<Image>& thumbs, const std::vector<std::string>& captions) {
   std::vector<Image> panels;
-  for (std::size_t k = 0; k < thumbs.size(); ++k) panels.push_back(captioned(thumbs[k], captions[k]));
+  for (std::size_t k = 0; k < thumbs.size(); ++k)
+    panels.push_back(captioned(thumbs[k], captions[k]));
   const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(panels.size()))));
   return grid(panels, cols, Image());
 }

@@ -24,7 +24,9 @@ for f in "${streams[@]}"; do
 print(j["transactions"], j["cycles"], j["simulated_s"], j["pass"])' "$dir/$name.sc.json")
   printf "%-12s %12s %12s %14.4f  %s\n" "$name" "$n" "$cyc" "$(python3 -c "print($sim * 1e3)")" \
     "$([ "$pass" = True ] && echo PASS || echo FAIL)"
-  json="$json$sep{\"stream\": \"$name\", \"fragments\": $n, \"cycles\": $cyc, \"frame_time_s\": $sim, \"pass\": $([ "$pass" = True ] && echo true || echo false)}" sep=","
+  ok=$([ "$pass" = True ] && echo true || echo false)
+  json="$json$sep{\"stream\": \"$name\", \"fragments\": $n, \"cycles\": $cyc,"
+  json="$json \"frame_time_s\": $sim, \"pass\": $ok}" sep=","
   [ "$pass" = True ] || { echo "sequence_frame_times: $name failed (see $dir/$name.sc.log)" >&2; exit 1; }
 done
 echo "$json]" > "$dir/frame_times.json"

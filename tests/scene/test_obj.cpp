@@ -76,7 +76,8 @@ TEST_CASE("OBJ errors name the file and line", "[scene][obj]") {
       {"vn 0 0 1 1\n", "m/a.obj:1: 'vn' needs 3 numbers, got 4"},
       {"# nothing\nv 0 0 0\n", "m/a.obj: empty mesh (no 'f' lines)"},
       {"v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n", "m/a.obj: every face is degenerate"},
-      {"mtllib none.mtl\n" + t + "f 1 2 3\n", "m/a.obj:1: mtllib 'none.mtl': cannot read 'm/none.mtl'"},
+      {"mtllib none.mtl\n" + t + "f 1 2 3\n",
+       "m/a.obj:1: mtllib 'none.mtl': cannot read 'm/none.mtl'"},
   };
   for (const auto& c : cases) {
     const std::string got = error_of(c.obj);
