@@ -233,6 +233,8 @@ int run_scene(const SceneOpts& o) {
   }
   if (trace && o.frames > 1) throw InputError("--trace-pixel traces one frame: not with --frames");
   const scene::Scene s = load_scene(o);
+  // Clamped Ns and ignored MTL/OBJ features: warned once here, listed again in the report.
+  for (const auto& note : s.notes) std::cerr << "brdfsim scene: warning: " << note << "\n";
   if (trace && (tx >= s.width || ty >= s.height)) {
     throw InputError("--trace-pixel " + o.trace_pixel + ": outside the " +
                      std::to_string(s.width) + "x" + std::to_string(s.height) + " image (X 0.." +
