@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Writes the OBJ/MTL scenes (no downloads).
 
-  python3 gen_obj_scenes.py            writes showcase.obj + showcase.mtl next to itself: seven
-                                       spheres on a floor, one material each (docs/scene.md)
+  python3 gen_obj_scenes.py [--out D]  writes showcase.obj + showcase.mtl next to itself (or into
+                                       D): seven spheres on a floor, one material each
+                                       (docs/scene.md); the test scene_showcase_generated
+                                       regenerates them into a scratch folder and compares
   python3 gen_obj_scenes.py --dense D  writes D/dense.obj + D/dense.mtl: one bumpy sphere of
                                        160,000 triangles for the speed figure (not bundled)
 """
@@ -62,7 +64,7 @@ def mtl_block(name, kd, ks, ns, illum):
     return "\n".join(lines) + "\n\n"
 
 
-def showcase():
+def showcase(d=HERE):
     obj = ["# seven spheres on a floor, one MTL material each; written by gen_obj_scenes.py",
            "mtllib showcase.mtl"]
     count = 0
@@ -92,9 +94,10 @@ def showcase():
             normals += n
         obj += lines
         count += n
-    with open(os.path.join(HERE, "showcase.obj"), "w") as f:
+    os.makedirs(d, exist_ok=True)
+    with open(os.path.join(d, "showcase.obj"), "w") as f:
         f.write("\n".join(obj) + "\n")
-    with open(os.path.join(HERE, "showcase.mtl"), "w") as f:
+    with open(os.path.join(d, "showcase.mtl"), "w") as f:
         f.write("# materials of showcase.obj: Ns 1..1000, one highlight off by illum, one by Ks\n\n")
         f.write(mtl_block(*FLOOR))
         for name, kd, ks, ns, illum, _, _ in SHOWCASE:
@@ -131,6 +134,8 @@ def dense(d):
 if __name__ == "__main__":
     if len(sys.argv) == 3 and sys.argv[1] == "--dense":
         dense(sys.argv[2])
+    elif len(sys.argv) == 3 and sys.argv[1] == "--out":
+        showcase(sys.argv[2])
     elif len(sys.argv) == 1:
         showcase()
     else:

@@ -18,3 +18,8 @@ add_test(NAME scene_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene_cli_test.sh $<TARGET_FILE:brdfsim> ${PROJECT_SOURCE_DIR}/scenes
           ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set_tests_properties(scene_cli PROPERTIES LABELS "scene;cli")
+
+# The bundled OBJ/MTL showcase is generated: regenerate it and require the committed files.
+add_test(NAME scene_showcase_generated
+  COMMAND sh -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/showcase' && python3 '${PROJECT_SOURCE_DIR}/scenes/obj/gen_obj_scenes.py' --out '${CMAKE_CURRENT_BINARY_DIR}/showcase' && cmp '${CMAKE_CURRENT_BINARY_DIR}/showcase/showcase.obj' '${PROJECT_SOURCE_DIR}/scenes/obj/showcase.obj' && cmp '${CMAKE_CURRENT_BINARY_DIR}/showcase/showcase.mtl' '${PROJECT_SOURCE_DIR}/scenes/obj/showcase.mtl'")
+set_tests_properties(scene_showcase_generated PROPERTIES LABELS "scene;gen")
