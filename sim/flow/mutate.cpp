@@ -28,15 +28,16 @@ void run_or_throw(const std::string& what, const std::string& cmd, const std::st
   if (r.exit_code() != 0) throw std::runtime_error(what + " failed (exit " + std::to_string(r.exit_code()) + "): see " + log);
 }
 
-// The design as mutate sees it: flattened, word-level cells. The ROMs stay memories (their
-// contents are checked by `gen --check`; as multiplexer trees they would slow every mutant's
-// simulation about tenfold).
+// The design as mutate sees it: flattened, word-level cells, the ROMs as read multiplexers.
+// Kept as memories they would simulate about ten times faster, but Verilator 5.006 at -O1 and
+// above computes exp2log2's netlist wrongly when mutsel is an input (mutant 0 fails the
+// regression at cos 100, n 0; at -O0, in Icarus, and with mutsel a constant it passes).
 std::string yosys_prefix(const arch::ArchInfo& a) {
   std::string s = "read_verilog -sv";
   for (const auto& f : rtl_sources()) s += " " + f;
   s += "; chparam";
   for (const auto& [k, v] : a.params) s += " -set " + k + " " + std::to_string(v);
-  return s + " " + a.top + "; prep -flatten -top " + a.top + "; opt -fast; ";
+  return s + " " + a.top + "; prep -flatten -top " + a.top + "; memory_map; opt -fast; ";
 }
 
 // OUT/work/mutant.v: every mutant of the list behind mutsel (0: none).
