@@ -31,6 +31,7 @@ add_library(brdf_model STATIC
   model/arch_fit.cpp
   model/arch_registry.cpp
   model/e2l.cpp
+  model/faithful.cpp
   model/analysis/border_report.cpp
   model/chebyshev.cpp
   model/coeff_table.cpp

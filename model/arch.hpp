@@ -61,7 +61,7 @@ struct ArchInfo {
   std::string family{};        ///< the architecture a configuration belongs to; empty: name
   std::vector<std::pair<std::string, int>> knobs{};  ///< e.g. {"log_bits", 8}; empty: no knobs
   Family family_id = Family::kPaper;
-  E2lConfig e2l{};             ///< exp2log2's knobs (family_id == kE2l)
+  E2lConfig e2l{};             ///< the knobs of exp2log2 and faithful (family_id kE2l, kFaithful)
   /// brdf_unit's parameters for this configuration (Verilator -G, Yosys chparam, Icarus -P).
   std::vector<std::pair<std::string, int>> params{};
   /// Name of the configuration's RTL build: "brdf_unit" for the paper's unit, otherwise

@@ -6,6 +6,7 @@
 #include "acos_frontend.hpp"
 #include "arch.hpp"
 #include "arch_fit.hpp"
+#include "faithful.hpp"
 
 namespace brdf::arch {
 namespace {
@@ -39,29 +40,56 @@ const FamilyName kFamilies[] = {
 std::int64_t acos_rom_bits() { return std::int64_t{kAcosEntries} * (acos_base_width() + acos_diff_width()); }
 constexpr std::int64_t kCoefRomBits = std::int64_t{kNMax} * (kChebAWidth + kChebBWidth + kChebCWidth);
 
+// The shell around the core `core(t, n)` of a configuration with its own input width.
+template <typename Core>
+std::pair<VectorEval, BlockEval> knob_evals(int cos_frac, Core core) {
+  const auto one = static_cast<std::int32_t>(pow2(cos_frac));
+  const BlockEval block = [core, one](std::uint32_t n_code, std::int32_t cos_lo, std::uint64_t count,
+                                      UnitResult* out) {
+    for (std::uint64_t i = 0; i < count; ++i) {
+      const Conditioned c = condition(cos_lo + static_cast<std::int32_t>(i), n_code, one);
+      out[i] = {c.zero ? 0u : core(c.t, c.n), c.flags};
+    }
+  };
+  const VectorEval vec = [block](std::int32_t c, std::uint32_t n) {
+    UnitResult r;
+    block(n, c, 1, &r);
+    return r;
+  };
+  return {vec, block};
+}
+
+std::vector<std::pair<std::string, int>> knob_list(const E2lConfig& k) {
+  return {{"cos_width", k.cos_width}, {"log_bits", k.log_bits}, {"exp_bits", k.exp_bits}, {"frac", k.frac}};
+}
+
 // exp2log2 with knobs `k` behind the shell, with its own input width.
 ArchInfo e2l_info(const E2lConfig& k) {
   const E2lDerived& d = e2l_derived(k);
-  const auto one = static_cast<std::int32_t>(pow2(d.cos_frac));
-  const BlockEval block = [&d, one](std::uint32_t n_code, std::int32_t cos_lo, std::uint64_t count,
-                                    UnitResult* out) {
-    for (std::uint64_t i = 0; i < count; ++i) {
-      const Conditioned c = condition(cos_lo + static_cast<std::int32_t>(i), n_code, one);
-      out[i] = {c.zero ? 0u : e2l_eval(d, c.t, c.n), c.flags};
-    }
-  };
+  auto evals = knob_evals(d.cos_frac, [&d](std::int32_t t, int n) { return e2l_eval(d, t, n); });
   ArchInfo a{"", "input " + std::to_string(k.cos_width) + " bits, " + std::to_string(1 << k.log_bits) + "/" +
                      std::to_string(1 << k.exp_bits) + "-entry log2/exp2 tables, Q." + std::to_string(k.frac),
              "", "exp2(n log2 t), GPU special-function style", kE2lStages, 1,
-             {{d.ldiff_w, d.log_rest, 1}, {kNWidth, d.l_w, 1}, {d.ediff_w, d.exp_rest, 1}},
-             d.table_bits, [block](std::int32_t c, std::uint32_t n) {
-               UnitResult r;
-               block(n, c, 1, &r);
-               return r;
-             },
-             block};
+             {{d.ldiff_w, d.log_rest, 1}, {kNWidth, d.l_w, 1}, {d.exp.diff_w, d.exp.rest, 1}},
+             d.table_bits, evals.first, evals.second};
   a.family = "exp2log2";
-  a.knobs = {{"cos_width", k.cos_width}, {"log_bits", k.log_bits}, {"exp_bits", k.exp_bits}, {"frac", k.frac}};
+  a.knobs = knob_list(k);
+  return a;
+}
+
+// faithful with knobs `k` (model/faithful.hpp).
+ArchInfo fai_info(const E2lConfig& k) {
+  const FaiDerived& d = fai_derived(k);
+  auto evals = knob_evals(d.cos_frac, [&d](std::int32_t t, int n) { return fai_eval(d, t, n); });
+  ArchInfo a{"", "input " + std::to_string(k.cos_width) + " bits, " + std::to_string(1 << k.log_bits) + "/" +
+                     std::to_string(1 << k.exp_bits) + "-entry g/exp2 tables, Q." + std::to_string(k.frac),
+             "", "2^-(n (e + x g(x))), log2 at relative precision: within 1 LSB at every n", kFaiStages, 1,
+             // g interpolation, x * g, n * l, exp2 interpolation
+             {{d.gdiff_w, d.g_rest, 1}, {d.cos_frac - 1, d.g_w, 1}, {kNWidth, d.l_w, 1},
+              {d.exp.diff_w, d.exp.rest, 1}},
+             d.table_bits, evals.first, evals.second};
+  a.family = "faithful";
+  a.knobs = knob_list(k);
   return a;
 }
 
@@ -81,6 +109,8 @@ ArchInfo family_info(Family f, const E2lConfig& k) {
               {{21, 21, 2 * kPowStages - 1}}, 0, &shell_eval<pow_core>, &shell_block<pow_core>};
     case Family::kE2l:
       return e2l_info(k);
+    case Family::kFaithful:
+      return fai_info(k);
     case Family::kCheb:
       return {"", "exact eq. 3.5 A, B, C per n (1000-entry ROM); 448-entry arccos", "",
               "the paper's parabola with per-n Chebyshev coefficients", kChebStages, 1,

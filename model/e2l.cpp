@@ -31,23 +31,42 @@ E2lDerived e2l_derive(const E2lConfig& c) {
   d.cfg = c;
   d.cos_frac = c.cos_width - 2;
   if (c.log_bits < 1 || c.log_bits >= d.cos_frac) throw bad("log index bits must be 1..F-1");
-  if (c.exp_bits < 1 || c.exp_bits >= c.frac) throw bad("exp index bits must be 1..frac-1");
   d.p_bits = bits_unsigned(d.cos_frac);
   d.log_rest = d.cos_frac - c.log_bits;
-  d.exp_rest = c.frac - c.exp_bits;
-  const int ln = 1 << c.log_bits, en = 1 << c.exp_bits;
+  const int ln = 1 << c.log_bits;
   for (int i = 0; i <= ln; ++i) d.log.push_back(quantise(std::log2(1.0 + double(i) / ln), c.frac));
-  for (int i = 0; i <= en; ++i) d.exp.push_back(quantise(std::exp2(double(i) / en), c.frac));
+  d.exp = exp2_table(c.exp_bits, c.frac, "exp2log2 configuration " + e2l_tag(c));
   d.lbase_w = bits_unsigned(max_of(d.log, false));
   d.ldiff_w = bits_unsigned(max_of(d.log, true));
-  d.ebase_w = bits_unsigned(max_of(d.exp, false));
-  d.ediff_w = bits_unsigned(max_of(d.exp, true));
   d.l_w = bits_signed(std::int64_t{d.cos_frac} * pow2(c.frac));
   d.y_w = bits_signed(std::int64_t{kNMax} * d.cos_frac * pow2(c.frac));
   d.shift_w = bits_unsigned(c.frac + 2);
-  d.table_bits = std::int64_t{ln} * (d.lbase_w + d.ldiff_w) + std::int64_t{en} * (d.ebase_w + d.ediff_w);
+  d.table_bits = std::int64_t{ln} * (d.lbase_w + d.ldiff_w) + (std::int64_t{1} << c.exp_bits) * (d.exp.base_w + d.exp.diff_w);
   if (d.y_w > 62) throw bad("n * log2 t needs more than 62 bits");
   return d;
+}
+
+Exp2Table exp2_table(int bits, int frac, const std::string& what) {
+  if (bits < 1 || bits >= frac) throw std::invalid_argument(what + ": exp index bits must be 1..frac-1");
+  Exp2Table t{bits, frac, frac - bits, 0, 0, {}};
+  for (int i = 0; i <= (1 << bits); ++i) t.v.push_back(quantise(std::exp2(std::ldexp(i, -bits)), frac));
+  t.base_w = bits_unsigned(max_of(t.v, false));
+  t.diff_w = bits_unsigned(max_of(t.v, true));
+  return t;
+}
+
+std::int64_t exp2_frac(const Exp2Table& t, std::int64_t yf) {
+  const auto ei = static_cast<std::size_t>(yf >> t.rest);
+  const std::int64_t er = yf & (pow2(t.rest) - 1);
+  return t.v[ei] + round_shift((t.v[ei + 1] - t.v[ei]) * er, t.rest);
+}
+
+std::uint32_t exp2_out(const Exp2Table& t, std::int64_t y) {
+  const int q = t.frac;
+  const std::int64_t yi = y >> q;  // floor
+  if (yi < kE2lMinExp) return 0;
+  const std::int64_t e2 = exp2_frac(t, y & (pow2(q) - 1));
+  return static_cast<std::uint32_t>(round_shift(e2, q - kOut.frac - static_cast<int>(yi)));
 }
 
 std::string e2l_tag(const E2lConfig& c) {
@@ -66,8 +85,7 @@ const E2lDerived& e2l_derived(const E2lConfig& c) {
 
 // Stage 1: t = 2^e (1 + f), f Q0.F; log2 t = e + log[idx] + round(dlog * rest / 2^log_rest)
 // Stage 2: y = n * log2 t (Q.frac, <= 0)
-// Stage 3: y = yi + yf (yi = floor); 2^yf by the exp table, shifted right by frac - 15 - yi and
-//          rounded to Q1.15; yi below kE2lMinExp gives 0.
+// Stage 3: exp2_out(y).
 std::uint32_t e2l_eval(const E2lDerived& d, std::int32_t t, int n) {
   const int q = d.cfg.frac;
   const int p = msb_index(static_cast<std::uint32_t>(t));  // 0..F
@@ -76,14 +94,7 @@ std::uint32_t e2l_eval(const E2lDerived& d, std::int32_t t, int n) {
   const auto li = static_cast<std::size_t>(f >> d.log_rest);
   const std::int64_t lr = f & (pow2(d.log_rest) - 1);
   const std::int64_t lm = d.log[li] + round_shift((d.log[li + 1] - d.log[li]) * lr, d.log_rest);
-  const std::int64_t y = (std::int64_t{e} * pow2(q) + lm) * n;
-  const std::int64_t yi = y >> q;  // floor
-  if (yi < kE2lMinExp) return 0;
-  const std::int64_t yf = y & (pow2(q) - 1);
-  const auto ei = static_cast<std::size_t>(yf >> d.exp_rest);
-  const std::int64_t er = yf & (pow2(d.exp_rest) - 1);
-  const std::int64_t e2 = d.exp[ei] + round_shift((d.exp[ei + 1] - d.exp[ei]) * er, d.exp_rest);
-  return static_cast<std::uint32_t>(round_shift(e2, q - kOut.frac - static_cast<int>(yi)));
+  return exp2_out(d.exp, (std::int64_t{e} * pow2(q) + lm) * n);
 }
 
 }  // namespace brdf::arch

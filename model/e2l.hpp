@@ -29,18 +29,36 @@ struct E2lConfig {
 constexpr int kE2lMinExp = -17;
 constexpr int kE2lStages = 3;
 
+/// The exp2 back end shared by exp2log2 and faithful (rtl/common/brdf_exp2.sv): 2^y for a
+/// y <= 0 at Q.frac, by a base + difference table of 2^(i / 2^bits), i = 0..2^bits, at Q.frac
+/// with linear interpolation, shifted and rounded to Q1.15.
+struct Exp2Table {
+  int bits;         ///< index bits: 2^bits segments over [0, 1)
+  int frac;         ///< fraction bits of y and of the entries
+  int rest;         ///< bits of y's fraction below the index: frac - bits
+  int base_w, diff_w;              ///< table fields, unsigned
+  std::vector<std::int64_t> v;     ///< entries 0..2^bits (the last closes the last segment)
+};
+/// Throws std::invalid_argument (naming `what`) when bits is not 1..frac-1.
+Exp2Table exp2_table(int bits, int frac, const std::string& what);
+/// 2^yf for yf = 0..2^frac - 1 (Q0.frac), interpolated: Q1.frac, 2^frac..2^(frac + 1).
+std::int64_t exp2_frac(const Exp2Table& t, std::int64_t yf);
+/// y = yi + yf (yi = floor); yi below kE2lMinExp gives 0; otherwise
+/// round(interpolated 2^yf / 2^(frac - 15 - yi)), the Q1.15 code.
+std::uint32_t exp2_out(const Exp2Table& t, std::int64_t y);
+
 /// Every width and constant of one configuration, derived once.
 struct E2lDerived {
   E2lConfig cfg;
   int cos_frac;     ///< F = cos_width - 2
   int p_bits;       ///< leading-one position 0..F
   int log_rest;     ///< mantissa bits below the log index: F - log_bits
-  int exp_rest;     ///< bits of y's fraction below the exp index: frac - exp_bits
-  int lbase_w, ldiff_w, ebase_w, ediff_w;  ///< table fields, unsigned
+  int lbase_w, ldiff_w;  ///< log table fields, unsigned
   int l_w;          ///< log2 t, signed, -F..0
   int y_w;          ///< n * log2 t, signed
   int shift_w;      ///< output shift frac - 15 - yi, 0..frac + 2
-  std::vector<std::int64_t> log, exp;  ///< entries 0..2^bits (the last closes the last segment)
+  std::vector<std::int64_t> log;  ///< entries 0..2^bits (the last closes the last segment)
+  Exp2Table exp;                  ///< the exp2 back end (exp_bits, frac)
   std::int64_t table_bits;
 };
 

@@ -4,11 +4,13 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "model/acos_frontend.hpp"
 #include "model/arch.hpp"
 #include "model/arch_fit.hpp"
 #include "model/e2l.hpp"
+#include "model/faithful.hpp"
 #include "model/gen/sv_text.hpp"
 
 namespace brdf::gen {
@@ -21,7 +23,7 @@ struct Table {
   int addr_width = 0;
   std::vector<int> widths;                       ///< field widths, LSB first
   std::vector<std::vector<std::int64_t>> rows;   ///< rows[address][field]
-  int e2l_kind = 0;                              ///< 'l', 'e' or 0: an exp2log2 table's key
+  int e2l_kind = 0;                              ///< 'l', 'e', 'g' or 0: a knob table's key
   int e2l_bits = 0, e2l_frac = 0;
   int word_width() const {
     int w = 0;
@@ -89,36 +91,50 @@ Table seg_tab() {
   return t;
 }
 
-// An exp2log2 table T[0..2^bits] as {T[i + 1] - T[i], T[i]} rows.
-Table e2l_tab(int kind, int bits, int frac, const std::vector<std::int64_t>& v, int base_w, int diff_w) {
-  const std::string k = kind == 'l' ? "Log" : "Exp";
-  Table t{"TabE2l" + k + "L" + std::to_string(bits) + "F" + std::to_string(frac),
-          std::string("exp2log2: ") + (kind == 'l' ? "log2(1 + i/2^" : "2^(i/2^") + std::to_string(bits) +
-              ") at Q." + std::to_string(frac) + ", {diff, base}",
-          bits, {base_w, diff_w}, {}, kind, bits, frac};
-  if (kind == 'e') t.id = "TabE2lExpE" + std::to_string(bits) + "F" + std::to_string(frac);
+// A base + difference table T[0..2^bits] as {T[i + 1] - T[i], T[i]} rows: exp2log2's log2
+// ('l') and exp2 ('e', shared with faithful) tables, faithful's g table ('g').
+Table bd_tab(int kind, int bits, int frac, const std::vector<std::int64_t>& v, int base_w, int diff_w) {
+  const std::string b = std::to_string(bits), q = std::to_string(frac);
+  Table t{"", "", bits, {base_w, diff_w}, {}, kind, bits, frac};
+  if (kind == 'l') {
+    t.id = "TabE2lLogL" + b + "F" + q;
+    t.what = "exp2log2: log2(1 + i/2^" + b + ") at Q." + q + ", {diff, base}";
+  } else if (kind == 'e') {
+    t.id = "TabE2lExpE" + b + "F" + q;
+    t.what = "exp2log2 and faithful: 2^(i/2^" + b + ") at Q." + q + ", {diff, base}";
+  } else {
+    t.id = "TabFaiGL" + b + "F" + q;
+    t.what = "faithful: g(i/2^" + std::to_string(bits + 1) + "), g(x) = -log2(1 - x)/x, at Q." + q +
+             ", {diff, base}";
+  }
   for (std::size_t i = 0; i + 1 < v.size(); ++i) t.rows.push_back({v[i], v[i + 1] - v[i]});
   return t;
 }
 
-// Every table, each once: the exp2log2 ones from the distinct knobs of the registry.
+// Every table, each once: the knob families' ones from the distinct knobs of the registry.
 std::vector<Table> tables() {
   std::vector<Table> v = {acos_tab(),
                           coef_tab("TabCheb", "cheb-rom: eq. 3.5 {C, B, A} per n", &arch::cheb_coef),
                           coef_tab("TabMinimax", "minimax: {C, B, A} per n", &arch::mmx_coef),
                           seg_tab()};
-  std::map<std::pair<int, int>, bool> seen_log, seen_exp;
+  std::map<std::tuple<int, int, int>, bool> seen;  // (kind, bits, frac)
+  auto add = [&](int kind, int bits, int frac, const std::vector<std::int64_t>& t, int base_w, int diff_w) {
+    if (seen[{kind, bits, frac}]) return;
+    seen[{kind, bits, frac}] = true;
+    v.push_back(bd_tab(kind, bits, frac, t, base_w, diff_w));
+  };
   for (const arch::ArchInfo& a : arch::all()) {
-    if (a.family_id != arch::Family::kE2l) continue;
-    const arch::E2lDerived& d = arch::e2l_derived(a.e2l);
-    if (!seen_log[{a.e2l.log_bits, a.e2l.frac}]) {
-      seen_log[{a.e2l.log_bits, a.e2l.frac}] = true;
-      v.push_back(e2l_tab('l', a.e2l.log_bits, a.e2l.frac, d.log, d.lbase_w, d.ldiff_w));
+    const arch::Exp2Table* exp = nullptr;
+    if (a.family_id == arch::Family::kE2l) {
+      const arch::E2lDerived& d = arch::e2l_derived(a.e2l);
+      add('l', a.e2l.log_bits, a.e2l.frac, d.log, d.lbase_w, d.ldiff_w);
+      exp = &d.exp;
+    } else if (a.family_id == arch::Family::kFaithful) {
+      const arch::FaiDerived& d = arch::fai_derived(a.e2l);
+      add('g', a.e2l.log_bits, a.e2l.frac, d.g, d.gbase_w, d.gdiff_w);
+      exp = &d.exp;
     }
-    if (!seen_exp[{a.e2l.exp_bits, a.e2l.frac}]) {
-      seen_exp[{a.e2l.exp_bits, a.e2l.frac}] = true;
-      v.push_back(e2l_tab('e', a.e2l.exp_bits, a.e2l.frac, d.exp, d.ebase_w, d.ediff_w));
-    }
+    if (exp) add('e', exp->bits, exp->frac, exp->v, exp->base_w, exp->diff_w);
   }
   return v;
 }
@@ -131,7 +147,7 @@ void id_function(std::ostringstream& o, const char* name, const std::vector<Tabl
   o << "      default: " << name << " = 0;\n    endcase\n  endfunction\n";
 }
 
-// The id of the exp2log2 table of `kind` for (bits, frac), -1 when there is none.
+// The id of the base + difference table of `kind` for (bits, frac), -1 when there is none.
 void e2l_lookup(std::ostringstream& o, const char* name, const char* bits, int kind,
                 const std::vector<Table>& ts) {
   o << "  function automatic int " << name << "(input int " << bits << ", input int frac);\n"
@@ -177,6 +193,7 @@ std::string rom_package() {
   id_function(o, "chunk_base", ts, [&](const Table&) { return base[k++]; });
   e2l_lookup(o, "e2l_log_table", "log_bits", 'l', ts);
   e2l_lookup(o, "e2l_exp_table", "exp_bits", 'e', ts);
+  e2l_lookup(o, "fai_g_table", "log_bits", 'g', ts);
   o << "\n  function automatic logic [ChunkBits-1:0] chunk(input int chunk_id);\n    case (chunk_id)\n";
   int c = 0;
   for (const Table& t : ts) {

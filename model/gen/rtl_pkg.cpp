@@ -6,6 +6,7 @@
 #include "model/arch.hpp"
 #include "model/arch_fit.hpp"
 #include "model/core_spec.hpp"
+#include "model/faithful.hpp"
 #include "model/formats.hpp"
 #include "model/gen/sv_text.hpp"
 
@@ -92,7 +93,8 @@ void other_datapaths(Params& p) {
   p("PowFrac", arch::kPowFrac, "pow-exact: p and r, Q1.20");
   p("PowStages", arch::kPowStages, "pow-exact: one stage per bit of n");
   p("LyonFrac", arch::kLyonFrac, "lyon: v, Q1.17");
-  p("E2lMinExp", arch::kE2lMinExp, "exp2log2: 2^y below 2^E2lMinExp rounds to 0");
+  p("E2lMinExp", arch::kE2lMinExp, "exp2log2 and faithful: 2^y below 2^E2lMinExp rounds to 0");
+  p("FaiGuard", arch::kFaiGuard, "faithful: guard bits of l = -log2 t below Q");
 }
 
 // A `function automatic <type> name(input int i)` over i = 0..count-1. A sized return type

@@ -84,7 +84,8 @@ package brdf_pkg;
   parameter int PowFrac = 20;  // pow-exact: p and r, Q1.20
   parameter int PowStages = 10;  // pow-exact: one stage per bit of n
   parameter int LyonFrac = 17;  // lyon: v, Q1.17
-  parameter int E2lMinExp = -17;  // exp2log2: 2^y below 2^E2lMinExp rounds to 0
+  parameter int E2lMinExp = -17;  // exp2log2 and faithful: 2^y below 2^E2lMinExp rounds to 0
+  parameter int FaiGuard = 10;  // faithful: guard bits of l = -log2 t below Q
 
   // Architectures: brdf_unit's Arch parameter (model/arch_manifest.def).
   localparam int ArchPaper = 0;
@@ -95,6 +96,7 @@ package brdf_pkg;
   localparam int ArchSchlick = 5;
   localparam int ArchMinimax = 6;
   localparam int ArchSegmented = 7;
+  localparam int ArchFaithful = 8;
   // Register stages of each architecture's core: brdf_unit's latency in cycles.
   function automatic int latency_cycles(input int arch);
     case (arch)
@@ -106,6 +108,7 @@ package brdf_pkg;
       ArchSchlick: latency_cycles = 2;
       ArchMinimax: latency_cycles = 5;
       ArchSegmented: latency_cycles = 5;
+      ArchFaithful: latency_cycles = 4;
       default: latency_cycles = 0;
     endcase
   endfunction

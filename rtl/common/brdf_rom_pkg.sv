@@ -12,23 +12,27 @@ package brdf_rom_pkg;
   localparam int TabMinimax = 2;  // minimax: {C, B, A} per n
   localparam int TabSegmented = 3;  // segmented: {K, psie, psi1, B, A} per n
   localparam int TabE2lLogL6F20 = 4;  // exp2log2: log2(1 + i/2^6) at Q.20, {diff, base}
-  localparam int TabE2lExpE6F20 = 5;  // exp2log2: 2^(i/2^6) at Q.20, {diff, base}
+  localparam int TabE2lExpE6F20 = 5;  // exp2log2 and faithful: 2^(i/2^6) at Q.20, {diff, base}
   localparam int TabE2lLogL4F20 = 6;  // exp2log2: log2(1 + i/2^4) at Q.20, {diff, base}
   localparam int TabE2lLogL5F20 = 7;  // exp2log2: log2(1 + i/2^5) at Q.20, {diff, base}
   localparam int TabE2lLogL7F20 = 8;  // exp2log2: log2(1 + i/2^7) at Q.20, {diff, base}
   localparam int TabE2lLogL8F20 = 9;  // exp2log2: log2(1 + i/2^8) at Q.20, {diff, base}
   localparam int TabE2lLogL9F20 = 10;  // exp2log2: log2(1 + i/2^9) at Q.20, {diff, base}
   localparam int TabE2lLogL8F16 = 11;  // exp2log2: log2(1 + i/2^8) at Q.16, {diff, base}
-  localparam int TabE2lExpE6F16 = 12;  // exp2log2: 2^(i/2^6) at Q.16, {diff, base}
+  localparam int TabE2lExpE6F16 = 12;  // exp2log2 and faithful: 2^(i/2^6) at Q.16, {diff, base}
   localparam int TabE2lLogL8F18 = 13;  // exp2log2: log2(1 + i/2^8) at Q.18, {diff, base}
-  localparam int TabE2lExpE6F18 = 14;  // exp2log2: 2^(i/2^6) at Q.18, {diff, base}
+  localparam int TabE2lExpE6F18 = 14;  // exp2log2 and faithful: 2^(i/2^6) at Q.18, {diff, base}
   localparam int TabE2lLogL8F22 = 15;  // exp2log2: log2(1 + i/2^8) at Q.22, {diff, base}
-  localparam int TabE2lExpE6F22 = 16;  // exp2log2: 2^(i/2^6) at Q.22, {diff, base}
+  localparam int TabE2lExpE6F22 = 16;  // exp2log2 and faithful: 2^(i/2^6) at Q.22, {diff, base}
   localparam int TabE2lLogL8F24 = 17;  // exp2log2: log2(1 + i/2^8) at Q.24, {diff, base}
-  localparam int TabE2lExpE6F24 = 18;  // exp2log2: 2^(i/2^6) at Q.24, {diff, base}
-  localparam int TabE2lExpE4F22 = 19;  // exp2log2: 2^(i/2^4) at Q.22, {diff, base}
-  localparam int TabE2lExpE5F22 = 20;  // exp2log2: 2^(i/2^5) at Q.22, {diff, base}
-  localparam int TabE2lExpE7F22 = 21;  // exp2log2: 2^(i/2^7) at Q.22, {diff, base}
+  localparam int TabE2lExpE6F24 = 18;  // exp2log2 and faithful: 2^(i/2^6) at Q.24, {diff, base}
+  localparam int TabE2lExpE4F22 = 19;  // exp2log2 and faithful: 2^(i/2^4) at Q.22, {diff, base}
+  localparam int TabE2lExpE5F22 = 20;  // exp2log2 and faithful: 2^(i/2^5) at Q.22, {diff, base}
+  localparam int TabE2lExpE7F22 = 21;  // exp2log2 and faithful: 2^(i/2^7) at Q.22, {diff, base}
+  localparam int TabFaiGL6F20 = 22;  // faithful: g(i/2^7), g(x) = -log2(1 - x)/x, at Q.20, {diff, base}
+  localparam int TabE2lExpE7F20 = 23;  // exp2log2 and faithful: 2^(i/2^7) at Q.20, {diff, base}
+  localparam int TabFaiGL6F16 = 24;  // faithful: g(i/2^7), g(x) = -log2(1 - x)/x, at Q.16, {diff, base}
+  localparam int TabE2lExpE7F16 = 25;  // exp2log2 and faithful: 2^(i/2^7) at Q.16, {diff, base}
   localparam int ChunkBits = 32768;
 
   function automatic int addr_width(input int table_id);
@@ -55,6 +59,10 @@ package brdf_rom_pkg;
       TabE2lExpE4F22: addr_width = 4;
       TabE2lExpE5F22: addr_width = 5;
       TabE2lExpE7F22: addr_width = 7;
+      TabFaiGL6F20: addr_width = 6;
+      TabE2lExpE7F20: addr_width = 7;
+      TabFaiGL6F16: addr_width = 6;
+      TabE2lExpE7F16: addr_width = 7;
       default: addr_width = 0;
     endcase
   endfunction
@@ -82,6 +90,10 @@ package brdf_rom_pkg;
       TabE2lExpE4F22: word_width = 42;
       TabE2lExpE5F22: word_width = 41;
       TabE2lExpE7F22: word_width = 39;
+      TabFaiGL6F20: word_width = 35;
+      TabE2lExpE7F20: word_width = 35;
+      TabFaiGL6F16: word_width = 27;
+      TabE2lExpE7F16: word_width = 27;
       default: word_width = 0;
     endcase
   endfunction
@@ -109,6 +121,10 @@ package brdf_rom_pkg;
       TabE2lExpE4F22: base_width = 23;
       TabE2lExpE5F22: base_width = 23;
       TabE2lExpE7F22: base_width = 23;
+      TabFaiGL6F20: base_width = 21;
+      TabE2lExpE7F20: base_width = 21;
+      TabFaiGL6F16: base_width = 17;
+      TabE2lExpE7F16: base_width = 17;
       default: base_width = 0;
     endcase
   endfunction
@@ -136,6 +152,10 @@ package brdf_rom_pkg;
       TabE2lExpE4F22: diff_width = 19;
       TabE2lExpE5F22: diff_width = 18;
       TabE2lExpE7F22: diff_width = 16;
+      TabFaiGL6F20: diff_width = 14;
+      TabE2lExpE7F20: diff_width = 14;
+      TabFaiGL6F16: diff_width = 10;
+      TabE2lExpE7F16: diff_width = 10;
       default: diff_width = 0;
     endcase
   endfunction
@@ -163,6 +183,10 @@ package brdf_rom_pkg;
       TabE2lExpE4F22: row_count = 16;
       TabE2lExpE5F22: row_count = 32;
       TabE2lExpE7F22: row_count = 128;
+      TabFaiGL6F20: row_count = 64;
+      TabE2lExpE7F20: row_count = 128;
+      TabFaiGL6F16: row_count = 64;
+      TabE2lExpE7F16: row_count = 128;
       default: row_count = 0;
     endcase
   endfunction
@@ -190,6 +214,10 @@ package brdf_rom_pkg;
       TabE2lExpE4F22: chunk_words = 780;
       TabE2lExpE5F22: chunk_words = 799;
       TabE2lExpE7F22: chunk_words = 840;
+      TabFaiGL6F20: chunk_words = 936;
+      TabE2lExpE7F20: chunk_words = 936;
+      TabFaiGL6F16: chunk_words = 1213;
+      TabE2lExpE7F16: chunk_words = 1213;
       default: chunk_words = 0;
     endcase
   endfunction
@@ -217,6 +245,10 @@ package brdf_rom_pkg;
       TabE2lExpE4F22: chunk_base = 26;
       TabE2lExpE5F22: chunk_base = 27;
       TabE2lExpE7F22: chunk_base = 28;
+      TabFaiGL6F20: chunk_base = 29;
+      TabE2lExpE7F20: chunk_base = 30;
+      TabFaiGL6F16: chunk_base = 31;
+      TabE2lExpE7F16: chunk_base = 32;
       default: chunk_base = 0;
     endcase
   endfunction
@@ -243,6 +275,13 @@ package brdf_rom_pkg;
     if (exp_bits == 4 && frac == 22) e2l_exp_table = TabE2lExpE4F22;
     if (exp_bits == 5 && frac == 22) e2l_exp_table = TabE2lExpE5F22;
     if (exp_bits == 7 && frac == 22) e2l_exp_table = TabE2lExpE7F22;
+    if (exp_bits == 7 && frac == 20) e2l_exp_table = TabE2lExpE7F20;
+    if (exp_bits == 7 && frac == 16) e2l_exp_table = TabE2lExpE7F16;
+  endfunction
+  function automatic int fai_g_table(input int log_bits, input int frac);
+    fai_g_table = -1;
+    if (log_bits == 6 && frac == 20) fai_g_table = TabFaiGL6F20;
+    if (log_bits == 6 && frac == 16) fai_g_table = TabFaiGL6F16;
   endfunction
 
   function automatic logic [ChunkBits-1:0] chunk(input int chunk_id);
@@ -276,6 +315,10 @@ package brdf_rom_pkg;
       26: chunk = ChunkBits'(672'hada83ea4afe992e7560639f3e9c199be61f8eba27e920719c491a2f58e2b39585e877a114a00ec5a827a7acb75ab07dd65a52ff6b709a53dea65af50cc1bf86741d2387a98b84c5cae15eaff0b55896ab1400000);  // TabE2lExpE4F22
       27: chunk = ChunkBits'(1312'haf89fea0ecd5e35ea4afea062efe4bb48fd756063a0f8396e41cec29c199be6893dbfbb92daf6ba27e939bf4aa07c83939c491a3567c9b9bf14a562b395875bf04b13423a97a114a067ab8fbb0fdaf5a827a7c1fec48fdbcbb95ab07ddb72a9a15ae8a152ff6b71d2689c1137b133dea65b3fc9b8d3ad552cc1bf86860253d3c3311d2387a98fcd8ea43ac39e45cae15fb6a22603aed4b0b55896e9f82cd86b361c00000);  // TabE2lExpE5F22
       28: chunk = ChunkBits'(4992'hb0f7fe9e136007fa7c1abc3fef7fbd70f7d41d9ad2cf9295b587befa1c2ad3fd9e90d5317a92bfa977f3d2915119e502f29e93c4c8c535df7f25da5d5ee991149e1da9e629033b01c65194f56063a247e97c3942cfd072d682239be16cfd572dc839ecde47b6d3be3c67f16746388156ce1f70666f9b66df9613351fbcc1ea66e774b60cc72edfddc9812dacb952e7fb33a2e59bb61c0ecacfeba27e94cfd61b5f2805a9e6b64cd74f33c4934e9540f919fd184e121ada0c66a403b3d0c647a36712468e80cd078d1b7997d82a33df2b489c61a64dcdf8b73c8a2d915658f1aea27cb19e644499e2b3958876c4563f0f73868d9a1bf708e34c321e096268589c0213b09a17e2f361066f83da41b15e845282adbc034b03f175feb60512e7f34c048dc7dd87fe0b7fbf0fe5f6dfb25f9fed80253ee85a827a7d23b40aaef8eb662389ef26c868cbd8f5891fb7a74b02f0ef3975e76f1e48ab924d3c3dd6ac1f77d4ac6896ee5d56f475da2aaa349baf354d0ad7542a8b6d6e9434f9b29d0029b96539afd2ff6b72bfa51958e443486a2dc60e8d4843873513822704ba18faedf5d4160a5bc567f48a373dcf7a996de29e196eda953a7db5b2ce7195d360ecdc69d6b889ab62ad5e533c08da97e642e234e64c1bf8693997657ed1512d285da062570ffb3c3ca7a7866f8942700ccd526b45997764a39cb2a7c8e1ea64c490fa4cc8712063b98eb63daa0b19247521d629b8ddf04c4251a35c1862e315f2b08245cae1607e8ad4c6bff11429ad7dd22557baf78444c075e6c87db36bbd50e3ec575a219924ae73c2d5625c6784f1f6b7cf0874516d9e0e0d6ad754166c35a6b8218b0b3df02c9a565ca02c7bac7bc00000);  // TabE2lExpE7F22
+      29: chunk = ChunkBits'(2240'he077f8fc7b84fe436b5fffad6de9f9f25dfd00bde3bb9887afb37225f46546285e5b66c197c56037c7f7edcaebfee659dbebd9ebeb4c7ae31b639f5146abbae8cb0560dcee5aa95b988094d6726962906e38a950cbc48ed9f238424b3976fe7de699de9af4c11bad5695e770fbb277ed8bba468d9f4347c9b1aa28d935ee7d1736b516226bd58f6c3e9a8ff985fb4dcf70866935be09cd1669c05fa0ca47f133d9c0fade73615ef6cd747bd2198fff78bf2e3a0ee8655001d71c9b47ba2b9197a72ef1f97ee31e38171c0cc622837718a8986d9711a66d89e1c881ac3c2baeb4eb83ce868a70457eceee02389993bf7a7b2957d6056412f7a02c5ede911187abc5e5306b773955fd2eb742bd95d0fbd773b963e2e6b71547);  // TabFaiGL6F20
+      30: chunk = ChunkBits'(4480'hb0fbfa7856007e9f0abc4fbdff5711f5076ad2fe4a57587fbe872ad4f67a45531ea4b0a97bcf4a5511f940be9e9f1323535fdfc97a5d7ba64549e76a79a903ec071d195d5819a24ba5f0f42d741cb6822e6f85cfd5cb7219ecf91edd3bef19fc6746e2055ce1fc199c9b6b7e585351ef307e66fdd2d84c73b7f7798136b2e72e86cce8e59cd8703cacfae8a094d3586d9280ea79ae4cdd3ccf4935a550491a34613921b68319a403cf431c7a39c4928e87341e31b765f60e33ecad22c61b937388b77228b715663c6be27dc6799449b8ace58877115910f761a36a1c0c238d43218258a858f0084f09a5f8bce106be0f6c1b37a11482aef00d303f5d7fae051b9fcd404971f767fe2dfefcfe65b7ec9fa0b60093ee96a09e7d22d02acf8ed988e5ef3b21a33d8f6247f7a76c0bc4f39d79dbde48ae493bc3f5ab0877d6b1a26ee655bd1dda2aa8d2baf55342b7542a2db6e94d3e6c9cffa6e59b9b14bfdb72c294656e44521a8dc61a3521387544e08704a863ecdf6505829bc59fd22b73f3dea66de27865cda9ce9f6db2d9c657360f371a76b8a6ad8ad5e4cf025a98990b8b4e7306fe693a5d960d154b4a19a0695c4033c529e9e66fa509c0ccdc9ad15977928e732a92387a64c243e94c874818f18ec8f6a831931d487629a377c2c42c68d718638c57cb083172b8607e2b532bff450a6d7dd8955f2f79113025e6e1f6cebbdc38fb175a866492e750b5585c6613c7eb7d421d156da83835ad75059b15a6e0862cb3e40b26965c80b1f2c7d00000);  // TabE2lExpE7F20
+      31: chunk = ChunkBits'(1728'he0bf8fdb87e43b60fad76a1f25ed03de3d98fafb723f465629e5b6c1bc5617cf7edeecee65dbfd9ecb4fae3363f514abce8cb561cee6a9b98814df269690e38ad0dc48f9f7842539efe7e69de9b4c3bad595f70fd27ed8be47d9f447db1aa8db5ee9176b51a27d58fc3fa9008634dd108e935e0ad166c07a0ca7f33d9cfb67361efcd74bd3990078f2e3aeee5501d7c9b4ba391987331f98e363819c1c622b778a8a6df11a6d8e1c89acc2bb35183ce68b0458cf6023999bf7ab2b7d60642f7a0c65e91187bc5eb0977395feeb74bddd0fd77b9642e97154);  // TabFaiGL6F16
+      32: chunk = ChunkBits'(3456'hb13fa79607e9f2bcfbe0573f507ad3e4a758fbe8aadf67ad55ea4ba9bcf4b517940e9ff132537dfc9a5fba654a76a7a90ec07519d582a2ba5f142f41ce82e6f8cffcb729ef91ef3c719fe74e205ce3c19a9bb7e59356f30a67dd2dcc9b7f79836b2f2eeccea5ad8704adae8a94f586f286a79e4dd3cd495a55091b4615226831a40cf4347b9c498eb341f1be5f6234cad246393738b7228d15e3c6e28c679c4b8ace88b11590f61a3a1cc239433825985f008509df8be10be0fc1d7a1182af00f045d7fe05b9fd40771f77fedff0fedb7edfab600bef6a0a7d6d02af8d9891f0b21a3d962487aac0bcf3d79dde5ae493c55ab077eb1a2eed5bd1daaa8d3af5343756a2dce9d3e6dd0a6e5b9b4bfe72e9466e4d21a9c6a35238744e170a863edf50585bd9fd23753dea6de7866dace9f9b39c65b63371a6ba6ad8d5ccf05aa990bb4f30706965d96d1cb4a1a095c433d29ea672509ccd49ad197928eb2b238864e43eac8c81918f8f6ab1b1d4862a377cc4468d9868c58309172c60a2b54c0450a97e89562f911305ea1f6cbbc38fd768664ae70b565ca13c8b8421d16d8383ad9059b5aa0862b3c0b296680b22c90000);  // TabE2lExpE7F16
       default: chunk = ChunkBits'(0);
     endcase
   endfunction

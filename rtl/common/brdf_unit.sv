@@ -11,6 +11,7 @@
 //                                  coefficient source (paper fits, eq. 3.5 ROM, minimax ROM,
 //                                  segmented select)
 //   ArchE2l      brdf_e2l_core, knobs CosWidth, LogBits, ExpBits, Frac
+//   ArchFaithful brdf_faithful_core, the same knobs (LogBits: its g table)
 //   ArchPow      brdf_pow_core     ArchLyon  brdf_lyon_core     ArchSchlick  brdf_schlick_core
 // Bit for bit the architecture's core behind brdf::shell_eval() (model/shell.hpp), which the
 // shell here mirrors: the core sees only t and n,
@@ -180,6 +181,20 @@ module brdf_unit #(
     );
   end else if (Arch == brdf_pkg::ArchE2l) begin : gen_e2l
     brdf_e2l_core #(
+      .CosWidth(CosWidth),
+      .LogBits (LogBits),
+      .ExpBits (ExpBits),
+      .Frac    (Frac)
+    ) u_core (
+      .clk_i (clk_i),
+      .rst_ni(rst_ni),
+      .en_i  (en),
+      .t_i   (t),
+      .n_i   (n),
+      .spec_o(spec)
+    );
+  end else if (Arch == brdf_pkg::ArchFaithful) begin : gen_faithful
+    brdf_faithful_core #(
       .CosWidth(CosWidth),
       .LogBits (LogBits),
       .ExpBits (ExpBits),

@@ -34,14 +34,6 @@ module brdf_acos (
   localparam int ExtWidth   = ((BaseWidth > DiffWidth) ? BaseWidth : DiffWidth) + FracBits + 1;
   localparam int RoundShift = FracBits + brdf_pkg::AcosGuard;
 
-  // Position of the leading one of a non-zero u (0 for u = 0, which the caller treats apart).
-  function automatic logic [OctWidth-1:0] lead_one(input logic [UWidth-1:0] u);
-    lead_one = '0;
-    for (int i = 0; i < UWidth; i++) begin
-      if (u[i]) lead_one = i[OctWidth-1:0];  // the highest set bit is written last
-    end
-  endfunction
-
   // ---- Stage 1: leading-one detect, normalise, ROM lookup -----------------------------------
   logic [OctWidth-1:0]   s1_octave;     // e
   logic [UWidth-1:0]     s1_norm_full;  // u << (13 - e): leading one at bit 13
@@ -52,7 +44,11 @@ module brdf_acos (
   logic [FracBits-1:0]   s1_frac;       // position inside the segment, Q0.8
   logic                  unused_lead_bit;  // always 1 for u != 0: implied, not stored
 
-  assign s1_octave       = lead_one(u_i);
+  // The octave of a non-zero u (0 for u = 0, which stage 2 treats apart).
+  brdf_lzc #(.Width(UWidth), .PosWidth(OctWidth)) u_lzc (
+    .in_i (u_i),
+    .pos_o(s1_octave)
+  );
   assign s1_norm_full    = u_i << (OctWidth'(UWidth - 1) - s1_octave);
   assign s1_norm         = s1_norm_full[NormWidth-1:0];
   assign unused_lead_bit = s1_norm_full[UWidth-1];
