@@ -7,6 +7,7 @@ target_link_libraries(brdf_catch_main PUBLIC Catch2::Catch2)
 # ---- model tests: no Verilator ------------------------------------------------------------
 add_executable(test_model
   model/analysis/test_border_report.cpp
+  model/analysis/test_error_budget.cpp
   model/analysis/test_hard_cases.cpp
   model/test_chebyshev.cpp
   model/test_fixed.cpp

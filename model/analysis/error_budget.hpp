@@ -1,11 +1,27 @@
-// Measured error budget of the default formats: how much each stage of the fixed-point unit
-// adds to the output error, found by switching the stages from exact to fixed point one by one
-// over every legal n and every cos code in (0, 1]:
+// Measured error budgets: how much each stage of a fixed-point unit adds to the output error,
+// found by switching the stages from exact to fixed point one by one over every legal n and
+// every cos code in (0, 1].
+//
+// The paper's unit (Family::kPaper):
 //   model      paper parabola on the exact angle, exact decimal coefficients, double arithmetic
 //   front end  ... on the fixed-point angle psi (brdf_acos)
 //   coeffs     ... with A, B, C quantised as the RTL holds them
 //   rounding   the golden model itself (h1 and f rounded to their formats)
+// faithful (Family::kFaithful, model/faithful.hpp), each row against the one before it:
+//   g approx     2^-(n (e + x g~(x))), g~ the exactly interpolated g, against t^n
+//   g rounding   ... with g as the table and its rounded interpolation give it
+//   L rounding   ... with L = round(n round(e + x g)) as the RTL holds it
+//   exp approx   the exactly interpolated 2^yf (exact table entries) instead of 2^-L
+//   exp rounding the exp2 table's entries and rounded interpolation
+//   final        the Q1.15 rounding (and the cut to 0 below 2^-17): the golden model
+// then "before final" (everything but the final rounding against t^n, which must stay under
+// 2^-16 for a faithful unit whatever the final rounding does) and the total against t^n.
 #pragma once
+
+#include <string>
+#include <vector>
+
+#include "model/arch.hpp"
 
 namespace brdf {
 
@@ -15,16 +31,23 @@ struct StageError {
   int at_code = 0;
 };
 
-struct ErrorBudget {
-  StageError front_end;   ///< fixed-point psi instead of exact acos
-  StageError coeffs;      ///< quantised coefficients
-  StageError rounding;    ///< integer rounding of h1 and f, to the output LSB
-  StageError model;       ///< the ideal (all-exact) paper unit against cos^n
-  StageError total;       ///< the golden model against cos^n
-  double psi_max_abs_rad = 0.0;  ///< max |psi_fx - acos(t)| over all codes in (0, 1]
-  int psi_at_code = 0;
+struct BudgetRow {
+  std::string name;  ///< "front_end", "g_approx", ...
+  std::string what;  ///< one line: what changes in this row
+  StageError e;
 };
 
-ErrorBudget measure_error_budget(unsigned threads = 0);
+struct ErrorBudget {
+  std::string arch;
+  std::vector<BudgetRow> rows;  ///< the stages, then the summary rows ("model", "total", ...)
+  double psi_max_abs_rad = 0.0;  ///< paper: max |psi_fx - acos(t)| over all codes in (0, 1]
+  int psi_at_code = 0;
+  /// The row called `name` (std::out_of_range when there is none).
+  const StageError& row(const std::string& name) const;
+};
+
+/// Throws std::invalid_argument for an architecture without a budget (other than the paper's
+/// unit and the faithful configurations).
+ErrorBudget measure_error_budget(const arch::ArchInfo& a, unsigned threads = 0);
 
 }  // namespace brdf
