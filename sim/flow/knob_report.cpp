@@ -60,6 +60,25 @@ const double kOutHalfLsb = std::ldexp(1.0, -(kOut.frac + 1));  // output roundin
 
 }  // namespace
 
+namespace {
+// Every series of knob k: rows whose other knobs (and family) agree, 3 rows at least, each
+// sorted by k.
+std::vector<KnobSeries> knob_groups(const std::vector<Row>& rows, const std::string& k) {
+  std::map<std::string, std::vector<const Row*>> groups;
+  for (const Row& r : rows) {
+    if (knob(r, k)) groups[others(r, k)].push_back(&r);
+  }
+  std::vector<KnobSeries> out;
+  for (const auto& [key, g] : groups) {
+    if (g.size() < 3) continue;
+    KnobSeries s{k, g};
+    std::sort(s.rows.begin(), s.rows.end(), [&](const Row* a, const Row* b) { return *knob(*a, k) < *knob(*b, k); });
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+}  // namespace
+
 std::vector<KnobSeries> knob_series(const std::vector<Row>& rows) {
   std::vector<std::string> order;
   for (const Row& r : rows) {
@@ -69,18 +88,12 @@ std::vector<KnobSeries> knob_series(const std::vector<Row>& rows) {
   }
   std::vector<KnobSeries> out;
   for (const std::string& k : order) {
-    std::map<std::string, std::vector<const Row*>> groups;
-    for (const Row& r : rows) {
-      if (knob(r, k)) groups[others(r, k)].push_back(&r);
+    std::vector<KnobSeries> g = knob_groups(rows, k);
+    const KnobSeries* best = nullptr;  // the longest series (the first of equal ones)
+    for (const KnobSeries& s : g) {
+      if (best == nullptr || s.rows.size() > best->rows.size()) best = &s;
     }
-    const std::vector<const Row*>* best = nullptr;
-    for (const auto& [key, g] : groups) {
-      if (g.size() >= 3 && (best == nullptr || g.size() > best->size())) best = &g;
-    }
-    if (best == nullptr) continue;
-    KnobSeries s{k, *best};
-    std::sort(s.rows.begin(), s.rows.end(), [&](const Row* a, const Row* b) { return *knob(*a, k) < *knob(*b, k); });
-    out.push_back(std::move(s));
+    if (best != nullptr) out.push_back(*best);
   }
   return out;
 }
@@ -124,33 +137,40 @@ void write_knob_plots(const std::vector<Row>& rows, const std::string& dir) {
   }
   report::render_png(fig, dir + "/knobs.png");
 
-  // Error against n per input width: the unit against the continuous input, and the floor.
-  for (const KnobSeries& s : series) {
-    if (s.knob != "cos_width") continue;
+  // Error against n per input width, every family with an input-width series (exp2log2 and
+  // faithful): the unit against the continuous input, and the floor.
+  const std::vector<KnobSeries> widths = knob_groups(rows, "cos_width");
+  if (!widths.empty()) {
     report::Plot p;
-    p.title = "Input width: max abs error against cos^n of the continuous cos, per n (" +
-              others(*s.rows.front(), s.knob) + ")";
+    std::string fixed;
+    for (const KnobSeries& s : widths) fixed += (fixed.empty() ? "" : "; ") + others(*s.rows.front(), s.knob);
+    p.title = "Input width: max abs error against cos^n of the continuous cos, per n (" + fixed + ")";
     p.xlabel = "n";
     p.ylabel = "max abs error";
     p.logx = p.logy = true;
     p.key = "top left";
-    for (const Row* r : s.rows) {
-      report::Series unit, ideal;
-      unit.name = std::to_string(*knob(*r, "cos_width")) + "-bit input: the unit";
-      ideal.name = std::to_string(*knob(*r, "cos_width")) + "-bit input: ideal unit (floor)";
-      ideal.style = report::Style::kDashed;
-      for (const auto& [n, e] : r->per_n_err) {
-        unit.x.push_back(n), unit.y.push_back(std::max(e[1], 1e-7));
-        ideal.x.push_back(n), ideal.y.push_back(std::max(e[2], 1e-7));
+    for (const KnobSeries& s : widths) {
+      for (const Row* r : s.rows) {
+        report::Series unit, ideal;
+        unit.name = std::to_string(*knob(*r, "cos_width")) + "-bit input: " + r->family;
+        ideal.name = std::to_string(*knob(*r, "cos_width")) + "-bit input: ideal unit (floor)";
+        ideal.style = report::Style::kDashed;
+        for (const auto& [n, e] : r->per_n_err) {
+          unit.x.push_back(n), unit.y.push_back(std::max(e[1], 1e-7));
+          ideal.x.push_back(n), ideal.y.push_back(std::max(e[2], 1e-7));
+        }
+        if (unit.x.empty()) continue;
+        const std::size_t colour = p.series.size() / 2;
+        static const char* kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b",
+                                         "#e377c2", "#7f7f7f"};
+        unit.color = ideal.color = kColours[colour % 8];
+        if (&s != &widths.front()) ideal.name.clear();  // one floor per width: in the legend once
+        p.series.push_back(unit);
+        p.series.push_back(ideal);
       }
-      if (unit.x.empty()) continue;
-      const std::size_t colour = p.series.size() / 2;
-      static const char* kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b"};
-      unit.color = ideal.color = kColours[colour % 6];
-      p.series.push_back(unit);
-      p.series.push_back(ideal);
     }
     p.hlines.push_back({kLossless, "1/1024", "gray40", 0.9});
+    p.hlines.push_back({std::ldexp(1.0, -kOut.frac), "2^-15", "gray60", 0.9});
     p.yrange = report::Range{1e-6, 1.0};
     if (!p.series.empty()) {
       report::Figure f;

@@ -339,15 +339,22 @@ std::vector<Row> run(const Options& opts) {
 }
 
 void mark_target(std::vector<Row>& rows) {
-  Row* best = nullptr;
+  Row *best = nullptr, *best_faithful = nullptr;
   auto cost = [](const Row& r) { return r.yosys_cells ? double(*r.yosys_cells) : double(r.table_bits); };
+  auto pick = [&](Row*& b, Row& r) {
+    if (b == nullptr || cost(r) < cost(*b)) b = &r;
+  };
   for (Row& r : rows) {
-    r.meets_target = r.mismatches == 0 && r.vectors > 0 && r.max_abs <= kTargetMaxAbs &&
-                     r.multipliers <= kTargetMults && r.initiation_interval == 1 && r.cos_width == kCos.width;
-    r.recommended = false;
-    if (r.meets_target && (best == nullptr || cost(r) < cost(*best))) best = &r;
+    const bool sound = r.mismatches == 0 && r.vectors > 0 && r.initiation_interval == 1 && r.cos_width == kCos.width;
+    r.meets_target = sound && r.max_abs <= kTargetMaxAbs && r.multipliers <= kTargetMults;
+    r.meets_faithful = sound && r.max_abs < kFaithfulMaxAbs && r.multipliers <= kFaithfulMults &&
+                       r.table_bits <= kFaithfulTableBits;
+    r.recommended = r.recommended_faithful = false;
+    if (r.meets_target) pick(best, r);
+    if (r.meets_faithful) pick(best_faithful, r);
   }
   if (best != nullptr) best->recommended = true;
+  if (best_faithful != nullptr) best_faithful->recommended_faithful = true;
 }
 
 namespace {
@@ -381,6 +388,8 @@ nlohmann::ordered_json to_json(const std::vector<Row>& rows, const Options& opts
     e["rms"] = r.rms;
     e["meets_target"] = r.meets_target;  // max abs <= 1/1024, <= 3 multipliers, 1 per clock
     e["recommended"] = r.recommended;
+    e["meets_faithful"] = r.meets_faithful;  // max abs < 2^-15, <= 4 multipliers, <= 64 kbit, 1 per clock
+    e["recommended_faithful"] = r.recommended_faithful;
     // Against the continuous cos each input code stands for: the unit, and the floor an ideal
     // unit (exact t^n of the code, rounded to Q1.15) reaches.
     e["max_abs_continuous_input"] = r.max_abs_cell;
@@ -455,7 +464,16 @@ std::string to_markdown(const std::vector<Row>& rows, const Options& opts) {
   }
   s << "Target (max abs <= 1/1024 at every n and code, <= 3 multipliers, 1 result per clock, 16-bit\n"
        "input): " << (target.empty() ? "none" : target) << ". Recommended: the one with the fewest Yosys cells\n"
-       "(table bits without synthesis).\n\n";
+       "(table bits without synthesis).\n";
+  std::string faithful;
+  for (const Row& r : rows) {
+    if (r.meets_faithful) {
+      faithful += (faithful.empty() ? "" : ", ") + r.arch + (r.recommended_faithful ? " (recommended)" : "");
+    }
+  }
+  s << "Faithful (max abs < 2^-15 = one output LSB at every n and code, <= 4 multipliers, <= 64 kbit of\n"
+       "tables, 1 result per clock, 16-bit input): " << (faithful.empty() ? "none" : faithful)
+    << ". Recommended: the cheapest, by the same rule.\n\n";
 
   // Cost: the devices of the first row that was placed (every row has the same list).
   std::vector<const pnr::Device*> devs;

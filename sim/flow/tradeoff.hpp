@@ -58,6 +58,10 @@ struct Row {
   /// per clock, 16-bit input. recommended: the target row with the fewest Yosys cells (table
   /// bits without synthesis); see mark_target().
   bool meets_target = false, recommended = false;
+  /// The faithful target (issue 16): max abs < 2^-15 at every n and code, <= 4 multipliers,
+  /// <= 64 kbit of tables, one result per clock, 16-bit input; recommended_faithful: the
+  /// cheapest such row by the same cost as `recommended`.
+  bool meets_faithful = false, recommended_faithful = false;
   /// Per legal n swept: {max abs, max abs continuous input, ideal unit's}.
   std::map<int, std::array<double, 3>> per_n_err;
   std::uint64_t vectors = 0, mismatches = 0;
@@ -85,6 +89,9 @@ std::vector<Row> run(const Options& opts);
 void mark_target(std::vector<Row>& rows);
 constexpr double kTargetMaxAbs = 1.0 / 1024;  ///< "visually lossless" of issue 5
 constexpr int kTargetMults = 3;
+constexpr double kFaithfulMaxAbs = 1.0 / 32768;  ///< one Q1.15 output LSB, strictly below
+constexpr int kFaithfulMults = 4;
+constexpr std::int64_t kFaithfulTableBits = 65536;  ///< fits an iCE40 HX8K's or UP5K's block RAM
 nlohmann::ordered_json to_json(const std::vector<Row>& rows, const Options& opts);
 std::string to_markdown(const std::vector<Row>& rows, const Options& opts);
 void write_plots(const std::vector<Row>& rows, const std::string& dir);

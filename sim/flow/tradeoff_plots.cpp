@@ -249,14 +249,16 @@ void write_plots(const std::vector<Row>& rows, const std::string& dir) {
     }
     if (f.x.size() > 1) p.series.push_back(f);
     if (!rms) p.hlines.push_back({kTargetMaxAbs, "1/1024", "gray40", 0.02});
+    if (!rms) p.hlines.push_back({kFaithfulMaxAbs, "2^-15", "gray40", 0.02});
     // Frontier labels first: they get the best spots.
     for (int pass = 0; pass < 2; ++pass) {
       for (size_t i = 0; i < shown.size(); ++i) {
         const Row& r = *shown[i];
         const bool on = frontier.count(pts[i]) > 0;
         if ((pass == 0) != on) continue;
-        if (r.recommended) {
-          labels.push_back({pts[i].first, pts[i].second, "recommended: " + short_name(r)});
+        if (r.recommended || r.recommended_faithful) {
+          labels.push_back({pts[i].first, pts[i].second,
+                            (r.recommended ? "recommended: " : "recommended faithful: ") + short_name(r)});
         } else if (on || family_rows[r.family] == 1 || r.arch == r.family) {
           labels.push_back({pts[i].first, pts[i].second, short_name(r)});
         }

@@ -19,7 +19,7 @@ expect_error() {
   ok
 }
 
-for sub in "" sweep eval wave merge info coeffs paper gen gen-rtl borders tradeoff gen-arch-rtl; do
+for sub in "" sweep eval wave merge info coeffs paper gen gen-rtl borders tradeoff gen-arch-rtl budget; do
   # shellcheck disable=SC2086
   if $b $sub --help > help.txt 2>&1 && grep -qi "usage" help.txt; then ok; else bad "$sub --help"; fi
 done
@@ -40,6 +40,20 @@ cmp -s g.txt r.txt && ok || bad "eval rtl != golden"
 [ "$(wc -l < g.txt)" -eq 5 ] && ok || bad "eval line count"
 grep -q '^16384 1 32768 0$' g.txt && ok || bad "eval 1.0 -> 32768"
 grep -q '^20000 0 32768 3$' g.txt && ok || bad "eval flags for cos > 1 and n = 0"
+
+# --arch faithful on eval: both engines agree; t = 1 gives exactly 1.0, cos <= 0 gives 0, and
+# t = 1/2 at n = 3 gives exactly 1/8 (the x = 0 path: a power of two is exact).
+printf '16384 1000\n8192 3\n0 5\n16383 1000\n1 1\n' > vf.txt
+$b eval --arch faithful --engine golden -i vf.txt > gf.txt && $b eval --arch faithful --engine rtl -i vf.txt > rf.txt ||
+  bad "eval --arch faithful runs"
+cmp -s gf.txt rf.txt && ok || bad "eval --arch faithful: rtl != golden"
+grep -q '^16384 1000 32768 0$' gf.txt && ok || bad "faithful: 1.0^1000 -> 32768"
+grep -q '^8192 3 4096 0$' gf.txt && ok || bad "faithful: 0.5^3 -> 4096"
+grep -q '^0 5 0 0$' gf.txt && ok || bad "faithful: cos 0 -> 0"
+
+# budget: the faithful margin is printed; an architecture without a budget is refused by name.
+expect_error 2 "exp2log2: no error budget" $b budget --arch exp2log2
+expect_error 2 "unknown architecture 'nope'" $b budget --arch nope
 
 # Bad eval input: exit 2, the bad value named, nothing written.
 printf '1 2\nabc 5\n' > bad1.txt

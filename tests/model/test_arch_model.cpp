@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "model/arch.hpp"
+#include "model/faithful.hpp"
 
 using namespace brdf;
 
@@ -52,11 +53,11 @@ TEST_CASE("exp2log2 configurations: every intermediate fits its derived width", 
     CHECK(std::fabs(-1000.0 * d.cos_frac * q) < std::ldexp(1.0, d.y_w - 1));
     CHECK(d.log.front() == 0);
     CHECK(d.log.back() == static_cast<std::int64_t>(q));  // log2(2) = 1 closes the table
-    CHECK(d.exp.front() == static_cast<std::int64_t>(q));
-    CHECK(d.exp.back() == static_cast<std::int64_t>(2 * q));
+    CHECK(d.exp.v.front() == static_cast<std::int64_t>(q));
+    CHECK(d.exp.v.back() == static_cast<std::int64_t>(2 * q));
     // Monotone tables make a monotone unit possible (the sweep counts violations).
     CHECK(std::is_sorted(d.log.begin(), d.log.end()));
-    CHECK(std::is_sorted(d.exp.begin(), d.exp.end()));
+    CHECK(std::is_sorted(d.exp.v.begin(), d.exp.v.end()));
     CHECK(arch::e2l_eval(d, static_cast<std::int32_t>(one), 1000) == kOutOne);
     CHECK(arch::e2l_eval(d, 1, 2) == 0);  // (2^-F)^2 is far below the output LSB
   }
@@ -65,4 +66,40 @@ TEST_CASE("exp2log2 configurations: every intermediate fits its derived width", 
 TEST_CASE("exp2log2: a configuration the datapath cannot hold is refused with its name", "[arch][model]") {
   CHECK_THROWS_WITH(arch::e2l_derive({16, 14, 6, 20}), Catch::Contains("w16-l14-e6-f20"));
   CHECK_THROWS_WITH(arch::e2l_derive({16, 6, 6, 12}), Catch::Contains("fraction bits"));
+}
+
+TEST_CASE("faithful configurations: widths, exact corners and the one-LSB bound (sampled)", "[arch][model]") {
+  // The sweep checks every code exhaustively; this catches a broken configuration in seconds.
+  for (const auto& a : arch::all()) {
+    if (a.family_id != arch::Family::kFaithful) continue;
+    const arch::FaiDerived& d = arch::fai_derived(a.e2l);
+    INFO(a.name);
+    const int f = d.cos_frac, q = d.cfg.frac;
+    const auto one = static_cast<std::int32_t>(pow2(f));
+    CHECK(d.g.front() == quantise(1.0 / std::log(2.0), q));  // g(0) = 1/ln 2
+    CHECK(std::is_sorted(d.g.begin(), d.g.end()));           // g rises: unsigned differences
+    CHECK(arch::fai_eval(d, one, 1000) == kOutOne);           // x = 0 and e = 0: exactly 1.0
+    for (int k = 1; k <= 15; ++k) {
+      // t = 2^-k: x = 0, so t^n = 2^(15 - k n) exactly while it is at least one LSB.
+      for (int n = 1; k * n <= 15; ++n) {
+        CHECK(arch::fai_eval(d, one >> k, n) == (1u << (15 - k * n)));
+      }
+    }
+    double worst = 0;
+    for (int n = 1; n <= 1000; n += 23) {
+      for (std::int32_t c = 1; c <= one; c += (one >> 14) * 5 + 1) {
+        const arch::FaiTrace tr = arch::fai_trace(d, c, n);
+        CHECK(tr.l < pow2(d.l_w));
+        CHECK(tr.big_l < pow2(d.y_w - 1));
+        worst = std::max(worst, std::fabs(tr.spec / 32768.0 - std::pow(double(c) / one, n)));
+      }
+    }
+    CHECK(worst < 1.0 / 32768);
+  }
+}
+
+TEST_CASE("faithful: a configuration the datapath cannot hold is refused with its name", "[arch][model]") {
+  CHECK_THROWS_WITH(arch::fai_derive({16, 13, 7, 20}), Catch::Contains("w16-l13-e7-f20"));
+  CHECK_THROWS_WITH(arch::fai_derive({10, 4, 7, 20}), Catch::Contains("input width"));
+  CHECK_THROWS_WITH(arch::fai_derive({16, 6, 20, 20}), Catch::Contains("exp index bits"));
 }
