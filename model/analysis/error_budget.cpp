@@ -126,7 +126,7 @@ ErrorBudget fai_budget(const arch::ArchInfo& a, unsigned threads) {
               {"exp_approx", "2^yf by linear interpolation of exact table entries", {}},
               {"exp_round", "exp2 table entries and interpolation rounded", {}},
               {"final", "rounded to Q1.15 (0 below 2^-17): the golden model", {}},
-              {"before_final", "everything but the final rounding vs cos^n (< 2^-16 needed)", {}},
+              {"before_final", "everything but the final rounding vs cos^n (< 2^-16 suffices)", {}},
               {"total", "golden model vs cos^n (< 2^-15 = 3.0518e-05 needed)", {}}};
   const auto one = static_cast<std::int32_t>(pow2(d.cos_frac));
   const auto e = over_n(out.rows.size(), threads, [&](int n, std::vector<StageError>& b) {

@@ -15,7 +15,8 @@
 //   exp rounding the exp2 table's entries and rounded interpolation
 //   final        the Q1.15 rounding (and the cut to 0 below 2^-17): the golden model
 // then "before final" (everything but the final rounding against t^n, which must stay under
-// 2^-16 for a faithful unit whatever the final rounding does) and the total against t^n.
+// 2^-16 for the unit to be faithful whatever the final rounding does: sufficient, not necessary)
+// and the total against t^n.
 #pragma once
 
 #include <string>
