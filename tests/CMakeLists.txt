@@ -75,6 +75,20 @@ add_test(NAME rtl_icarus_bitexact
           ${PROJECT_SOURCE_DIR}/rtl ${CMAKE_CURRENT_BINARY_DIR}/icarus)
 set_tests_properties(rtl_icarus_bitexact PROPERTIES LABELS "rtl;tools")
 
+# The faithful unit, in Yosys and bit-exact under Icarus too: its parameters as NAME=VALUE.
+set(faithful_params "")
+foreach(p ${BRDF_ARCH_faithful_PARAMS})
+  string(REGEX REPLACE "^-G" "" p ${p})
+  list(APPEND faithful_params ${p})
+endforeach()
+add_test(NAME rtl_yosys_synth_faithful
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rtl/yosys_synth.sh ${PROJECT_SOURCE_DIR}/rtl ${faithful_params})
+add_test(NAME rtl_icarus_bitexact_faithful
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rtl/icarus_run.sh $<TARGET_FILE:brdfsim>
+          ${PROJECT_SOURCE_DIR}/rtl ${CMAKE_CURRENT_BINARY_DIR}/icarus_faithful 20000 faithful
+          ${faithful_params})
+set_tests_properties(rtl_yosys_synth_faithful rtl_icarus_bitexact_faithful PROPERTIES LABELS "rtl;tools")
+
 add_test(NAME cli_behaviour
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:brdfsim>
           ${CMAKE_CURRENT_BINARY_DIR}/cli)

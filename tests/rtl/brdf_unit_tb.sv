@@ -2,7 +2,14 @@
 // one "spec flags" line per result, and fails on any X/Z on the outputs after reset.
 // Timing lives here, not in the RTL: 10 time units per clock.
 `timescale 1ns / 1ps
-module brdf_unit_tb;
+// The parameters are brdf_unit's (any 16-bit configuration: icarus_run.sh sets them with -P).
+module brdf_unit_tb #(
+  parameter int Arch     = brdf_pkg::ArchPaper,
+  parameter int CosWidth = 16,
+  parameter int LogBits  = 6,
+  parameter int ExpBits  = 6,
+  parameter int Frac     = 20
+);
   localparam int MaxVectors = 1 << 20;
 
   logic clk = 1'b0, rst_n = 1'b0;
@@ -14,7 +21,9 @@ module brdf_unit_tb;
   logic [1:0] out_flags;
   logic [25:0] vectors [MaxVectors];  // {cos[15:0], n[9:0]}
 
-  brdf_unit u_dut (
+  brdf_unit #(
+    .Arch(Arch), .CosWidth(CosWidth), .LogBits(LogBits), .ExpBits(ExpBits), .Frac(Frac)
+  ) u_dut (
     .clk_i(clk), .rst_ni(rst_n),
     .in_valid_i(in_valid), .in_ready_o(in_ready), .in_cos_i(in_cos), .in_n_i(in_n),
     .out_valid_o(out_valid), .out_ready_i(out_ready), .out_spec_o(out_spec),
