@@ -58,7 +58,7 @@ Exp2Table exp2_table(int bits, int frac, const std::string& what) {
 std::int64_t exp2_frac(const Exp2Table& t, std::int64_t yf) {
   const auto ei = static_cast<std::size_t>(yf >> t.rest);
   const std::int64_t er = yf & (pow2(t.rest) - 1);
-  return t.v[ei] + round_shift((t.v[ei + 1] - t.v[ei]) * er, t.rest);
+  return lerp(t.v, ei, er, t.rest);
 }
 
 std::uint32_t exp2_out(const Exp2Table& t, std::int64_t y) {
@@ -93,7 +93,7 @@ std::uint32_t e2l_eval(const E2lDerived& d, std::int32_t t, int n) {
   const std::int64_t f = (std::int64_t{t} << (d.cos_frac - p)) & (pow2(d.cos_frac) - 1);
   const auto li = static_cast<std::size_t>(f >> d.log_rest);
   const std::int64_t lr = f & (pow2(d.log_rest) - 1);
-  const std::int64_t lm = d.log[li] + round_shift((d.log[li + 1] - d.log[li]) * lr, d.log_rest);
+  const std::int64_t lm = lerp(d.log, li, lr, d.log_rest);
   return exp2_out(d.exp, (std::int64_t{e} * pow2(q) + lm) * n);
 }
 

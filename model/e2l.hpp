@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "fixed.hpp"
 #include "formats.hpp"
 
 namespace brdf::arch {
@@ -28,6 +29,12 @@ struct E2lConfig {
 /// Output Q1.15 is 0 once 2^y < 2^(kE2lMinExp): below 2^-17 the rounded result is 0.
 constexpr int kE2lMinExp = -17;
 constexpr int kE2lStages = 3;
+
+/// T[i] + round((T[i + 1] - T[i]) r / 2^rest): linear interpolation in a base + difference
+/// table, r = 0..2^rest - 1 (rtl/common/brdf_interp.sv bit for bit).
+inline std::int64_t lerp(const std::vector<std::int64_t>& t, std::size_t i, std::int64_t r, int rest) {
+  return t[i] + round_shift((t[i + 1] - t[i]) * r, rest);
+}
 
 /// The exp2 back end shared by exp2log2 and faithful (rtl/common/brdf_exp2.sv): 2^y for a
 /// y <= 0 at Q.frac, by a base + difference table of 2^(i / 2^bits), i = 0..2^bits, at Q.frac

@@ -65,7 +65,7 @@ FaiTrace fai_trace(const FaiDerived& d, std::int32_t t, int n) {
   r.x = pow2(f) - (std::int64_t{t} << r.e);  // 1 - m, exact
   r.gi = static_cast<std::size_t>(r.x >> d.g_rest);
   r.gr = r.x & (pow2(d.g_rest) - 1);
-  r.g = d.g[r.gi] + round_shift((d.g[r.gi + 1] - d.g[r.gi]) * r.gr, d.g_rest);
+  r.g = lerp(d.g, r.gi, r.gr, d.g_rest);
   r.l = (std::int64_t{r.e} << (q + kFaiGuard)) + round_shift(r.x * r.g, f - kFaiGuard);
   r.big_l = round_shift(r.l * n, kFaiGuard);
   r.spec = exp2_out(d.exp, -r.big_l);

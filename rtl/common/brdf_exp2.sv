@@ -7,7 +7,7 @@
 //   spec = round(e2 / 2^(Q - 15 - yi))                          -> Q1.15
 // The table is brdf_rom_pkg's TabE2lExpE<ExpBits>F<Frac> (model/e2l.cpp, exp2_table()).
 // Latency: combinational (0 cycles): the caller registers spec_o.
-// Multipliers: EDiff x ER (the interpolation).
+// Multipliers: EDiff x ER (the interpolation, in brdf_interp).
 // Formats: y_i Q.Frac signed, <= 0; spec_o Q1.15 unsigned.
 // Not guaranteed: y_i > 0 (not an input of either core); (ExpBits, Frac) without a table in
 // brdf_rom_pkg (the table id is then -1 and elaboration fails on its zero widths).
@@ -23,10 +23,7 @@ module brdf_exp2 #(
   localparam int OutWidth  = brdf_pkg::OutWidth;
   localparam int OutFrac   = brdf_pkg::OutFrac;
   localparam int ExpTable  = brdf_rom_pkg::e2l_exp_table(ExpBits, Frac);
-  localparam int EBaseW    = brdf_rom_pkg::base_width(ExpTable);  // exp table fields, unsigned
-  localparam int EDiffW    = brdf_rom_pkg::diff_width(ExpTable);
   localparam int ER        = Q - ExpBits;   // bits of y's fraction below the exp index
-  localparam int EProdW    = EDiffW + ER;   // dexp * yf rest
   localparam int YiWidth   = YWidth - Q;    // floor(y)
   localparam int SWidth    = $clog2(Q + 3); // output shift Q - 15 - yi, 0..Q + 2
   localparam int E2Width   = Q + 2;         // 2^yf, Q1.Q
@@ -37,13 +34,8 @@ module brdf_exp2 #(
   logic                         under;  // y < E2lMinExp: 2^y rounds to 0
   logic [YiWidth-1:0]           yi;     // floor(y), E2lMinExp..0 when !under
   logic [SWidth-1:0]            shift;  // Q - 15 - yi
-  logic [EBaseW-1:0]            ebase;
-  logic [EDiffW-1:0]            ediff;
-  logic [EProdW-1:0]            eprod;  // dexp * yf rest, Q.(Q + ER)
-  logic signed [EDiffW:0]       einterp;
   logic [E2Width-1:0]           e2;     // Q1.Q, 1.0 .. 2.0
   logic [SumWidth-1:0]          half, sum, spec_full;
-  logic                         unused_einterp_sign;
   logic [SumWidth-OutWidth-1:0] unused_spec_msbs;
   logic [YiWidth-SWidth-1:0]    unused_yi_msbs;
 
@@ -51,17 +43,11 @@ module brdf_exp2 #(
   assign yi             = y_i[YWidth-1:Q];
   assign unused_yi_msbs = yi[YiWidth-1:SWidth];
   assign shift          = SWidth'(Q - OutFrac) - yi[SWidth-1:0];  // modulo 2^SWidth: exact
-  brdf_rom #(.Table(ExpTable)) u_exp (
-    .addr_i(y_i[Q-1:ER]),
-    .data_o({ediff, ebase})
+  brdf_interp #(.Table(ExpTable), .RestBits(ER), .OutWidth(E2Width)) u_exp (
+    .addr_i (y_i[Q-1:ER]),
+    .rest_i (y_i[ER-1:0]),
+    .value_o(e2)
   );
-  assign eprod = EProdW'(ediff) * EProdW'(y_i[ER-1:0]);
-  brdf_round #(.InWidth(EProdW + 1), .OutWidth(EDiffW + 1), .Shift(ER)) u_ernd (
-    .in_i ($signed({1'b0, eprod})),
-    .out_o(einterp)
-  );
-  assign unused_einterp_sign = einterp[EDiffW];
-  assign e2               = E2Width'(ebase) + E2Width'(einterp[EDiffW-1:0]);
   assign half             = SumWidth'(1) << (shift - SWidth'(1));
   assign sum              = SumWidth'(e2) + half;
   assign spec_full        = sum >> shift;

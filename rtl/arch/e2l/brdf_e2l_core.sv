@@ -34,11 +34,9 @@ module brdf_e2l_core #(
   localparam int Q        = Frac;
   localparam int NWidth   = brdf_pkg::NWidth;
   localparam int LogTable = brdf_rom_pkg::e2l_log_table(LogBits, Frac);
-  localparam int LBaseW   = brdf_rom_pkg::base_width(LogTable);  // log table fields, unsigned
-  localparam int LDiffW   = brdf_rom_pkg::diff_width(LogTable);
   localparam int PWidth   = $clog2(F + 1);         // leading-one position 0..F
   localparam int LR       = F - LogBits;           // mantissa bits below the log index
-  localparam int LProdW   = LDiffW + LR;           // dlog * mantissa rest
+  localparam int LValW    = Q + 2;                 // log2(1 + f) <= 1 at Q.Q, one carry bit
   // |log2 t| <= F and |y| <= NMax * F, at Q fraction bits, signed (as bits_signed in the model).
   localparam int LWidth   = Q + $clog2(F + 1) + 1;
   localparam int YWidth   = Q + $clog2(brdf_pkg::NMax * F + 1) + 1;
@@ -47,14 +45,11 @@ module brdf_e2l_core #(
   logic [PWidth-1:0]        s1_p;        // leading one position, 0..F
   logic [PWidth-1:0]        s1_zp;       // F - p = -e
   logic [F:0]               s1_norm;     // t << (F - p): leading one at bit F
-  logic [LBaseW-1:0]        s1_lbase;
-  logic [LDiffW-1:0]        s1_ldiff;
-  logic [LProdW-1:0]        s1_lprod;    // dlog * mantissa rest, Q.(Q + LR)
-  logic signed [LDiffW:0]   s1_linterp;  // rounded to Q.Q
+  logic [LValW-1:0]         s1_lval;     // log2(1 + f), Q.Q
   logic signed [LWidth-1:0] s1_l;        // log2 t, Q.Q, -F..0
   logic signed [LWidth-1:0] s1_d, s1_q;
   brdf_pkg::n_t             s1_n_d, s1_n_q;
-  logic                     unused_norm_msb, unused_linterp_sign;
+  logic                     unused_norm_msb;
 
   brdf_lzc #(.Width(F + 1), .PosWidth(PWidth)) u_lzc (
     .in_i (t_i),
@@ -64,20 +59,12 @@ module brdf_e2l_core #(
   assign s1_norm         = t_i << s1_zp;
   assign unused_norm_msb = s1_norm[F];
 
-  // {diff, base}: T[i] and T[i + 1] - T[i], Q.Q unsigned.
-  brdf_rom #(.Table(LogTable)) u_log (
-    .addr_i(s1_norm[F-1:LR]),
-    .data_o({s1_ldiff, s1_lbase})
+  brdf_interp #(.Table(LogTable), .RestBits(LR), .OutWidth(LValW)) u_log (
+    .addr_i (s1_norm[F-1:LR]),
+    .rest_i (s1_norm[LR-1:0]),
+    .value_o(s1_lval)
   );
-  assign s1_lprod = LProdW'(s1_ldiff) * LProdW'(s1_norm[LR-1:0]);
-  brdf_round #(.InWidth(LProdW + 1), .OutWidth(LDiffW + 1), .Shift(LR)) u_lrnd (
-    .in_i ($signed({1'b0, s1_lprod})),
-    .out_o(s1_linterp)
-  );
-  assign unused_linterp_sign = s1_linterp[LDiffW];
-  assign s1_l = $signed({{(LWidth - LBaseW){1'b0}}, s1_lbase}) +
-                $signed({{(LWidth - LDiffW){1'b0}}, s1_linterp[LDiffW-1:0]}) -
-                $signed({1'b0, s1_zp, {Q{1'b0}}});
+  assign s1_l = $signed({{(LWidth - LValW){1'b0}}, s1_lval}) - $signed({1'b0, s1_zp, {Q{1'b0}}});
   assign s1_d   = en_i ? s1_l : s1_q;
   assign s1_n_d = en_i ? n_i : s1_n_q;
 

@@ -12,8 +12,8 @@
 // where GR = F - 1 - LogBits. g(x) = -log2(1 - x) / x is smooth on [0, 1/2), so its table needs
 // few segments; x is exact, so x * g keeps g's relative precision however small x is.
 // Latency: FaiStages = 4, fully pipelined; en_i low holds every stage.
-// Multipliers: GDiff x GR (g interpolation), (F-1) x GWidth (x * g), NWidth x LWidth (n * l),
-// EDiff x ER (exp2 interpolation, in brdf_exp2).
+// Multipliers: GDiff x GR (g interpolation, in brdf_interp), (F-1) x GWidth (x * g),
+// NWidth x LWidth (n * l), EDiff x ER (exp2 interpolation, in brdf_exp2).
 // Formats: t_i Q1.F unsigned, 1..2^F (0: any output, the shell forces it to 0); n_i clamped;
 // spec_o Q1.15 unsigned.
 // Not guaranteed: knobs without tables in brdf_rom_pkg (the table ids are then -1 and
@@ -42,7 +42,6 @@ module brdf_faithful_core #(
   localparam int EWidth  = $clog2(F + 1);             // e, 0..F
   localparam int XWidth  = F - 1;                     // x < 1/2 at Q0.F
   localparam int GR      = F - 1 - LogBits;           // bits of x below the g index
-  localparam int GProdW  = GDiffW + GR;               // dg * x rest
   localparam int GWidth  = ((GBaseW > GDiffW) ? GBaseW : GDiffW) + 1;  // base + interpolation
   localparam int XgWidth = XWidth + GWidth;           // x * g, Q.(F + Q)
   localparam int XgrW    = Q + G + 2;                 // round(x g) <= 2^(Q+G), with a 0 sign bit
@@ -58,16 +57,12 @@ module brdf_faithful_core #(
   logic [F:0]            s1_norm;      // t << e = m at Q0.F, in (2^(F-1), 2^F]
   logic [F:0]            s1_x_full;    // 2^F - norm
   logic [XWidth-1:0]     s1_x;         // x = 1 - m, Q0.F
-  logic [GBaseW-1:0]     s1_gbase;
-  logic [GDiffW-1:0]     s1_gdiff;
-  logic [GProdW-1:0]     s1_gprod;     // dg * x rest, Q.(Q + GR)
-  logic signed [GDiffW:0] s1_ginterp;  // rounded to Q.Q
   logic [GWidth-1:0]     s1_g;         // Q.Q
   logic [GWidth-1:0]     s1_g_d, s1_g_q;
   logic [XWidth-1:0]     s1_x_d, s1_x_q;
   logic [EWidth-1:0]     s1_e_d, s1_e_q;
   brdf_pkg::n_t          s1_n_d, s1_n_q;
-  logic                  unused_tm1_msb, unused_ginterp_sign;
+  logic                  unused_tm1_msb;
   logic [1:0]            unused_x_msbs;  // 0: x < 1/2
 
   assign {unused_tm1_msb, s1_tm1} = t_i - (F + 1)'(1);
@@ -81,18 +76,12 @@ module brdf_faithful_core #(
   assign s1_x      = s1_x_full[XWidth-1:0];
   assign unused_x_msbs = s1_x_full[F:F-1];
 
-  // {diff, base}: gT[i] and gT[i + 1] - gT[i], Q.Q unsigned (g rises with x).
-  brdf_rom #(.Table(GTable)) u_g (
-    .addr_i(s1_x[XWidth-1:GR]),
-    .data_o({s1_gdiff, s1_gbase})
+  // g rises with x: unsigned differences.
+  brdf_interp #(.Table(GTable), .RestBits(GR), .OutWidth(GWidth)) u_g (
+    .addr_i (s1_x[XWidth-1:GR]),
+    .rest_i (s1_x[GR-1:0]),
+    .value_o(s1_g)
   );
-  assign s1_gprod = GProdW'(s1_gdiff) * GProdW'(s1_x[GR-1:0]);
-  brdf_round #(.InWidth(GProdW + 1), .OutWidth(GDiffW + 1), .Shift(GR)) u_grnd (
-    .in_i ($signed({1'b0, s1_gprod})),
-    .out_o(s1_ginterp)
-  );
-  assign unused_ginterp_sign = s1_ginterp[GDiffW];
-  assign s1_g   = GWidth'(s1_gbase) + GWidth'(s1_ginterp[GDiffW-1:0]);
   assign s1_g_d = en_i ? s1_g : s1_g_q;
   assign s1_x_d = en_i ? s1_x : s1_x_q;
   assign s1_e_d = en_i ? s1_e : s1_e_q;
