@@ -19,10 +19,11 @@ Runner add_tradeoff(CLI::App& app) {
       "synth_ice40 + nextpnr-ice40 on a generated harness with one flop stage on every port; latency "
       "in ns and throughput from the primary device's Fmax): OUT/tradeoff.json, tradeoff.md, "
       "pareto_latency.png (ns, or cycles without place and route), pareto_latency_cycles.png, "
-      "pareto_area.png, and for exp2log2's knobs knobs.png and input_width.png (error against the "
-      "continuous input per width). The recommended row is the cheapest that meets max abs <= "
-      "1/1024 with <= 3 multipliers at 1 result per clock. A design that does not fit a device gets "
-      "a note, not a failure. Exits 1 on any mismatch.");
+      "pareto_area.png, and for the knobs knobs.png and input_width.png (error against the "
+      "continuous input per width, exp2log2 and faithful). The recommended row is the cheapest that "
+      "meets max abs <= 1/1024 with <= 3 multipliers at 1 result per clock; the recommended faithful "
+      "row the cheapest with max abs < 2^-15, <= 4 multipliers and <= 64 kbit of tables. A design "
+      "that does not fit a device gets a note, not a failure. Exits 1 on any mismatch.");
   auto o = std::make_shared<sim::tradeoff::Options>();
   auto archs = std::make_shared<std::string>();
   sub->add_option("--out", o->out, "Output directory (synthesis cache in OUT/cache)")->capture_default_str();
