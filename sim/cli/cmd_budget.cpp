@@ -45,9 +45,9 @@ Runner add_budget(CLI::App& app) {
       std::printf("angle front end: max |psi - acos(t)| = %.3g rad (at cos code %d)\n\n", b.psi_max_abs_rad,
                   b.psi_at_code);
     }
-    std::printf("%-12s %-62s %11s %9s %6s %7s\n", "stage", "what changes", "max abs", "out LSB", "at n", "cos");
+    std::printf("%-12s %-64s %11s %9s %6s %7s\n", "stage", "what changes", "max abs", "out LSB", "at n", "cos");
     for (const auto& r : b.rows) {
-      std::printf("%-12s %-62s %11.3e %9.3f %6d %7d\n", r.name.c_str(), r.what.c_str(), r.e.max_abs,
+      std::printf("%-12s %-64s %11.3e %9.3f %6d %7d\n", r.name.c_str(), r.what.c_str(), r.e.max_abs,
                   r.e.max_abs / lsb, r.e.at_n, r.e.at_code);
     }
     if (faithful) {
