@@ -1,10 +1,6 @@
 #include "e2l.hpp"
 
 #include <cmath>
-#include <map>
-#include <memory>
-#include <mutex>
-#include <tuple>
 #include <stdexcept>
 
 #include "fixed.hpp"
@@ -74,14 +70,7 @@ std::string e2l_tag(const E2lConfig& c) {
          std::to_string(c.exp_bits) + "-f" + std::to_string(c.frac);
 }
 
-const E2lDerived& e2l_derived(const E2lConfig& c) {
-  static std::mutex mu;
-  static std::map<std::tuple<int, int, int, int>, std::unique_ptr<E2lDerived>> cache;
-  const std::lock_guard<std::mutex> lock(mu);
-  auto& slot = cache[{c.cos_width, c.log_bits, c.exp_bits, c.frac}];
-  if (!slot) slot = std::make_unique<E2lDerived>(e2l_derive(c));
-  return *slot;
-}
+const E2lDerived& e2l_derived(const E2lConfig& c) { return derived_once<E2lDerived, &e2l_derive>(c); }
 
 // Stage 1: t = 2^e (1 + f), f Q0.F; log2 t = e + log[idx] + round(dlog * rest / 2^log_rest)
 // Stage 2: y = n * log2 t (Q.frac, <= 0)

@@ -10,7 +10,11 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -78,6 +82,18 @@ std::string e2l_tag(const E2lConfig& c);
 /// The derived configuration of `c`, built once per distinct configuration (the reference is
 /// stable for the program's life).
 const E2lDerived& e2l_derived(const E2lConfig& c);
+
+/// Derive(c), built once per distinct configuration and kept for the program's life: the
+/// derived tables of the knob families (e2l_derived, fai_derived).
+template <typename D, D (*Derive)(const E2lConfig&)>
+const D& derived_once(const E2lConfig& c) {
+  static std::mutex mu;
+  static std::map<std::tuple<int, int, int, int>, std::unique_ptr<D>> cache;
+  const std::lock_guard<std::mutex> lock(mu);
+  auto& slot = cache[{c.cos_width, c.log_bits, c.exp_bits, c.frac}];
+  if (!slot) slot = std::make_unique<D>(Derive(c));
+  return *slot;
+}
 
 /// Core: t = the saturated cos, Q1.F, 1..2^F; n = 1..1000 -> Q1.15 code.
 std::uint32_t e2l_eval(const E2lDerived& d, std::int32_t t, int n);

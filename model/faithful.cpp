@@ -1,11 +1,7 @@
 #include "faithful.hpp"
 
 #include <cmath>
-#include <map>
-#include <memory>
-#include <mutex>
 #include <stdexcept>
-#include <tuple>
 
 #include "fixed.hpp"
 
@@ -48,14 +44,7 @@ FaiDerived fai_derive(const E2lConfig& c) {
   return d;
 }
 
-const FaiDerived& fai_derived(const E2lConfig& c) {
-  static std::mutex mu;
-  static std::map<std::tuple<int, int, int, int>, std::unique_ptr<FaiDerived>> cache;
-  const std::lock_guard<std::mutex> lock(mu);
-  auto& slot = cache[{c.cos_width, c.log_bits, c.exp_bits, c.frac}];
-  if (!slot) slot = std::make_unique<FaiDerived>(fai_derive(c));
-  return *slot;
-}
+const FaiDerived& fai_derived(const E2lConfig& c) { return derived_once<FaiDerived, &fai_derive>(c); }
 
 FaiTrace fai_trace(const FaiDerived& d, std::int32_t t, int n) {
   const int f = d.cos_frac, q = d.cfg.frac;
