@@ -79,7 +79,7 @@ TEST_CASE("faithful configurations: widths, exact corners and the one-LSB bound 
     CHECK(d.g.front() == quantise(1.0 / std::log(2.0), q));  // g(0) = 1/ln 2
     CHECK(std::is_sorted(d.g.begin(), d.g.end()));           // g rises: unsigned differences
     CHECK(arch::fai_eval(d, one, 1000) == kOutOne);           // x = 0 and e = 0: exactly 1.0
-    for (int k = 1; k <= 15; ++k) {
+    for (int k = 1; k <= std::min(15, f); ++k) {  // t = 2^-k must be a code (k <= F)
       // t = 2^-k: x = 0, so t^n = 2^(15 - k n) exactly while it is at least one LSB.
       for (int n = 1; k * n <= 15; ++n) {
         CHECK(arch::fai_eval(d, one >> k, n) == (1u << (15 - k * n)));
