@@ -37,7 +37,7 @@
 // in_n_i unsigned, legal NMin..NMax; out_spec_o Q1.15 unsigned, 0..32768 (= 1.0); out_flags_o
 // bit 0 n out of range, bit 1 cos above 1.0.
 // Not guaranteed: Arch values brdf_pkg does not define; CosWidth other than 16 except for
-// ArchE2l; exp2log2 knobs without a table in brdf_rom_pkg (elaboration fails).
+// ArchE2l and ArchFaithful; knobs without a table in brdf_rom_pkg (elaboration fails).
 module brdf_unit #(
   parameter int Arch     = brdf_pkg::ArchPaper,  /// architecture: one of brdf_pkg::Arch*
   parameter int CosWidth = brdf_pkg::CosWidth,   /// in_cos_i bits, Q1.(CosWidth - 2)
