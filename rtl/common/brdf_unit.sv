@@ -11,6 +11,7 @@
 //                                  coefficient source (paper fits, eq. 3.5 ROM, minimax ROM,
 //                                  segmented select)
 //   ArchE2l      brdf_e2l_core, knobs CosWidth, LogBits, ExpBits, Frac
+//   ArchFaithful brdf_faithful_core, the same knobs (LogBits: its g table)
 //   ArchPow      brdf_pow_core     ArchLyon  brdf_lyon_core     ArchSchlick  brdf_schlick_core
 // Bit for bit the architecture's core behind brdf::shell_eval() (model/shell.hpp), which the
 // shell here mirrors: the core sees only t and n,
@@ -36,7 +37,7 @@
 // in_n_i unsigned, legal NMin..NMax; out_spec_o Q1.15 unsigned, 0..32768 (= 1.0); out_flags_o
 // bit 0 n out of range, bit 1 cos above 1.0.
 // Not guaranteed: Arch values brdf_pkg does not define; CosWidth other than 16 except for
-// ArchE2l; exp2log2 knobs without a table in brdf_rom_pkg (elaboration fails).
+// ArchE2l and ArchFaithful; knobs without a table in brdf_rom_pkg (elaboration fails).
 module brdf_unit #(
   parameter int Arch     = brdf_pkg::ArchPaper,  /// architecture: one of brdf_pkg::Arch*
   parameter int CosWidth = brdf_pkg::CosWidth,   /// in_cos_i bits, Q1.(CosWidth - 2)
@@ -180,6 +181,20 @@ module brdf_unit #(
     );
   end else if (Arch == brdf_pkg::ArchE2l) begin : gen_e2l
     brdf_e2l_core #(
+      .CosWidth(CosWidth),
+      .LogBits (LogBits),
+      .ExpBits (ExpBits),
+      .Frac    (Frac)
+    ) u_core (
+      .clk_i (clk_i),
+      .rst_ni(rst_ni),
+      .en_i  (en),
+      .t_i   (t),
+      .n_i   (n),
+      .spec_o(spec)
+    );
+  end else if (Arch == brdf_pkg::ArchFaithful) begin : gen_faithful
+    brdf_faithful_core #(
       .CosWidth(CosWidth),
       .LogBits (LogBits),
       .ExpBits (ExpBits),
