@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "model/formats.hpp"
 #include "sim/harness.hpp"
 #include "sim/regression.hpp"
 #include "sim/sweep.hpp"
@@ -28,16 +29,36 @@ void run_or_throw(const std::string& what, const std::string& cmd, const std::st
   if (r.exit_code() != 0) throw std::runtime_error(what + " failed (exit " + std::to_string(r.exit_code()) + "): see " + log);
 }
 
-// The design as mutate sees it: flattened, word-level cells, the ROMs as read multiplexers.
-// Kept as memories they would simulate about ten times faster, but Verilator 5.006 at -O1 and
-// above computes exp2log2's netlist wrongly when mutsel is an input (mutant 0 fails the
-// regression at cos 100, n 0; at -O0, in Icarus, and with mutsel a constant it passes).
+// The design as mutate sees it: flattened, word-level cells; the ROMs stay memories.
 std::string yosys_prefix(const arch::ArchInfo& a) {
   std::string s = "read_verilog -sv";
   for (const auto& f : rtl_sources()) s += " " + f;
   s += "; chparam";
   for (const auto& [k, v] : a.params) s += " -set " + k + " " + std::to_string(v);
-  return s + " " + a.top + "; prep -flatten -top " + a.top + "; memory_map; opt -fast; ";
+  return s + " " + a.top + "; prep -flatten -top " + a.top + "; opt -fast; ";
+}
+
+// OUT/work/mutant_top.v: the netlist behind a simulation-only wrapper that samples every input
+// at the falling edge. The harness drives inputs with the falling edge, so the netlist sees the
+// same values in the same cycle; but none of its logic hangs off a top-level input. Fed straight
+// from the inputs, Verilator 5.006 computes the flattened mutant netlists wrongly (mutant 0 of
+// paper and exp2log2 failed the regression, while Icarus and a Verilator test bench with the
+// same netlist as a submodule were right).
+void write_wrapper(const std::string& dir, const arch::ArchInfo& a, int mutsel_width) {
+  const auto bus = [](int w) { return "[" + std::to_string(w - 1) + ":0] "; };
+  std::string v = "// Written by brdfsim mutate (sim/flow/mutate.cpp): see write_wrapper().\n";
+  v += "module brdf_mutant_top(input clk_i, input rst_ni, input in_valid_i, output in_ready_o,\n";
+  v += "  input " + bus(a.cos_width) + "in_cos_i, input " + bus(kNWidth) + "in_n_i, output out_valid_o,\n";
+  v += "  input out_ready_i, output " + bus(kOut.width) + "out_spec_o, output " + bus(kFlagWidth) +
+       "out_flags_o, input " + bus(mutsel_width) + "mutsel);\n";
+  v += "  reg in_valid_q, out_ready_q;\n  reg " + bus(a.cos_width) + "in_cos_q;\n  reg " + bus(kNWidth) +
+       "in_n_q;\n  reg " + bus(mutsel_width) + "mutsel_q;\n";
+  v += "  always @(negedge clk_i) begin\n    in_valid_q <= in_valid_i; out_ready_q <= out_ready_i;\n"
+       "    in_cos_q <= in_cos_i; in_n_q <= in_n_i; mutsel_q <= mutsel;\n  end\n";
+  v += "  brdf_unit u_unit(.clk_i(clk_i), .rst_ni(rst_ni), .in_valid_i(in_valid_q), .in_ready_o(in_ready_o),\n"
+       "    .in_cos_i(in_cos_q), .in_n_i(in_n_q), .out_valid_o(out_valid_o), .out_ready_i(out_ready_q),\n"
+       "    .out_spec_o(out_spec_o), .out_flags_o(out_flags_o), .mutsel(mutsel_q));\nendmodule\n";
+  util::write_file_atomic(dir + "/mutant_top.v", v);
 }
 
 // OUT/work/mutant.v: every mutant of the list behind mutsel (0: none).
@@ -55,6 +76,7 @@ void build_netlist(const Options& o, const std::string& dir, std::vector<Mutant>
     apply += "mutate -ctrl mutsel " + std::to_string(width) + " " + std::to_string(m.id) + " " + m.options + "\n";
   }
   util::write_file_atomic(dir + "/apply.ys", apply);
+  write_wrapper(dir, *o.arch, width);
   run_or_throw("yosys mutate -ctrl",
                "yosys -q -p " + util::shell_quote(prefix + "script " + dir + "/apply.ys; opt_clean; " +
                                                  "write_verilog -noattr " + dir + "/mutant.v"),
@@ -66,9 +88,9 @@ std::string build_plugin(const std::string& dir, unsigned jobs) {
   const std::string obj = dir + "/obj";
   run_or_throw("verilator",
                "verilator --cc -O3 --x-assign fast --x-initial fast --noassert --trace-fst -Wno-fatal "
-               "-Wno-lint -Wno-style -Wno-UNOPTFLAT --prefix Vmutant --top-module brdf_unit --Mdir " +
+               "-Wno-lint -Wno-style -Wno-UNOPTFLAT --prefix Vmutant --top-module brdf_mutant_top --Mdir " +
                    obj + " -CFLAGS -fPIC -MAKEFLAGS OPT_FAST=-O2 --build -j " + std::to_string(jobs) + " " + dir +
-                   "/mutant.v",
+                   "/mutant_top.v " + dir + "/mutant.v",
                dir + "/verilator.log");
   const std::string vr = util::run_cmd("verilator --getenv VERILATOR_ROOT").out;
   const std::string inc = vr.substr(0, vr.find_last_not_of("\n") + 1) + "/include";

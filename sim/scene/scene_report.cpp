@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "model/arch.hpp"
 #include "model/fixed.hpp"
 #include "model/formats.hpp"
 #include "model/reference.hpp"
@@ -200,10 +201,11 @@ nlohmann::ordered_json metrics_json(const Scene& s, const Frame& fr, const Scene
   j["ns_clamped"] = {{"below_1", below}, {"above_1000", above}};
   j["n_values_seen"] = n_values(fr);
   j["ignored"] = s.notes;
+  const arch::ArchInfo* unit = arch::find(run.arch);  // its latency, not the paper's
   j["unit"] = {{"transactions", fr.unit.transactions},
                {"cycles", run.engine == "rtl" ? nlohmann::ordered_json(fr.unit.cycles)
                                               : nlohmann::ordered_json()},
-               {"latency_cycles", kLatencyCycles}};
+               {"latency_cycles", unit ? unit->latency_cycles : kLatencyCycles}};
   nlohmann::ordered_json d;
   d["hardware_vs_reference"] = diff_json(im.hw_vs_ref);
   d["hardware_vs_reference"]["reference"] = "cos^n(t), t the exact double dot product";

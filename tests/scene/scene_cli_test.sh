@@ -43,6 +43,7 @@ $b scene sc/small.json --out o5 --arch exp2log2 --engine rtl --trace-pixel 58,26
 # Another architecture renders through its own RTL.
 $b scene sc/small.json --out o4 --arch exp2log2 > run4.txt || bad "exp2log2 run"
 grep -q "exp2log2" o4/metrics.json || bad "exp2log2 not recorded in metrics.json"
+grep -q '"latency_cycles": 3' o4/metrics.json || bad "exp2log2's metrics.json does not give its own latency (3)"
 $b scene sc/small.json --out o6 --arch faithful > run6.txt || bad "faithful run"
 grep -q "faithful" o6/metrics.json || bad "faithful not recorded in metrics.json"
 expect_error 2 "trace-pixel '1,x'" $b scene sc/small.json --out o2 --trace-pixel 1,x
