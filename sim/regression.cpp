@@ -114,7 +114,9 @@ std::vector<StimulusSet> regression_sets(const arch::ArchInfo& a) {
 
 std::string first_failure(RtlUnit& unit, const arch::ArchInfo& a, const StimulusSet& set) {
   try {
-    unit.reset();
+    // No reset: a unit that drained the last set starts this one as from reset (its pipe is all
+    // bubbles), and the exhaustive sweep, too, streams without one. An extra reset() hid a
+    // mutant (one side-band flop on the falling clock edge) that the sweep sees.
     if (set.full_rate) {
       std::vector<UnitResult> out(set.in.size());
       unit.run_full_rate(set.in.data(), set.in.size(), out.data());

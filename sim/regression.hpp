@@ -38,8 +38,9 @@ struct StimulusSet {
 /// border n codes) and the inputs at each intermediate's extreme (the borders of the widths).
 std::vector<StimulusSet> regression_sets(const arch::ArchInfo& a);
 
-/// Streams `set` through `unit`: "" when every input's result arrives once, in order, equal to
-/// a's golden model; otherwise the first difference, naming the input.
+/// Streams `set` through `unit` (reset, or drained by the previous set): "" when every input's
+/// result arrives once, in order, equal to a's golden model; otherwise the first difference,
+/// naming the input.
 std::string first_failure(RtlUnit& unit, const arch::ArchInfo& a, const StimulusSet& set);
 
 }  // namespace brdf::sim
