@@ -307,8 +307,13 @@ std::string to_json(const Report& r) {
 std::string to_table(const Report& r) {
   std::ostringstream s;
   char line[512];
-  std::snprintf(line, sizeof line, "%s: %d mutants, %d killed, %d survived (%d equivalent, %d test gaps), score %.4f\n",
-                r.arch.c_str(), r.mutants, r.killed, r.survived, r.equivalent, r.test_gaps, r.score);
+  if (r.classified) {
+    std::snprintf(line, sizeof line, "%s: %d mutants, %d killed, %d survived (%d equivalent, %d test gaps), score %.4f\n",
+                  r.arch.c_str(), r.mutants, r.killed, r.survived, r.equivalent, r.test_gaps, r.score);
+  } else {  // an unclassified survivor may be equivalent: the score is a lower bound
+    std::snprintf(line, sizeof line, "%s: %d mutants, %d killed, %d survived (not classified), score >= %.4f\n",
+                  r.arch.c_str(), r.mutants, r.killed, r.survived, r.score);
+  }
   s << line << "\n";
   std::snprintf(line, sizeof line, "%-44s %9s %6s\n", "regression set (in order)", "vectors", "kills");
   s << line;
