@@ -10,6 +10,16 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# Compiles go through ccache when it is installed (scripts/install-deps.sh installs it): a rebuild,
+# or a second clone on the same machine, compiles only what changed. Paths are hashed relative to
+# the checkout (CCACHE_BASEDIR), so another clone's Verilated files hit too.
+option(BRDF_CCACHE "Compile through ccache when it is installed" ON)
+find_program(BRDF_CCACHE_PROGRAM ccache)
+if(BRDF_CCACHE AND BRDF_CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+      ${BRDF_CCACHE_PROGRAM})
+endif()
+
 option(BRDF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(BRDF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -19,9 +19,10 @@
 namespace brdf::sim {
 namespace {
 
+// The README's sweep is the paper's unit.
 double timed_sweep(bool rtl, unsigned threads, const std::vector<std::uint32_t>& ns,
-                   bool pow_per_vector, SweepResult* keep = nullptr) {
-  SweepConfig cfg = sweep_config(*arch::find("paper"));  // the README's sweep: the paper's unit
+                   bool pow_per_vector, SweepResult* keep = nullptr, const char* arch = "paper") {
+  SweepConfig cfg = sweep_config(*arch::find(arch));
   cfg.n_codes = ns;
   cfg.rtl = rtl;
   cfg.threads = threads;
@@ -93,6 +94,22 @@ SliceRun systemc_run(const BenchOptions& o) {
   return r;
 }
 
+std::vector<ArchRun> per_arch_runs(unsigned threads, const std::vector<std::uint32_t>& ns) {
+  std::vector<ArchRun> v;
+  for (const std::string& name : rtl_archs()) {
+    std::cerr << "bench: " << name << ", golden-only and co-simulated exhaustive sweeps...\n";
+    ArchRun a;
+    a.arch = name;
+    a.golden_s = timed_sweep(false, threads, ns, false, nullptr, name.c_str());
+    SweepResult c;
+    a.cosim_s = timed_sweep(true, threads, ns, false, &c, name.c_str());
+    a.vectors = c.vectors;
+    a.mismatches = c.mismatches;
+    v.push_back(a);
+  }
+  return v;
+}
+
 bool ok(const std::optional<SliceRun>& r) { return r && r->error.empty(); }
 
 std::string format(const char* fmt, ...) {
@@ -123,6 +140,7 @@ BenchFigures run_bench(const BenchOptions& opts) {
   f.cosim_s = timed_sweep(true, hw, all, false, &c);
   f.vectors = c.vectors;
   f.mismatches = c.mismatches;
+  f.lanes = c.rtl_lanes;
   // A slice for the single-thread and per-technique figures.
   const auto slice = codes(1, 128);
   f.slice_vectors = double(slice.size()) * 65536.0;
@@ -132,6 +150,10 @@ BenchFigures run_bench(const BenchOptions& opts) {
   f.golden_1thread_pow_s = timed_sweep(false, 1, slice, true);
   if (!opts.skip_icarus) f.icarus = icarus_run(opts);
   if (!opts.systemc.empty()) f.systemc = systemc_run(opts);
+  if (opts.per_arch) {
+    f.per_arch = per_arch_runs(hw, all);
+    for (const ArchRun& a : f.per_arch) f.mismatches += a.mismatches;
+  }
   return f;
 }
 
@@ -146,7 +168,7 @@ nlohmann::ordered_json bench_json(const BenchFigures& f) {
   j["cosim_mvps"] = f.cosim_mvps();
   j["ratio_cosim_golden"] = f.cosim_s / f.golden_s;
   j["cosim_1thread_mvps"] = f.slice_vectors / f.cosim_1thread_s / 1e6;
-  j["thread_scaling"] = (f.full_vectors / f.cosim_s) / (f.slice_vectors / f.cosim_1thread_s);
+  j["thread_scaling"] = f.thread_scaling();
   j["golden_1thread_series_mvps"] = f.slice_vectors / f.golden_1thread_s / 1e6;
   j["golden_1thread_pow_mvps"] = f.slice_vectors / f.golden_1thread_pow_s / 1e6;
   j["series_speedup"] = f.golden_1thread_pow_s / f.golden_1thread_s;
@@ -169,9 +191,23 @@ nlohmann::ordered_json bench_json(const BenchFigures& f) {
   } else if (f.systemc) {
     j["systemc_error"] = f.systemc->error;
   }
+  j["lanes"] = f.lanes;
+  nlohmann::ordered_json per = nlohmann::ordered_json::array();
+  bool all_2x = !f.per_arch.empty();
+  for (const ArchRun& a : f.per_arch) {
+    per.push_back({{"arch", a.arch}, {"vectors", a.vectors}, {"mismatches", a.mismatches},
+                   {"golden_s", a.golden_s}, {"cosim_s", a.cosim_s},
+                   {"ratio_cosim_golden", a.cosim_s / a.golden_s}});
+    all_2x = all_2x && a.cosim_s <= 2.0 * a.golden_s;
+  }
+  if (!f.per_arch.empty()) j["per_arch"] = per;
   j["targets"] = {{"full_sweep_within_2s", f.cosim_s <= 2.0},
                   {"cosim_within_3x_golden", f.cosim_s <= 3.0 * f.golden_s},
-                  {"icarus_100x", icarus_mvps > 0 && f.cosim_mvps() >= 100 * icarus_mvps}};
+                  {"icarus_100x", icarus_mvps > 0 && f.cosim_mvps() >= 100 * icarus_mvps},
+                  {"full_sweep_within_1_4s", f.cosim_s <= 1.4},
+                  {"cosim_within_1_6x_golden", f.cosim_s <= 1.6 * f.golden_s},
+                  {"thread_scaling_1_9", f.thread_scaling() >= 1.9}};
+  if (!f.per_arch.empty()) j["targets"]["per_arch_within_2x_golden"] = all_2x;
   return j;
 }
 
@@ -196,9 +232,19 @@ std::string bench_table(const BenchFigures& f) {
     t += format("%-44s %10.2f %12.2f\n", "SystemC pipeline, random slice", f.systemc->wall_s,
                 systemc_per_s / 1e6);
   }
-  t += format("\nco-simulation / golden-only: %.2fx (target <= 3x)\n", f.cosim_s / f.golden_s);
-  t += format("full sweep: %.2f s (target <= 2 s), %llu mismatches\n", f.cosim_s,
+  if (!f.per_arch.empty()) {
+    t += format("\n%-30s %10s %10s %8s %11s\n", "exhaustive sweep", "golden s", "co-sim s", "ratio",
+                "mismatches");
+    for (const ArchRun& a : f.per_arch) {
+      t += format("%-30s %10.2f %10.2f %7.2fx %11llu\n", a.arch.c_str(), a.golden_s, a.cosim_s,
+                  a.cosim_s / a.golden_s, static_cast<unsigned long long>(a.mismatches));
+    }
+  }
+  t += format("\nco-simulation with %d units a Verilated model (lanes)\n", f.lanes);
+  t += format("co-simulation / golden-only: %.2fx (targets <= 3x, <= 1.6x)\n", f.cosim_s / f.golden_s);
+  t += format("full sweep: %.2f s (targets <= 2 s, <= 1.4 s), %llu mismatches\n", f.cosim_s,
               static_cast<unsigned long long>(f.mismatches));
+  t += format("thread scaling: %.2f (target >= 1.9)\n", f.thread_scaling());
   if (icarus_mvps > 0) {
     t += format("Verilator / Icarus: %.0fx (target >= 100x)\n", f.cosim_mvps() / icarus_mvps);
   }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace brdf::sim {
 
@@ -18,6 +19,7 @@ struct BenchOptions {
   bool skip_icarus = false;
   std::string systemc;  ///< the brdf_sc_pipeline executable; empty: leave SystemC out
   std::uint64_t systemc_vectors = 1000000;
+  bool per_arch = false;  ///< every built architecture's exhaustive sweep, golden-only and co-sim
 };
 
 /// A timed run of an external simulator on a slice; `error` set when it failed.
@@ -27,16 +29,27 @@ struct SliceRun {
   std::string error;
 };
 
+/// One architecture's exhaustive sweep, golden model alone and co-simulated.
+struct ArchRun {
+  std::string arch;
+  std::uint64_t vectors = 0, mismatches = 0;
+  double golden_s = 0, cosim_s = 0;
+};
+
 struct BenchFigures {
   unsigned hardware_threads = 1;
+  int lanes = 1;  ///< units in one Verilated model in the co-simulation (BRDF_LANES)
   std::uint64_t vectors = 0, mismatches = 0;  ///< of the full co-simulation sweep
   double full_vectors = 0, slice_vectors = 0;  ///< all codes x 65536; the 128-n slice
   double golden_s = 0, cosim_s = 0;            ///< full sweeps, every thread
   double cosim_1thread_s = 0, golden_1thread_s = 0, golden_1thread_pow_s = 0;  ///< the slice
   std::optional<SliceRun> icarus, systemc;  ///< unset: not run
+  std::vector<ArchRun> per_arch;            ///< empty unless BenchOptions::per_arch
 
   double golden_mvps() const { return full_vectors / golden_s / 1e6; }
   double cosim_mvps() const { return full_vectors / cosim_s / 1e6; }
+  /// Co-simulation rate on every thread over the rate on one.
+  double thread_scaling() const { return (full_vectors / cosim_s) / (slice_vectors / cosim_1thread_s); }
   /// 0 when Icarus did not run or failed.
   double icarus_mvps() const;
 };

@@ -36,6 +36,7 @@ struct StreamStats {
   std::uint64_t delivered = 0;
   std::uint64_t dropped_by_reset = 0;
   std::uint64_t first_latency = 0;  ///< cycles from the first accept to its result
+  int lanes = 1;                    ///< units in lockstep behind these cycles (RtlUnit::lanes)
 };
 
 /// One output transfer: the result and the index of the input it answers, assigned in
@@ -66,11 +67,20 @@ class RtlUnit {
   virtual void run_full_rate(const Vector* in, std::uint64_t count, UnitResult* out) = 0;
 
   virtual std::uint64_t cycles() const = 0;
+
+  /// Units advancing in lockstep: run_full_rate() takes this many vectors a cycle, stream()
+  /// uses the first.
+  virtual int lanes() const = 0;
 };
+
+/// Which Verilated model of an architecture: the unit itself (tracing, every test of the
+/// handshake), or BRDF_LANES copies of it in one model (sim/lanes/brdf_lanes.sv, no tracing), for
+/// full-rate bulk runs.
+enum class Model { kSingle, kLanes };
 
 /// The Verilated unit of architecture `arch` (a name of brdf::arch::all()), reset. Throws
 /// std::invalid_argument naming the known architectures for an unknown name.
-std::unique_ptr<RtlUnit> make_rtl_unit(const std::string& arch);
+std::unique_ptr<RtlUnit> make_rtl_unit(const std::string& arch, Model model = Model::kSingle);
 
 /// The architectures this build has a Verilated model of, in the manifest's order: every one,
 /// unless CMake's BRDF_RTL_CONFIGS chose some (the sanitizer build).
@@ -81,8 +91,9 @@ std::vector<std::string> rtl_archs();
 std::vector<UnitResult> run_in_order(RtlUnit& unit, const std::vector<Vector>& in,
                                      StreamStats* stats = nullptr);
 
-/// Results for `in`, in input order, from architecture `arch`'s RTL (a fresh unit, full rate)
-/// or, with rtl = false, its golden model; stats gets the RTL's cycles (0 for the golden model).
+/// Results for `in`, in input order, from architecture `arch`'s RTL (a fresh lanes model, full
+/// rate) or, with rtl = false, its golden model; stats gets the lanes model's cycles (0 for the
+/// golden model).
 std::vector<UnitResult> evaluate(const std::string& arch, const std::vector<Vector>& in, bool rtl,
                                  StreamStats* stats = nullptr);
 

@@ -1,6 +1,8 @@
 // BasicHarness<Top>: the RtlUnit of one Verilated class (sim/harness.hpp). Included by
-// sim/rtl_units.cpp, which instantiates it once per configuration of model/arch_manifest.def,
-// and by the mutant plug-in `brdfsim mutate` compiles (sim/flow/mutant_plugin.cpp).
+// sim/rtl_units.cpp, which instantiates it twice per configuration of model/arch_manifest.def
+// (the unit and its lanes model), and by the mutant plug-in `brdfsim mutate` compiles
+// (sim/flow/mutant_plugin.cpp). A top's lane count is read from its port types: brdf_unit's
+// ports are scalars (one lane), brdf_lanes' are unpacked arrays (C arrays of Lanes elements).
 #pragma once
 
 #include <algorithm>
@@ -17,6 +19,29 @@
 #include "verilated_fst_c.h"
 
 namespace brdf::sim {
+
+template <class P>
+struct PortLanes : std::integral_constant<int, 1> {};
+template <class T, std::size_t N>
+struct PortLanes<T[N]> : std::integral_constant<int, static_cast<int>(N)> {};
+
+/// Lane k of a port: the port itself on a one-lane top.
+template <class P>
+auto& lane(P& port, int k) {
+  if constexpr (PortLanes<P>::value == 1) {
+    static_cast<void>(k);
+    return port;
+  } else {
+    return port[k];
+  }
+}
+
+/// Whether Top was Verilated with FST tracing (the lanes models are not).
+template <class Top, class = void>
+struct HasFstTrace : std::false_type {};
+template <class Top>
+struct HasFstTrace<Top, std::void_t<decltype(std::declval<Top&>().trace(
+                            static_cast<VerilatedFstC*>(nullptr), 0))>> : std::true_type {};
 
 template <class Top>
 class BasicHarness final : public RtlUnit {
@@ -35,15 +60,20 @@ class BasicHarness final : public RtlUnit {
                                 StreamStats* stats = nullptr) override;
   void run_full_rate(const Vector* in, std::uint64_t count, UnitResult* out) override;
   std::uint64_t cycles() const override { return cycles_; }
+  int lanes() const override { return kLanes; }
 
  private:
-  void drive(bool valid, const Vector& v, bool out_ready);
+  static constexpr int kLanes = PortLanes<std::remove_reference_t<decltype(Top::in_cos_i)>>::value;
+
+  /// Lane k's inputs (the other lanes keep theirs); valid and out_ready are every lane's.
+  void drive(bool valid, const Vector& v, bool out_ready, int k = 0);
   void settle();
   void rising_edge();
   bool in_ready() const { return top_->in_ready_o != 0; }
   bool out_valid() const { return top_->out_valid_o != 0; }
-  UnitResult out() const {
-    return {static_cast<std::uint32_t>(top_->out_spec_o), static_cast<std::uint32_t>(top_->out_flags_o)};
+  UnitResult out(int k = 0) const {
+    return {static_cast<std::uint32_t>(lane(top_->out_spec_o, k)),
+            static_cast<std::uint32_t>(lane(top_->out_flags_o, k))};
   }
 
   std::unique_ptr<VerilatedContext> ctx_;
@@ -76,13 +106,17 @@ BasicHarness<Top>::~BasicHarness() {
 
 template <class Top>
 void BasicHarness<Top>::open_trace(const std::string& path) {
-  close_trace();
-  trace_ = std::make_unique<VerilatedFstC>();
-  top_->trace(trace_.get(), 99);
-  trace_->open(path.c_str());
-  if (!trace_->isOpen()) {
-    trace_.reset();
-    throw std::runtime_error("cannot open trace file '" + path + "'");
+  if constexpr (HasFstTrace<Top>::value) {
+    close_trace();
+    trace_ = std::make_unique<VerilatedFstC>();
+    top_->trace(trace_.get(), 99);
+    trace_->open(path.c_str());
+    if (!trace_->isOpen()) {
+      trace_.reset();
+      throw std::runtime_error("cannot open trace file '" + path + "'");
+    }
+  } else {
+    throw std::logic_error("trace '" + path + "': the lanes model has no tracing (make_rtl_unit's Model::kSingle has)");
   }
 }
 
@@ -105,11 +139,12 @@ void BasicHarness<Top>::reset(int cycles) {
 }
 
 template <class Top>
-void BasicHarness<Top>::drive(bool valid, const Vector& v, bool out_ready) {
+void BasicHarness<Top>::drive(bool valid, const Vector& v, bool out_ready, int k) {
+  auto& cos = lane(top_->in_cos_i, k);
   top_->clk_i = 0;
   top_->in_valid_i = valid;
-  top_->in_cos_i = static_cast<std::remove_reference_t<decltype(top_->in_cos_i)>>(to_raw(v.cos_code, cos_width_));
-  top_->in_n_i = static_cast<std::uint16_t>(v.n_code & (kNCodes - 1));
+  cos = static_cast<std::remove_reference_t<decltype(cos)>>(to_raw(v.cos_code, cos_width_));
+  lane(top_->in_n_i, k) = static_cast<std::uint16_t>(v.n_code & (kNCodes - 1));
   top_->out_ready_i = out_ready;
 }
 
@@ -189,18 +224,23 @@ std::vector<Delivered> BasicHarness<Top>::stream(const std::vector<Vector>& in, 
   return res;
 }
 
-// With out_ready_i high the unit never stalls, so every valid input is accepted.
+// With out_ready_i high the unit never stalls, so every valid input is accepted: each cycle takes
+// the next kLanes inputs (fewer at the end; the idle lanes repeat one and are not read) and, once
+// the pipe is full, gives the results of the kLanes sent LatencyCycles before.
 template <class Top>
 void BasicHarness<Top>::run_full_rate(const Vector* in, std::uint64_t count, UnitResult* out) {
   std::uint64_t sent = 0, got = 0, idle = 0;
   while (got < count) {
-    const bool valid = sent < count;
+    const auto n = static_cast<int>(std::min<std::uint64_t>(kLanes, count - sent));
     // Between the last input and the last result the input is held (in_valid_i low).
-    drive(valid, in[valid ? sent : count - 1], true);
+    const Vector* group = in + (n > 0 ? sent : count - 1);
+    for (int k = 0; k < kLanes; ++k) drive(n > 0, group[k < n ? k : 0], true, k);
     settle();
-    if (valid) ++sent;
+    sent += static_cast<std::uint64_t>(n);
     if (out_valid()) {
-      out[got++] = this->out();
+      const auto m = static_cast<int>(std::min<std::uint64_t>(kLanes, count - got));
+      for (int k = 0; k < m; ++k) out[got + static_cast<std::uint64_t>(k)] = this->out(k);
+      got += static_cast<std::uint64_t>(m);
       idle = 0;
     } else if (++idle > 1000) {  // a broken unit (a mutant) fails instead of hanging the run
       throw std::runtime_error("run_full_rate: unit stopped producing results");

@@ -14,13 +14,14 @@ namespace {
 struct TopEntry {
   const char* arch;
   std::unique_ptr<RtlUnit> (*make)(int cos_width);
+  std::unique_ptr<RtlUnit> (*make_lanes)(int cos_width);
 };
 template <class Top>
 std::unique_ptr<RtlUnit> make_t(int cos_width) {
   return std::make_unique<BasicHarness<Top>>(cos_width);
 }
 const TopEntry kTops[] = {
-#define BRDF_TOP(arch, cls) TopEntry{arch, &make_t<cls>},
+#define BRDF_TOP(arch, cls, lanes) TopEntry{arch, &make_t<cls>, &make_t<lanes>},
 #include "brdf_tops.inc"
 #undef BRDF_TOP
 };
@@ -33,10 +34,10 @@ const arch::ArchInfo& known(const std::string& name) {
 
 }  // namespace
 
-std::unique_ptr<RtlUnit> make_rtl_unit(const std::string& arch_name) {
+std::unique_ptr<RtlUnit> make_rtl_unit(const std::string& arch_name, Model model) {
   const arch::ArchInfo* a = &known(arch_name);
   for (const TopEntry& t : kTops) {
-    if (arch_name == t.arch) return t.make(a->cos_width);
+    if (arch_name == t.arch) return (model == Model::kLanes ? t.make_lanes : t.make)(a->cos_width);
   }
   throw std::logic_error("architecture '" + arch_name + "': no Verilated model (sim/verilate.cmake)");
 }
@@ -69,11 +70,17 @@ std::vector<UnitResult> run_in_order(RtlUnit& unit, const std::vector<Vector>& i
 
 std::vector<UnitResult> evaluate(const std::string& arch_name, const std::vector<Vector>& in, bool rtl,
                                  StreamStats* stats) {
-  if (rtl) return run_in_order(*make_rtl_unit(arch_name), in, stats);
-  const arch::ArchInfo* a = &known(arch_name);
   std::vector<UnitResult> out(in.size());
+  if (rtl) {
+    const auto unit = make_rtl_unit(arch_name, Model::kLanes);
+    const std::uint64_t before = unit->cycles();
+    if (!in.empty()) unit->run_full_rate(in.data(), in.size(), out.data());
+    if (stats) *stats = {unit->cycles() - before, 0, in.size(), in.size(), 0, 0, unit->lanes()};
+    return out;
+  }
+  const arch::ArchInfo* a = &known(arch_name);
   for (std::size_t k = 0; k < in.size(); ++k) out[k] = a->eval(in[k].cos_code, in[k].n_code);
-  if (stats) *stats = {0, 0, in.size(), in.size(), 0, 0};
+  if (stats) *stats = {0, 0, in.size(), in.size(), 0, 0, 1};
   return out;
 }
 

@@ -13,6 +13,7 @@
 #include "model/coeff_table.hpp"
 #include "model/fixed.hpp"
 #include "model/reference.hpp"
+#include "sim/util/parallel.hpp"
 #include "sim/util/timer.hpp"
 
 namespace brdf::sim {
@@ -50,7 +51,7 @@ SweepConfig sweep_config(const arch::ArchInfo& a) {
   cfg.cos_lo = -static_cast<std::int32_t>(pow2(a.cos_width - 1));
   cfg.cos_hi = static_cast<std::int32_t>(pow2(a.cos_width - 1)) - 1;
   cfg.golden_block = a.eval_block;
-  cfg.make_unit = [name = a.name] { return make_rtl_unit(name); };
+  cfg.make_unit = [name = a.name] { return make_rtl_unit(name, Model::kLanes); };
   return cfg;
 }
 
@@ -79,6 +80,7 @@ void SweepResult::merge(const SweepResult& o) {
   vectors += o.vectors;
   mismatches += o.mismatches;
   rtl_cycles += o.rtl_cycles;
+  rtl_lanes = std::max(rtl_lanes, o.rtl_lanes);
   wall_s = std::max(wall_s, o.wall_s);
   threads = std::max(threads, o.threads);
   first_mismatches.insert(first_mismatches.end(), o.first_mismatches.begin(),
@@ -166,6 +168,26 @@ void sweep_one_n(std::uint32_t n_code, const SweepConfig& cfg, RefPowers& ref, R
   }
 }
 
+// The progress line on stderr (redrawn on a terminal, every 2 s otherwise) until every n code is
+// done or a thread failed.
+void show_progress(const std::atomic<std::size_t>& done, std::size_t total, std::uint64_t per_n,
+                   const std::atomic<bool>& failed, const util::Stopwatch& start) {
+  const bool tty = ::isatty(2);
+  util::Stopwatch since_print;
+  while (done < total && !failed) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (since_print.seconds() < (tty ? 0.25 : 2.0)) continue;
+    since_print.restart();
+    const double el = start.seconds();
+    const std::size_t d = done;
+    const double mv = double(d * per_n) / 1e6;
+    const double eta = d ? el * double(total - d) / double(d) : 0.0;
+    std::fprintf(stderr, "%ssweep: %zu/%zu n codes, %.1f M vectors, %.1f M/s, ETA %.0f s%s",
+                 tty ? "\r" : "", d, total, mv, el > 0 ? mv / el : 0.0, eta, tty ? "   " : "\n");
+  }
+  if (tty) std::fprintf(stderr, "\n");
+}
+
 }  // namespace
 
 SweepResult run_sweep(const SweepConfig& cfg) {
@@ -194,12 +216,12 @@ SweepResult run_sweep(const SweepConfig& cfg) {
     }
   }
 
-  unsigned threads = cfg.threads ? cfg.threads : std::max(1u, std::thread::hardware_concurrency());
-  threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(cfg.n_codes.size())));
+  const unsigned threads = util::thread_count(cfg.threads, cfg.n_codes.size());
   std::vector<std::uint32_t> sorted_codes = cfg.n_codes;
   std::sort(sorted_codes.begin(), sorted_codes.end());
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> done{0};
+  std::atomic<bool> failed{false};
   std::mutex mu;
   SweepResult res;
   res.engine = cfg.rtl ? "rtl" : "golden";
@@ -221,35 +243,19 @@ SweepResult run_sweep(const SweepConfig& cfg) {
       res.vectors += tr.vectors;
       res.mismatches += tr.mismatches;
       res.rtl_cycles += tr.cycles;
+      if (unit) res.rtl_lanes = unit->lanes();
       res.first_mismatches.insert(res.first_mismatches.end(), tr.first.begin(), tr.first.end());
       for (const auto& [n, st] : tr.per_n) res.per_n[n].merge(st);
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lock(mu);
       errors.push_back(e.what());
       next = cfg.n_codes.size();
+      failed = true;
     }
   };
-  std::vector<std::thread> pool;
-  for (unsigned i = 0; i < threads; ++i) pool.emplace_back(work);
-  if (cfg.progress) {
-    const bool tty = ::isatty(2);
-    const std::uint64_t per_n = t.size();
-    util::Stopwatch since_print;
-    while (done < cfg.n_codes.size() && errors.empty()) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      if (since_print.seconds() < (tty ? 0.25 : 2.0)) continue;
-      since_print.restart();
-      const double el = start.seconds();
-      const std::size_t d = done;
-      const double mv = double(d * per_n) / 1e6;
-      const double eta = d ? el * double(cfg.n_codes.size() - d) / double(d) : 0.0;
-      std::fprintf(stderr, "%ssweep: %zu/%zu n codes, %.1f M vectors, %.1f M/s, ETA %.0f s%s",
-                   tty ? "\r" : "", d, cfg.n_codes.size(), mv, el > 0 ? mv / el : 0.0, eta,
-                   tty ? "   " : "\n");
-    }
-    if (tty) std::fprintf(stderr, "\n");
-  }
-  for (auto& th : pool) th.join();
+  util::run_workers(threads, work, [&] {
+    if (cfg.progress) show_progress(done, cfg.n_codes.size(), t.size(), failed, start);
+  });
   if (!errors.empty()) throw std::runtime_error("sweep failed: " + errors.front());
   std::sort(res.first_mismatches.begin(), res.first_mismatches.end(), by_n_then_cos);
   if (res.first_mismatches.size() > cfg.keep_mismatches) res.first_mismatches.resize(cfg.keep_mismatches);

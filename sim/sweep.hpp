@@ -74,7 +74,8 @@ struct SweepResult {
   std::vector<std::uint32_t> n_codes;      ///< the n codes this result covers, sorted
   std::int32_t cos_lo = 0, cos_hi = 0;
   int cos_frac = kCos.frac;  ///< input format Q1.cos_frac of the codes
-  std::uint64_t rtl_cycles = 0;
+  std::uint64_t rtl_cycles = 0;  ///< clock cycles of the RTL model
+  int rtl_lanes = 0;             ///< units in lockstep in that model (0: golden only)
   double wall_s = 0.0;
   unsigned threads = 1;
   std::vector<std::string> shards;  ///< "k/N" of each shard joined into this result

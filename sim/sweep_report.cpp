@@ -110,6 +110,7 @@ json sweep_to_json(const SweepResult& r) {
   j["wall_s"] = r.wall_s;
   j["threads"] = r.threads;
   j["rtl_cycles"] = r.rtl_cycles;
+  j["rtl_lanes"] = r.rtl_lanes;
   j["cos_range"] = {r.cos_lo, r.cos_hi};
   j["cos_frac"] = r.cos_frac;
   j["n_codes"] = r.n_codes;
@@ -156,6 +157,7 @@ SweepResult sweep_from_json(const nlohmann::json& j) {
   r.wall_s = field<double>(j, "wall_s", top);
   r.threads = field<unsigned>(j, "threads", top);
   r.rtl_cycles = field<std::uint64_t>(j, "rtl_cycles", top);
+  r.rtl_lanes = j.contains("rtl_lanes") ? field<int>(j, "rtl_lanes", top) : 1;  // older reports
   const auto range = field<std::vector<std::int32_t>>(j, "cos_range", top);
   if (range.size() != 2) throw std::invalid_argument("malformed field 'cos_range' in the report");
   r.cos_lo = range[0], r.cos_hi = range[1];

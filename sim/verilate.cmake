@@ -2,33 +2,48 @@
 # brdf_v_<rtl name> per configuration of model/arch_manifest.def (the one manifest the C++
 # registry reads too), from the one file list rtl/brdf.f.
 #
+# Each configuration has two models: V<rtl>, the unit itself with FST tracing (waveforms,
+# back-pressure streams), and V<rtl>_lanes, BRDF_LANES copies of it behind sim/lanes/brdf_lanes.sv
+# without tracing (the bulk runs: sweep, eval, scene, tradeoff).
+#
 # Sets BRDF_RTL_FILES (absolute paths, compile order), BRDF_ARCH_NAMES (CLI names),
 # BRDF_ARCH_<name>_RTL (rtl name), BRDF_ARCH_<name>_PARAMS (Verilator -G options) and
-# BRDF_ARCH_LIBS, and writes <build>/sim/brdf_tops.inc (BRDF_TOP("name", Vclass) lines) and
-# brdf_tops_includes.inc (their headers) for sim/rtl_units.cpp.
+# BRDF_ARCH_LIBS, and writes <build>/sim/brdf_tops.inc (BRDF_TOP("name", Vclass, Vlanes) lines)
+# and brdf_tops_includes.inc (their headers) for sim/rtl_units.cpp.
 
 # BRDF_RTL_CONFIGS (a list of CLI names) builds only those configurations' models; empty: all.
 # The sanitizer pass (tests/sanitize.sh) uses it: the harness and the model, not the 23 copies
 # of Verilator's output, are what it checks.
 set(BRDF_RTL_CONFIGS "" CACHE STRING "Configurations to verilate (empty: every one of the manifest)")
+# Chosen by `brdfsim bench --lanes 1,2,4,8,16` (README, Benchmarks): the co-simulation rate
+# stops growing past 8 while the model's code grows with every lane.
+set(BRDF_LANES 8 CACHE STRING "Units in one lanes model")
 
 file(STRINGS ${PROJECT_SOURCE_DIR}/rtl/brdf.f BRDF_RTL_FILES REGEX "^[^#].*\\.sv$")
 list(TRANSFORM BRDF_RTL_FILES PREPEND ${PROJECT_SOURCE_DIR}/rtl/)
 set_property(DIRECTORY ${PROJECT_SOURCE_DIR} APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${PROJECT_SOURCE_DIR}/rtl/brdf.f ${PROJECT_SOURCE_DIR}/model/arch_manifest.def)
 
-# brdf_verilate(target PREFIX Vname [PARAMS -GArch=1 ...] [SYSTEMC])
+# brdf_verilate(target PREFIX Vname [TOP module] [PARAMS -GArch=1 ...] [SYSTEMC] [NO_TRACE])
 function(brdf_verilate target)
-  cmake_parse_arguments(V "SYSTEMC" "PREFIX" "PARAMS" ${ARGN})
-  set(systemc "")
+  cmake_parse_arguments(V "SYSTEMC;NO_TRACE" "PREFIX;TOP" "PARAMS" ${ARGN})
+  set(options "")
   if(V_SYSTEMC)
-    set(systemc SYSTEMC)
+    list(APPEND options SYSTEMC)
   endif()
-  verilate(${target} ${systemc}
-    SOURCES ${BRDF_RTL_FILES}
-    TOP_MODULE brdf_unit
+  if(NOT V_NO_TRACE)
+    list(APPEND options TRACE_FST)
+  endif()
+  set(sources ${BRDF_RTL_FILES})
+  if(NOT V_TOP)
+    set(V_TOP brdf_unit)
+  elseif(V_TOP STREQUAL "brdf_lanes")
+    list(APPEND sources ${PROJECT_SOURCE_DIR}/sim/lanes/brdf_lanes.sv)
+  endif()
+  verilate(${target} ${options}
+    SOURCES ${sources}
+    TOP_MODULE ${V_TOP}
     PREFIX ${V_PREFIX}
-    TRACE_FST
     OPT_FAST -O3
     VERILATOR_ARGS --x-assign fast --x-initial fast --noassert -Wno-fatal ${V_PARAMS}
       ${PROJECT_SOURCE_DIR}/rtl/lint/waivers.vlt)
@@ -65,10 +80,13 @@ foreach(line ${manifest})
     endif()
     add_library(brdf_v_${rtl} STATIC)
     brdf_verilate(brdf_v_${rtl} PREFIX V${rtl} PARAMS ${params})
-    set_target_properties(brdf_v_${rtl} PROPERTIES POSITION_INDEPENDENT_CODE ON)
-    list(APPEND BRDF_ARCH_LIBS brdf_v_${rtl})
-    string(APPEND tops_inc "BRDF_TOP(\"${name}\", V${rtl})\n")
-    string(APPEND tops_includes "#include \"V${rtl}.h\"\n")
+    add_library(brdf_v_${rtl}_lanes STATIC)
+    brdf_verilate(brdf_v_${rtl}_lanes PREFIX V${rtl}_lanes TOP brdf_lanes NO_TRACE
+                  PARAMS ${params} -GLanes=${BRDF_LANES})
+    set_target_properties(brdf_v_${rtl} brdf_v_${rtl}_lanes PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    list(APPEND BRDF_ARCH_LIBS brdf_v_${rtl} brdf_v_${rtl}_lanes)
+    string(APPEND tops_inc "BRDF_TOP(\"${name}\", V${rtl}, V${rtl}_lanes)\n")
+    string(APPEND tops_includes "#include \"V${rtl}.h\"\n#include \"V${rtl}_lanes.h\"\n")
   else()
     message(FATAL_ERROR "model/arch_manifest.def: cannot read '${line}'")
   endif()

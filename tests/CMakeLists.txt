@@ -22,14 +22,15 @@ add_test(NAME model_widths_exhaustive COMMAND test_model "[widths][.exhaustive]"
 set_tests_properties(model_widths_exhaustive PROPERTIES LABELS "exhaustive")
 
 # The architectures' golden models (minimax and segmented fits, the shell contract, exp2log2's
-# derived widths) and the trade-off's flow (the knob series of its figures, the
-# place-and-route harnesses).
+# derived widths), the trade-off's flow (the knob series of its figures, the place-and-route
+# harnesses) and the thread pool the flows share.
 add_executable(test_arch
   model/test_arch_fit.cpp
   model/test_arch_model.cpp
   sim/flow/test_formal_mutate.cpp
   sim/flow/test_knob_report.cpp
   sim/flow/test_pnr_wrapper.cpp
+  sim/util/test_parallel.cpp
 )
 target_link_libraries(test_arch PRIVATE brdf_flow brdf_catch_main)
 target_compile_definitions(test_arch PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl")
@@ -37,6 +38,7 @@ catch_discover_tests(test_arch PROPERTIES LABELS "arch")
 
 # ---- RTL tests: every architecture's Verilated unit against its golden model --------------
 add_executable(test_rtl
+  rtl/test_lanes.cpp
   rtl/test_stream.cpp
 )
 target_link_libraries(test_rtl PRIVATE brdf_sim brdf_catch_main)
@@ -65,6 +67,13 @@ foreach(name ${BRDF_ARCH_NAMES})
             ${BRDF_RTL_FILES})
   set_tests_properties(rtl_lint_${name} rtl_icarus_${name} PROPERTIES LABELS "rtl;tools")
 endforeach()
+
+# The simulation-only lanes wrapper around every configuration (sim/verilate.cmake): the paper's
+# parameters stand for all, the wrapper passes them through.
+add_test(NAME rtl_lint_lanes
+  COMMAND verilator --lint-only -Wall ${PROJECT_SOURCE_DIR}/rtl/lint/waivers.vlt ${BRDF_RTL_FILES}
+          ${PROJECT_SOURCE_DIR}/sim/lanes/brdf_lanes.sv --top-module brdf_lanes -GLanes=${BRDF_LANES})
+set_tests_properties(rtl_lint_lanes PROPERTIES LABELS "rtl;tools")
 
 add_test(NAME rtl_yosys_synth
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rtl/yosys_synth.sh ${PROJECT_SOURCE_DIR}/rtl)

@@ -24,6 +24,9 @@ Runner add_bench(CLI::App& app) {
       ->check(CLI::Range(1000, 10000000))
       ->capture_default_str();
   sub->add_flag("--skip-icarus", o->bench.skip_icarus, "Leave Icarus out");
+  sub->add_flag("--per-arch", o->bench.per_arch,
+                "Also every built architecture's exhaustive sweep, golden-only and co-simulated "
+                "(minutes: the 18- and 20-bit inputs sweep 4x and 16x more vectors)");
   sub->add_option("--systemc", o->bench.systemc,
                   "The SystemC pipeline executable (default: next to brdfsim, if built)");
   sub->add_option("--systemc-vectors", o->bench.systemc_vectors, "Transactions for the SystemC slice")

@@ -1,18 +1,17 @@
 #include "sim/flow/formal.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
-#include <thread>
 
 #include "model/gen/generated.hpp"
 #include "sim/harness.hpp"
 #include "sim/util/error.hpp"
 #include "sim/util/fs.hpp"
+#include "sim/util/parallel.hpp"
 #include "sim/util/process.hpp"
 
 namespace brdf::sim::formal {
@@ -111,27 +110,21 @@ std::vector<ConfigResult> run(const Options& opts, const std::function<void(cons
   const std::vector<std::string> files = sources(opts.rtl_dir);
   util::ensure_dir(opts.out);
   std::vector<ConfigResult> results(opts.archs.size());
-  std::atomic<std::size_t> next{0};
   std::mutex mu;
   std::size_t done = 0;
-  auto worker = [&] {
-    for (std::size_t k; (k = next++) < opts.archs.size();) {
-      results[k] = prove(opts, files, *opts.archs[k]);
-      const std::lock_guard<std::mutex> lock(mu);
-      ++done;
-      std::string line = "[" + std::to_string(done) + "/" + std::to_string(results.size()) + "] " +
-                         results[k].arch + ": " + (results[k].proven() ? "proven" : "FAILED");
-      for (const Check& c : results[k].checks) {
-        char t[32];
-        std::snprintf(t, sizeof t, " %.1f s", c.seconds);
-        line += " " + c.mode + (c.passed ? t : " failed");
-      }
-      progress(line + (results[k].error.empty() ? "" : " (" + results[k].error + ")"));
+  util::parallel_for(opts.archs.size(), static_cast<unsigned>(std::max(1, opts.jobs)), [&](std::size_t k) {
+    results[k] = prove(opts, files, *opts.archs[k]);
+    const std::lock_guard<std::mutex> lock(mu);
+    ++done;
+    std::string line = "[" + std::to_string(done) + "/" + std::to_string(results.size()) + "] " +
+                       results[k].arch + ": " + (results[k].proven() ? "proven" : "FAILED");
+    for (const Check& c : results[k].checks) {
+      char t[32];
+      std::snprintf(t, sizeof t, " %.1f s", c.seconds);
+      line += " " + c.mode + (c.passed ? t : " failed");
     }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 0; j < std::max(1, opts.jobs); ++j) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+    progress(line + (results[k].error.empty() ? "" : " (" + results[k].error + ")"));
+  });
   return results;
 }
 

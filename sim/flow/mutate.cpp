@@ -3,7 +3,6 @@
 #include <dlfcn.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <memory>
 #include <mutex>
@@ -11,13 +10,13 @@
 #include <regex>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "model/formats.hpp"
 #include "sim/harness.hpp"
 #include "sim/regression.hpp"
 #include "sim/sweep.hpp"
 #include "sim/util/fs.hpp"
+#include "sim/util/parallel.hpp"
 #include "sim/util/process.hpp"
 #include "sim/util/timer.hpp"
 
@@ -138,18 +137,6 @@ std::pair<std::string, std::string> first_kill(const Plugin& p, const arch::Arch
   return {"", ""};
 }
 
-template <class F>
-void parallel_for(std::size_t count, unsigned threads, F f) {
-  std::atomic<std::size_t> next{0};
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < std::max(1u, threads); ++t) {
-    pool.emplace_back([&] {
-      for (std::size_t k; (k = next++) < count;) f(k);
-    });
-  }
-  for (auto& t : pool) t.join();
-}
-
 void grade(const Options& o, const Plugin& p, const std::vector<StimulusSet>& sets, Report& r,
            const std::function<void(const std::string&)>& progress) {
   const auto base = first_kill(p, *o.arch, sets, 0);
@@ -158,7 +145,7 @@ void grade(const Options& o, const Plugin& p, const std::vector<StimulusSet>& se
   }
   std::mutex mu;
   std::size_t done = 0;
-  parallel_for(r.list.size(), o.threads, [&](std::size_t k) {
+  util::parallel_for(r.list.size(), o.threads, [&](std::size_t k) {
     Mutant& m = r.list[k];
     std::tie(m.killed_by, m.detail) = first_kill(p, *o.arch, sets, m.id);
     m.verdict = m.killed_by.empty() ? "survived" : "killed";
@@ -252,7 +239,7 @@ Report run(const Options& o, const std::function<void(const std::string&)>& prog
   r.seed = o.seed;
   const std::string dir = o.out + "/work";
   util::ensure_dir(dir);
-  const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned threads = util::thread_count(o.threads);
   util::Stopwatch sw;
   progress("yosys: " + std::to_string(o.mutants) + " mutations of " + r.arch + ", one netlist");
   build_netlist(o, dir, r.list);

@@ -1,17 +1,16 @@
 #include "sim/scene/render.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <ctime>
 #include <limits>
 #include <stdexcept>
-#include <thread>
 
 #include "model/fixed.hpp"
 #include "model/formats.hpp"
 #include "model/reference.hpp"
 #include "sim/scene/geometry.hpp"
+#include "sim/util/parallel.hpp"
 #include "sim/util/timer.hpp"
 
 namespace brdf::scene {
@@ -221,16 +220,9 @@ std::vector<Band> render_bands(const Scene& s, const Tracer& tracer, bool cull, 
                                Images im) {
   const CameraRays cam(s.camera, s.width, s.height);
   std::vector<Band> bands((s.height + kBandRows - 1) / kBandRows);
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t b; (b = next++) < bands.size();)
-      render_band(s, tracer, cam, static_cast<int>(b) * kBandRows, cull, im, &bands[b]);
-  };
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (int k = 1; k < threads; ++k) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  util::parallel_for(bands.size(), static_cast<unsigned>(std::max(0, threads)), [&](std::size_t b) {
+    render_band(s, tracer, cam, static_cast<int>(b) * kBandRows, cull, im, &bands[b]);
+  });
   return bands;
 }
 

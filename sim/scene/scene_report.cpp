@@ -205,6 +205,7 @@ nlohmann::ordered_json metrics_json(const Scene& s, const Frame& fr, const Scene
   j["unit"] = {{"transactions", fr.unit.transactions},
                {"cycles", run.engine == "rtl" ? nlohmann::ordered_json(fr.unit.cycles)
                                               : nlohmann::ordered_json()},
+               {"lanes", fr.unit.lanes},
                {"latency_cycles", unit ? unit->latency_cycles : kLatencyCycles}};
   nlohmann::ordered_json d;
   d["hardware_vs_reference"] = diff_json(im.hw_vs_ref);
@@ -317,7 +318,7 @@ std::string summary_table(const Scene& s, const Frame& fr, const SceneImages& im
       grouped(c.cache_hits) + " from the result cache");
   row("unit transactions", grouped(fr.unit.transactions));
   row("unit cycles", run.engine == "rtl" ? grouped(fr.unit.cycles) : "-",
-      run.engine == "rtl" ? "" : "(golden engine)");
+      run.engine == "rtl" ? std::to_string(fr.unit.lanes) + " units in lockstep" : "(golden engine)");
   o << "\nmaterials\n" << materials_table(s, fr);
   std::string ns;
   for (std::uint32_t n : n_values(fr)) ns += (ns.empty() ? "" : " ") + std::to_string(n);

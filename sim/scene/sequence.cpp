@@ -39,6 +39,7 @@ nlohmann::ordered_json frame_json(int index, const Scene& s, const Frame& fr) {
   j["cache_hits"] = c.cache_hits;
   j["unit_transactions"] = fr.unit.transactions;
   j["unit_cycles"] = fr.unit.cycles;
+  j["unit_lanes"] = fr.unit.lanes;
   j["wall_time_s"] = {{"bvh_build", fr.times.bvh},
                       {"ray_cast_lighting", fr.times.ray_cast_lighting},
                       {"dedup", fr.times.dedup},

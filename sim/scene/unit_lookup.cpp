@@ -41,7 +41,7 @@ std::vector<UnitResult> run_unit(const std::vector<sim::Vector>& in, Engine engi
   check_arch(arch);
   sim::StreamStats st;
   auto out = sim::evaluate(arch, in, engine == Engine::kRtl, &st);
-  if (stats) *stats = {in.size(), st.cycles};
+  if (stats) *stats = {in.size(), st.cycles, st.lanes};
   return out;
 }
 
@@ -76,7 +76,7 @@ std::vector<UnitResult> trace_unit(const std::vector<sim::Vector>& in, const std
   sim::StreamStats st;
   auto out = sim::run_in_order(*unit, in, &st);
   unit->close_trace();
-  if (stats) *stats = {st.accepted, st.cycles};
+  if (stats) *stats = {st.accepted, st.cycles, st.lanes};
   return out;
 }
 

@@ -27,6 +27,7 @@ bool is_arch(const std::string& name);
 struct UnitRunStats {
   std::uint64_t transactions = 0;  ///< inputs the unit was given (== results delivered)
   std::uint64_t cycles = 0;        ///< clock cycles of the stream (0 for the golden engine)
+  int lanes = 1;                   ///< units in lockstep behind `cycles` (the lanes model's)
 };
 
 /// Results for `in`, in input order. Throws std::invalid_argument for an unknown arch and

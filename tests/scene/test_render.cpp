@@ -54,6 +54,13 @@ Scene wall(bool spec_on, const std::string& dir) {
   return parse_scene(t);
 }
 
+// Cycles of a full-rate run of `inputs` on `lanes` units in lockstep: one group of lanes a
+// clock, the last result LatencyCycles after the last group.
+std::uint64_t lane_cycles(std::uint64_t inputs, int lanes) {
+  const auto l = static_cast<std::uint64_t>(lanes);
+  return (inputs + l - 1) / l + static_cast<std::uint64_t>(kLatencyCycles);
+}
+
 void check_count_sum(const Counts& c) {
   CHECK(c.fragments == c.culled() + c.sent);
   CHECK(c.distinct <= c.sent);
@@ -171,8 +178,9 @@ TEST_CASE("the RTL image equals the golden image bit for bit", "[scene][rtl]") {
     const Frame g = render(s, golden());
     REQUIRE(r.inputs.size() == g.inputs.size());
     CHECK(r.unit.transactions == r.counts.distinct);
-    // One result per clock after the pipeline fills: the RTL simulated nothing else.
-    CHECK(r.unit.cycles == r.counts.distinct + static_cast<std::uint64_t>(kLatencyCycles));
+    // `lanes` results per clock after the pipeline fills: the RTL simulated nothing else.
+    REQUIRE(r.unit.lanes >= 1);
+    CHECK(r.unit.cycles == lane_cycles(r.counts.distinct, r.unit.lanes));
     std::size_t diff = 0;
     for (std::size_t k = 0; k < r.outputs.size(); ++k) diff += r.outputs[k] != g.outputs[k];
     CHECK(diff == 0);
@@ -278,7 +286,7 @@ TEST_CASE("OBJ scenes: the RTL image equals the golden image bit for bit", "[sce
     const Frame r = render(s, rtl);
     const Frame g = render(s, golden());
     CHECK(r.counts.sent > 0);
-    CHECK(r.unit.cycles == r.counts.distinct + static_cast<std::uint64_t>(kLatencyCycles));
+    CHECK(r.unit.cycles == lane_cycles(r.counts.distinct, r.unit.lanes));
     CHECK(r.outputs == g.outputs);
     CHECK(r.hw == g.hw);
   }
