@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config ccache
   verilator iverilog yosys nextpnr-ice40 fpga-icestorm z3
   libsystemc-dev catch2 libcli11-dev nlohmann-json3-dev libstb-dev
-  gnuplot-nox gtkwave python3
+  gnuplot-nox gtkwave python3 linux-perf
   clang libclang-rt-14-dev
   libtinyobjloader-dev libembree-dev assimp-testmodels
 )

@@ -19,10 +19,12 @@
 namespace brdf::sim {
 namespace {
 
-// The README's sweep is the paper's unit.
+// The README's sweep is the paper's unit, on its lanes model unless `model` says otherwise.
 double timed_sweep(bool rtl, unsigned threads, const std::vector<std::uint32_t>& ns,
-                   bool pow_per_vector, SweepResult* keep = nullptr, const char* arch = "paper") {
+                   bool pow_per_vector, SweepResult* keep = nullptr, const char* arch = "paper",
+                   Model model = Model::kLanes) {
   SweepConfig cfg = sweep_config(*arch::find(arch));
+  if (model != Model::kLanes) cfg.make_unit = [arch, model] { return make_rtl_unit(arch, model); };
   cfg.n_codes = ns;
   cfg.rtl = rtl;
   cfg.threads = threads;
@@ -141,6 +143,8 @@ BenchFigures run_bench(const BenchOptions& opts) {
   f.vectors = c.vectors;
   f.mismatches = c.mismatches;
   f.lanes = c.rtl_lanes;
+  std::cerr << "bench: co-simulation sweep on the single-unit model, all codes...\n";
+  f.cosim_single_s = timed_sweep(true, hw, all, false, nullptr, "paper", Model::kSingle);
   // A slice for the single-thread and per-technique figures.
   const auto slice = codes(1, 128);
   f.slice_vectors = double(slice.size()) * 65536.0;
@@ -192,6 +196,8 @@ nlohmann::ordered_json bench_json(const BenchFigures& f) {
     j["systemc_error"] = f.systemc->error;
   }
   j["lanes"] = f.lanes;
+  j["cosim_single_model_s"] = f.cosim_single_s;
+  j["lanes_speedup"] = f.cosim_single_s / f.cosim_s;
   nlohmann::ordered_json per = nlohmann::ordered_json::array();
   bool all_2x = !f.per_arch.empty();
   for (const ArchRun& a : f.per_arch) {
@@ -216,6 +222,8 @@ std::string bench_table(const BenchFigures& f) {
   std::string t = format("%-44s %10s %12s\n", "measurement", "wall s", "M vectors/s");
   t += format(row, "golden model only, full sweep", f.golden_s, f.golden_mvps());
   t += format(row, "co-simulation (RTL + golden), full sweep", f.cosim_s, f.cosim_mvps());
+  t += format(row, "co-simulation, single-unit model, full sweep", f.cosim_single_s,
+              f.full_vectors / f.cosim_single_s / 1e6);
   t += format(row, "co-simulation, 1 thread, 128 n", f.cosim_1thread_s,
               f.slice_vectors / f.cosim_1thread_s / 1e6);
   t += format(row, "golden, 1 thread, 128 n, PowSeries", f.golden_1thread_s,
@@ -240,7 +248,8 @@ std::string bench_table(const BenchFigures& f) {
                   a.cosim_s / a.golden_s, static_cast<unsigned long long>(a.mismatches));
     }
   }
-  t += format("\nco-simulation with %d units a Verilated model (lanes)\n", f.lanes);
+  t += format("\nco-simulation with %d units a Verilated model (lanes): %.2fx the single-unit model\n",
+              f.lanes, f.cosim_single_s / f.cosim_s);
   t += format("co-simulation / golden-only: %.2fx (targets <= 3x, <= 1.6x)\n", f.cosim_s / f.golden_s);
   t += format("full sweep: %.2f s (targets <= 2 s, <= 1.4 s), %llu mismatches\n", f.cosim_s,
               static_cast<unsigned long long>(f.mismatches));

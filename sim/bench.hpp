@@ -42,6 +42,7 @@ struct BenchFigures {
   std::uint64_t vectors = 0, mismatches = 0;  ///< of the full co-simulation sweep
   double full_vectors = 0, slice_vectors = 0;  ///< all codes x 65536; the 128-n slice
   double golden_s = 0, cosim_s = 0;            ///< full sweeps, every thread
+  double cosim_single_s = 0;                   ///< the full co-simulation on the one-unit model
   double cosim_1thread_s = 0, golden_1thread_s = 0, golden_1thread_pow_s = 0;  ///< the slice
   std::optional<SliceRun> icarus, systemc;  ///< unset: not run
   std::vector<ArchRun> per_arch;            ///< empty unless BenchOptions::per_arch
