@@ -63,13 +63,17 @@ std::vector<std::pair<std::string, int>> knob_list(const E2lConfig& k) {
   return {{"cos_width", k.cos_width}, {"log_bits", k.log_bits}, {"exp_bits", k.exp_bits}, {"frac", k.frac}};
 }
 
+// "input 16 bits, 256/64-entry log2/exp2 tables, Q.18": a table-driven configuration's summary.
+std::string table_summary(const E2lConfig& k, const std::string& tables) {
+  return "input " + std::to_string(k.cos_width) + " bits, " + std::to_string(1 << k.log_bits) + "/" +
+         std::to_string(1 << k.exp_bits) + "-entry " + tables + " tables, Q." + std::to_string(k.frac);
+}
+
 // exp2log2 with knobs `k` behind the shell, with its own input width.
 ArchInfo e2l_info(const E2lConfig& k) {
   const E2lDerived& d = e2l_derived(k);
   auto evals = knob_evals(d.cos_frac, [&d](std::int32_t t, int n) { return e2l_eval(d, t, n); });
-  ArchInfo a{"", "input " + std::to_string(k.cos_width) + " bits, " + std::to_string(1 << k.log_bits) + "/" +
-                     std::to_string(1 << k.exp_bits) + "-entry log2/exp2 tables, Q." + std::to_string(k.frac),
-             "", "exp2(n log2 t), GPU special-function style", kE2lStages, 1,
+  ArchInfo a{"", table_summary(k, "log2/exp2"), "", "exp2(n log2 t), GPU special-function style", kE2lStages, 1,
              {{d.ldiff_w, d.log_rest, 1}, {kNWidth, d.l_w, 1}, {d.exp.diff_w, d.exp.rest, 1}},
              d.table_bits, evals.first, evals.second};
   a.family = "exp2log2";
@@ -81,9 +85,8 @@ ArchInfo e2l_info(const E2lConfig& k) {
 ArchInfo fai_info(const E2lConfig& k) {
   const FaiDerived& d = fai_derived(k);
   auto evals = knob_evals(d.cos_frac, [&d](std::int32_t t, int n) { return fai_eval(d, t, n); });
-  ArchInfo a{"", "input " + std::to_string(k.cos_width) + " bits, " + std::to_string(1 << k.log_bits) + "/" +
-                     std::to_string(1 << k.exp_bits) + "-entry g/exp2 tables, Q." + std::to_string(k.frac),
-             "", "2^-(n (e + x g(x))), log2 at relative precision: within 1 LSB at every n", kFaiStages, 1,
+  ArchInfo a{"", table_summary(k, "g/exp2"), "",
+             "2^-(n (e + x g(x))), log2 at relative precision: within 1 LSB at every n", kFaiStages, 1,
              // g interpolation, x * g, n * l, exp2 interpolation
              {{d.gdiff_w, d.g_rest, 1}, {d.cos_frac - 1, d.g_w, 1}, {kNWidth, d.l_w, 1},
               {d.exp.diff_w, d.exp.rest, 1}},
