@@ -36,6 +36,12 @@ auto& lane(P& port, int k) {
   }
 }
 
+/// Whether Top has out_ready_i (the lanes models tie it high inside: full rate only).
+template <class Top, class = void>
+struct HasOutReady : std::false_type {};
+template <class Top>
+struct HasOutReady<Top, std::void_t<decltype(std::declval<Top&>().out_ready_i)>> : std::true_type {};
+
 /// Whether Top was Verilated with FST tracing (the lanes models are not).
 template <class Top, class = void>
 struct HasFstTrace : std::false_type {};
@@ -93,7 +99,7 @@ BasicHarness<Top>::BasicHarness(int cos_width, const std::function<void(Top&)>& 
   top_->clk_i = 0;
   top_->rst_ni = 1;
   top_->in_valid_i = 0;
-  top_->out_ready_i = 1;
+  if constexpr (HasOutReady<Top>::value) top_->out_ready_i = 1;
   top_->eval();
   reset();
 }
@@ -145,7 +151,11 @@ void BasicHarness<Top>::drive(bool valid, const Vector& v, bool out_ready, int k
   top_->in_valid_i = valid;
   cos = static_cast<std::remove_reference_t<decltype(cos)>>(to_raw(v.cos_code, cos_width_));
   lane(top_->in_n_i, k) = static_cast<std::uint16_t>(v.n_code & (kNCodes - 1));
-  top_->out_ready_i = out_ready;
+  if constexpr (HasOutReady<Top>::value) {
+    top_->out_ready_i = out_ready;
+  } else if (!out_ready) {
+    throw std::logic_error("stream: the lanes model runs at full rate only (no out_ready_i)");
+  }
 }
 
 template <class Top>

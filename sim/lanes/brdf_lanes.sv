@@ -1,7 +1,14 @@
 // Simulation only (never synthesised, not in rtl/brdf.f): Lanes copies of brdf_unit in one
 // Verilated model, so one eval() pair advances Lanes vectors (sim/verilate.cmake builds one per
-// configuration; the harness reads Lanes from the port types). The copies share valid, ready and
-// reset and run in lockstep, so lane 0's handshake is every lane's.
+// configuration; the harness reads Lanes from the port types). The copies share valid and reset
+// and run in lockstep, so lane 0's handshake is every lane's.
+//
+// Two things make it fast, each measured (about 1.5x and 1.25x at 8 lanes):
+// - Full rate only: out_ready_i is tied high, as the sweep always drove it, so Verilator folds
+//   every stage's enable away. The handshake is tested on the single-unit model.
+// - The inputs are sampled on the falling clock edge, which the harness makes right after
+//   driving them (it drives with clk_i low, from high): the logic behind them then runs once a
+//   cycle instead of in both eval() calls. The units see the same values at the rising edge.
 module brdf_lanes #(
   parameter int Lanes    = 8,
   parameter int Arch     = brdf_pkg::ArchPaper,
@@ -17,11 +24,19 @@ module brdf_lanes #(
   input  logic [CosWidth-1:0] in_cos_i    [Lanes],
   input  brdf_pkg::n_t        in_n_i      [Lanes],
   output logic                out_valid_o,
-  input  logic                out_ready_i,
   output brdf_pkg::spec_t     out_spec_o  [Lanes],
   output brdf_pkg::flags_t    out_flags_o [Lanes]
 );
-  logic [Lanes-1:0] ready, valid;
+  logic [Lanes-1:0]    ready, valid;
+  logic                valid_q;
+  logic [CosWidth-1:0] cos_q [Lanes];
+  brdf_pkg::n_t        n_q   [Lanes];
+
+  always_ff @(negedge clk_i) begin
+    valid_q <= in_valid_i;
+    cos_q   <= in_cos_i;
+    n_q     <= in_n_i;
+  end
 
   for (genvar k = 0; k < Lanes; k++) begin : g_lane
     brdf_unit #(
@@ -29,12 +44,12 @@ module brdf_lanes #(
     ) u_unit (
       .clk_i,
       .rst_ni,
-      .in_valid_i,
+      .in_valid_i (valid_q),
       .in_ready_o (ready[k]),
-      .in_cos_i   (in_cos_i[k]),
-      .in_n_i     (in_n_i[k]),
+      .in_cos_i   (cos_q[k]),
+      .in_n_i     (n_q[k]),
       .out_valid_o(valid[k]),
-      .out_ready_i,
+      .out_ready_i(1'b1),
       .out_spec_o (out_spec_o[k]),
       .out_flags_o(out_flags_o[k])
     );
