@@ -15,8 +15,8 @@
 # The sanitizer pass (tests/sanitize.sh) uses it: the harness and the model, not the 23 copies
 # of Verilator's output, are what it checks.
 set(BRDF_RTL_CONFIGS "" CACHE STRING "Configurations to verilate (empty: every one of the manifest)")
-# Chosen by `brdfsim bench --lanes 1,2,4,8,16` (README, Benchmarks): the co-simulation rate
-# stops growing past 8 while the model's code grows with every lane.
+# Chosen by measurement, scripts/bench-lanes (README, Benchmark): the co-simulation rate stops
+# growing past 8 while the model's code grows with every lane.
 set(BRDF_LANES 8 CACHE STRING "Units in one lanes model")
 
 file(STRINGS ${PROJECT_SOURCE_DIR}/rtl/brdf.f BRDF_RTL_FILES REGEX "^[^#].*\\.sv$")

@@ -46,8 +46,13 @@ TEST_CASE("every architecture's lanes model equals its golden model at every gro
   }
 }
 
-TEST_CASE("the lanes model has no tracing, the single model traces", "[rtl]") {
+TEST_CASE("the lanes model: full rate and no tracing; the single model has both", "[rtl]") {
   const auto lanes = sim::make_rtl_unit("paper", sim::Model::kLanes);
   CHECK_THROWS_WITH(lanes->open_trace("x.fst"), Catch::Contains("no tracing"));
+  const std::vector<sim::Vector> in(100, sim::Vector{8000, 20});
+  sim::StreamOpts stall;
+  stall.stall = 0.5;
+  CHECK_THROWS_WITH(lanes->stream(in, stall), Catch::Contains("full rate only"));
   CHECK(sim::make_rtl_unit("paper")->lanes() == 1);
+  CHECK(sim::make_rtl_unit("paper")->stream(in, stall).size() == in.size());
 }
