@@ -128,12 +128,17 @@ add_test(NAME formal_planted_bug
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/formal_bug)
 set_tests_properties(formal_stream_contract formal_planted_bug PROPERTIES LABELS "formal" TIMEOUT 1200)
 # Label `mutation`: a small run keeps the flow working (netlist, plug-in, mutant 0 passing,
-# grading); label `mutation-full`: the graded runs of the README, survivors swept exhaustively
+# grading); label `mutation-full`: the graded runs of the README, survivors swept exhaustively,
+# and --resume reusing the verdicts of an earlier run
 # (scripts/test leaves them out).
 add_test(NAME mutate_quick
   COMMAND brdfsim mutate --arch paper --mutants 50 --seed 7 --no-classify
           --out ${CMAKE_CURRENT_BINARY_DIR}/mutate_quick)
 set_tests_properties(mutate_quick PROPERTIES LABELS "mutation" TIMEOUT 1200)
+add_test(NAME mutate_resume
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/flow/mutate_resume_test.sh $<TARGET_FILE:brdfsim>
+          ${CMAKE_CURRENT_BINARY_DIR}/mutate_resume)
+set_tests_properties(mutate_resume PROPERTIES LABELS "mutation-full" TIMEOUT 1800)
 foreach(name paper exp2log2-w16-l8-e6-f18)
   add_test(NAME mutate_full_${name}
     COMMAND brdfsim mutate --arch ${name} --mutants 500 --out ${CMAKE_CURRENT_BINARY_DIR}/mutate_${name})

@@ -25,6 +25,10 @@ Runner add_mutate(CLI::App& app) {
   sub->add_option("--threads", o->threads, "Threads (0: all cores)")->capture_default_str();
   sub->add_flag("--no-classify", [o](std::int64_t) { o->classify = false; },
                 "Leave survivors unclassified (no exhaustive sweeps)");
+  sub->add_flag("--resume", o->resume,
+                "Reuse the verdicts of survivors an interrupted run into the same --out already "
+                "classified (OUT/work/verdicts, kept only for the same netlist); after a change to "
+                "a golden model, use a new --out");
   return [o, arch_name] {
     o->arch = &arch_option(*arch_name);
     util::ensure_dir(o->out);

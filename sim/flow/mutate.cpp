@@ -185,6 +185,45 @@ void classify(const Options& o, const Plugin& p, Mutant& m) {
   m.detail = why;
 }
 
+// OUT/work/verdicts/ID: the netlist's hash, the verdict and its detail, written as each survivor is
+// classified; read back only for the same netlist (the same RTL, seed and mutant count).
+std::string verdict_path(const std::string& dir, int id) { return dir + "/verdicts/" + std::to_string(id); }
+
+bool reuse_verdict(const std::string& dir, const std::string& netlist_hash, Mutant& m) {
+  const std::string path = verdict_path(dir, m.id);
+  if (!util::exists(path)) return false;
+  std::istringstream in(util::read_file(path));
+  std::string hash, verdict, detail;
+  std::getline(in, hash);
+  std::getline(in, verdict);
+  std::getline(in, detail);
+  if (hash != netlist_hash || (verdict != "equivalent" && verdict != "test_gap")) return false;
+  m.verdict = verdict;
+  m.detail = detail;
+  return true;
+}
+
+void classify_survivors(const Options& o, const Plugin& p, const std::string& dir, Report& r,
+                        const std::function<void(const std::string&)>& progress) {
+  const std::string hash = std::to_string(std::hash<std::string>{}(util::read_file(dir + "/mutant.v")));
+  util::ensure_dir(dir + "/verdicts");
+  std::size_t k = 0, n = 0;
+  for (const Mutant& m : r.list) n += m.verdict == "survived";
+  for (Mutant& m : r.list) {
+    if (m.verdict != "survived") continue;
+    const std::string which = std::to_string(++k) + "/" + std::to_string(n) + " (mutant " + std::to_string(m.id) + ")";
+    if (o.resume && reuse_verdict(dir, hash, m)) {
+      progress("survivor " + which + ": " + m.verdict + ", from the earlier run");
+      continue;
+    }
+    progress("exhaustive sweep of survivor " + which);
+    classify(o, p, m);
+    std::string detail = m.detail;
+    std::replace(detail.begin(), detail.end(), '\n', ' ');
+    util::write_file_atomic(verdict_path(dir, m.id), hash + "\n" + m.verdict + "\n" + detail + "\n");
+  }
+}
+
 void tally(Report& r, const std::vector<StimulusSet>& sets) {
   r.kills_per_set.assign(sets.size(), 0);
   for (const Mutant& m : r.list) {
@@ -256,14 +295,7 @@ Report run(const Options& o, const std::function<void(const std::string&)>& prog
   r.grade_s = sw.seconds();
   sw.restart();
   if (o.classify) {
-    std::size_t k = 0, n = 0;
-    for (const Mutant& m : r.list) n += m.verdict == "survived";
-    for (Mutant& m : r.list) {
-      if (m.verdict != "survived") continue;
-      progress("exhaustive sweep of survivor " + std::to_string(++k) + "/" + std::to_string(n) + " (mutant " +
-               std::to_string(m.id) + ")");
-      classify(go, plugin, m);
-    }
+    classify_survivors(go, plugin, dir, r, progress);
     r.classified = true;
   }
   r.classify_s = sw.seconds();

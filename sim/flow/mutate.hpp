@@ -24,6 +24,9 @@ struct Options {
   std::string out;        ///< mutation.json, mutation.txt; the netlist and its build in OUT/work
   unsigned threads = 0;   ///< 0: every hardware thread
   bool classify = true;   ///< sweep each survivor exhaustively
+  /// Reuse the verdicts an earlier run into the same OUT wrote for the same netlist
+  /// (OUT/work/verdicts/ID), so an interrupted classification goes on where it stopped.
+  bool resume = false;
 };
 
 /// One line of `mutate -list`, and what became of it.
