@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "sim/cli/command.hpp"
+#include "sim/cli/exit_codes.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -22,26 +23,11 @@ int main(int argc, char** argv) {
     brdf::cli::Runner r = add(app);
     runners.emplace_back(app.get_subcommands({}).back(), std::move(r));
   }
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);  // prints the message naming the bad option or value
-    return 2;
-  }
-  try {
+  if (const int rc = brdf::cli::parse_args(app, argc, argv); rc >= 0) return rc;
+  return brdf::cli::run_reporting("brdfsim", [&] {
     for (auto& [sub, run] : runners) {
       if (sub->parsed()) return run();
     }
-  } catch (const brdf::InputError& e) {
-    std::cerr << "brdfsim: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "brdfsim: internal error: " << e.what() << "\n";
     return 1;
-  }
-  return 1;
+  });
 }

@@ -3,20 +3,10 @@
 # an injected fault (a test of the scoreboard) makes the run fail with exit code 1.
 # Usage: bad_options.sh BRDF_SC_PIPELINE WORKDIR
 set -uo pipefail
-sc=$1 dir=$2
+prog=$1 dir=$2
 export SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1
 rm -rf "$dir" && mkdir -p "$dir"
-fail=0
-
-expect() {  # expect CODE TEXT ARGS...: exit code CODE and TEXT in the output
-  local code=$1 text=$2
-  shift 2
-  "$sc" "$@" > "$dir/out.txt" 2>&1
-  local rc=$?
-  if [ "$rc" -ne "$code" ] || ! grep -qF -- "$text" "$dir/out.txt"; then
-    echo "FAIL: $* -> exit $rc (want $code), output:"; cat "$dir/out.txt"; fail=1
-  fi
-}
+. "$(dirname "$0")/expect_exit.sh"
 
 expect 2 "1.5" --stall 1.5
 expect 2 "-0.1" --gap -0.1

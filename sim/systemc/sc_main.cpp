@@ -4,14 +4,14 @@
 // Exit code: 0 all transactions delivered once and bit-exact; 1 a mismatch, a lost, duplicated
 // or reordered transaction, or a stuck pipeline; 2 bad options or input.
 #include <CLI/CLI.hpp>
-#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <systemc>
 
 #include "sim/cli/eval_parse.hpp"
+#include "sim/cli/exit_codes.hpp"
+#include "sim/util/clock.hpp"
 #include "sim/util/error.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/util/timer.hpp"
@@ -32,7 +32,7 @@ struct Options {
   unsigned rate = 0;  // 0: as many as units
   unsigned in_fifo_depth = 16;
   unsigned unit_fifo_depth = 4;
-  double clock_mhz = 100.0;
+  double clock_mhz = brdf::util::kDefaultClockMhz;
   std::string fragments, dump_fragments, out_results, fst, json, label;
   std::string fault = "none";
 };
@@ -54,15 +54,7 @@ int run(const Options& o) {
   for (const auto* p : {&o.dump_fragments, &o.out_results, &o.fst, &o.json}) {
     if (!p->empty()) util::check_writable(*p);
   }
-  // Whole, even picoseconds: sc_clock's two half periods must be representable.
-  const double half_ps = std::round(0.5e6 / o.clock_mhz);
-  if (half_ps < 1.0) {
-    std::ostringstream v;
-    v << o.clock_mhz;
-    throw InputError("bad --clock-mhz value " + v.str() +
-                          ": the period must be at least 2 ps");
-  }
-  const auto period_ps = static_cast<std::uint64_t>(2 * half_ps);
+  const std::uint64_t period_ps = util::period_ps(o.clock_mhz);
 
   sc_core::sc_set_time_resolution(1, sc_core::SC_PS);  // = the Verilated model's timeprecision
   if (!o.fst.empty()) Verilated::traceEverOn(true);
@@ -219,19 +211,6 @@ int sc_main(int argc, char* argv[]) {
                  "(the run must then fail)")
       ->check(CLI::IsMember({"none", "drop", "duplicate", "corrupt"}))
       ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);  // prints the message naming the bad option or value
-    return rc == 0 ? 0 : 2;
-  }
-  try {
-    return run(o);
-  } catch (const brdf::InputError& e) {
-    std::cerr << "brdf_sc_pipeline: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "brdf_sc_pipeline: internal error: " << e.what() << "\n";
-    return 1;
-  }
+  if (const int rc = brdf::cli::parse_args(app, argc, argv); rc >= 0) return rc;
+  return brdf::cli::run_reporting("brdf_sc_pipeline", [&] { return run(o); });
 }
