@@ -49,8 +49,10 @@ class RtlUnit {
  public:
   virtual ~RtlUnit() = default;
 
-  /// Starts an FST trace of everything that follows (tracing is compiled in, off by default).
-  virtual void open_trace(const std::string& path) = 0;
+  /// Starts an FST trace of everything that follows (tracing is compiled in, off by default), in
+  /// the unit's own time: from now on a clock lasts `period_ps` (even) at the models' 1 ps
+  /// timeprecision, so GTKWave shows 10 ns per clock at 100 MHz (util/clock.hpp).
+  virtual void open_trace(const std::string& path, std::uint64_t period_ps) = 0;
   virtual void close_trace() = 0;
 
   /// Asynchronous reset held for `cycles` clocks, then released.

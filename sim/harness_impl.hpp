@@ -13,6 +13,7 @@
 #include "model/fixed.hpp"
 #include "model/formats.hpp"
 #include "sim/harness.hpp"
+#include "sim/util/clock.hpp"
 #include "verilated.h"
 #include "verilated_fst_c.h"
 
@@ -28,7 +29,7 @@ class BasicHarness final : public RtlUnit {
   BasicHarness(const BasicHarness&) = delete;
   BasicHarness& operator=(const BasicHarness&) = delete;
 
-  void open_trace(const std::string& path) override;
+  void open_trace(const std::string& path, std::uint64_t period_ps) override;
   void close_trace() override;
   void reset(int cycles = 2) override;
   std::vector<Delivered> stream(const std::vector<Vector>& in, const StreamOpts& opts = {},
@@ -52,6 +53,7 @@ class BasicHarness final : public RtlUnit {
   int cos_width_;
   std::uint64_t cycles_ = 0;
   std::uint64_t last_dump_ = ~std::uint64_t{0};  // time of the last trace sample
+  std::uint64_t half_period_ps_ = util::period_ps(util::kDefaultClockMhz) / 2;
 };
 
 template <class Top>
@@ -75,8 +77,9 @@ BasicHarness<Top>::~BasicHarness() {
 }
 
 template <class Top>
-void BasicHarness<Top>::open_trace(const std::string& path) {
+void BasicHarness<Top>::open_trace(const std::string& path, std::uint64_t period_ps) {
   close_trace();
+  half_period_ps_ = period_ps / 2;
   trace_ = std::make_unique<VerilatedFstC>();
   top_->trace(trace_.get(), 99);
   trace_->open(path.c_str());
@@ -125,14 +128,14 @@ void BasicHarness<Top>::settle() {
 
 template <class Top>
 void BasicHarness<Top>::rising_edge() {
-  ctx_->timeInc(5);
+  ctx_->timeInc(half_period_ps_);
   top_->clk_i = 1;
   top_->eval();
   if (trace_) {
     trace_->dump(ctx_->time());
     last_dump_ = ctx_->time();
   }
-  ctx_->timeInc(5);
+  ctx_->timeInc(half_period_ps_);
   ++cycles_;
 }
 

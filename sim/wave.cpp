@@ -1,6 +1,8 @@
 #include "sim/wave.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <iomanip>
 #include <map>
 #include <regex>
 #include <cstdio>
@@ -94,10 +96,15 @@ std::string module_of(const std::string& path) {
 
 }  // namespace
 
-std::string gtkw_save_file(const std::string& dumpfile, const std::vector<TraceSignal>& signals) {
+std::string gtkw_save_file(const std::string& dumpfile, const std::vector<TraceSignal>& signals,
+                           std::uint64_t period_ps) {
+  // GTKWave's zoom z shows 2^-z time units per pixel; z = -4 (16 ps a pixel) was the view of the
+  // traces at 10 ps a clock: the same clocks per pixel at every period.
+  const double zoom = -std::log2(1.6 * static_cast<double>(period_ps));
   std::ostringstream o;
   o << "[dumpfile] \"" << dumpfile << "\"\n"
-    << "[timestart] 0\n[size] 1600 900\n[pos] -1 -1\n*-4.000000 0 -1\n"
+    << "[timestart] 0\n[size] 1600 900\n[pos] -1 -1\n*" << std::fixed << std::setprecision(6)
+    << zoom << " 0 -1\n"
     << "[sst_width] 260\n[signals_width] 360\n[sst_expanded] 1\n[sst_vpaned_height] 250\n";
   std::vector<TraceSignal> inputs, outputs, rest;
   std::map<std::pair<std::string, int>, std::vector<TraceSignal>> stages;  // (module, stage)
@@ -134,9 +141,10 @@ std::string gtkw_save_file(const std::string& dumpfile, const std::vector<TraceS
   return o.str();
 }
 
-void write_wave(const std::vector<Vector>& vectors, const std::string& fst_path, const std::string& arch) {
+void write_wave(const std::vector<Vector>& vectors, const std::string& fst_path, const std::string& arch,
+                std::uint64_t period_ps) {
   const auto unit = make_rtl_unit(arch);
-  unit->open_trace(fst_path);
+  unit->open_trace(fst_path, period_ps);
   unit->reset(2);
   // Some back-pressure so the trace also shows stalls, deterministically.
   StreamOpts opts;
@@ -155,10 +163,10 @@ std::string path_stem(const std::string& path) {
 }
 
 std::vector<TraceSignal> write_wave_files(const std::vector<Vector>& vectors, const std::string& out,
-                                          bool vcd, const std::string& arch) {
+                                          bool vcd, const std::string& arch, std::uint64_t period_ps) {
   const std::string base = path_stem(out);
   const std::string fst = vcd ? base + ".fst.tmp" : out + ".tmp";
-  write_wave(vectors, fst, arch);
+  write_wave(vectors, fst, arch, period_ps);
   // The signal list for the save file comes from the trace's own header.
   const std::string header =
       util::run_cmd("fst2vcd " + util::shell_quote(fst) + " 2>/dev/null | sed '/enddefinitions/q'")
@@ -182,7 +190,7 @@ std::vector<TraceSignal> write_wave_files(const std::vector<Vector>& vectors, co
     util::replace_file(fst, out);
   }
   const std::string dumpname = out.substr(out.rfind('/') + 1);
-  util::write_file_atomic(base + ".gtkw", gtkw_save_file(dumpname, signals));
+  util::write_file_atomic(base + ".gtkw", gtkw_save_file(dumpname, signals, period_ps));
   return signals;
 }
 

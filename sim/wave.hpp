@@ -20,12 +20,15 @@ std::vector<TraceSignal> vcd_signals(const std::string& vcd_header);
 
 /// A .gtkw save file for `dumpfile`: the ports first (inputs, then outputs), then one group per
 /// pipeline stage (signals named sK_* in any module), then the rest; signed decimal for
-/// two's-complement quantities, decimal for unsigned ones, binary for single bits.
-std::string gtkw_save_file(const std::string& dumpfile, const std::vector<TraceSignal>& signals);
+/// two's-complement quantities, decimal for unsigned ones, binary for single bits. The zoom
+/// shows the same number of clocks per pixel whatever the trace's clock period `period_ps`.
+std::string gtkw_save_file(const std::string& dumpfile, const std::vector<TraceSignal>& signals,
+                           std::uint64_t period_ps);
 
 /// Streams `vectors` through a fresh unit of architecture `arch` with an FST trace into
-/// `fst_path`.
-void write_wave(const std::vector<Vector>& vectors, const std::string& fst_path, const std::string& arch);
+/// `fst_path`, one clock lasting `period_ps` of trace time (RtlUnit::open_trace).
+void write_wave(const std::vector<Vector>& vectors, const std::string& fst_path, const std::string& arch,
+                std::uint64_t period_ps);
 
 /// `path` without its extension ("a/b.fst" -> "a/b"; a dot in a directory name is not one).
 std::string path_stem(const std::string& path);
@@ -36,6 +39,6 @@ std::string path_stem(const std::string& path);
 /// or not at all. Returns the signals of the trace. Throws std::runtime_error when fst2vcd
 /// (gtkwave) is missing or fails, InputError when `out` cannot be written.
 std::vector<TraceSignal> write_wave_files(const std::vector<Vector>& vectors, const std::string& out,
-                                          bool vcd, const std::string& arch);
+                                          bool vcd, const std::string& arch, std::uint64_t period_ps);
 
 }  // namespace brdf::sim

@@ -5,6 +5,7 @@
 
 #include "model/arch.hpp"
 #include "sim/cli/command.hpp"
+#include "sim/util/clock.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/cli/ranges.hpp"
 #include "sim/wave.hpp"
@@ -25,6 +26,7 @@ Runner add_wave(CLI::App& app) {
   struct Opts {
     std::string n, cos = "16368:16384", out = "wave.fst", arch = "paper";
     bool vcd = false;
+    double clock_mhz = util::kDefaultClockMhz;
   };
   auto o = std::make_shared<Opts>();
   sub->add_option("--n", o->n, "n codes: a list like 1,8,30-34, 'legal' or 'all'")->required();
@@ -32,12 +34,18 @@ Runner add_wave(CLI::App& app) {
   sub->add_option("--out", o->out, "Output file (.fst, or .vcd with --vcd)")->capture_default_str();
   sub->add_flag("--vcd", o->vcd, "Write VCD instead of FST (converted with fst2vcd)");
   sub->add_option("--arch", o->arch, "Architecture (16-bit cos input): " + arch::names())->capture_default_str();
+  sub->add_option("--clock-mhz", o->clock_mhz,
+                  "The unit's clock: the trace's time base (10 ns a clock at 100 MHz; the period "
+                  "is rounded to even ps)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   return [o] {
     const arch::ArchInfo* a = &arch_option(o->arch);
     if (a->cos_width != kCos.width) {
       throw InputError("--arch " + o->arch + " takes " + std::to_string(a->cos_width) +
                        "-bit cos codes; wave reads 16-bit Q1.14 codes");
     }
+    const std::uint64_t period_ps = util::period_ps(o->clock_mhz);
     const auto ns = parse_n_codes(o->n);
     const auto [lo, hi] = parse_cos_range(o->cos);
     const std::uint64_t count = ns.size() * static_cast<std::uint64_t>(hi - lo + 1);
@@ -50,10 +58,10 @@ Runner add_wave(CLI::App& app) {
     for (std::uint32_t n : ns)
       for (std::int32_t c = lo; c <= hi; ++c) v.push_back({c, n});
     util::check_writable(o->out);
-    const auto signals = sim::write_wave_files(v, o->out, o->vcd, o->arch);
+    const auto signals = sim::write_wave_files(v, o->out, o->vcd, o->arch, period_ps);
     const std::string base = sim::path_stem(o->out);
     std::cout << "wave: " << count << " vectors, " << signals.size() << " signals -> " << o->out
-              << " and " << base << ".gtkw\n  view: gtkwave " << o->out << " " << base << ".gtkw\n";
+              << " and " << base << ".gtkw (" << period_ps / 1000.0 << " ns a clock)\n  view: gtkwave " << o->out << " " << base << ".gtkw\n";
     return 0;
   };
 }

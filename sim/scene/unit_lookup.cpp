@@ -5,6 +5,7 @@
 
 #include "model/arch.hpp"
 #include "sim/harness.hpp"
+#include "sim/util/clock.hpp"
 
 namespace brdf::scene {
 
@@ -72,7 +73,7 @@ std::vector<UnitResult> trace_unit(const std::vector<sim::Vector>& in, const std
                                    const std::string& fst_path, UnitRunStats* stats) {
   check_arch(arch);
   const auto unit = sim::make_rtl_unit(arch);
-  unit->open_trace(fst_path);
+  unit->open_trace(fst_path, util::period_ps(util::kDefaultClockMhz));  // 10 ns a clock
   sim::StreamStats st;
   auto out = sim::run_in_order(*unit, in, &st);
   unit->close_trace();

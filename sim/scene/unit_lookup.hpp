@@ -57,7 +57,7 @@ class ResultCache {
 };
 
 /// Streams `in` through a fresh RTL unit with an FST trace open at `fst_path` (for
-/// --trace-pixel); returns the results in input order.
+/// --trace-pixel), 10 ns a clock (the default 100 MHz); returns the results in input order.
 std::vector<UnitResult> trace_unit(const std::vector<sim::Vector>& in, const std::string& arch,
                                    const std::string& fst_path, UnitRunStats* stats = nullptr);
 
