@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(brdfsim LANGUAGES CXX)
+project(brdfsim VERSION 0.17.0 LANGUAGES CXX)
 
 # Release by default: verilate() compiles the model at -O0 otherwise (27x slower sweeps).
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -45,9 +45,12 @@ add_library(brdf_model STATIC
   model/gen/rom_pkg.cpp
   model/gen/rtl_pkg.cpp
 )
-target_include_directories(brdf_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# In the tree "model/golden.hpp"; installed, <brdf/golden.hpp> (cmake/package.cmake).
+target_include_directories(brdf_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                             $<INSTALL_INTERFACE:include>)
 target_compile_options(brdf_model PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(brdf_model PUBLIC Threads::Threads)
+include(cmake/package.cmake)
 
 # ---- rtl/ Verilated: one brdf_unit per configuration of model/arch_manifest.def ------------
 include(sim/verilate.cmake)

@@ -28,7 +28,7 @@ namespace brdf::arch {
 enum class Family : int {
 #define BRDF_FAMILY(name, id) k##name = id,
 #define BRDF_CONFIG(...)
-#include "model/arch_manifest.def"
+#include "arch_manifest.def"  // next to this header, in the tree and installed
 #undef BRDF_FAMILY
 #undef BRDF_CONFIG
 };
