@@ -48,6 +48,13 @@ else()
 endif()
 catch_discover_tests(test_rtl PROPERTIES LABELS "rtl")
 
+# ---- SystemC: the TLM-2.0 target through its socket (its own sc_main runs Catch) ------------
+add_executable(test_tlm_target sim/systemc/test_tlm_target.cpp)
+target_link_libraries(test_tlm_target PRIVATE brdf_tlm_target Catch2::Catch2)
+target_compile_options(test_tlm_target PRIVATE -Wall -Wextra -Wno-unused-parameter)
+catch_discover_tests(test_tlm_target PROPERTIES LABELS "systemc"
+                     ENVIRONMENT "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1")
+
 # ---- tool-level tests: lint and Icarus for every configuration, Yosys, the CLI ------------
 # Every configuration of model/arch_manifest.def from rtl/brdf.f alone, with its parameters.
 foreach(name ${BRDF_ARCH_NAMES})
@@ -89,10 +96,22 @@ add_test(NAME rtl_icarus_bitexact_faithful
           ${faithful_params})
 set_tests_properties(rtl_yosys_synth_faithful rtl_icarus_bitexact_faithful PROPERTIES LABELS "rtl;tools")
 
+# Waveforms in the unit's time base: 10 ns a clock at 100 MHz, other clocks, the .gtkw zoom.
+add_test(NAME wave_time_base
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/wave_time_base.sh $<TARGET_FILE:brdfsim>
+          ${CMAKE_CURRENT_BINARY_DIR}/wave_time_base)
+set_tests_properties(wave_time_base PROPERTIES LABELS "cli")
+
 add_test(NAME cli_behaviour
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:brdfsim>
           ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set_tests_properties(cli_behaviour PROPERTIES LABELS "cli")
+
+# ---- the installed package: an outside project against `cmake --install`'s prefix ----------
+add_test(NAME package_consumer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.sh ${PROJECT_BINARY_DIR}
+          $<TARGET_FILE:brdfsim> ${CMAKE_CURRENT_BINARY_DIR}/package)
+set_tests_properties(package_consumer PROPERTIES LABELS "package" TIMEOUT 300)
 
 # ---- generated files: `brdfsim gen --check` ----------------------------------------------
 # The fast check (everything but the fits) on the tree, and the proof that it fails on a changed

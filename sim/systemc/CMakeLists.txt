@@ -25,6 +25,20 @@ add_executable(brdf_harness_bench harness_bench.cpp)
 target_link_libraries(brdf_harness_bench PRIVATE brdf_sim)
 target_compile_options(brdf_harness_bench PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
+# ---- TLM-2.0 target (docs/systemc.md): the unit behind a socket, loosely timed (golden model) or
+# cycle-accurate (Verilated RTL) ----------------------------------------------------------------
+# No SystemC-Verilated model here: the cycle-accurate fidelity runs the ordinary Verilated units
+# through brdf_sim's one harness (every architecture of the build), so this links brdf_sim and
+# SystemC itself (Debian ships only systemc.pc).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BRDF_SYSTEMC REQUIRED IMPORTED_TARGET systemc)
+add_library(brdf_tlm_target STATIC tlm_target.cpp shader_core.cpp)
+target_link_libraries(brdf_tlm_target PUBLIC brdf_sim PkgConfig::BRDF_SYSTEMC)
+target_compile_options(brdf_tlm_target PRIVATE -Wall -Wextra -Wno-unused-parameter)
+add_executable(brdf_tlm tlm_main.cpp)
+target_link_libraries(brdf_tlm PRIVATE brdf_tlm_target brdf_cli)
+target_compile_options(brdf_tlm PRIVATE -Wall -Wextra -Wno-unused-parameter)
+
 # ---- CTest: each scenario in its own process (SystemC elaborates once per process) ----------
 # The top-level enable_testing() comes after add_subdirectory(sim/systemc); without this call the
 # tests below would not be registered.
@@ -77,9 +91,19 @@ add_test(NAME systemc_bad_options
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_options.sh ${_sc} ${_out}/bad)
 set_tests_properties(systemc_bad_options PROPERTIES LABELS "systemc")
 
+# Both TLM fidelities give, byte for byte, `brdfsim eval --engine rtl`'s results for the default
+# scene's fragment stream, in the same cycles.
+add_test(NAME systemc_tlm_scene
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tlm_vs_harness.sh $<TARGET_FILE:brdf_tlm>
+          $<TARGET_FILE:brdfsim> ${PROJECT_SOURCE_DIR}/scenes/default.json ${_out}/tlm_scene)
+# Bad options: exit code 2 and a message naming the value.
+add_test(NAME systemc_tlm_bad_options
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tlm_bad_options.sh $<TARGET_FILE:brdf_tlm> ${_out}/tlm_bad)
+set_tests_properties(systemc_tlm_scene systemc_tlm_bad_options PROPERTIES LABELS "systemc")
+
 # SystemC prints its banner to stderr before sc_main; keep the test logs to the reports.
 set_tests_properties(systemc_random_1e6 systemc_4units_first_free systemc_4units_rr
                      systemc_fragments_vs_harness systemc_scene_vs_harness systemc_fst
                      systemc_sequence_frame_times
-                     systemc_bad_options
+                     systemc_bad_options systemc_tlm_scene systemc_tlm_bad_options
   PROPERTIES ENVIRONMENT "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1")
