@@ -3,6 +3,7 @@
 # separate build with -DBRDF_SANITIZE=ON, builds only test_model and test_rtl, and runs them
 # (the exhaustive tests are hidden tags and stay out). Any sanitizer report fails the run.
 # Usage: tests/sanitize.sh [BUILD_DIR]   (default: build-asan next to build/)
+# With BRDF_JUNIT_DIR set, each binary writes DIR/junit-<binary>.xml instead of console output.
 # It verilates two configurations (BRDF_RTL_CONFIGS): the paper's unit and the 18-bit-input
 # exp2log2, so the one harness runs under the sanitizers with both port widths and both
 # kinds of core; the other 21 share that harness code.
@@ -19,7 +20,16 @@ cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DBRDF_SANITIZE=ON \
   { cat "$dir/configure.log"; exit 1; }
 cmake --build "$dir" -j "$jobs" --target test_model test_rtl
 t1=$(date +%s)
-"$dir/tests/test_model"
-"$dir/tests/test_rtl"
+rc=0
+for t in test_model test_rtl; do
+  if [ -n "${BRDF_JUNIT_DIR:-}" ]; then
+    # JUnit for scripts/test's build/junit.xml; a stale report must not survive a crash.
+    rm -f "$BRDF_JUNIT_DIR/junit-$t.xml"
+    "$dir/tests/$t" -r junit -o "$BRDF_JUNIT_DIR/junit-$t.xml" || { echo "sanitize: $t failed"; rc=1; }
+  else
+    "$dir/tests/$t" || rc=1
+  fi
+done
 t2=$(date +%s)
 echo "sanitize: build $((t1 - t0)) s, tests $((t2 - t1)) s (ASan + UBSan, $dir)"
+exit "$rc"
