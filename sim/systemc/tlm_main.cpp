@@ -6,6 +6,7 @@
 // options or input.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <ctime>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -73,8 +74,11 @@ int run(const Options& o) {
   const sc_core::sc_time period(static_cast<double>(period_ps), sc_core::SC_PS);
   Top top("top", o, f, period, frags);
   const util::Stopwatch t_run;
+  // CPU time too: on a machine shared with other runs a fairer measure than the wall time.
+  const std::clock_t cpu0 = std::clock();
   sc_core::sc_start();  // until the shader core's thread ends
   const double wall_s = t_run.seconds();
+  const double cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
 
   const std::uint64_t ps = sc_core::sc_time_stamp().value();
   const bool ok = top.core.done() && top.core.results().size() == frags.size();
@@ -90,6 +94,8 @@ int run(const Options& o) {
   j["simulated_s"] = static_cast<double>(ps) * 1e-12;
   j["wall_s"] = wall_s;
   j["fragments_per_wall_s"] = wall_s > 0 ? static_cast<double>(frags.size()) / wall_s : 0.0;
+  j["cpu_s"] = cpu_s;
+  j["fragments_per_cpu_s"] = cpu_s > 0 ? static_cast<double>(frags.size()) / cpu_s : 0.0;
   j["pass"] = ok;
   if (!ok) j["error"] = top.core.error();
   std::cout << "brdf_tlm: " << j.dump() << "\n";

@@ -23,8 +23,11 @@ for line in vcd.split("$enddefinitions", 1)[1].splitlines():
         t = int(line[1:])
     elif line == "1" + clk:
         rises.append(t)
-steps = {b - a for a, b in zip(rises, rises[1:])}
-assert len(rises) > 10 and steps == {period}, f"clk_i rises {len(rises)} times, steps {steps}, want {period}"
+steps = [b - a for a, b in zip(rises, rises[1:])]
+# The harness's reset holds clk_i high over its cycles (no falling edge is driven there), so a
+# gap may span whole clocks; every other rise is one period after the last.
+ok = len(rises) > 10 and steps.count(period) >= len(steps) - 2 and all(s % period == 0 for s in steps)
+assert ok, f"clk_i rises {len(rises)} times, steps {sorted(set(steps))}, want {period}"
 zoom = float(re.search(r"^\*(-?[0-9.]+) ", gtkw, re.M).group(1))
 assert abs(2 ** -zoom - 1.6 * period) < 1e-6 * period, f"gtkw zoom {zoom} for period {period}"
 print(f"wave_time_base: {len(rises)} rising edges {period} ps apart, timescale 1ps, zoom {zoom:.3f}")
