@@ -48,7 +48,7 @@ TEST_CASE("every architecture's lanes model equals its golden model at every gro
 
 TEST_CASE("the lanes model: full rate and no tracing; the single model has both", "[rtl]") {
   const auto lanes = sim::make_rtl_unit("paper", sim::Model::kLanes);
-  CHECK_THROWS_WITH(lanes->open_trace("x.fst"), Catch::Contains("no tracing"));
+  CHECK_THROWS_WITH(lanes->open_trace("x.fst", 10000), Catch::Contains("no tracing"));
   const std::vector<sim::Vector> in(100, sim::Vector{8000, 20});
   sim::StreamOpts stall;
   stall.stall = 0.5;
