@@ -8,6 +8,7 @@ packages=(
   verilator iverilog yosys nextpnr-ice40 fpga-icestorm z3
   libsystemc-dev catch2 libcli11-dev nlohmann-json3-dev libstb-dev
   gnuplot-nox gtkwave python3
+  parallel
   clang libclang-rt-14-dev
   libtinyobjloader-dev libembree-dev assimp-testmodels
 )
