@@ -23,13 +23,15 @@ set_tests_properties(model_widths_exhaustive PROPERTIES LABELS "exhaustive")
 
 # The architectures' golden models (minimax and segmented fits, the shell contract, exp2log2's
 # derived widths) and the trade-off's flow (the knob series of its figures, the
-# place-and-route harnesses).
+# place-and-route harnesses, the shared cache, the worker pool).
 add_executable(test_arch
   model/test_arch_fit.cpp
   model/test_arch_model.cpp
   sim/flow/test_formal_mutate.cpp
   sim/flow/test_knob_report.cpp
   sim/flow/test_pnr_wrapper.cpp
+  sim/flow/test_tradeoff_cache.cpp
+  sim/util/test_parallel.cpp
 )
 target_link_libraries(test_arch PRIVATE brdf_flow brdf_catch_main)
 target_compile_definitions(test_arch PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl")
@@ -93,6 +95,13 @@ add_test(NAME cli_behaviour
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:brdfsim>
           ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set_tests_properties(cli_behaviour PROPERTIES LABELS "cli")
+
+# The README's sharded sweep (GNU parallel) and scripts/slurm-sweep's array: 2 shards merge to
+# the bits of one run.
+add_test(NAME cli_shard_readme
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/shard_test.sh $<TARGET_FILE:brdfsim>
+          ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/scripts/slurm-sweep)
+set_tests_properties(cli_shard_readme PROPERTIES LABELS "cli" TIMEOUT 300)
 
 # ---- generated files: `brdfsim gen --check` ----------------------------------------------
 # The fast check (everything but the fits) on the tree, and the proof that it fails on a changed

@@ -6,6 +6,7 @@
 #include "sim/flow/pnr_wrapper.hpp"
 #include "sim/flow/knob_report.hpp"
 #include "sim/flow/tradeoff.hpp"
+#include "sim/flow/tradeoff_cache.hpp"
 #include "sim/cli/command.hpp"
 #include "sim/util/fs.hpp"
 
@@ -23,10 +24,18 @@ Runner add_tradeoff(CLI::App& app) {
       "continuous input per width, exp2log2 and faithful). The recommended row is the cheapest that "
       "meets max abs <= 1/1024 with <= 3 multipliers at 1 result per clock; the recommended faithful "
       "row the cheapest with max abs < 2^-15, <= 4 multipliers and <= 64 kbit of tables. A design "
-      "that does not fit a device gets a note, not a failure. Exits 1 on any mismatch.");
+      "that does not fit a device gets a note, not a failure. Tool runs go on in parallel (--jobs) and with "
+      "the sweeps; tool results and sweeps are kept in a cache shared by every --out (--cache), so a second "
+      "run costs only reading it. Exits 1 on any mismatch.");
   auto o = std::make_shared<sim::tradeoff::Options>();
   auto archs = std::make_shared<std::string>();
-  sub->add_option("--out", o->out, "Output directory (synthesis cache in OUT/cache)")->capture_default_str();
+  sub->add_option("--out", o->out, "Output directory")->capture_default_str();
+  o->cache_dir = sim::tradeoff::default_cache_dir();
+  sub->add_option("--cache", o->cache_dir,
+                  "Cache of tool runs and sweeps, shared by every --out: keyed by the RTL text, the Yosys and "
+                  "nextpnr versions and the scripts (sweeps: by this executable's bytes); default "
+                  "$XDG_CACHE_HOME/brdfsim, or the build tree's cache/ without XDG_CACHE_HOME")
+      ->capture_default_str();
   sub->add_option("--arch", *archs, "Comma-separated architectures (default all: " + arch::names() + ")");
   sub->add_flag("--quick", o->quick, "A slice of 11 n codes instead of all 1024; implies --skip-pnr");
   sub->add_flag("--skip-synth", o->skip_synth, "No Yosys at all (implies --skip-pnr)");
@@ -39,6 +48,7 @@ Runner add_tradeoff(CLI::App& app) {
                       "shift-register harness (50 ports do not fit its 39 IOs)")
       ->capture_default_str();
   sub->add_option("--threads", o->threads, "Sweep threads (0: all cores)")->capture_default_str();
+  sub->add_option("--jobs", o->jobs, "Yosys / nextpnr processes at once (0: one per core)")->capture_default_str();
   sub->add_flag("--quiet", [o](std::int64_t) { o->progress = false; }, "No progress on stderr");
   auto no_plots = std::make_shared<bool>(false);
   sub->add_flag("--no-plots", *no_plots, "Do not draw the PNG plots");
@@ -57,6 +67,8 @@ Runner add_tradeoff(CLI::App& app) {
       o->archs.push_back(name);
     }
     if (o->quick || o->skip_synth) o->skip_pnr = true;
+    if (o->cache_dir.empty()) throw InputError("--cache: empty folder name");
+    util::ensure_dir(o->cache_dir);  // an unusable --cache fails here (exit 2), before any sweep
     o->plots = !*no_plots;
     const auto rows = sim::tradeoff::run(*o);
     util::write_file_atomic(o->out + "/tradeoff.json", sim::tradeoff::to_json(rows, *o).dump(1) + "\n");

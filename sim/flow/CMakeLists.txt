@@ -7,11 +7,15 @@ add_library(brdf_flow STATIC
   knob_report.cpp
   pnr_wrapper.cpp
   tradeoff.cpp
+  tradeoff_cache.cpp
   tradeoff_plots.cpp
-  tool_run.cpp
+  tradeoff_progress.cpp
+  tradeoff_tools.cpp
 )
 target_link_libraries(brdf_flow PUBLIC brdf_sim ${CMAKE_DL_LIBS})
 # mutate compiles sim/flow/mutant_plugin.cpp at run time with this compiler and these headers.
+# The trade-off's default cache (without XDG_CACHE_HOME) lives in the build tree.
 target_compile_definitions(brdf_flow PRIVATE BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             BRDF_BUILD_DIR="${PROJECT_BINARY_DIR}"
                                              BRDF_CXX="${CMAKE_CXX_COMPILER}")
 target_compile_options(brdf_flow PRIVATE -Wall -Wextra -Wno-unused-parameter)

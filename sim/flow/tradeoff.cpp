@@ -10,330 +10,202 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "model/arch.hpp"
 #include "sim/harness.hpp"
 #include "sim/flow/pnr_wrapper.hpp"
-#include "sim/flow/tool_run.hpp"
+#include "sim/flow/tradeoff_cache.hpp"
+#include "sim/flow/tradeoff_progress.hpp"
+#include "sim/flow/tradeoff_tools.hpp"
 #include "sim/report/plot.hpp"
 #include "sim/sweep.hpp"
 #include "sim/util/fs.hpp"
-#include "sim/util/process.hpp"
+#include "sim/util/parallel.hpp"
 
 namespace brdf::sim::tradeoff {
 namespace {
 
-struct Cached {
-  std::string text;  ///< the command's output
-  bool ok = true;    ///< exit code 0
-  bool cached = false;
-  std::optional<double> total_s, marker_s;  ///< of the run that filled the cache
-  std::string path;                         ///< the cache file
-};
+std::vector<std::uint32_t> quick_n_codes() { return {0, 1, 2, 8, 31, 64, 255, 256, 700, 1000, 1023}; }
 
-// Output of `cmd`, from OUT/cache/<tag>-<hash>.log when the RTL and the command are unchanged.
-// A failure is cached too (a design that does not fit stays not fitting until its RTL changes):
-// its file starts with "FAILED". The last line records the first run's wall times.
-Cached cached(const std::string& dir, const std::string& tag, const std::string& key,
-              const std::string& cmd) {
-  static const std::string kFailed = "FAILED\n";
-  static const std::string kTime = "brdfsim-time:";
-  Cached c;
-  c.path = dir + "/cache/" + tag + "-" + hash_hex(key + "\n" + cmd) + ".log";
-  std::string text;
-  if (util::exists(c.path)) {
-    text = util::read_file(c.path);
-    c.cached = true;
+// Rough expected seconds of each step on one core, for the ETA only.
+constexpr double kYosysWeight = 40, kPnrWeight = 25, kVectorsPerSecond = 8e6;
+
+void fill_row_info(const arch::ArchInfo& a, Row& r) {
+  r.arch = a.name;
+  r.config = a.config;
+  r.top = a.top;
+  r.family = a.family_name();
+  r.knobs = a.knobs;
+  r.cos_width = a.cos_width;
+  r.latency_cycles = a.latency_cycles;
+  r.initiation_interval = a.initiation_interval;
+  r.multipliers = arch::multiplier_count(a);
+  for (const auto& m : a.mults) {
+    r.multiplier_widths += (r.multiplier_widths.empty() ? "" : ", ") + std::to_string(m.count) + "x " +
+                           std::to_string(m.a_bits) + "x" + std::to_string(m.b_bits);
+  }
+  r.table_bits = a.table_bits;
+}
+
+// The row's error figures from a sweep result.
+void fill_sweep(const SweepResult& s, Row& r) {
+  r.vectors = s.vectors;
+  r.mismatches = s.mismatches;
+  r.sweep_s = s.wall_s;
+  std::uint64_t count = 0, differ = 0;
+  long double sum_sq = 0;
+  for (const auto& [n, st] : s.per_n) {
+    if (st.max_abs > r.max_abs) r.max_abs = st.max_abs, r.max_abs_n = n;
+    r.max_rel_core = std::max(r.max_rel_core, st.max_rel_core);
+    r.max_display = std::max(r.max_display, st.max_display);
+    r.monotonic_violations += st.monotonic_violations;
+    count += st.count;
+    differ += st.display_differ;
+    sum_sq += static_cast<long double>(st.sum_sq_fx) / 0x1p62L;
+    r.max_abs_cell = std::max(r.max_abs_cell, st.max_abs_cell);
+    r.max_abs_cell_ideal = std::max(r.max_abs_cell_ideal, st.max_abs_cell_ideal);
+    r.per_n_err[n] = {st.max_abs, st.max_abs_cell, st.max_abs_cell_ideal};
+  }
+  r.rms = count ? static_cast<double>(std::sqrt(sum_sq / count)) : 0.0;
+  r.display_share = count ? double(differ) / double(count) : 0.0;
+}
+
+// Every sweep field of a row, named once for both directions of the sweep cache: f(name, field).
+template <class F>
+void for_sweep_fields(Row& r, F f) {
+  f("vectors", r.vectors), f("mismatches", r.mismatches), f("sweep_s", r.sweep_s);
+  f("max_abs", r.max_abs), f("max_abs_n", r.max_abs_n), f("max_rel_core", r.max_rel_core);
+  f("max_display", r.max_display), f("monotonic_violations", r.monotonic_violations);
+  f("rms", r.rms), f("display_share", r.display_share);
+  f("max_abs_cell", r.max_abs_cell), f("max_abs_cell_ideal", r.max_abs_cell_ideal);
+}
+
+// The cached form (nlohmann writes doubles so that they read back to the same bits).
+nlohmann::json sweep_fields(Row r) {
+  nlohmann::json j;
+  for_sweep_fields(r, [&](const char* k, const auto& v) { j[k] = v; });
+  for (const auto& [n, e] : r.per_n_err) j["per_n_err"][std::to_string(n)] = e;
+  return j;
+}
+
+void read_sweep_fields(const nlohmann::json& j, Row& r) {
+  for_sweep_fields(r, [&](const char* k, auto& v) { j.at(k).get_to(v); });
+  for (const auto& [n, e] : j.at("per_n_err").items()) r.per_n_err[std::stoi(n)] = e.get<std::array<double, 3>>();
+}
+
+SweepConfig row_sweep_config(const arch::ArchInfo& a, const Options& opts) {
+  SweepConfig cfg = sweep_config(a);
+  if (opts.quick) cfg.n_codes = quick_n_codes();
+  cfg.threads = opts.threads;
+  cfg.progress = false;  // the trade-off's own progress line says which sweep runs
+  cfg.cell_error = true;
+  return cfg;
+}
+
+// The sweep of one row, from the cache when this executable has swept the same slice before
+// (the executable holds every Verilated and golden model: its bytes are the key).
+void sweep_row(const arch::ArchInfo& a, const Options& opts, Progress& prog, Row& r) {
+  const SweepConfig cfg = row_sweep_config(a, opts);
+  std::string key = "sweep\n" + self_hash() + "\n" + a.name + " cos " + std::to_string(cfg.cos_lo) + ".." +
+                    std::to_string(cfg.cos_hi) + " cell_error n";
+  for (std::uint32_t n : cfg.n_codes) key += " " + std::to_string(n);
+  const std::string path = entry_path(opts.cache_dir, a.name + "-sweep", key);
+  const std::string what = "sweep " + a.name;
+  prog.started(what);
+  r.sweep_cached = util::exists(path);
+  if (r.sweep_cached) {
+    read_sweep_fields(nlohmann::json::parse(util::read_file(path)), r);
   } else {
-    const util::CmdResult r = util::run_cmd(cmd + " 2>&1", kSynthDone);
-    char times[96];
-    std::snprintf(times, sizeof times, "%s total_s=%.3f marker_s=%.3f\n", kTime.c_str(), r.total_s,
-                  r.marker_s);
-    std::string out = r.out;
-    if (!out.empty() && out.back() != '\n') out += '\n';
-    text = (r.status == 0 ? "" : kFailed + "command failed (" + std::to_string(r.status) + "): " + cmd + "\n") +
-           out + times;
-    util::write_file_atomic(c.path, text);
+    fill_sweep(run_sweep(cfg), r);
+    util::write_file_atomic(path, sweep_fields(r).dump() + "\n");
   }
-  c.ok = text.compare(0, kFailed.size(), kFailed) != 0;
-  const std::regex tre(kTime + R"( total_s=([0-9.]+) marker_s=([0-9.]+|nan))");
-  std::smatch m;
-  if (std::regex_search(text, m, tre)) {
-    c.total_s = std::stod(m[1]);
-    if (m[2] != "nan") c.marker_s = std::stod(m[2]);
+  prog.finished(what, r.sweep_cached);
+}
+
+// The tool runs of every row on opts.jobs threads, announced to the progress line.
+std::vector<ToolResult> run_all_tools(const std::vector<const arch::ArchInfo*>& archs, ToolContext ctx,
+                                      const Options& opts, Progress& prog) {
+  ctx.started = [&prog](const std::string& w) { prog.started(w); };
+  ctx.finished = [&prog](const std::string& w, bool c) { prog.finished(w, c); };
+  std::vector<ToolResult> out(archs.size());
+  util::parallel_for(archs.size(), opts.jobs, [&](std::size_t k) { out[k] = run_tools(ctx, *archs[k]); });
+  return out;
+}
+
+void add_tools(const ToolResult& t, Row& r) {
+  r.yosys_cells = t.yosys_cells;
+  r.yosys_s = t.yosys_s;
+  r.pnr = t.pnr;
+  if (r.pnr.empty()) return;
+  const PnrResult& prim = r.pnr.front();
+  r.ice40_lcs = prim.lcs;
+  r.fmax_mhz = prim.fmax_mhz;
+  r.pnr_note = prim.fmax_mhz ? "" : prim.note;
+  if (r.fmax_mhz && *r.fmax_mhz > 0) {
+    r.latency_ns = r.latency_cycles * 1000.0 / *r.fmax_mhz;
+    r.throughput_mps = *r.fmax_mhz / r.initiation_interval;
   }
-  c.text = std::move(text);
-  return c;
 }
 
-std::string files_joined(const std::vector<std::string>& files) {
-  std::string s;
-  for (const auto& f : files) s += f + " ";  // inside a quoted yosys script: no quotes
-  return s;
-}
-
-// "chparam -set Arch 2 -set CosWidth 16 brdf_unit; ": the configuration's parameters.
-std::string chparam(const arch::ArchInfo& a) {
-  std::string s = "chparam";
-  for (const auto& [k, v] : a.params) s += " -set " + k + " " + std::to_string(v);
-  return s + " " + a.top + "; ";
-}
-
-long last_number_after(const std::string& text, const std::string& label) {
-  const std::regex re(label + R"(\s*(\d+))");
-  long v = -1;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it) {
-    v = std::stol((*it)[1]);
+std::vector<const arch::ArchInfo*> selected(const Options& opts) {
+  std::vector<const arch::ArchInfo*> v;
+  if (opts.archs.empty()) {
+    for (const auto& a : arch::all()) v.push_back(&a);
+  }
+  for (const std::string& name : opts.archs) {
+    const arch::ArchInfo* a = arch::find(name);
+    if (a == nullptr) throw std::invalid_argument("unknown architecture '" + name + "' (known: " + arch::names() + ")");
+    v.push_back(a);
   }
   return v;
 }
 
-// nextpnr's utilisation line "ICESTORM_LC:  2568/ 7680    33%": used and available, last one.
-bool utilisation(const std::string& log, const std::string& cell, long& used, long& avail) {
-  const std::regex re(cell + R"(:\s*(\d+)/\s*(\d+))");
-  bool found = false;
-  for (auto it = std::sregex_iterator(log.begin(), log.end(), re); it != std::sregex_iterator(); ++it) {
-    used = std::stol((*it)[1]);
-    avail = std::stol((*it)[2]);
-    found = true;
-  }
-  return found;
-}
-
-std::string with_commas(long v) {
-  std::string s = std::to_string(v < 0 ? -v : v);
-  for (int i = static_cast<int>(s.size()) - 3; i > 0; i -= 3) s.insert(static_cast<size_t>(i), ",");
-  return (v < 0 ? "-" : "") + s;
-}
-
-// Fmax of clk_i from nextpnr's log (the post-route figures, which come last). nextpnr-ice40 0.4
-// times an unregistered SB_MAC16 as a register clocked by its grounded CLK pin
-// ('$PACKER_GND_NET_$glb_clk'), so clk_i's own Fmax leaves out every path through a DSP. Those
-// paths are put back as the sum of the worst clk_i -> DSP delay, the worst DSP -> DSP path and
-// the worst DSP -> clk_i delay (a bound over any path through a chain of DSPs; the MAC16's own
-// multiply delay is not in nextpnr's model, so it is still optimistic by that much).
-void timing(const std::string& log, PnrResult& p) {
-  std::map<std::string, double> fmax;                             // clock -> MHz
-  std::map<std::pair<std::string, std::string>, double> between;  // (from, to) clock -> ns
-  const std::regex fre(R"(Max frequency for clock\s+'([^']+)':\s*([0-9.]+) MHz)");
-  for (auto it = std::sregex_iterator(log.begin(), log.end(), fre); it != std::sregex_iterator(); ++it) {
-    fmax[(*it)[1]] = std::stod((*it)[2]);
-  }
-  const std::regex dre(R"(Max delay (?:posedge|negedge) (\S+)\s+-> (?:posedge|negedge) (\S+)\s*:\s*([0-9.]+) ns)");
-  for (auto it = std::sregex_iterator(log.begin(), log.end(), dre); it != std::sregex_iterator(); ++it) {
-    between[{(*it)[1], (*it)[2]}] = std::stod((*it)[3]);
-  }
-  std::string clk;
-  for (const auto& [name, mhz] : fmax) {
-    if (name.compare(0, 5, "clk_i") == 0) clk = name;
-  }
-  if (clk.empty()) return;
-  p.fmax_clk_mhz = fmax[clk];
-  double period = 1000.0 / fmax[clk];
-  for (const auto& [name, mhz] : fmax) {
-    if (name == clk) continue;
-    const auto in = between.find({clk, name}), out = between.find({name, clk});
-    if (in == between.end() || out == between.end()) continue;
-    period = std::max(period, in->second + 1000.0 / mhz + out->second);
-    p.dsp_paths = true;
-  }
-  for (const auto& [from_to, ns] : between) {  // a domain with no internal path has no Fmax line
-    const std::string& other = from_to.first == clk ? from_to.second : from_to.first;
-    if (other == clk || fmax.count(other)) continue;
-    const auto in = between.find({clk, other}), out = between.find({other, clk});
-    if (in == between.end() || out == between.end()) continue;
-    period = std::max(period, in->second + out->second);
-    p.dsp_paths = true;
-  }
-  p.fmax_mhz = 1000.0 / period;
-}
-
-// One synth_ice40 + nextpnr-ice40 run of the harness `w` (written to OUT/cache) on `dev`.
-PnrResult place_once(const Options& opts, const std::vector<std::string>& files,
-                     const std::string& rtl_text, const pnr::Wrapper& w, const pnr::Device& dev,
-                     bool dsp) {
-  PnrResult p;
-  p.device = dev.id;
-  p.harness = pnr::harness_name(w.harness);
-  p.dsp = dsp;
-  p.lc_capacity = dev.lcs;
-  p.dsp_capacity = dev.dsps;
-  const std::string key = rtl_text + w.text;
-  const std::string base = opts.out + "/cache/" + w.module + "-" + hash_hex(key);
-  const std::string sv = base + ".sv";
-  if (!util::exists(sv)) util::write_file_atomic(sv, w.text);
-  const std::string json = base + "-" + dev.id + (dsp ? "-dsp" : "") + ".json";
-  const std::string cmd = "yosys -q -p " +
-                          util::shell_quote("read_verilog -sv " + files_joined(files) + sv +
-                                      "; synth_ice40 " + (dsp ? "-dsp " : "") + "-top " +
-                                      w.module + " -json " + json) +
-                          " && echo " + kSynthDone + " && nextpnr-ice40 " + dev.nextpnr +
-                          " --json " + util::shell_quote(json) + " --freq 12 --seed 1 --timing-allow-fail";
-  const Cached c = cached(opts.out, w.module + "-" + dev.id, key, cmd);
-  std::remove(json.c_str());  // the netlist (MBs): only nextpnr's log is kept
-  p.cached = c.cached;
-  if (c.total_s) {
-    p.synth_s = c.marker_s ? *c.marker_s : *c.total_s;
-    p.pnr_s = c.marker_s ? *c.total_s - *c.marker_s : 0.0;
-  }
-  long used = 0, avail = 0;
-  if (utilisation(c.text, "ICESTORM_LC", used, avail)) p.lcs = used, p.lc_capacity = avail;
-  if (utilisation(c.text, "ICESTORM_DSP", used, avail)) p.dsps = used, p.dsp_capacity = avail;
-  if (dev.dsps == 0 && p.lcs && !p.dsps) p.dsps = 0;  // HX8K: no DSP line, none exist
-  if (utilisation(c.text, "ICESTORM_RAM", used, avail)) p.rams = used;
-  timing(c.text, p);
-  if (!c.ok) {
-    p.fmax_mhz.reset();
-    p.fmax_clk_mhz.reset();
-    if (c.text.find(std::string("\n") + kSynthDone + "\n") == std::string::npos) {
-      p.note = "synth_ice40 failed (" + c.path + ")";
-    } else if (p.dsps && *p.dsps > p.dsp_capacity) {
-      p.note = "needs " + std::to_string(*p.dsps) + " of " + std::to_string(p.dsp_capacity) + " DSPs";
-    } else if (p.lcs && *p.lcs > p.lc_capacity) {
-      p.note = "does not fit: " + with_commas(*p.lcs) + " of " + with_commas(p.lc_capacity) + " LCs";
-    } else if (c.text.find("Unable to place") != std::string::npos ||
-               c.text.find("more than available") != std::string::npos ||
-               c.text.find("Unable to find a placement location") != std::string::npos) {
-      p.note = "does not fit " + dev.label;
-    } else {
-      p.note = "place and route failed (" + c.path + ")";
-    }
-  } else if (!p.fmax_mhz) {
-    p.note = "no Fmax in nextpnr's log (" + c.path + ")";
-  }
-  return p;
-}
-
-// The unit on one device: -dsp first where the device has DSPs; if the multipliers need more
-// DSPs than it has, again with every multiplier in LUTs (Yosys cannot cap the DSP count).
-PnrResult place(const Options& opts, const arch::ArchInfo& a, const std::vector<std::string>& files,
-                const std::string& rtl_text, const pnr::Device& dev) {
-  const pnr::Wrapper w =
-      pnr::make_wrapper({a.rtl_name, a.top, a.params, a.cos_width}, pnr::harness_for(dev, a.cos_width));
-  if (opts.progress) {
-    std::cerr << "tradeoff: synth_ice40 + nextpnr-ice40 " << w.module << " on " << dev.label << "\n";
-  }
-  PnrResult p = place_once(opts, files, rtl_text, w, dev, dev.dsps > 0);
-  if (p.dsp && !p.fmax_mhz && p.dsps && *p.dsps > p.dsp_capacity) {
-    if (opts.progress) std::cerr << "tradeoff: " << a.name << ": " << p.note << "; again without -dsp\n";
-    PnrResult q = place_once(opts, files, rtl_text, w, dev, false);
-    q.note = p.note + " with -dsp: multipliers in LUTs" + (q.note.empty() ? "" : "; " + q.note);
-    if (p.synth_s && q.synth_s) q.synth_s = *q.synth_s + *p.synth_s, q.pnr_s = *q.pnr_s + *p.pnr_s;
-    q.cached = q.cached && p.cached;
-    p = q;
-  }
-  if (opts.progress) {
-    std::cerr << "tradeoff: " << a.name << " on " << dev.label << ": ";
-    if (p.lcs) std::cerr << *p.lcs << " LC, ";
-    if (p.dsps && dev.dsps > 0) std::cerr << *p.dsps << " DSP, ";
-    if (p.fmax_mhz) std::cerr << *p.fmax_mhz << " MHz";
-    if (!p.note.empty()) std::cerr << (p.fmax_mhz ? "; " : "") << p.note;
-    if (p.synth_s) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, " (%.1f s + %.1f s%s)", *p.synth_s, *p.pnr_s, p.cached ? ", cached" : "");
-      std::cerr << buf;
-    }
-    std::cerr << "\n";
-  }
-  return p;
-}
-
-std::vector<std::uint32_t> quick_n_codes() { return {0, 1, 2, 8, 31, 64, 255, 256, 700, 1000, 1023}; }
-
-const pnr::Device& device_of(const std::string& id) {
-  const pnr::Device* d = pnr::find_device(id);
-  if (d == nullptr) {
-    throw std::invalid_argument("unknown iCE40 device '" + id + "' (known: " + pnr::device_names() + ")");
-  }
-  return *d;
-}
-
 }  // namespace
 
+// Tool runs (on their own threads) and sweeps (each on every core) go on at once: the tools
+// are single-threaded, and the sweeps fill the cores they leave.
 std::vector<Row> run(const Options& opts) {
-  std::vector<std::string> names = opts.archs;
-  if (names.empty()) {
-    for (const auto& a : arch::all()) names.push_back(a.name);
-  }
-  for (const std::string& d : opts.devices) device_of(d);  // fail before any sweep
-  if (!opts.skip_pnr && opts.devices.empty()) throw std::invalid_argument("no iCE40 device to place on");
+  const auto archs = selected(opts);
+  const bool synth = !opts.skip_synth, pnr = synth && !opts.skip_pnr;
+  if (pnr && opts.devices.empty()) throw std::invalid_argument("no iCE40 device to place on");
+  const ToolContext ctx = tool_context(opts.cache_dir, opts.devices, pnr, opts.out + "/harness");
   util::ensure_dir(opts.out);
-  util::ensure_dir(opts.out + "/cache");
-  std::vector<Row> rows;
-  for (const std::string& name : names) {
-    const arch::ArchInfo* a = arch::find(name);
-    if (a == nullptr) {
-      throw std::invalid_argument("unknown architecture '" + name + "' (known: " + arch::names() + ")");
-    }
-    Row r;
-    r.arch = a->name;
-    r.config = a->config;
-    r.top = a->top;
-    r.family = a->family_name();
-    r.knobs = a->knobs;
-    r.cos_width = a->cos_width;
-    r.latency_cycles = a->latency_cycles;
-    r.initiation_interval = a->initiation_interval;
-    r.multipliers = arch::multiplier_count(*a);
-    for (const auto& m : a->mults) {
-      r.multiplier_widths += (r.multiplier_widths.empty() ? "" : ", ") + std::to_string(m.count) + "x " +
-                             std::to_string(m.a_bits) + "x" + std::to_string(m.b_bits);
-    }
-    r.table_bits = a->table_bits;
-
-    SweepConfig cfg = sweep_config(*a);
-    if (opts.quick) cfg.n_codes = quick_n_codes();
-    cfg.threads = opts.threads;
-    cfg.progress = opts.progress;
-    cfg.cell_error = true;
-    if (opts.progress) std::cerr << "tradeoff: sweeping " << name << "\n";
-    const SweepResult s = run_sweep(cfg);
-    r.vectors = s.vectors;
-    r.mismatches = s.mismatches;
-    r.sweep_s = s.wall_s;
-    std::uint64_t count = 0, differ = 0;
-    long double sum_sq = 0;
-    for (const auto& [n, st] : s.per_n) {
-      if (st.max_abs > r.max_abs) r.max_abs = st.max_abs, r.max_abs_n = n;
-      r.max_rel_core = std::max(r.max_rel_core, st.max_rel_core);
-      r.max_display = std::max(r.max_display, st.max_display);
-      r.monotonic_violations += st.monotonic_violations;
-      count += st.count;
-      differ += st.display_differ;
-      sum_sq += static_cast<long double>(st.sum_sq_fx) / 0x1p62L;
-      r.max_abs_cell = std::max(r.max_abs_cell, st.max_abs_cell);
-      r.max_abs_cell_ideal = std::max(r.max_abs_cell_ideal, st.max_abs_cell_ideal);
-      r.per_n_err[n] = {st.max_abs, st.max_abs_cell, st.max_abs_cell_ideal};
-    }
-    r.rms = count ? static_cast<double>(std::sqrt(sum_sq / count)) : 0.0;
-    r.display_share = count ? double(differ) / double(count) : 0.0;
-
-    if (!opts.skip_synth) {
-      const auto files = rtl_sources();
-      std::string key;
-      for (const auto& f : files) key += util::read_file(f);
-      if (opts.progress) std::cerr << "tradeoff: yosys synth " << a->rtl_name << "\n";
-      const std::string ys = "yosys -q -p " +
-                             util::shell_quote("read_verilog -sv " + files_joined(files) + "; " + chparam(*a) +
-                                         "synth -flatten -top " + a->top + "; tee -o /dev/stdout stat");
-      const Cached syn = cached(opts.out, a->rtl_name + "-synth", key, ys);
-      if (!syn.ok) throw std::runtime_error("Yosys synthesis of " + a->name + " failed: " + syn.path);
-      const long cells = last_number_after(syn.text, "Number of cells:");
-      if (cells >= 0) r.yosys_cells = cells;
-      if (!opts.skip_pnr) {
-        for (const std::string& d : opts.devices) r.pnr.push_back(place(opts, *a, files, key, device_of(d)));
-        const PnrResult& prim = r.pnr.front();
-        r.ice40_lcs = prim.lcs;
-        r.fmax_mhz = prim.fmax_mhz;
-        r.pnr_note = prim.fmax_mhz ? "" : prim.note;
-        if (r.fmax_mhz && *r.fmax_mhz > 0) {
-          r.latency_ns = r.latency_cycles * 1000.0 / *r.fmax_mhz;
-          r.throughput_mps = *r.fmax_mhz / r.initiation_interval;
-        }
-      }
-    }
-    rows.push_back(r);
+  util::ensure_dir(opts.cache_dir);
+  if (pnr) util::ensure_dir(opts.out + "/harness");
+  Progress prog(opts.progress);
+  for (const auto* a : archs) {
+    const double vectors = double(row_sweep_config(*a, opts).n_codes.size()) * double(1 << a->cos_width);
+    prog.add("sweep " + a->name, vectors / kVectorsPerSecond);
+    if (synth) prog.add("yosys " + a->name, kYosysWeight);
+    for (const pnr::Device* d : ctx.devices) prog.add("nextpnr-ice40 " + a->name + " " + d->label, kPnrWeight);
   }
+  std::vector<ToolResult> tools;
+  std::exception_ptr tool_error;
+  std::thread tool_thread;
+  if (synth) {
+    tool_thread = std::thread([&] {
+      try {
+        tools = run_all_tools(archs, ctx, opts, prog);
+      } catch (...) {
+        tool_error = std::current_exception();
+      }
+    });
+  }
+  std::vector<Row> rows(archs.size());
+  std::exception_ptr sweep_error;
+  try {
+    for (size_t k = 0; k < archs.size(); ++k) {
+      fill_row_info(*archs[k], rows[k]);
+      sweep_row(*archs[k], opts, prog, rows[k]);
+    }
+  } catch (...) {
+    sweep_error = std::current_exception();
+  }
+  if (tool_thread.joinable()) tool_thread.join();
+  if (sweep_error) std::rethrow_exception(sweep_error);
+  if (tool_error) std::rethrow_exception(tool_error);
+  for (size_t k = 0; k < tools.size(); ++k) add_tools(tools[k], rows[k]);
   mark_target(rows);
   return rows;
 }
@@ -425,13 +297,14 @@ nlohmann::ordered_json to_json(const std::vector<Row>& rows, const Options& opts
       d["fmax_clk_mhz"] = opt_json(p.fmax_clk_mhz);  // nextpnr's clk_i figure, DSP paths left out
       d["fmax_dsp_paths"] = p.dsp_paths;
       d["note"] = p.note;
-      d["synth_s"] = opt_json(p.synth_s);
       d["pnr_s"] = opt_json(p.pnr_s);
       d["cached"] = p.cached;
       devs.push_back(d);
     }
     e["ice40"] = devs;
+    e["yosys_s"] = r.yosys_s;  // the one Yosys process: generic synth and every synth_ice40
     e["sweep_s"] = r.sweep_s;
+    e["sweep_cached"] = r.sweep_cached;
     j.push_back(e);
   }
   return j;
@@ -490,7 +363,7 @@ std::string to_markdown(const std::vector<Row>& rows, const Options& opts) {
     rule += d->dsps > 0 ? "---:|---:|---:|" : "---:|---:|";
   }
   if (!devs.empty()) {
-    s << " latency ns | M results/s | PnR s |";
+    s << " latency ns | M results/s | tool s |";
     rule += "---:|---:|---:|";
   }
   s << "\n" << rule << "\n";
@@ -503,7 +376,8 @@ std::string to_markdown(const std::vector<Row>& rows, const Options& opts) {
       s << "\n";
       continue;
     }
-    std::string times;
+    std::snprintf(buf, sizeof buf, "%.0f", r.yosys_s);
+    std::string times = buf;
     for (size_t i = 0; i < devs.size(); ++i) {
       const PnrResult* p = i < r.pnr.size() ? &r.pnr[i] : nullptr;
       const bool fit = p && p->fmax_mhz;
@@ -523,12 +397,12 @@ std::string to_markdown(const std::vector<Row>& rows, const Options& opts) {
         s << " |";
       }
       if (p && !p->note.empty()) notes.push_back(r.arch + ", " + devs[i]->label + ": " + p->note);
-      times += times.empty() ? "" : " + ";
-      if (p && p->synth_s) {
-        std::snprintf(buf, sizeof buf, "%.0f", *p->synth_s + *p->pnr_s);
+      times += " + ";
+      if (p && p->pnr_s) {
+        std::snprintf(buf, sizeof buf, "%.0f", *p->pnr_s);
         times += buf;
       } else {
-        times += "?";  // a cache file from before times were recorded
+        times += "-";  // not placed: synth_ice40 failed
       }
     }
     if (r.latency_ns) {
@@ -547,7 +421,7 @@ std::string to_markdown(const std::vector<Row>& rows, const Options& opts) {
   // Notes are numbered in table order.
   for (size_t i = 0; i < notes.size(); ++i) s << "[" << i + 1 << "] " << notes[i] << "  \n";
   if (!notes.empty()) s << "\n";
-  s << "iCE40: Yosys synth_ice40 + nextpnr-ice40 (seed 1) on a generated harness (OUT/cache/<top>_pnr_*.sv) "
+  s << "iCE40: Yosys synth_ice40 + nextpnr-ice40 (seed 1) on a generated harness (OUT/harness/<arch>-<top>_pnr_*.sv) "
        "that puts one flop stage on every port of the unit, so Fmax (clk_i, post-route) is register to "
        "register, the input conditioning and the combinational in_ready path included. LC = ICESTORM_LC "
        "(LUT4 + flop), the harness's own flops included (about one LC per port bit); + N EBR: 4-kbit block RAMs "
@@ -582,8 +456,9 @@ std::string to_markdown(const std::vector<Row>& rows, const Options& opts) {
     s << "\n";
   }
   s << "\nlatency ns = latency cycles x 1000 / Fmax MHz; M results/s = Fmax MHz / initiation interval. "
-       "PnR s: wall seconds of synth_ice40 + nextpnr-ice40 per device (in the order above), from the run that "
-       "filled OUT/cache.\n";
+       "tool s: wall seconds of the architecture's one Yosys process (generic synth and every synth_ice40) + "
+       "nextpnr-ice40 per device (in the order above), from the run that filled the cache; tool runs share the "
+       "cores with each other and with the sweeps.\n";
   return s.str();
 }
 

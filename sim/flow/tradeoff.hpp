@@ -4,9 +4,10 @@
 // written as tradeoff.json, tradeoff.md and Pareto plots.
 //
 // Place and route runs on a generated harness around the unit (sim/flow/pnr_wrapper.hpp: one
-// flop stage on every port), so Fmax is register to register. Synthesis and place-and-route
-// results are cached in OUT/cache by a hash of the RTL files, the harness and the command, so a
-// rerun after a C++-only change costs only the sweeps.
+// flop stage on every port), so Fmax is register to register. The tool runs
+// (sim/flow/tradeoff_tools.hpp) go on in parallel with each other and with the sweeps; tool
+// results and sweeps are kept in a cache shared by every --out (sim/flow/tradeoff_cache.hpp):
+// keyed by the RTL text, the tool versions and the scripts, and for sweeps by the executable.
 #pragma once
 
 #include <cstdint>
@@ -21,6 +22,7 @@ namespace brdf::sim::tradeoff {
 
 struct Options {
   std::string out = "tradeoff-out";
+  std::string cache_dir;  ///< the shared cache (tradeoff_cache.hpp: default_cache_dir())
   std::vector<std::string> archs;  ///< empty: all
   bool quick = false;      ///< a slice of n codes instead of all 1024
   bool skip_synth = false; ///< no Yosys at all
@@ -28,7 +30,8 @@ struct Options {
   /// pnr::Device ids to place on; the first is the primary device (latency_ns, throughput).
   std::vector<std::string> devices = {"hx8k", "up5k"};
   bool plots = true;
-  unsigned threads = 0;
+  unsigned threads = 0;  ///< sweep threads, 0: every core
+  unsigned jobs = 0;     ///< tool processes at once, 0: one per core
   bool progress = true;
 };
 
@@ -43,8 +46,8 @@ struct PnrResult {
   std::optional<double> fmax_clk_mhz;  ///< nextpnr's own clk_i figure (leaves DSP paths out)
   bool dsp_paths = false;              ///< fmax_mhz had to add paths through DSPs
   std::string note;                ///< no Fmax (does not fit, failed), or a fallback taken
-  std::optional<double> synth_s, pnr_s;  ///< wall s of synth_ice40 and nextpnr (first run)
-  bool cached = false;                   ///< figures from OUT/cache
+  std::optional<double> pnr_s;  ///< wall s of nextpnr, from the run that filled the cache
+  bool cached = false;          ///< figures from the cache
 };
 
 struct Row {
@@ -73,6 +76,7 @@ struct Row {
   std::string multiplier_widths;
   std::int64_t table_bits = 0;
   std::optional<long> yosys_cells;
+  double yosys_s = 0;  ///< wall s of the architecture's Yosys process(es), generic and every device
   // iCE40 place and route (empty / unset with --skip-pnr): every device, then the primary's.
   std::vector<PnrResult> pnr;
   std::string family;               ///< ArchInfo::family_name(): one plot colour per family
@@ -81,7 +85,8 @@ struct Row {
   std::optional<double> latency_ns;      ///< latency_cycles * 1000 / fmax_mhz
   std::optional<double> throughput_mps;  ///< million results/s: fmax_mhz / initiation_interval
   std::string pnr_note;  ///< why the primary device has no figure, when it has none
-  double sweep_s = 0;
+  double sweep_s = 0;        ///< from the run that filled the cache
+  bool sweep_cached = false;  ///< the sweep's figures from the cache
 };
 
 std::vector<Row> run(const Options& opts);

@@ -1,0 +1,86 @@
+#include "sim/flow/tradeoff_cache.hpp"
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <regex>
+
+#include "sim/util/fs.hpp"
+#include "sim/util/process.hpp"
+
+#ifndef BRDF_BUILD_DIR
+#define BRDF_BUILD_DIR "."
+#endif
+
+namespace brdf::sim::tradeoff {
+namespace {
+
+const char* const kFailed = "FAILED\n";
+const char* const kTime = "brdfsim-time:";
+
+std::string first_line(const std::string& cmd) {
+  const std::string out = util::run_cmd(cmd + " 2>&1").out;
+  return out.substr(0, out.find('\n'));
+}
+
+}  // namespace
+
+std::string hash_hex(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::string default_cache_dir() {
+  const char* xdg = std::getenv("XDG_CACHE_HOME");
+  if (xdg != nullptr && *xdg != '\0') return std::string(xdg) + "/brdfsim";
+  return std::string(BRDF_BUILD_DIR) + "/cache";
+}
+
+const std::string& tool_versions() {
+  static const std::string v = first_line("yosys -V") + "\n" + first_line("nextpnr-ice40 --version");
+  return v;
+}
+
+const std::string& self_hash() {
+  static const std::string h = hash_hex(util::read_file("/proc/self/exe"));
+  return h;
+}
+
+std::string entry_path(const std::string& dir, const std::string& tag, const std::string& key) {
+  return dir + "/" + tag + "-" + hash_hex(key) + ".json";
+}
+
+std::string tool_path(const std::string& dir, const std::string& tag, const std::string& key) {
+  return dir + "/" + tag + "-" + hash_hex(tool_versions() + "\n" + key) + ".log";
+}
+
+ToolRun run_tool(const std::string& dir, const std::string& tag, const std::string& key,
+                 const std::string& cmd, bool refresh) {
+  ToolRun c;
+  c.path = tool_path(dir, tag, key);
+  std::string text;
+  if (!refresh && util::exists(c.path)) {
+    text = util::read_file(c.path);
+    c.cached = true;
+  } else {
+    const util::CmdResult r = util::run_cmd(cmd + " 2>&1");
+    char times[64];
+    std::snprintf(times, sizeof times, "%s total_s=%.3f\n", kTime, r.total_s);
+    std::string out = r.out;
+    if (!out.empty() && out.back() != '\n') out += '\n';
+    const std::string head = r.status == 0 ? "" : kFailed + ("command failed (" + std::to_string(r.status) + "): " + cmd + "\n");
+    text = head + out + times;
+    util::write_file_atomic(c.path, text);
+  }
+  c.ok = text.compare(0, std::char_traits<char>::length(kFailed), kFailed) != 0;
+  const std::regex tre(std::string(kTime) + R"( total_s=([0-9.]+))");
+  std::smatch m;
+  if (std::regex_search(text, m, tre)) c.total_s = std::stod(m[1]);
+  c.text = std::move(text);
+  return c;
+}
+
+}  // namespace brdf::sim::tradeoff

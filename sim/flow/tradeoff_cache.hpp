@@ -1,0 +1,50 @@
+// The cache of `brdfsim tradeoff`: tool runs (Yosys, nextpnr) and sweeps, shared by every
+// output folder, so a second run into a new --out costs only the reading of files.
+//
+// An entry is a file DIR/<tag>-<key hash>.<ext>. The key text is given by the caller and must
+// hold everything that changes the result: for a tool run the text of every RTL file and
+// generated harness, the script with its paths made canonical (the folders of this checkout and
+// of --out do not change a netlist), and tool_versions(); for a sweep the bytes of the running
+// executable (every Verilated model and golden model is in it) and the sweep's slice. A failed
+// tool run is kept too (a design that does not fit stays not fitting until its key changes).
+// Entries are written through a rename, so concurrent runs on one cache never see half a file.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace brdf::sim::tradeoff {
+
+/// FNV-1a 64 as 16 hex digits: the cache key of a text.
+std::string hash_hex(const std::string& text);
+
+/// $XDG_CACHE_HOME/brdfsim when XDG_CACHE_HOME is set, else the build tree's cache/ folder.
+std::string default_cache_dir();
+
+/// `yosys -V` and `nextpnr-ice40 --version`, run once per process: part of every tool key.
+const std::string& tool_versions();
+
+/// hash_hex of the running executable's bytes (/proc/self/exe), computed once per process.
+const std::string& self_hash();
+
+struct ToolRun {
+  std::string text;  ///< the command's output (stdout and stderr)
+  bool ok = true;    ///< exit code 0
+  bool cached = false;
+  std::optional<double> total_s;  ///< wall s of the run that filled the cache
+  std::string path;               ///< the cache file
+};
+
+/// The cache file of a tool run: DIR/<tag>-<hash of tool_versions() and key>.log.
+std::string tool_path(const std::string& dir, const std::string& tag, const std::string& key);
+
+/// Output of `cmd`, from tool_path() when present (unless `refresh`), else run now (stderr
+/// folded into stdout) and stored. `key` must not depend on paths that do not change the
+/// result (see above).
+ToolRun run_tool(const std::string& dir, const std::string& tag, const std::string& key,
+                 const std::string& cmd, bool refresh = false);
+
+/// The cache file of a result that is not a tool's output (a sweep): DIR/<tag>-<hash>.json.
+std::string entry_path(const std::string& dir, const std::string& tag, const std::string& key);
+
+}  // namespace brdf::sim::tradeoff

@@ -1,0 +1,63 @@
+// The tool runs of one architecture in `brdfsim tradeoff`: Yosys and nextpnr-ice40, cached in
+// the shared cache (sim/flow/tradeoff_cache.hpp).
+//
+// One Yosys process per architecture reads and parses the RTL once and keeps it (`design
+// -save`); from that copy it runs the generic `synth` for the cell count and every device's
+// `synth_ice40`. For a device with DSPs, synth_ice40 -dsp stops after its coarse stage, where
+// every multiplier has become SB_MAC16s, and an assertion on their count ends the script before
+// the doomed rest when they exceed the device's DSPs; a second Yosys then synthesises that
+// device with every multiplier in LUTs. No nextpnr run is spent on a design whose DSPs do not
+// fit. Then one nextpnr-ice40 per device.
+//
+// Every tool runs in a work folder of the cache with the RTL reached through a relative `rtl`
+// link, so the netlists (whose cell names hold source paths) are the same from any checkout and
+// any --out, and the cache key needs no path.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/arch.hpp"
+#include "sim/flow/pnr_wrapper.hpp"
+#include "sim/flow/tradeoff.hpp"
+
+namespace brdf::sim::tradeoff {
+
+/// What every architecture's tool runs share, fixed once per trade-off run.
+struct ToolContext {
+  std::string cache_dir;
+  std::string source_root;             ///< holds rtl/
+  std::vector<std::string> rtl_files;  ///< relative to source_root, compile order
+  std::string rtl_text;                ///< every RTL file's name and text: part of each key
+  std::vector<const pnr::Device*> devices;  ///< empty: no place and route
+  std::string harness_dir;  ///< where the generated harnesses are written for the reader
+  /// Called as each tool starts ("yosys exp2log2") and ends (cached or not).
+  std::function<void(const std::string& what)> started;
+  std::function<void(const std::string& what, bool cached)> finished;
+};
+
+struct ToolResult {
+  std::optional<long> yosys_cells;  ///< generic `synth` cells of the bare unit
+  std::vector<PnrResult> pnr;       ///< one per ToolContext::devices, in order
+  double yosys_s = 0;               ///< wall s of the Yosys process(es), from the first run
+  bool cached = true;               ///< every figure from the cache
+};
+
+/// The context of this checkout: rtl/brdf.f's files, the cache folder, the devices.
+ToolContext tool_context(const std::string& cache_dir, const std::vector<std::string>& devices,
+                         bool pnr, const std::string& harness_dir);
+
+/// Yosys (and with devices nextpnr) for architecture `a`. Throws std::runtime_error when the
+/// generic synthesis fails; a device that fails or does not fit gets a note instead.
+ToolResult run_tools(const ToolContext& ctx, const arch::ArchInfo& a);
+
+/// The nextpnr-ice40 figures of one log (utilisation, Fmax with DSP paths, the failure note).
+/// 12,345: the thousands separators of the tables and notes.
+std::string with_commas(long v);
+
+/// `path` (the cache file) is named in the notes that send the reader to the log.
+void read_pnr_log(const std::string& log, bool ok, const pnr::Device& dev, const std::string& path, PnrResult& p);
+
+}  // namespace brdf::sim::tradeoff
