@@ -142,8 +142,11 @@ endforeach()
 
 # ---- the trade-off and every architecture's exhaustive sweep ------------------------------
 # The fast path of `brdfsim tradeoff`: a slice of n codes, no synthesis.
+# Its own empty cache each time, so the sweeps run rather than being read back.
 add_test(NAME arch_tradeoff_quick
-  COMMAND brdfsim tradeoff --quick --skip-synth --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/tradeoff_quick)
+  COMMAND sh -c "rm -rf \"$1\" && exec \"$0\" tradeoff --quick --skip-synth --quiet --out \"$2\" --cache \"$1\""
+          $<TARGET_FILE:brdfsim> ${CMAKE_CURRENT_BINARY_DIR}/tradeoff_quick_cache
+          ${CMAKE_CURRENT_BINARY_DIR}/tradeoff_quick)
 set_tests_properties(arch_tradeoff_quick PROPERTIES LABELS "arch" TIMEOUT 300)
 
 # Every architecture's full sweep: RTL against golden, zero mismatches (the paper's unit:

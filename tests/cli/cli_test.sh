@@ -165,9 +165,10 @@ expect_error 2 "'s1_lyon/sweep.json' is arch 'lyon', 'old_s1.json' is arch 'pape
 
 # tradeoff: its flags documented, bad values refused before any sweep.
 $b tradeoff --help > th.txt 2>&1
-for flag in --devices --skip-pnr --skip-synth --quick; do
+for flag in --devices --skip-pnr --skip-synth --quick --cache --jobs; do
   grep -q -- "$flag" th.txt && ok || bad "tradeoff --help lacks $flag"
 done
+expect_error 2 "cannot create directory '/proc/brdfsim-cache'" $b tradeoff --cache /proc/brdfsim-cache --out t_bad
 expect_error 2 "unknown iCE40 device 'ecp5'" $b tradeoff --devices hx8k,ecp5 --out t_bad
 expect_error 2 "names no device" $b tradeoff --devices , --out t_bad
 expect_error 2 "unknown architecture 'nope'" $b tradeoff --arch nope --out t_bad
