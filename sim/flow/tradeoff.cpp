@@ -180,7 +180,10 @@ std::vector<Row> run(const Options& options) {
     const double vectors = double(row_sweep_config(*a, opts).n_codes.size()) * double(1 << a->cos_width);
     prog.add("sweep " + a->name, vectors / kVectorsPerSecond);
     if (synth) prog.add("yosys " + a->name, kYosysWeight);
-    for (const pnr::Device* d : ctx.devices) prog.add("nextpnr-ice40 " + a->name + " " + d->label, kPnrWeight);
+    for (const pnr::Device* d : ctx.devices) {
+      prog.add("yosys " + a->name + " " + d->label, kYosysWeight);
+      prog.add("nextpnr-ice40 " + a->name + " " + d->label, kPnrWeight);
+    }
   }
   std::vector<ToolResult> tools;
   std::exception_ptr tool_error;
@@ -304,7 +307,7 @@ nlohmann::ordered_json to_json(const std::vector<Row>& rows, const Options& opts
       devs.push_back(d);
     }
     e["ice40"] = devs;
-    e["yosys_s"] = r.yosys_s;  // the one Yosys process: generic synth and every synth_ice40
+    e["yosys_s"] = r.yosys_s;  // every Yosys run of the row: generic synth and each synth_ice40
     e["sweep_s"] = r.sweep_s;
     e["sweep_cached"] = r.sweep_cached;
     j.push_back(e);
@@ -458,7 +461,7 @@ std::string to_markdown(const std::vector<Row>& rows, const Options& opts) {
     s << "\n";
   }
   s << "\nlatency ns = latency cycles x 1000 / Fmax MHz; M results/s = Fmax MHz / initiation interval. "
-       "tool s: wall seconds of the architecture's one Yosys process (generic synth and every synth_ice40) + "
+       "tool s: wall seconds of the architecture's Yosys runs (generic synth and every synth_ice40) + "
        "nextpnr-ice40 per device (in the order above), from the run that filled the cache; tool runs share the "
        "cores with each other and with the sweeps.\n";
   return s.str();

@@ -76,7 +76,7 @@ struct Row {
   std::string multiplier_widths;
   std::int64_t table_bits = 0;
   std::optional<long> yosys_cells;
-  double yosys_s = 0;  ///< wall s of the architecture's Yosys process(es), generic and every device
+  double yosys_s = 0;  ///< wall s of the row's Yosys runs: generic and every device's synth_ice40
   // iCE40 place and route (empty / unset with --skip-pnr): every device, then the primary's.
   std::vector<PnrResult> pnr;
   std::string family;               ///< ArchInfo::family_name(): one plot colour per family

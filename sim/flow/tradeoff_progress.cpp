@@ -30,6 +30,7 @@ void Progress::started(const std::string& what) {
 void Progress::finished(const std::string& what, bool cached) {
   const std::lock_guard<std::mutex> lock(m_);
   running_.erase(what);
+  if (!finished_.insert(what).second) return print((cached ? "cached " : "done ") + what);  // a retry
   const double w = weight_.count(what) ? weight_[what] : 0.0;
   if (cached) {
     total_ -= w;  // costs nothing: no longer part of the estimate

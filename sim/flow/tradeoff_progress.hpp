@@ -34,7 +34,7 @@ class Progress {
   bool print_;
   util::Stopwatch clock_;
   std::map<std::string, double> weight_;
-  std::set<std::string> running_;
+  std::set<std::string> running_, finished_;
   double total_ = 0, done_ = 0;
   std::size_t steps_done_ = 0;
 };

@@ -47,34 +47,25 @@ std::string chparam(const arch::ArchInfo& a) {
   return s + " " + a.top + "; ";
 }
 
-// The Yosys script of one round: the RTL and the plans' harnesses read once and saved, then the
-// generic synthesis (when asked) and each plan's synth_ice40 from the saved copy. Every name in
-// it is relative to the work folder. A -dsp plan stops after synth_ice40's coarse stage, prints
-// the SB_MAC16 count and asserts that it fits: the script ends there when it does not, so -dsp
-// plans come last.
-std::string yosys_script(const ToolContext& ctx, const arch::ArchInfo& a, const std::vector<Plan>& plans,
-                         bool generic) {
+// The Yosys script of one run: the generic synthesis (`plan` null) or one plan's synth_ice40,
+// each in a process of its own that reads exactly what the separate runs always read. Sharing
+// the parse was measured and refused: Yosys's results depend on the order of the names it makes,
+// and a `design -save` before the generic synthesis moved exp2log2-w16-l8-e6-f18 from 5,034 to
+// 5,146 cells, reading the harnesses first to 5,115. Every name is relative to the work folder.
+// A -dsp plan stops after synth_ice40's coarse stage, where every multiplier is an SB_MAC16,
+// prints their count and asserts that it fits: the script ends there when it does not, before
+// the rest of the synthesis and any nextpnr run.
+std::string yosys_script(const ToolContext& ctx, const arch::ArchInfo& a, const Plan* plan) {
   std::string s = "read_verilog -sv";
   for (const auto& f : ctx.rtl_files) s += " " + f;
-  std::map<std::string, bool> read;
-  for (const Plan& p : plans) {
-    if (!read[p.w.module]) s += " " + p.w.module + ".sv";
-    read[p.w.module] = true;
-  }
-  s += "; design -save rtl; ";
-  const std::string done = "tee -o /dev/stdout log " + std::string(kSynthDone) + " ";
-  if (generic) s += chparam(a) + "synth -flatten -top " + a.top + "; tee -o /dev/stdout stat; ";
-  for (const Plan& p : plans) {
-    s += "design -load rtl; ";
-    if (!p.dsp) {
-      s += "synth_ice40 -top " + p.w.module + " -json " + p.json() + "; " + done + p.id() + "; ";
-      continue;
-    }
-    s += "synth_ice40 -dsp -top " + p.w.module + " -run :map_ram; tee -o /dev/stdout select -count t:SB_MAC16; " +
+  if (plan == nullptr) return s + "; " + chparam(a) + "synth -flatten -top " + a.top + "; tee -o /dev/stdout stat";
+  const Plan& p = *plan;
+  s += " " + p.w.module + ".sv; ";
+  const std::string done = "; tee -o /dev/stdout log " + std::string(kSynthDone) + " " + p.id();
+  if (!p.dsp) return s + "synth_ice40 -top " + p.w.module + " -json " + p.json() + done;
+  return s + "synth_ice40 -dsp -top " + p.w.module + " -run :map_ram; tee -o /dev/stdout select -count t:SB_MAC16; " +
          "select -assert-max " + std::to_string(p.dev->dsps) + " t:SB_MAC16; synth_ice40 -dsp -top " + p.w.module +
-         " -run map_ram: -json " + p.json() + "; " + done + p.id() + "; ";
-  }
-  return s;
+         " -run map_ram: -json " + p.json() + done;
 }
 
 // The work folder of one architecture: `rtl` links to the checkout's, the harnesses beside it.
@@ -155,28 +146,24 @@ void timing(const std::string& log, PnrResult& p) {
   p.fmax_mhz = 1000.0 / period;
 }
 
-// One Yosys round: its run and, per plan, whether synth_ice40 finished or the DSPs it needs.
+// One Yosys run: its output and, for a plan, whether synth_ice40 finished or the DSPs it needs.
 struct Round {
   ToolRun run;
   std::string key;
-  std::vector<bool> done;
-  std::optional<long> dsp_needed;  ///< the count that ended the script, when one did
+  bool done = false;
+  std::optional<long> dsp_needed;  ///< the count that ended a -dsp script
 };
 
-Round synth_round(const ToolContext& ctx, const arch::ArchInfo& a, const std::vector<Plan>& plans, bool generic,
-                  const WorkDir& wd, bool refresh) {
+Round synth_round(const ToolContext& ctx, const arch::ArchInfo& a, const Plan* p, const WorkDir& wd, bool refresh) {
   Round r;
-  const std::string script = yosys_script(ctx, a, plans, generic);
-  r.key = "yosys\n" + ctx.rtl_text + script;
-  for (const Plan& p : plans) r.key += "\n" + p.w.text;
-  const std::string what = "yosys " + a.name;
+  const std::string script = yosys_script(ctx, a, p);
+  r.key = "yosys\n" + ctx.rtl_text + script + (p ? "\n" + p->w.text : "");
+  const std::string what = "yosys " + a.name + (p ? " " + p->dev->label : "");
   if (ctx.started) ctx.started(what);
   r.run = run_tool(ctx.cache_dir, a.name + "-yosys", r.key, wd.cd() + "yosys -q -p " + util::shell_quote(script),
                    refresh);
   if (ctx.finished) ctx.finished(what, r.run.cached);
-  for (const Plan& p : plans) {
-    r.done.push_back(r.run.text.find(std::string(kSynthDone) + " " + p.id() + "\n") != std::string::npos);
-  }
+  if (p) r.done = r.run.text.find(std::string(kSynthDone) + " " + p->id() + "\n") != std::string::npos;
   const std::regex over(R"(Assertion failed: selection contains (\d+) elements)");
   std::smatch m;
   if (std::regex_search(r.run.text, m, over)) r.dsp_needed = std::stol(m[1]);
@@ -205,59 +192,35 @@ PnrResult place(const ToolContext& ctx, const arch::ArchInfo& a, const Round& r,
   return res;
 }
 
-// Rounds of Yosys until every plan is synthesised or has failed: a -dsp plan whose DSPs do not
-// fit is planned again without -dsp. A round read from the cache is run again (refresh) when a
-// nextpnr result it feeds is missing, since only the run makes the netlists.
-ToolResult synth_and_place(const ToolContext& ctx, const arch::ArchInfo& a, std::vector<Plan> plans, const WorkDir& wd) {
-  ToolResult out;
-  std::map<std::string, PnrResult> placed;  // by device id
-  std::map<std::string, std::string> notes;
-  bool generic = true;
-  for (size_t round = 0; generic || !plans.empty(); ++round) {
-    if (round > ctx.devices.size() + 1) throw std::logic_error("tradeoff: Yosys rounds do not converge for " + a.name);
-    Round r = synth_round(ctx, a, plans, generic, wd, false);
-    bool missing = false;
-    for (size_t i = 0; i < plans.size(); ++i) {
-      missing |= r.done[i] && !util::exists(tool_path(ctx.cache_dir, a.name + "-" + plans[i].dev->id, pnr_key(r, plans[i])));
+// One device: synth_ice40 (again without -dsp when the DSPs do not fit), then nextpnr. A Yosys
+// run read from the cache is run again (refresh) when its nextpnr result is missing, since only
+// the run makes the netlist.
+PnrResult synth_and_place(const ToolContext& ctx, const arch::ArchInfo& a, Plan p, const WorkDir& wd, double& yosys_s) {
+  std::string note;
+  for (;;) {
+    Round r = synth_round(ctx, a, &p, wd, false);
+    if (r.done && r.run.cached && !util::exists(tool_path(ctx.cache_dir, a.name + "-" + p.dev->id, pnr_key(r, p)))) {
+      r = synth_round(ctx, a, &p, wd, true);
     }
-    if (missing && r.run.cached) r = synth_round(ctx, a, plans, generic, wd, true);
-    out.cached &= r.run.cached;
-    if (r.run.total_s) out.yosys_s += *r.run.total_s;
-    if (generic) {
-      const long cells = last_number_after(r.run.text, "Number of cells:");
-      if (cells < 0) throw std::runtime_error("Yosys synthesis of " + a.name + " failed: " + r.run.path);
-      out.yosys_cells = cells;
-      generic = false;
+    if (r.run.total_s) yosys_s += *r.run.total_s;
+    if (r.done) {
+      PnrResult res = place(ctx, a, r, p, wd);
+      res.cached = res.cached && r.run.cached;
+      if (!note.empty()) res.note = note + (res.note.empty() ? "" : "; " + res.note);
+      return res;
     }
-    std::vector<Plan> again;
-    for (size_t i = 0; i < plans.size(); ++i) {
-      const Plan& p = plans[i];
-      if (r.done[i]) {
-        placed[p.dev->id] = place(ctx, a, r, p, wd);
-        out.cached &= placed[p.dev->id].cached;
-      } else if (p.dsp && r.dsp_needed && *r.dsp_needed > p.dev->dsps && !notes.count(p.dev->id)) {
-        notes[p.dev->id] = "needs " + std::to_string(*r.dsp_needed) + " of " + std::to_string(p.dev->dsps) +
-                           " DSPs with -dsp: multipliers in LUTs";
-        r.dsp_needed.reset();  // one plan ended the script; later ones never ran
-        again.push_back({p.dev, p.w, false});
-      } else if (p.dsp && !r.dsp_needed && r.run.text.find("Assertion failed") != std::string::npos) {
-        again.push_back(p);  // not reached: an earlier -dsp plan ended the script
-      } else {
-        PnrResult f;
-        f.device = p.dev->id, f.harness = pnr::harness_name(p.w.harness), f.dsp = p.dsp;
-        f.lc_capacity = p.dev->lcs, f.dsp_capacity = p.dev->dsps, f.cached = r.run.cached;
-        f.note = "synth_ice40 failed (" + r.run.path + ")";
-        placed[p.dev->id] = f;
-      }
+    if (p.dsp && r.dsp_needed && *r.dsp_needed > p.dev->dsps) {
+      note = "needs " + std::to_string(*r.dsp_needed) + " of " + std::to_string(p.dev->dsps) +
+             " DSPs with -dsp: multipliers in LUTs";
+      p.dsp = false;
+      continue;
     }
-    plans = again;
+    PnrResult f;
+    f.device = p.dev->id, f.harness = pnr::harness_name(p.w.harness), f.dsp = p.dsp;
+    f.lc_capacity = p.dev->lcs, f.dsp_capacity = p.dev->dsps, f.cached = r.run.cached;
+    f.note = "synth_ice40 failed (" + r.run.path + ")";
+    return f;
   }
-  for (const pnr::Device* d : ctx.devices) {
-    PnrResult p = placed.at(d->id);
-    if (notes.count(d->id)) p.note = notes[d->id] + (p.note.empty() ? "" : "; " + p.note);
-    out.pnr.push_back(p);
-  }
-  return out;
 }
 
 }  // namespace
@@ -313,19 +276,27 @@ ToolContext tool_context(const std::string& cache_dir, const std::vector<std::st
 }
 
 ToolResult run_tools(const ToolContext& ctx, const arch::ArchInfo& a) {
-  std::vector<Plan> plans;  // devices without DSPs first: a -dsp plan can end the script
-  for (int with_dsps = 0; with_dsps < 2; ++with_dsps) {
-    for (const pnr::Device* d : ctx.devices) {
-      if ((d->dsps > 0) != (with_dsps == 1)) continue;
-      const pnr::Harness h = pnr::harness_for(*d, a.cos_width);
-      plans.push_back({d, pnr::make_wrapper({a.rtl_name, a.top, a.params, a.cos_width}, h), d->dsps > 0});
-      if (!ctx.harness_dir.empty()) {
-        util::write_file_atomic(ctx.harness_dir + "/" + a.name + "-" + plans.back().w.module + ".sv", plans.back().w.text);
-      }
+  std::vector<Plan> plans;
+  for (const pnr::Device* d : ctx.devices) {
+    const pnr::Harness h = pnr::harness_for(*d, a.cos_width);
+    plans.push_back({d, pnr::make_wrapper({a.rtl_name, a.top, a.params, a.cos_width}, h), d->dsps > 0});
+    if (!ctx.harness_dir.empty()) {
+      util::write_file_atomic(ctx.harness_dir + "/" + a.name + "-" + plans.back().w.module + ".sv", plans.back().w.text);
     }
   }
   const WorkDir wd(ctx, a.name, plans);
-  return synth_and_place(ctx, a, plans, wd);
+  ToolResult out;
+  const Round g = synth_round(ctx, a, nullptr, wd, false);
+  const long cells = last_number_after(g.run.text, "Number of cells:");
+  if (!g.run.ok || cells < 0) throw std::runtime_error("Yosys synthesis of " + a.name + " failed: " + g.run.path);
+  out.yosys_cells = cells;
+  out.cached = g.run.cached;
+  if (g.run.total_s) out.yosys_s += *g.run.total_s;
+  for (const Plan& p : plans) {
+    out.pnr.push_back(synth_and_place(ctx, a, p, wd, out.yosys_s));
+    out.cached &= out.pnr.back().cached;
+  }
+  return out;
 }
 
 }  // namespace brdf::sim::tradeoff

@@ -1,13 +1,13 @@
 // The tool runs of one architecture in `brdfsim tradeoff`: Yosys and nextpnr-ice40, cached in
 // the shared cache (sim/flow/tradeoff_cache.hpp).
 //
-// One Yosys process per architecture reads and parses the RTL once and keeps it (`design
-// -save`); from that copy it runs the generic `synth` for the cell count and every device's
-// `synth_ice40`. For a device with DSPs, synth_ice40 -dsp stops after its coarse stage, where
-// every multiplier has become SB_MAC16s, and an assertion on their count ends the script before
-// the doomed rest when they exceed the device's DSPs; a second Yosys then synthesises that
-// device with every multiplier in LUTs. No nextpnr run is spent on a design whose DSPs do not
-// fit. Then one nextpnr-ice40 per device.
+// A Yosys run for the generic `synth` (the cell count), then per device one synth_ice40 and one
+// nextpnr-ice40, each the same script as the separate runs always were (sharing one parse was
+// measured to change Yosys's results: tradeoff_tools.cpp). For a device with DSPs, synth_ice40
+// -dsp stops after its coarse stage, where every multiplier has become SB_MAC16s, and an
+// assertion on their count ends the script before the doomed rest when they exceed the device's
+// DSPs; the device is then synthesised with every multiplier in LUTs. No full -dsp synthesis
+// and no nextpnr run is spent on a design whose DSPs do not fit.
 //
 // Every tool runs in a work folder of the cache with the RTL reached through a relative `rtl`
 // link, so the netlists (whose cell names hold source paths) are the same from any checkout and
@@ -41,7 +41,7 @@ struct ToolContext {
 struct ToolResult {
   std::optional<long> yosys_cells;  ///< generic `synth` cells of the bare unit
   std::vector<PnrResult> pnr;       ///< one per ToolContext::devices, in order
-  double yosys_s = 0;               ///< wall s of the Yosys process(es), from the first run
+  double yosys_s = 0;               ///< wall s of the Yosys runs, from the runs that filled the cache
   bool cached = true;               ///< every figure from the cache
 };
 
