@@ -23,13 +23,14 @@ set_tests_properties(model_widths_exhaustive PROPERTIES LABELS "exhaustive")
 
 # The architectures' golden models (minimax and segmented fits, the shell contract, exp2log2's
 # derived widths), the trade-off's flow (the knob series of its figures, the place-and-route
-# harnesses) and the thread pool the flows share.
+# harnesses, the shared cache) and the thread pool the flows share.
 add_executable(test_arch
   model/test_arch_fit.cpp
   model/test_arch_model.cpp
   sim/flow/test_formal_mutate.cpp
   sim/flow/test_knob_report.cpp
   sim/flow/test_pnr_wrapper.cpp
+  sim/flow/test_tradeoff_cache.cpp
   sim/util/test_parallel.cpp
 )
 target_link_libraries(test_arch PRIVATE brdf_flow brdf_catch_main)
@@ -122,6 +123,13 @@ add_test(NAME package_consumer
           $<TARGET_FILE:brdfsim> ${CMAKE_CURRENT_BINARY_DIR}/package)
 set_tests_properties(package_consumer PROPERTIES LABELS "package" TIMEOUT 300)
 
+# The README's sharded sweep (GNU parallel) and scripts/slurm-sweep's array: 2 shards merge to
+# the bits of one run.
+add_test(NAME cli_shard_readme
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/shard_test.sh $<TARGET_FILE:brdfsim>
+          ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/scripts/slurm-sweep)
+set_tests_properties(cli_shard_readme PROPERTIES LABELS "cli" TIMEOUT 300)
+
 # ---- generated files: `brdfsim gen --check` ----------------------------------------------
 # The fast check (everything but the fits) on the tree, and the proof that it fails on a changed
 # table entry and on an orphan, in a scratch copy. The full check (the fits solved again) runs
@@ -166,8 +174,11 @@ endforeach()
 
 # ---- the trade-off and every architecture's exhaustive sweep ------------------------------
 # The fast path of `brdfsim tradeoff`: a slice of n codes, no synthesis.
+# Its own empty cache each time, so the sweeps run rather than being read back.
 add_test(NAME arch_tradeoff_quick
-  COMMAND brdfsim tradeoff --quick --skip-synth --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/tradeoff_quick)
+  COMMAND sh -c "rm -rf \"$1\" && exec \"$0\" tradeoff --quick --skip-synth --quiet --out \"$2\" --cache \"$1\""
+          $<TARGET_FILE:brdfsim> ${CMAKE_CURRENT_BINARY_DIR}/tradeoff_quick_cache
+          ${CMAKE_CURRENT_BINARY_DIR}/tradeoff_quick)
 set_tests_properties(arch_tradeoff_quick PROPERTIES LABELS "arch" TIMEOUT 300)
 
 # Every architecture's full sweep: RTL against golden, zero mismatches (the paper's unit:
