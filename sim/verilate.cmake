@@ -15,9 +15,10 @@
 # The sanitizer pass (tests/sanitize.sh) uses it: the harness and the model, not the 23 copies
 # of Verilator's output, are what it checks.
 set(BRDF_RTL_CONFIGS "" CACHE STRING "Configurations to verilate (empty: every one of the manifest)")
-# Chosen by measurement, scripts/bench-lanes (README, Benchmark): the co-simulation rate stops
-# growing past 8 while the model's code grows with every lane.
-set(BRDF_LANES 8 CACHE STRING "Units in one lanes model")
+# Chosen by measurement (`brdfsim bench`, README, Benchmark; scripts/bench-lanes builds and
+# benches other counts): with the falling-edge inputs, 4 lanes ran the full sweep in 1.27 s, 8
+# lanes in 2.15 to 2.44 s, no faster than the single-unit model.
+set(BRDF_LANES 4 CACHE STRING "Units in one lanes model")
 
 file(STRINGS ${PROJECT_SOURCE_DIR}/rtl/brdf.f BRDF_RTL_FILES REGEX "^[^#].*\\.sv$")
 list(TRANSFORM BRDF_RTL_FILES PREPEND ${PROJECT_SOURCE_DIR}/rtl/)

@@ -3,14 +3,14 @@
 // configuration; the harness reads Lanes from the port types). The copies share valid and reset
 // and run in lockstep, so lane 0's handshake is every lane's.
 //
-// Two things make it fast, each measured (about 1.5x and 1.25x at 8 lanes):
+// Two things make it fast, each measured in a stand-alone driver (about 1.5x and 1.25x at 8 lanes):
 // - Full rate only: out_ready_i is tied high, as the sweep always drove it, so Verilator folds
 //   every stage's enable away. The handshake is tested on the single-unit model.
 // - The inputs are sampled on the falling clock edge, which the harness makes right after
 //   driving them (it drives with clk_i low, from high): the logic behind them then runs once a
 //   cycle instead of in both eval() calls. The units see the same values at the rising edge.
 module brdf_lanes #(
-  parameter int Lanes    = 8,
+  parameter int Lanes    = 4,
   parameter int Arch     = brdf_pkg::ArchPaper,
   parameter int CosWidth = brdf_pkg::CosWidth,
   parameter int LogBits  = 6,
