@@ -72,8 +72,14 @@ class BasicHarness final : public RtlUnit {
  private:
   static constexpr int kLanes = PortLanes<std::remove_reference_t<decltype(Top::in_cos_i)>>::value;
 
-  /// Lane k's inputs (the other lanes keep theirs); valid and out_ready are every lane's.
-  void drive(bool valid, const Vector& v, bool out_ready, int k = 0);
+  /// Clock low, valid and out_ready (every lane's), and lane 0's inputs.
+  void drive(bool valid, const Vector& v, bool out_ready) {
+    drive_control(valid, out_ready);
+    drive_lane(0, v);
+  }
+  void drive_control(bool valid, bool out_ready);
+  /// Lane k's inputs; the other lanes keep theirs.
+  void drive_lane(int k, const Vector& v);
   void settle();
   void rising_edge();
   bool in_ready() const { return top_->in_ready_o != 0; }
@@ -149,12 +155,16 @@ void BasicHarness<Top>::reset(int cycles) {
 }
 
 template <class Top>
-void BasicHarness<Top>::drive(bool valid, const Vector& v, bool out_ready, int k) {
+void BasicHarness<Top>::drive_lane(int k, const Vector& v) {
   auto& cos = lane(top_->in_cos_i, k);
-  top_->clk_i = 0;
-  top_->in_valid_i = valid;
   cos = static_cast<std::remove_reference_t<decltype(cos)>>(to_raw(v.cos_code, cos_width_));
   lane(top_->in_n_i, k) = static_cast<std::uint16_t>(v.n_code & (kNCodes - 1));
+}
+
+template <class Top>
+void BasicHarness<Top>::drive_control(bool valid, bool out_ready) {
+  top_->clk_i = 0;
+  top_->in_valid_i = valid;
   if constexpr (HasOutReady<Top>::value) {
     top_->out_ready_i = out_ready;
   } else if (!out_ready) {
@@ -248,7 +258,8 @@ void BasicHarness<Top>::run_full_rate(const Vector* in, std::uint64_t count, Uni
     const auto n = static_cast<int>(std::min<std::uint64_t>(kLanes, count - sent));
     // Between the last input and the last result the input is held (in_valid_i low).
     const Vector* group = in + (n > 0 ? sent : count - 1);
-    for (int k = 0; k < kLanes; ++k) drive(n > 0, group[k < n ? k : 0], true, k);
+    drive_control(n > 0, true);
+    for (int k = 0; k < kLanes; ++k) drive_lane(k, group[k < n ? k : 0]);
     settle();
     sent += static_cast<std::uint64_t>(n);
     if (out_valid()) {
