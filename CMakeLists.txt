@@ -70,6 +70,7 @@ include(sim/verilate.cmake)
 # executable links it too.
 add_library(brdf_util STATIC
   sim/util/fs.cpp
+  sim/util/hash.cpp
   sim/util/process.cpp
 )
 target_include_directories(brdf_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -31,6 +31,7 @@ add_executable(test_arch
   sim/flow/test_knob_report.cpp
   sim/flow/test_pnr_wrapper.cpp
   sim/flow/test_tradeoff_cache.cpp
+  sim/util/test_hash.cpp
   sim/util/test_parallel.cpp
 )
 target_link_libraries(test_arch PRIVATE brdf_flow brdf_catch_main)

@@ -16,6 +16,7 @@
 #include "sim/regression.hpp"
 #include "sim/sweep.hpp"
 #include "sim/util/fs.hpp"
+#include "sim/util/hash.hpp"
 #include "sim/util/parallel.hpp"
 #include "sim/util/process.hpp"
 #include "sim/util/timer.hpp"
@@ -205,7 +206,7 @@ bool reuse_verdict(const std::string& dir, const std::string& netlist_hash, Muta
 
 void classify_survivors(const Options& o, const Plugin& p, const std::string& dir, Report& r,
                         const std::function<void(const std::string&)>& progress) {
-  const std::string hash = std::to_string(std::hash<std::string>{}(util::read_file(dir + "/mutant.v")));
+  const std::string hash = util::hash_hex(util::read_file(dir + "/mutant.v"));
   util::ensure_dir(dir + "/verdicts");
   std::size_t k = 0, n = 0;
   for (const Mutant& m : r.list) n += m.verdict == "survived";

@@ -1,11 +1,11 @@
 #include "sim/flow/tradeoff_cache.hpp"
 
-#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <regex>
 
 #include "sim/util/fs.hpp"
+#include "sim/util/hash.hpp"
 #include "sim/util/process.hpp"
 
 #ifndef BRDF_BUILD_DIR
@@ -25,14 +25,6 @@ std::string first_line(const std::string& cmd) {
 
 }  // namespace
 
-std::string hash_hex(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
-
 std::string default_cache_dir() {
   const char* xdg = std::getenv("XDG_CACHE_HOME");
   if (xdg != nullptr && *xdg != '\0') return std::string(xdg) + "/brdfsim";
@@ -45,16 +37,16 @@ const std::string& tool_versions() {
 }
 
 const std::string& self_hash() {
-  static const std::string h = hash_hex(util::read_file("/proc/self/exe"));
+  static const std::string h = util::hash_hex(util::read_file("/proc/self/exe"));
   return h;
 }
 
 std::string entry_path(const std::string& dir, const std::string& tag, const std::string& key) {
-  return dir + "/" + tag + "-" + hash_hex(key) + ".json";
+  return dir + "/" + tag + "-" + util::hash_hex(key) + ".json";
 }
 
 std::string tool_path(const std::string& dir, const std::string& tag, const std::string& key) {
-  return dir + "/" + tag + "-" + hash_hex(tool_versions() + "\n" + key) + ".log";
+  return dir + "/" + tag + "-" + util::hash_hex(tool_versions() + "\n" + key) + ".log";
 }
 
 ToolRun run_tool(const std::string& dir, const std::string& tag, const std::string& key,

@@ -15,16 +15,13 @@
 
 namespace brdf::sim::tradeoff {
 
-/// FNV-1a 64 as 16 hex digits: the cache key of a text.
-std::string hash_hex(const std::string& text);
-
 /// $XDG_CACHE_HOME/brdfsim when XDG_CACHE_HOME is set, else the build tree's cache/ folder.
 std::string default_cache_dir();
 
 /// `yosys -V` and `nextpnr-ice40 --version`, run once per process: part of every tool key.
 const std::string& tool_versions();
 
-/// hash_hex of the running executable's bytes (/proc/self/exe), computed once per process.
+/// util::hash_hex of the running executable's bytes (/proc/self/exe), computed once per process.
 const std::string& self_hash();
 
 struct ToolRun {
