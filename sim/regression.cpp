@@ -58,6 +58,16 @@ std::vector<Vector> width_extremes() {
   return in;
 }
 
+// Inputs on which an exhaustive sweep told a surviving mutant from the golden model (a test gap
+// of `brdfsim mutate`), each with the mutant it kills.
+std::vector<Vector> mutation_witnesses() {
+  return {
+      // exp2log2-w16-l8-e6-f18, 500 mutants, seed 1, mutant 12 (cnot1 on brdf_exp2's rounding
+      // constant `half`): 5 of 67,108,864 inputs differ, this one first (0x7 for 0x6).
+      {6985, 10},
+  };
+}
+
 }  // namespace
 
 std::vector<Vector> corner_vectors(std::initializer_list<std::uint32_t> n_corners) {
@@ -107,6 +117,7 @@ std::vector<StimulusSet> regression_sets(const arch::ArchInfo& a) {
   sets.push_back(streamed("cos corners and root codes, every n", in_format(corner_and_root_codes(), a.cos_width),
                           0.15, 0.3, 4));
   sets.push_back(streamed("intermediate extremes", in_format(width_extremes(), a.cos_width), 0.0, 0.0, 1));
+  sets.push_back(streamed("mutation witnesses", in_format(mutation_witnesses(), a.cos_width), 0.0, 0.0, 1));
   StimulusSet all_cos{"every cos code at the hard n codes", in_format(every_cos_at_hard_n(), a.cos_width), {}, true};
   sets.push_back(std::move(all_cos));
   return sets;

@@ -35,7 +35,8 @@ struct StimulusSet {
 /// The quick suite's sets for architecture `a`, cheapest first: the corner grid with seeded
 /// random vectors at full rate, the same under gaps and back-pressure, long stalls, the hard
 /// cases (cos corners and root codes for every n code, every cos code at the clamped and B(n)
-/// border n codes) and the inputs at each intermediate's extreme (the borders of the widths).
+/// border n codes), the inputs at each intermediate's extreme (the borders of the widths) and
+/// the inputs that closed a mutation test gap.
 std::vector<StimulusSet> regression_sets(const arch::ArchInfo& a);
 
 /// Streams `set` through `unit` (reset, or drained by the previous set): "" when every input's
