@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config ccache
+  build-essential cmake pkg-config ccache zlib1g-dev
   verilator iverilog yosys nextpnr-ice40 fpga-icestorm z3
   libsystemc-dev catch2 libcli11-dev nlohmann-json3-dev libstb-dev
   gnuplot-nox gtkwave python3 linux-perf

@@ -25,7 +25,25 @@ list(TRANSFORM BRDF_RTL_FILES PREPEND ${PROJECT_SOURCE_DIR}/rtl/)
 set_property(DIRECTORY ${PROJECT_SOURCE_DIR} APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${PROJECT_SOURCE_DIR}/rtl/brdf.f ${PROJECT_SOURCE_DIR}/model/arch_manifest.def)
 
+# Verilator's runtime, compiled once. verilate() adds verilated.cpp (8 s of CPU at -O3, more than
+# any model file), verilated_threads.cpp and, with tracing, verilated_fst_c.cpp to every target it
+# is given: 56 copies for 28 configurations, of which the linker keeps one. None of them reads a
+# VM_TRACE or VM_SC macro, so one plain C++ build serves every model; the SystemC model keeps its
+# own (verilated.h reads VM_SC).
+set(BRDF_VERILATOR_RUNTIME ${VERILATOR_ROOT}/include/verilated.cpp
+    ${VERILATOR_ROOT}/include/verilated_threads.cpp ${VERILATOR_ROOT}/include/verilated_fst_c.cpp)
+add_library(brdf_verilated STATIC ${BRDF_VERILATOR_RUNTIME})
+target_include_directories(brdf_verilated PUBLIC ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
+target_compile_definitions(brdf_verilated PRIVATE VM_COVERAGE=0 VM_SC=0 VM_TRACE=1 VM_TRACE_VCD=0
+                           VM_TRACE_FST=1)
+find_package(ZLIB REQUIRED)  # FST compression
+target_link_libraries(brdf_verilated PUBLIC Threads::Threads ZLIB::ZLIB)
+set_target_properties(brdf_verilated PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # brdf_verilate(target PREFIX Vname [TOP module] [PARAMS -GArch=1 ...] [SYSTEMC] [NO_TRACE])
+# The eval code (Verilator's "fast" files) is compiled at -O3; the code that runs once per model
+# (construction, constant pools, trace set-up: the "slow" files, half of every model's files) at
+# -O1, which compiles faster and costs no simulation time.
 function(brdf_verilate target)
   cmake_parse_arguments(V "SYSTEMC;NO_TRACE" "PREFIX;TOP" "PARAMS" ${ARGN})
   set(options "")
@@ -46,8 +64,15 @@ function(brdf_verilate target)
     TOP_MODULE ${V_TOP}
     PREFIX ${V_PREFIX}
     OPT_FAST -O3
+    OPT_SLOW -O1
     VERILATOR_ARGS --x-assign fast --x-initial fast --noassert -Wno-fatal ${V_PARAMS}
       ${PROJECT_SOURCE_DIR}/rtl/lint/waivers.vlt)
+  if(NOT V_SYSTEMC)
+    get_target_property(target_sources ${target} SOURCES)
+    list(REMOVE_ITEM target_sources ${BRDF_VERILATOR_RUNTIME})
+    set_property(TARGET ${target} PROPERTY SOURCES ${target_sources})
+    target_link_libraries(${target} PUBLIC brdf_verilated)
+  endif()
 endfunction()
 
 # The manifest: BRDF_FAMILY(Name, id) and BRDF_CONFIG("name", Family, CosWidth, LogBits,
