@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "model/gen/generated.hpp"
+#include "sim/flow/yosys_chparam.hpp"
 #include "sim/harness.hpp"
 #include "sim/util/error.hpp"
 #include "sim/util/fs.hpp"
@@ -32,9 +33,7 @@ std::string yosys_script(const std::vector<std::string>& files, const arch::Arch
                          const std::string& smt2) {
   std::string s = "read_verilog -sv -formal";
   for (const auto& f : files) s += " " + f;
-  s += "; chparam";
-  for (const auto& [k, v] : a.params) s += " -set " + k + " " + std::to_string(v);
-  s += " " + a.top + "; prep -top " + a.top + "; flatten; cutpoint t:$mul t:$div; async2sync; ";
+  s += "; " + yosys_chparam(a) + "prep -top " + a.top + "; flatten; cutpoint t:$mul t:$div; async2sync; ";
   return s + "dffunmap; write_smt2 -wires " + smt2;
 }
 

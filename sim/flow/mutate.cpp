@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "model/formats.hpp"
+#include "sim/flow/yosys_chparam.hpp"
 #include "sim/harness.hpp"
 #include "sim/regression.hpp"
 #include "sim/sweep.hpp"
@@ -33,9 +34,7 @@ void run_or_throw(const std::string& what, const std::string& cmd, const std::st
 std::string yosys_prefix(const arch::ArchInfo& a) {
   std::string s = "read_verilog -sv";
   for (const auto& f : rtl_sources()) s += " " + f;
-  s += "; chparam";
-  for (const auto& [k, v] : a.params) s += " -set " + k + " " + std::to_string(v);
-  return s + " " + a.top + "; prep -flatten -top " + a.top + "; opt -fast; ";
+  return s + "; " + yosys_chparam(a) + "prep -flatten -top " + a.top + "; opt -fast; ";
 }
 
 // OUT/work/mutant_top.v: the netlist behind a simulation-only wrapper that samples every input

@@ -12,6 +12,7 @@
 
 #include "model/gen/generated.hpp"
 #include "sim/flow/tradeoff_cache.hpp"
+#include "sim/flow/yosys_chparam.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/util/process.hpp"
 
@@ -39,14 +40,6 @@ long last_number_after(const std::string& text, const std::string& label) {
   return v;
 }
 
-
-// "chparam -set Arch 2 -set CosWidth 16 brdf_unit; ": the configuration's parameters.
-std::string chparam(const arch::ArchInfo& a) {
-  std::string s = "chparam";
-  for (const auto& [k, v] : a.params) s += " -set " + k + " " + std::to_string(v);
-  return s + " " + a.top + "; ";
-}
-
 // The Yosys script of one run: the generic synthesis (`plan` null) or one plan's synth_ice40,
 // each in a process of its own that reads exactly what the separate runs always read. Sharing
 // the parse was measured and refused: Yosys's results depend on the order of the names it makes,
@@ -58,7 +51,7 @@ std::string chparam(const arch::ArchInfo& a) {
 std::string yosys_script(const ToolContext& ctx, const arch::ArchInfo& a, const Plan* plan) {
   std::string s = "read_verilog -sv";
   for (const auto& f : ctx.rtl_files) s += " " + f;
-  if (plan == nullptr) return s + "; " + chparam(a) + "synth -flatten -top " + a.top + "; tee -o /dev/stdout stat";
+  if (plan == nullptr) return s + "; " + yosys_chparam(a) + "synth -flatten -top " + a.top + "; tee -o /dev/stdout stat";
   const Plan& p = *plan;
   s += " " + p.w.module + ".sv; ";
   const std::string done = "; tee -o /dev/stdout log " + std::string(kSynthDone) + " " + p.id();
