@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <systemc>
 
+#include "sim/cli/command.hpp"
 #include "sim/cli/eval_parse.hpp"
 #include "sim/cli/exit_codes.hpp"
 #include "sim/harness.hpp"
@@ -44,10 +45,7 @@ struct Top : sc_core::sc_module {
 // The options' values the parser cannot check: the architecture, the files, the clock.
 std::vector<brdf::sim::Vector> checked_input(const Options& o, brdf::sc::Fidelity f) {
   using brdf::InputError;
-  const brdf::arch::ArchInfo* a = brdf::arch::find(o.arch);
-  if (a == nullptr) {
-    throw InputError("unknown --arch '" + o.arch + "' (known: " + brdf::arch::names() + ")");
-  }
+  brdf::cli::arch_option(o.arch);  // InputError naming it and the known ones
   const auto have = brdf::sim::rtl_archs();
   if (f == brdf::sc::Fidelity::CycleAccurate &&
       std::find(have.begin(), have.end(), o.arch) == have.end()) {
