@@ -31,29 +31,24 @@ enable_testing()
 
 find_package(Threads REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT})
+find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT})  # the SystemC model only
 find_package(Catch2 2 REQUIRED)
 
 # ---- model/: plain C++, no Verilator, no SystemC -----------------------------------------
+# brdf_model: the golden model of every configuration, the installed package.
 add_library(brdf_model STATIC
   model/acos_frontend.cpp
   model/arch.cpp
   model/arch_fit.cpp
   model/arch_registry.cpp
+  model/arch_spec.cpp
   model/e2l.cpp
   model/faithful.cpp
-  model/analysis/border_report.cpp
   model/chebyshev.cpp
   model/coeff_table.cpp
-  model/analysis/error_budget.cpp
-  model/analysis/fit_search.cpp
   model/golden.cpp
-  model/analysis/hard_cases.cpp
   model/metrics.cpp
   model/reference.cpp
-  model/gen/generated.cpp
-  model/gen/rom_pkg.cpp
-  model/gen/rtl_pkg.cpp
 )
 # In the tree "model/golden.hpp"; installed, <brdf/golden.hpp> (cmake/package.cmake).
 target_include_directories(brdf_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
@@ -62,11 +57,25 @@ target_compile_options(brdf_model PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(brdf_model PUBLIC Threads::Threads)
 include(cmake/package.cmake)
 
-# ---- rtl/ Verilated: one brdf_unit per configuration of model/arch_manifest.def ------------
+# brdf_model_tools: the model's tools, the fits and analyses and the generators of every file
+# the RTL reads.
+add_library(brdf_model_tools STATIC
+  model/analysis/border_report.cpp
+  model/analysis/error_budget.cpp
+  model/analysis/fit_search.cpp
+  model/analysis/hard_cases.cpp
+  model/gen/generated.cpp
+  model/gen/rom_pkg.cpp
+  model/gen/rtl_pkg.cpp
+)
+target_link_libraries(brdf_model_tools PUBLIC brdf_model)
+target_compile_options(brdf_model_tools PRIVATE -Wall -Wextra -Wpedantic)
+
+# ---- rtl/: the configurations CMake knows (lint, Icarus, Yosys tests; model-<name> targets) --
 include(sim/verilate.cmake)
 
-# ---- sim/: harness, sweep engine, reports, CLI ------------------------------------------
-# sim/util/: files, processes, timing and the bad-input error; plain C++, so the SystemC
+# ---- sim/ ---------------------------------------------------------------------------------
+# sim/util/: files, processes, timing, caches and the bad-input error; plain C++, so the SystemC
 # executable links it too.
 add_library(brdf_util STATIC
   sim/util/fs.cpp
@@ -75,11 +84,34 @@ add_library(brdf_util STATIC
 )
 target_include_directories(brdf_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(brdf_util PRIVATE -Wall -Wextra -Wpedantic)
+# The caches' default home (util::cache_root()) without XDG_CACHE_HOME.
+target_compile_definitions(brdf_util PRIVATE BRDF_BUILD_DIR="${PROJECT_BINARY_DIR}")
 
+# brdf_models: the model cache and make_rtl_unit(). No Verilator header: each model and its
+# harness (sim/harness_impl.hpp, sim/models/unit_plugin.cpp) are compiled at run time, with this
+# compiler and, in a sanitizer build, its sanitizer flags (part of every model's key).
+if(BRDF_SANITIZE)
+  set(BRDF_PLUGIN_FLAGS "-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all")
+else()
+  set(BRDF_PLUGIN_FLAGS "")
+endif()
+add_library(brdf_models STATIC
+  sim/models/config_rtl.cpp
+  sim/models/model_cache.cpp
+  sim/rtl_units.cpp
+)
+target_include_directories(brdf_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(brdf_models PUBLIC brdf_model_tools brdf_util ${CMAKE_DL_LIBS})
+target_compile_definitions(brdf_models PRIVATE BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           BRDF_CXX="${CMAKE_CXX_COMPILER}" BRDF_PLUGIN_FLAGS="${BRDF_PLUGIN_FLAGS}"
+                           BRDF_LANES=${BRDF_LANES})
+target_compile_options(brdf_models PRIVATE -Wall -Wextra -Wpedantic)
+
+# brdf_sim: the sweep engine, the regression sets, the reports, the bench and waveforms, over
+# the RtlUnit interface.
 add_library(brdf_sim STATIC
   sim/bench.cpp
   sim/regression.cpp
-  sim/rtl_units.cpp
   sim/sweep.cpp
   sim/sweep_report.cpp
   sim/wave.cpp
@@ -87,11 +119,8 @@ add_library(brdf_sim STATIC
   sim/report/plot.cpp
 )
 target_include_directories(brdf_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(brdf_sim PUBLIC brdf_model brdf_util ${BRDF_ARCH_LIBS} nlohmann_json::nlohmann_json)
-target_include_directories(brdf_sim PRIVATE ${PROJECT_BINARY_DIR}/sim)  # brdf_tops*.inc
-target_compile_definitions(brdf_sim PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl")
-# verilated_types.h trips -Wunused-parameter; the project's own code stays at -Wall -Wextra.
-target_compile_options(brdf_sim PRIVATE -Wall -Wextra -Wno-unused-parameter)
+target_link_libraries(brdf_sim PUBLIC brdf_models nlohmann_json::nlohmann_json)
+target_compile_options(brdf_sim PRIVATE -Wall -Wextra)
 
 # Subsystems with their own lists: the trade-off flow, the scene renderer, SystemC.
 add_subdirectory(sim/flow)
@@ -122,6 +151,7 @@ add_executable(brdfsim
   sim/cli/cmd_scene.cpp
   sim/cli/cmd_tradeoff.cpp
   sim/cli/cmd_formal.cpp
+  sim/cli/cmd_models.cpp
   sim/cli/cmd_mutate.cpp
 )
 target_link_libraries(brdfsim PRIVATE brdf_cli brdf_scene brdf_flow)
@@ -130,6 +160,13 @@ set_target_properties(brdfsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY
 # bench finds the Icarus test bench and the SystemC executable through these.
 target_compile_definitions(brdfsim PRIVATE BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                            BRDF_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# The models of every manifest configuration, built into the model cache ahead of use:
+# model-<name> for one, models for all (the RTL tests' fixture builds them the same way).
+add_custom_target(models COMMAND brdfsim models --arch all USES_TERMINAL)
+foreach(name ${BRDF_ARCH_NAMES})
+  add_custom_target(model-${name} COMMAND brdfsim models --arch ${name} USES_TERMINAL)
+endforeach()
 
 # ---- tests/ -------------------------------------------------------------------------------
 add_subdirectory(tests)

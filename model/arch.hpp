@@ -70,10 +70,25 @@ struct ArchInfo {
   const std::string& family_name() const { return family.empty() ? name : family; }
 };
 
-/// Every architecture, in the manifest's order ("paper" first).
+/// Every configuration of the manifest, in its order ("paper" first): the named ones, which the
+/// trade-off shows by default.
 const std::vector<ArchInfo>& all();
-/// nullptr when unknown.
+/// The configuration an --arch value names (model/arch_spec.cpp): a manifest name, or a family
+/// with knob values, "FAMILY:KEY=VALUE,..." with the keys of the configuration names (w the input
+/// width, l, e, f; one left out takes the family's default, its first manifest line), e.g.
+/// "exp2log2:w=17,l=9,e=6,f=19". Knobs equal to a manifest line give that line; others give a
+/// configuration named by its canonical spec ("exp2log2:w=17,l=9,e=6,f=19"), built once and
+/// stable for the program's life. Throws std::invalid_argument naming the bad name, knob or value
+/// and the legal range.
+const ArchInfo& resolve(const std::string& spec);
+/// resolve(), or nullptr when it throws.
 const ArchInfo* find(const std::string& name);
+/// A line of the manifest by its name; nullptr otherwise.
+const ArchInfo* find_manifest(const std::string& name);
+/// The registry's one entry for configuration `name` of `family` with `knobs` (made on first use).
+const ArchInfo& intern_config(const std::string& name, Family family, const E2lConfig& knobs);
+/// The --help text of the knob syntax: every family, its keys, defaults and ranges.
+std::string spec_help();
 /// "paper, pow-exact, ..." for error messages.
 std::string names();
 int multiplier_count(const ArchInfo& a);

@@ -1,6 +1,9 @@
 // The registry of architectures: one ArchInfo per line of model/arch_manifest.def, built from
 // its family's description and, for exp2log2, from the knobs.
 #include <cctype>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 
 #include "acos_frontend.hpp"
@@ -149,39 +152,56 @@ std::string snake(const std::string& s) {
   return out;
 }
 
+ArchInfo make_config(const std::string& name, Family family, const E2lConfig& knobs) {
+  ArchInfo a = family_info(family, knobs);
+  a.name = name;
+  a.top = "brdf_unit";
+  a.family_id = family;
+  a.e2l = knobs;
+  a.cos_width = knobs.cos_width;
+  // brdf_unit's parameters: Arch and CosWidth always, the exp2log2 knobs when set.
+  a.params = {{"Arch", static_cast<int>(family)}, {"CosWidth", knobs.cos_width}};
+  if (knobs.log_bits != 0) {
+    a.params.insert(a.params.end(),
+                    {{"LogBits", knobs.log_bits}, {"ExpBits", knobs.exp_bits}, {"Frac", knobs.frac}});
+  }
+  a.rtl_name = family == Family::kPaper ? "brdf_unit" : "brdf_unit_" + snake(a.name);
+  return a;
+}
+
 }  // namespace
 
 const std::vector<ArchInfo>& all() {
   static const std::vector<ArchInfo> v = [] {
     std::vector<ArchInfo> out;
-    for (const Config& c : kConfigs) {
-      ArchInfo a = family_info(c.family, c.knobs);
-      a.name = c.name;
-      a.top = "brdf_unit";
-      a.family_id = c.family;
-      a.e2l = c.knobs;
-      a.cos_width = c.knobs.cos_width;
-      // brdf_unit's parameters, by the rule sim/verilate.cmake applies to the same manifest line:
-      // Arch and CosWidth always, the exp2log2 knobs when set.
-      a.params = {{"Arch", static_cast<int>(c.family)}, {"CosWidth", c.knobs.cos_width}};
-      if (c.knobs.log_bits != 0) {
-        a.params.insert(a.params.end(), {{"LogBits", c.knobs.log_bits},
-                                         {"ExpBits", c.knobs.exp_bits},
-                                         {"Frac", c.knobs.frac}});
-      }
-      a.rtl_name = c.family == Family::kPaper ? "brdf_unit" : "brdf_unit_" + snake(a.name);
-      out.push_back(std::move(a));
-    }
+    for (const Config& c : kConfigs) out.push_back(make_config(c.name, c.family, c.knobs));
     return out;
   }();
   return v;
 }
 
 const ArchInfo* find(const std::string& name) {
+  try {
+    return &resolve(name);
+  } catch (const std::invalid_argument&) {
+    return nullptr;
+  }
+}
+
+const ArchInfo* find_manifest(const std::string& name) {
   for (const ArchInfo& a : all()) {
     if (a.name == name) return &a;
   }
   return nullptr;
+}
+
+const ArchInfo& intern_config(const std::string& name, Family family, const E2lConfig& knobs) {
+  static std::mutex mu;
+  static std::map<std::string, std::unique_ptr<ArchInfo>> made;  // stable for the program's life
+  const std::lock_guard<std::mutex> lock(mu);
+  auto& slot = made[name];
+  if (!slot) slot = std::make_unique<ArchInfo>(make_config(name, family, knobs));
+  return *slot;
 }
 
 std::string names() {

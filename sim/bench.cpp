@@ -98,7 +98,8 @@ SliceRun systemc_run(const BenchOptions& o) {
 
 std::vector<ArchRun> per_arch_runs(unsigned threads, const std::vector<std::uint32_t>& ns) {
   std::vector<ArchRun> v;
-  for (const std::string& name : rtl_archs()) {
+  for (const arch::ArchInfo& info : arch::all()) {
+    const std::string& name = info.name;
     std::cerr << "bench: " << name << ", golden-only and co-simulated exhaustive sweeps...\n";
     ArchRun a;
     a.arch = name;

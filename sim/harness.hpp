@@ -80,13 +80,14 @@ class RtlUnit {
 /// full-rate bulk runs.
 enum class Model { kSingle, kLanes };
 
-/// The Verilated unit of architecture `arch` (a name of brdf::arch::all()), reset. Throws
-/// std::invalid_argument naming the known architectures for an unknown name.
+/// The Verilated unit of configuration `arch` (any --arch value: arch::resolve()), reset; its
+/// model is built on first use into the model cache. Throws std::invalid_argument naming the
+/// known architectures for an unknown name, InputError when the toolchain is missing.
 std::unique_ptr<RtlUnit> make_rtl_unit(const std::string& arch, Model model = Model::kSingle);
 
-/// The architectures this build has a Verilated model of, in the manifest's order: every one,
-/// unless CMake's BRDF_RTL_CONFIGS chose some (the sanitizer build).
-std::vector<std::string> rtl_archs();
+/// The shared object of that model in the cache, built first when missing (`jobs` compiles at
+/// once, 0: one per core).
+std::string rtl_model_library(const std::string& arch, Model model, unsigned jobs = 0);
 
 /// The unit's results for `in`, in input order (reset first, full rate, no back-pressure).
 /// Throws std::runtime_error if the RTL loses or reorders a transaction.

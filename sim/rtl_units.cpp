@@ -1,55 +1,61 @@
-// The Verilated brdf_unit of every configuration of model/arch_manifest.def, behind RtlUnit:
-// sim/verilate.cmake writes the list of classes (brdf_tops.inc) and their headers.
+// The Verilated brdf_unit of any configuration behind RtlUnit: its models are built on first use
+// into the model cache (sim/models/model_cache.hpp) and loaded from there.
+#include <map>
+#include <mutex>
 #include <stdexcept>
+#include <utility>
 
-#include "brdf_tops_includes.inc"
 #include "model/arch.hpp"
 #include "model/gen/generated.hpp"
 #include "sim/harness.hpp"
-#include "sim/harness_impl.hpp"
+#include "sim/models/config_rtl.hpp"
+#include "sim/models/model_cache.hpp"
+#include "sim/util/error.hpp"
+#include "sim/util/fs.hpp"
+
+#ifndef BRDF_LANES
+#error "BRDF_LANES: units in one lanes model (CMake)"
+#endif
 
 namespace brdf::sim {
 namespace {
 
-struct TopEntry {
-  const char* arch;
-  std::unique_ptr<RtlUnit> (*make)(int cos_width);
-  std::unique_ptr<RtlUnit> (*make_lanes)(int cos_width);
-};
-template <class Top>
-std::unique_ptr<RtlUnit> make_t(int cos_width) {
-  return std::make_unique<BasicHarness<Top>>(cos_width);
-}
-const TopEntry kTops[] = {
-#define BRDF_TOP(arch, cls, lanes) TopEntry{arch, &make_t<cls>, &make_t<lanes>},
-#include "brdf_tops.inc"
-#undef BRDF_TOP
-};
+const arch::ArchInfo& known(const std::string& name) { return arch::resolve(name); }
 
-const arch::ArchInfo& known(const std::string& name) {
-  const arch::ArchInfo* a = arch::find(name);
-  if (a == nullptr) throw std::invalid_argument("unknown architecture '" + name + "' (known: " + arch::names() + ")");
-  return *a;
+// The model `m` of configuration `a`: brdf_unit with the configuration's parameters, or
+// BRDF_LANES of them behind sim/lanes/brdf_lanes.sv (no tracing: the bulk runs).
+ModelRecipe recipe(const arch::ArchInfo& a, Model m) {
+  const bool lanes = m == Model::kLanes;
+  ModelRecipe r;
+  r.label = a.name + (lanes ? " (lanes)" : "");
+  r.top = lanes ? "brdf_lanes" : "brdf_unit";
+  r.prefix = "V" + a.rtl_name + (lanes ? "_lanes" : "");
+  r.sources = {rtl_waivers()};  // first: the waivers apply to the files after them
+  for (SourceFile& f : config_rtl(a)) r.sources.push_back(std::move(f));
+  if (lanes) r.sources.push_back({"lanes/brdf_lanes.sv", util::read_file(rtl_dir() + "/../sim/lanes/brdf_lanes.sv")});
+  for (const auto& [k, v] : a.params) r.args.push_back("-G" + k + "=" + std::to_string(v));
+  if (lanes) r.args.push_back("-GLanes=" + std::to_string(BRDF_LANES));
+  r.trace = !lanes;
+  return r;
 }
 
 }  // namespace
 
-std::unique_ptr<RtlUnit> make_rtl_unit(const std::string& arch_name, Model model) {
-  const arch::ArchInfo* a = &known(arch_name);
-  for (const TopEntry& t : kTops) {
-    if (arch_name == t.arch) return (model == Model::kLanes ? t.make_lanes : t.make)(a->cos_width);
+std::string rtl_model_library(const std::string& arch_name, Model model, unsigned jobs) {
+  static std::mutex mu;
+  static std::map<std::pair<std::string, Model>, std::string> built;  // this process's look-ups
+  const arch::ArchInfo& a = known(arch_name);
+  {
+    const std::lock_guard<std::mutex> lock(mu);
+    if (auto it = built.find({a.name, model}); it != built.end()) return it->second;
   }
-  throw std::logic_error("architecture '" + arch_name + "': no Verilated model (sim/verilate.cmake)");
+  const std::string so = model_library(recipe(a, model), jobs);  // the cache's own lock serialises builds
+  const std::lock_guard<std::mutex> lock(mu);
+  return built[{a.name, model}] = so;
 }
 
-std::vector<std::string> rtl_archs() {
-  std::vector<std::string> v;
-  for (const arch::ArchInfo& a : arch::all()) {
-    for (const TopEntry& t : kTops) {
-      if (a.name == t.arch) v.push_back(a.name);
-    }
-  }
-  return v;
+std::unique_ptr<RtlUnit> make_rtl_unit(const std::string& arch_name, Model model) {
+  return load_unit(rtl_model_library(arch_name, model), known(arch_name).cos_width);
 }
 
 std::vector<UnitResult> run_in_order(RtlUnit& unit, const std::vector<Vector>& in, StreamStats* stats) {
@@ -78,16 +84,16 @@ std::vector<UnitResult> evaluate(const std::string& arch_name, const std::vector
     if (stats) *stats = {unit->cycles() - before, 0, in.size(), in.size(), 0, 0, unit->lanes()};
     return out;
   }
-  const arch::ArchInfo* a = &known(arch_name);
-  for (std::size_t k = 0; k < in.size(); ++k) out[k] = a->eval(in[k].cos_code, in[k].n_code);
+  const arch::ArchInfo& a = known(arch_name);
+  for (std::size_t k = 0; k < in.size(); ++k) out[k] = a.eval(in[k].cos_code, in[k].n_code);
   if (stats) *stats = {0, 0, in.size(), in.size(), 0, 0, 1};
   return out;
 }
 
 std::vector<std::string> rtl_sources() {
-  const std::string root = std::string(BRDF_RTL_DIR) + "/..";
+  const std::string root = rtl_dir() + "/..";
   std::vector<std::string> files = gen::rtl_file_list(root);
-  if (files.empty()) throw std::runtime_error("cannot read " + root + "/rtl/brdf.f");
+  if (files.empty()) throw InputError("cannot read " + root + "/rtl/brdf.f");
   for (auto& f : files) f = root + "/" + f;
   return files;
 }

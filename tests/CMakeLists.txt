@@ -16,7 +16,7 @@ add_executable(test_model
   model/test_paper_fit.cpp
   model/test_reference.cpp
 )
-target_link_libraries(test_model PRIVATE brdf_model brdf_catch_main)
+target_link_libraries(test_model PRIVATE brdf_model_tools brdf_catch_main)
 catch_discover_tests(test_model TEST_SPEC "~[.exhaustive]" PROPERTIES LABELS "model")
 add_test(NAME model_widths_exhaustive COMMAND test_model "[widths][.exhaustive]")
 set_tests_properties(model_widths_exhaustive PROPERTIES LABELS "exhaustive")
@@ -31,6 +31,7 @@ add_executable(test_arch
   sim/flow/test_knob_report.cpp
   sim/flow/test_pnr_wrapper.cpp
   sim/flow/test_tradeoff_cache.cpp
+  sim/models/test_model_cache.cpp
   sim/util/test_hash.cpp
   sim/util/test_parallel.cpp
 )
@@ -44,19 +45,40 @@ add_executable(test_rtl
   rtl/test_stream.cpp
 )
 target_link_libraries(test_rtl PRIVATE brdf_sim brdf_catch_main)
-# 1 when BRDF_RTL_CONFIGS chose some configurations (the sanitizer build): the others are absent.
+# The configurations the RTL tests run (tests/rtl/rtl_check.hpp): a chosen few in the sanitizer
+# build, whose models are built with its flags; empty: every one of the manifest.
+set(BRDF_RTL_CONFIGS "" CACHE STRING "Configurations the RTL tests run (empty: every one of the manifest)")
 if(BRDF_RTL_CONFIGS)
-  target_compile_definitions(test_rtl PRIVATE BRDF_RTL_SUBSET=1)
+  set(lanes_configs ${BRDF_RTL_CONFIGS})
+  set(single_configs "")
+  foreach(name ${BRDF_HANDSHAKE_NAMES})
+    if(name IN_LIST BRDF_RTL_CONFIGS)
+      list(APPEND single_configs ${name})
+    endif()
+  endforeach()
 else()
-  target_compile_definitions(test_rtl PRIVATE BRDF_RTL_SUBSET=0)
+  set(lanes_configs ${BRDF_ARCH_NAMES})
+  set(single_configs ${BRDF_HANDSHAKE_NAMES})
 endif()
-catch_discover_tests(test_rtl PROPERTIES LABELS "rtl")
+string(REPLACE ";" "," lanes_configs "${lanes_configs}")
+string(REPLACE ";" "," single_configs "${single_configs}")
+target_compile_definitions(test_rtl PRIVATE BRDF_RTL_CONFIGS="${lanes_configs}"
+                                            BRDF_HANDSHAKE_CONFIGS="${single_configs}")
+catch_discover_tests(test_rtl PROPERTIES LABELS "rtl" FIXTURES_REQUIRED rtl_models)
+
+# The models the tests use, built into the model cache first (once; later runs find them): every
+# configuration's lanes model, and the single-unit model of each family and input width.
+add_test(NAME rtl_models_build
+  COMMAND sh -c "\"$0\" models --jobs 2 --model lanes --arch \"$1\" && \"$0\" models --jobs 2 --model single --arch \"$2\""
+          $<TARGET_FILE:brdfsim> ${lanes_configs} ${single_configs})
+set_tests_properties(rtl_models_build PROPERTIES LABELS "rtl" FIXTURES_SETUP rtl_models TIMEOUT 3600)
 
 # ---- SystemC: the TLM-2.0 target through its socket (its own sc_main runs Catch) ------------
 add_executable(test_tlm_target sim/systemc/test_tlm_target.cpp)
-target_link_libraries(test_tlm_target PRIVATE brdf_tlm_target Catch2::Catch2)
+target_link_libraries(test_tlm_target PRIVATE brdf_tlm_target brdf_cli Catch2::Catch2)
+target_compile_definitions(test_tlm_target PRIVATE BRDF_HANDSHAKE_CONFIGS="${single_configs}")
 target_compile_options(test_tlm_target PRIVATE -Wall -Wextra -Wno-unused-parameter)
-catch_discover_tests(test_tlm_target PROPERTIES LABELS "systemc"
+catch_discover_tests(test_tlm_target PROPERTIES LABELS "systemc" FIXTURES_REQUIRED rtl_models
                      ENVIRONMENT "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1")
 
 # ---- tool-level tests: lint and Icarus for every configuration, Yosys, the CLI ------------
@@ -192,7 +214,7 @@ foreach(name ${BRDF_ARCH_NAMES})
   endif()
   add_test(NAME ${test}
     COMMAND brdfsim sweep --arch ${name} --quiet --no-plots --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_${name})
-  set_tests_properties(${test} PROPERTIES LABELS "exhaustive" TIMEOUT 1800)
+  set_tests_properties(${test} PROPERTIES LABELS "exhaustive" TIMEOUT 1800 FIXTURES_REQUIRED rtl_models)
 endforeach()
 add_subdirectory(scene)
 

@@ -111,32 +111,55 @@ Table bd_tab(int kind, int bits, int frac, const std::vector<std::int64_t>& v, i
   return t;
 }
 
-// Every table, each once: the knob families' ones from the distinct knobs of the registry.
-std::vector<Table> tables() {
-  std::vector<Table> v = {acos_tab(),
-                          coef_tab("TabCheb", "cheb-rom: eq. 3.5 {C, B, A} per n", &arch::cheb_coef),
-                          coef_tab("TabMinimax", "minimax: {C, B, A} per n", &arch::mmx_coef),
-                          seg_tab()};
+bool behind_acos(arch::Family f) {
+  return f == arch::Family::kPaper || f == arch::Family::kCheb || f == arch::Family::kMinimax ||
+         f == arch::Family::kSegmented;
+}
+
+// The tables of `configs`, each once, and the ids of the fixed tables none of them reads (declared
+// all the same: Verilator resolves a package name even in a generate branch not taken).
+std::pair<std::vector<Table>, std::vector<std::string>> tables(const std::vector<const arch::ArchInfo*>& configs) {
+  auto uses = [&](bool (*pred)(arch::Family)) {
+    for (const arch::ArchInfo* a : configs) {
+      if (pred(a->family_id)) return true;
+    }
+    return false;
+  };
+  std::vector<Table> v;
+  std::vector<std::string> absent;
+  auto fixed = [&](bool used, const std::string& id, auto make) {
+    if (used) {
+      v.push_back(make());
+    } else {
+      absent.push_back(id);
+    }
+  };
+  fixed(uses(&behind_acos), "TabAcos", [] { return acos_tab(); });
+  fixed(uses([](arch::Family f) { return f == arch::Family::kCheb; }), "TabCheb",
+        [] { return coef_tab("TabCheb", "cheb-rom: eq. 3.5 {C, B, A} per n", &arch::cheb_coef); });
+  fixed(uses([](arch::Family f) { return f == arch::Family::kMinimax; }), "TabMinimax",
+        [] { return coef_tab("TabMinimax", "minimax: {C, B, A} per n", &arch::mmx_coef); });
+  fixed(uses([](arch::Family f) { return f == arch::Family::kSegmented; }), "TabSegmented", [] { return seg_tab(); });
   std::map<std::tuple<int, int, int>, bool> seen;  // (kind, bits, frac)
   auto add = [&](int kind, int bits, int frac, const std::vector<std::int64_t>& t, int base_w, int diff_w) {
     if (seen[{kind, bits, frac}]) return;
     seen[{kind, bits, frac}] = true;
     v.push_back(bd_tab(kind, bits, frac, t, base_w, diff_w));
   };
-  for (const arch::ArchInfo& a : arch::all()) {
+  for (const arch::ArchInfo* a : configs) {
     const arch::Exp2Table* exp = nullptr;
-    if (a.family_id == arch::Family::kE2l) {
-      const arch::E2lDerived& d = arch::e2l_derived(a.e2l);
-      add('l', a.e2l.log_bits, a.e2l.frac, d.log, d.lbase_w, d.ldiff_w);
+    if (a->family_id == arch::Family::kE2l) {
+      const arch::E2lDerived& d = arch::e2l_derived(a->e2l);
+      add('l', a->e2l.log_bits, a->e2l.frac, d.log, d.lbase_w, d.ldiff_w);
       exp = &d.exp;
-    } else if (a.family_id == arch::Family::kFaithful) {
-      const arch::FaiDerived& d = arch::fai_derived(a.e2l);
-      add('g', a.e2l.log_bits, a.e2l.frac, d.g, d.gbase_w, d.gdiff_w);
+    } else if (a->family_id == arch::Family::kFaithful) {
+      const arch::FaiDerived& d = arch::fai_derived(a->e2l);
+      add('g', a->e2l.log_bits, a->e2l.frac, d.g, d.gbase_w, d.gdiff_w);
       exp = &d.exp;
     }
     if (exp) add('e', exp->bits, exp->frac, exp->v, exp->base_w, exp->diff_w);
   }
-  return v;
+  return {v, absent};
 }
 
 // A constant function of the table id: `name(table_id)` = value(table).
@@ -163,10 +186,21 @@ void e2l_lookup(std::ostringstream& o, const char* name, const char* bits, int k
 }  // namespace
 
 std::string rom_package() {
-  const std::vector<Table> ts = tables();
+  std::vector<const arch::ArchInfo*> every;
+  for (const arch::ArchInfo& a : arch::all()) every.push_back(&a);
+  return rom_package(every);
+}
+
+std::string rom_package(const std::vector<const arch::ArchInfo*>& configs) {
+  const auto [ts, absent] = tables(configs);
+  std::string names;
+  for (const arch::ArchInfo* a : configs) names += (names.empty() ? "" : ", ") + a->name;
   std::ostringstream o;
   o << banner("model/gen/rom_pkg.cpp, from the tables of the golden models")
-    << "//\n// brdf_rom_pkg: every table of every architecture, each stored once, read through the one\n"
+    << (configs.size() == arch::all().size()
+            ? "//\n// brdf_rom_pkg: every table of every architecture"
+            : "//\n// brdf_rom_pkg of " + names + ": its tables")
+    << ", each stored once, read through the one\n"
        "// ROM primitive brdf_rom #(.Table(id)). A table is 2^addr_width(id) words of\n"
        "// word_width(id) bits, fields packed LSB first as listed; addresses past the last row read\n"
        "// as 0. The rows are stored in chunks (Verilator reads no literal over 64K bits): word a is\n"
@@ -175,6 +209,7 @@ std::string rom_package() {
   for (std::size_t i = 0; i < ts.size(); ++i) {
     o << "  localparam int " << ts[i].id << " = " << i << ";  // " << ts[i].what << "\n";
   }
+  for (const std::string& id : absent) o << "  localparam int " << id << " = -1;  // not in this package\n";
   o << "  localparam int ChunkBits = " << kChunkBits << ";\n\n";
   id_function(o, "addr_width", ts, [](const Table& t) { return t.addr_width; });
   id_function(o, "word_width", ts, [](const Table& t) { return t.word_width(); });

@@ -3,10 +3,15 @@
 #pragma once
 
 #include <string>
+#include <vector>
+
+#include "model/arch.hpp"
 
 namespace brdf::gen {
 
-/// The text of rtl/common/brdf_rom_pkg.sv.
+/// The text of rtl/common/brdf_rom_pkg.sv: the tables of every configuration of the manifest.
 std::string rom_package();
+/// The same package holding only the tables of `configs` (an on-demand model, emitted IP).
+std::string rom_package(const std::vector<const arch::ArchInfo*>& configs);
 
 }  // namespace brdf::gen

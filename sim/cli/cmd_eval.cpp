@@ -27,7 +27,7 @@ Runner add_eval(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--input,-i", o->input, "Input file (default: stdin)");
   sub->add_option("--output,-o", o->output, "Output file (default: stdout)");
-  sub->add_option("--arch", o->arch, "Architecture: " + arch::names())->capture_default_str();
+  add_arch_option(sub, o->arch, "Architecture")->capture_default_str();
   return [o] {
     const arch::ArchInfo* a = &arch_option(o->arch);
     if (a->cos_width != kCos.width) {

@@ -23,8 +23,7 @@ Runner add_formal(CLI::App& app) {
   o->out = "results/formal";
   o->jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   auto archs = std::make_shared<std::string>("all");
-  sub->add_option("--arch", *archs, "Comma-separated configurations, or all (" + arch::names() + ")")
-      ->capture_default_str();
+  add_arch_option(sub, *archs, "Comma-separated configurations, or all")->capture_default_str();
   sub->add_option("--depth", o->depth, "BMC and induction steps (0: 2 * latency + 4 each)")
       ->capture_default_str()
       ->check(CLI::Range(0, 200));
@@ -37,7 +36,7 @@ Runner add_formal(CLI::App& app) {
     if (*archs == "all") {
       for (const auto& a : arch::all()) o->archs.push_back(&a);
     } else {
-      for (const std::string& name : comma_list(*archs)) o->archs.push_back(&arch_option(name));
+      for (const std::string& name : arch_list(*archs)) o->archs.push_back(&arch_option(name));
     }
     if (o->archs.empty()) throw InputError("--arch '" + *archs + "' names no configuration");
     if (!o->rtl_dir.empty() && !util::exists(o->rtl_dir + "/brdf.f")) {

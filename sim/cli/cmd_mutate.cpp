@@ -18,7 +18,7 @@ Runner add_mutate(CLI::App& app) {
       "build in OUT/work). score = killed / (mutants - equivalent). Exits 1 when there is a test gap.");
   auto o = std::make_shared<sim::mutate::Options>();
   auto arch_name = std::make_shared<std::string>("paper");
-  sub->add_option("--arch", *arch_name, "Configuration (" + arch::names() + ")")->capture_default_str();
+  add_arch_option(sub, *arch_name, "Configuration")->capture_default_str();
   sub->add_option("--mutants", o->mutants, "How many mutations")->capture_default_str()->check(CLI::Range(1, 4000));
   sub->add_option("--seed", o->seed, "Seed of Yosys' choice of mutations")->capture_default_str()->check(CLI::Range(1, 1 << 30));
   sub->add_option("--out", o->out, "Output directory")->required();

@@ -40,7 +40,7 @@ Runner add_sweep(CLI::App& app) {
   sub->add_flag("--no-plots", o->no_plots, "Do not draw PNG plots");
   sub->add_option("--plot-n", o->psi_ns, "n values for the error-against-psi plot")->capture_default_str();
   sub->add_flag("--quiet", o->quiet, "No progress on stderr");
-  sub->add_option("--arch", o->arch, "Architecture: " + arch::names())->capture_default_str();
+  add_arch_option(sub, o->arch, "Architecture")->capture_default_str();
   return [o] {
     const arch::ArchInfo& info = arch_option(o->arch);
     sim::SweepConfig cfg = sim::sweep_config(info);

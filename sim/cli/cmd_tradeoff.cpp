@@ -30,13 +30,13 @@ Runner add_tradeoff(CLI::App& app) {
   auto o = std::make_shared<sim::tradeoff::Options>();
   auto archs = std::make_shared<std::string>();
   sub->add_option("--out", o->out, "Output directory")->capture_default_str();
-  o->cache_dir = sim::tradeoff::default_cache_dir();
+  o->cache_dir = util::cache_root();
   sub->add_option("--cache", o->cache_dir,
                   "Cache of tool runs and sweeps, shared by every --out: keyed by the RTL text, the Yosys and "
                   "nextpnr versions and the scripts (sweeps: by this executable's bytes); default "
                   "$XDG_CACHE_HOME/brdfsim, or the build tree's cache/ without XDG_CACHE_HOME")
       ->capture_default_str();
-  sub->add_option("--arch", *archs, "Comma-separated architectures (default all: " + arch::names() + ")");
+  add_arch_option(sub, *archs, "Comma-separated configurations (default: every one of the manifest)");
   sub->add_flag("--quick", o->quick, "A slice of 11 n codes instead of all 1024; implies --skip-pnr");
   sub->add_flag("--skip-synth", o->skip_synth, "No Yosys at all (implies --skip-pnr)");
   sub->add_flag("--skip-pnr", o->skip_pnr, "No synth_ice40 / nextpnr-ice40");
@@ -62,9 +62,8 @@ Runner add_tradeoff(CLI::App& app) {
     }
     if (o->devices.empty()) throw InputError("--devices '" + *devices + "' names no device");
     o->archs.clear();
-    for (const std::string& name : comma_list(*archs)) {
-      arch_option(name);  // refuses an unknown name before any sweep
-      o->archs.push_back(name);
+    for (const std::string& name : arch_list(*archs)) {
+      o->archs.push_back(arch_option(name).name);  // refuses an unknown name before any sweep
     }
     if (o->quick || o->skip_synth) o->skip_pnr = true;
     if (o->cache_dir.empty()) throw InputError("--cache: empty folder name");

@@ -33,7 +33,7 @@ Runner add_wave(CLI::App& app) {
   sub->add_option("--cos", o->cos, "cos codes: lo:hi (signed, inclusive) or 'all'")->capture_default_str();
   sub->add_option("--out", o->out, "Output file (.fst, or .vcd with --vcd)")->capture_default_str();
   sub->add_flag("--vcd", o->vcd, "Write VCD instead of FST (converted with fst2vcd)");
-  sub->add_option("--arch", o->arch, "Architecture (16-bit cos input): " + arch::names())->capture_default_str();
+  add_arch_option(sub, o->arch, "Architecture (16-bit cos input)")->capture_default_str();
   sub->add_option("--clock-mhz", o->clock_mhz,
                   "The unit's clock: the trace's time base (10 ns a clock at 100 MHz; the period "
                   "is rounded to even ps)")

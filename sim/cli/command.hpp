@@ -14,13 +14,14 @@ namespace brdf::cli {
 
 using Runner = std::function<int()>;
 
-/// The architecture an --arch value names; InputError naming it and the known ones otherwise.
+/// The configuration an --arch value names (arch::resolve()); InputError with its reason: the
+/// unknown name and the known ones, or the bad knob and its legal range.
 inline const arch::ArchInfo& arch_option(const std::string& name) {
-  const arch::ArchInfo* a = arch::find(name);
-  if (a == nullptr) {
-    throw InputError("--arch: unknown architecture '" + name + "' (known: " + arch::names() + ")");
+  try {
+    return arch::resolve(name);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--arch: ") + e.what());
   }
-  return *a;
 }
 
 /// The pieces of a comma-separated option value, empty pieces left out ("a,,b," -> a, b).
@@ -36,6 +37,30 @@ inline std::vector<std::string> comma_list(const std::string& text) {
     }
   }
   return out;
+}
+
+/// The configurations of a comma-separated --arch list: a piece KEY=VALUE continues the knob
+/// spec before it ("paper,exp2log2:w=17,l=9,faithful" -> paper, exp2log2:w=17,l=9, faithful).
+inline std::vector<std::string> arch_list(const std::string& text) {
+  std::vector<std::string> out;
+  for (const std::string& piece : comma_list(text)) {
+    const bool knob = piece.size() > 2 && piece[1] == '=' && !out.empty() && out.back().find(':') != std::string::npos;
+    if (knob) {
+      out.back() += "," + piece;
+    } else {
+      out.push_back(piece);
+    }
+  }
+  return out;
+}
+
+/// Adds --arch (one configuration, or with `list` a comma-separated list of them) to `sub`, with
+/// the knob syntax in its help footer.
+inline CLI::Option* add_arch_option(CLI::App* sub, std::string& value, const std::string& what) {
+  sub->footer(arch::spec_help());
+  return sub->add_option("--arch", value,
+                         what + ": a configuration of the manifest (" + arch::names() +
+                             ") or FAMILY:KEY=VALUE,... (below)");
 }
 
 Runner add_info(CLI::App& app);
@@ -55,6 +80,7 @@ Runner add_scene(CLI::App& app);
 Runner add_tradeoff(CLI::App& app);     // sim/cli/cmd_tradeoff.cpp
 Runner add_formal(CLI::App& app);
 Runner add_mutate(CLI::App& app);
+Runner add_models(CLI::App& app);     // sim/cli/cmd_models.cpp
 Runner add_gen_arch_rtl(CLI::App& app);
 Runner add_gen_fit_tables(CLI::App& app);
 

@@ -1,6 +1,6 @@
-# The tool flow of the trade-off (`brdfsim tradeoff`): every architecture's sweep, Yosys,
-# nextpnr on generated harnesses, the tables and plots. The Verilated models come from
-# sim/verilate.cmake.
+# The tool flows: the trade-off (`brdfsim tradeoff`: every architecture's sweep, Yosys, nextpnr
+# on generated harnesses, the tables and plots), formal and mutate. The Verilated models come
+# from the model cache (sim/models/).
 add_library(brdf_flow STATIC
   formal.cpp
   mutate.cpp
@@ -12,10 +12,6 @@ add_library(brdf_flow STATIC
   tradeoff_progress.cpp
   tradeoff_tools.cpp
 )
-target_link_libraries(brdf_flow PUBLIC brdf_sim ${CMAKE_DL_LIBS})
-# mutate compiles sim/flow/mutant_plugin.cpp at run time with this compiler and these headers.
-# The trade-off's default cache (without XDG_CACHE_HOME) lives in the build tree.
-target_compile_definitions(brdf_flow PRIVATE BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             BRDF_BUILD_DIR="${PROJECT_BINARY_DIR}"
-                                             BRDF_CXX="${CMAKE_CXX_COMPILER}")
+target_link_libraries(brdf_flow PUBLIC brdf_sim)
+target_compile_definitions(brdf_flow PRIVATE BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(brdf_flow PRIVATE -Wall -Wextra -Wno-unused-parameter)

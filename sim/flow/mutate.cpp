@@ -1,7 +1,5 @@
 #include "sim/flow/mutate.hpp"
 
-#include <dlfcn.h>
-
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -14,6 +12,7 @@
 #include "model/formats.hpp"
 #include "sim/flow/yosys_chparam.hpp"
 #include "sim/harness.hpp"
+#include "sim/models/model_cache.hpp"
 #include "sim/regression.hpp"
 #include "sim/sweep.hpp"
 #include "sim/util/fs.hpp"
@@ -24,11 +23,6 @@
 
 namespace brdf::sim::mutate {
 namespace {
-
-void run_or_throw(const std::string& what, const std::string& cmd, const std::string& log) {
-  const util::CmdResult r = util::run_cmd(cmd + " > " + util::shell_quote(log) + " 2>&1");
-  if (r.exit_code() != 0) throw std::runtime_error(what + " failed (exit " + std::to_string(r.exit_code()) + "): see " + log);
-}
 
 // The design as mutate sees it: flattened, word-level cells; the ROMs stay memories.
 std::string yosys_prefix(const arch::ArchInfo& a) {
@@ -64,7 +58,7 @@ void write_wrapper(const std::string& dir, const arch::ArchInfo& a, int mutsel_w
 void build_netlist(const Options& o, const std::string& dir, std::vector<Mutant>& list) {
   const std::string prefix = yosys_prefix(*o.arch);
   const std::string list_file = dir + "/list.ys";
-  run_or_throw("yosys mutate -list",
+  util::run_or_throw("yosys mutate -list",
                "yosys -q -p " + util::shell_quote(prefix + "mutate -list " + std::to_string(o.mutants) +
                                                  " -seed " + std::to_string(o.seed) + " -o " + list_file),
                dir + "/yosys_list.log");
@@ -76,54 +70,29 @@ void build_netlist(const Options& o, const std::string& dir, std::vector<Mutant>
   }
   util::write_file_atomic(dir + "/apply.ys", apply);
   write_wrapper(dir, *o.arch, width);
-  run_or_throw("yosys mutate -ctrl",
+  util::run_or_throw("yosys mutate -ctrl",
                "yosys -q -p " + util::shell_quote(prefix + "script " + dir + "/apply.ys; opt_clean; " +
                                                  "write_verilog -noattr " + dir + "/mutant.v"),
                dir + "/yosys_apply.log");
 }
 
-// OUT/work/libmutant.so: the Verilated netlist, the Verilator runtime and the plug-in.
-std::string build_plugin(const std::string& dir, unsigned jobs) {
-  const std::string obj = dir + "/obj";
-  run_or_throw("verilator",
-               "verilator --cc -O3 --x-assign fast --x-initial fast --noassert --trace-fst -Wno-fatal "
-               "-Wno-lint -Wno-style -Wno-UNOPTFLAT --prefix Vmutant --top-module brdf_mutant_top --Mdir " +
-                   obj + " -CFLAGS -fPIC -MAKEFLAGS OPT_FAST=-O2 --build -j " + std::to_string(jobs) + " " + dir +
-                   "/mutant_top.v " + dir + "/mutant.v",
-               dir + "/verilator.log");
-  const std::string vr = util::run_cmd("verilator --getenv VERILATOR_ROOT").out;
-  const std::string inc = vr.substr(0, vr.find_last_not_of("\n") + 1) + "/include";
-  const std::string so = dir + "/libmutant.so";
-  // Hidden and -Bsymbolic: the plug-in's Verilator runtime stays apart from brdfsim's own.
-  run_or_throw("compiling the mutant plug-in",
-               std::string(BRDF_CXX) + " -std=c++17 -O2 -fPIC -shared -fvisibility=hidden -Wl,-Bsymbolic " +
-                   "-DVM_TRACE=1 -DVM_TRACE_FST=1 -I" + obj + " -I" + inc + " -I" + inc + "/vltstd -I" +
-                   BRDF_SOURCE_DIR + " -o " + so + " " + BRDF_SOURCE_DIR + "/sim/flow/mutant_plugin.cpp " +
-                   inc + "/verilated.cpp " + inc + "/verilated_fst_c.cpp " + inc + "/verilated_threads.cpp " +
-                   obj + "/Vmutant__ALL.a -lz -pthread",
-               dir + "/plugin.log");
-  return so;
-}
-
-// The loaded plug-in: a unit of the netlist with any one mutant switched on.
+// The netlist's model in the model cache (built once per netlist): a unit of it with any one
+// mutant switched on.
 class Plugin {
  public:
-  explicit Plugin(const std::string& so) : handle_(dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL)) {
-    if (handle_ == nullptr) throw std::runtime_error(std::string("cannot load ") + so + ": " + dlerror());
-    make_ = reinterpret_cast<Make>(dlsym(handle_, "brdf_make_mutant_unit"));
-    if (make_ == nullptr) throw std::runtime_error(so + " has no brdf_make_mutant_unit");
+  Plugin(const std::string& dir, const arch::ArchInfo& a) {
+    ModelRecipe r;
+    r.label = "the mutants of " + a.name;
+    r.top = "brdf_mutant_top";
+    r.prefix = "Vmutant";
+    r.sources = {{"mutant_top.v", util::read_file(dir + "/mutant_top.v")}, {"mutant.v", util::read_file(dir + "/mutant.v")}};
+    r.args = {"-Wno-lint", "-Wno-style", "-Wno-UNOPTFLAT"};
+    so_ = model_library(r);
   }
-  ~Plugin() { dlclose(handle_); }
-  Plugin(const Plugin&) = delete;
-  Plugin& operator=(const Plugin&) = delete;
-  std::unique_ptr<RtlUnit> make(int cos_width, int mutsel) const {
-    return std::unique_ptr<RtlUnit>(make_(cos_width, mutsel));
-  }
+  std::unique_ptr<RtlUnit> make(int cos_width, int mutsel) const { return load_unit(so_, cos_width, mutsel); }
 
  private:
-  using Make = RtlUnit* (*)(int, int);
-  void* handle_;
-  Make make_ = nullptr;
+  std::string so_;
 };
 
 // The first set mutant `id` fails, and how ("" / "": it survives them all).
@@ -284,7 +253,7 @@ Report run(const Options& o, const std::function<void(const std::string&)>& prog
   build_netlist(o, dir, r.list);
   r.mutants = static_cast<int>(r.list.size());
   progress("verilator + c++: the mutant netlist (a minute or two)");
-  const Plugin plugin(build_plugin(dir, threads));
+  const Plugin plugin(dir, *o.arch);
   r.build_s = sw.seconds();
   const std::vector<StimulusSet> sets = regression_sets(*o.arch);
   for (const StimulusSet& s : sets) r.sets.emplace_back(s.name, s.in.size());

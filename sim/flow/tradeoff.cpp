@@ -167,7 +167,7 @@ std::vector<const arch::ArchInfo*> selected(const Options& opts) {
 // are single-threaded, and the sweeps fill the cores they leave.
 std::vector<Row> run(const Options& options) {
   Options opts = options;
-  if (opts.cache_dir.empty()) opts.cache_dir = default_cache_dir();
+  if (opts.cache_dir.empty()) opts.cache_dir = util::cache_root();
   const auto archs = selected(opts);
   const bool synth = !opts.skip_synth, pnr = synth && !opts.skip_pnr;
   if (pnr && opts.devices.empty()) throw std::invalid_argument("no iCE40 device to place on");

@@ -22,7 +22,7 @@ namespace brdf::sim::tradeoff {
 
 struct Options {
   std::string out = "tradeoff-out";
-  std::string cache_dir;  ///< the shared cache (tradeoff_cache.hpp: default_cache_dir())
+  std::string cache_dir;  ///< the shared cache (util::cache_root())
   std::vector<std::string> archs;  ///< empty: all
   bool quick = false;      ///< a slice of n codes instead of all 1024
   bool skip_synth = false; ///< no Yosys at all

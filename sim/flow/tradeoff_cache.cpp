@@ -8,10 +8,6 @@
 #include "sim/util/hash.hpp"
 #include "sim/util/process.hpp"
 
-#ifndef BRDF_BUILD_DIR
-#define BRDF_BUILD_DIR "."
-#endif
-
 namespace brdf::sim::tradeoff {
 namespace {
 
@@ -24,12 +20,6 @@ std::string first_line(const std::string& cmd) {
 }
 
 }  // namespace
-
-std::string default_cache_dir() {
-  const char* xdg = std::getenv("XDG_CACHE_HOME");
-  if (xdg != nullptr && *xdg != '\0') return std::string(xdg) + "/brdfsim";
-  return std::string(BRDF_BUILD_DIR) + "/cache";
-}
 
 const std::string& tool_versions() {
   static const std::string v = first_line("yosys -V") + "\n" + first_line("nextpnr-ice40 --version");

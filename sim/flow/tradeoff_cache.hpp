@@ -15,8 +15,6 @@
 
 namespace brdf::sim::tradeoff {
 
-/// $XDG_CACHE_HOME/brdfsim when XDG_CACHE_HOME is set, else the build tree's cache/ folder.
-std::string default_cache_dir();
 
 /// `yosys -V` and `nextpnr-ice40 --version`, run once per process: part of every tool key.
 const std::string& tool_versions();

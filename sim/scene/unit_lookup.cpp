@@ -23,10 +23,8 @@ const std::vector<std::string>& available_archs() {
 }
 
 bool is_arch(const std::string& name) {
-  for (const auto& a : available_archs()) {
-    if (a == name) return true;
-  }
-  return false;
+  const arch::ArchInfo* a = arch::find(name);  // a manifest name or a knob spec
+  return a != nullptr && a->cos_width == kCos.width;
 }
 
 namespace {

@@ -13,7 +13,7 @@ add_executable(brdf_sc_pipeline
   ${PROJECT_SOURCE_DIR}/sim/cli/eval_parse.cpp
   ${PROJECT_SOURCE_DIR}/sim/cli/ranges.cpp
 )
-brdf_verilate(brdf_sc_pipeline PREFIX Vbrdf_unit_sc SYSTEMC PARAMS ${BRDF_ARCH_paper_PARAMS})
+brdf_verilate(brdf_sc_pipeline PREFIX Vbrdf_unit_sc PARAMS ${BRDF_ARCH_paper_PARAMS})
 verilator_link_systemc(brdf_sc_pipeline)
 target_include_directories(brdf_sc_pipeline PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(brdf_sc_pipeline PRIVATE brdf_model brdf_util nlohmann_json::nlohmann_json)

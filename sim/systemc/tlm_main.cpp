@@ -43,14 +43,9 @@ struct Top : sc_core::sc_module {
 };
 
 // The options' values the parser cannot check: the architecture, the files, the clock.
-std::vector<brdf::sim::Vector> checked_input(const Options& o, brdf::sc::Fidelity f) {
+std::vector<brdf::sim::Vector> checked_input(const Options& o) {
   using brdf::InputError;
   brdf::cli::arch_option(o.arch);  // InputError naming it and the known ones
-  const auto have = brdf::sim::rtl_archs();
-  if (f == brdf::sc::Fidelity::CycleAccurate &&
-      std::find(have.begin(), have.end(), o.arch) == have.end()) {
-    throw InputError("--arch " + o.arch + ": this build has no Verilated model of it for --fidelity ca");
-  }
   brdf::util::period_ps(o.clock_mhz);
   for (const auto* p : {&o.out_results, &o.json}) {
     if (!p->empty()) brdf::util::check_writable(*p);
@@ -66,7 +61,7 @@ int run(const Options& o) {
   using namespace brdf;
   const sc::Fidelity f = o.fidelity == "ca" ? sc::Fidelity::CycleAccurate
                                             : sc::Fidelity::LooselyTimed;
-  const std::vector<sim::Vector> frags = checked_input(o, f);
+  const std::vector<sim::Vector> frags = checked_input(o);
   const std::uint64_t period_ps = util::period_ps(o.clock_mhz);
   sc_core::sc_set_time_resolution(1, sc_core::SC_PS);
   const sc_core::sc_time period(static_cast<double>(period_ps), sc_core::SC_PS);

@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -12,7 +13,17 @@
 
 #include "sim/util/error.hpp"
 
+#ifndef BRDF_BUILD_DIR
+#error "BRDF_BUILD_DIR: the build tree, home of the default cache"
+#endif
+
 namespace brdf::util {
+
+std::string cache_root() {
+  const char* xdg = std::getenv("XDG_CACHE_HOME");
+  if (xdg != nullptr && *xdg != '\0') return std::string(xdg) + "/brdfsim";
+  return std::string(BRDF_BUILD_DIR) + "/cache";
+}
 
 std::string read_file(const std::string& path) {
   // stdio rather than ifstream: a directory opens fine and then reads as empty through a

@@ -25,6 +25,10 @@ void check_writable(const std::string& path);
 /// Creates directory `dir` (and parents); throws InputError naming it on failure.
 void ensure_dir(const std::string& dir);
 
+/// The root of brdfsim's caches (the trade-off's tool results, the model cache's models/):
+/// $XDG_CACHE_HOME/brdfsim when XDG_CACHE_HOME is set, else the build tree's cache/ folder.
+std::string cache_root();
+
 /// Whether anything (file, directory, ...) exists at `path`.
 bool exists(const std::string& path);
 

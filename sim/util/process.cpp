@@ -4,6 +4,8 @@
 
 #include <array>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 #include "sim/util/timer.hpp"
@@ -36,6 +38,16 @@ CmdResult run_cmd(const std::string& cmd, const std::string& marker) {
   r.status = ::pclose(p);
   r.total_s = clock.seconds();
   return r;
+}
+
+void run_or_throw(const std::string& what, const std::string& cmd, const std::string& log) {
+  const CmdResult r = run_cmd("(" + cmd + ") > " + shell_quote(log) + " 2>&1");
+  if (r.exit_code() == 0) return;
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t tail = text.size() > 2000 ? text.size() - 2000 : 0;
+  throw std::runtime_error(what + " failed (exit " + std::to_string(r.exit_code()) + ", log " + log + "):\n" +
+                           text.substr(tail));
 }
 
 }  // namespace brdf::util

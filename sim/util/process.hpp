@@ -25,4 +25,8 @@ struct CmdResult {
 /// std::runtime_error when the shell cannot be started.
 CmdResult run_cmd(const std::string& cmd, const std::string& marker = "");
 
+/// Runs `cmd` with its output (both streams) in file `log`; when it fails, throws
+/// std::runtime_error naming `what`, the exit code and the log, with the log's last lines.
+void run_or_throw(const std::string& what, const std::string& cmd, const std::string& log);
+
 }  // namespace brdf::util

@@ -19,7 +19,7 @@ expect_error() {
   ok
 }
 
-for sub in "" sweep eval wave merge info coeffs paper gen gen-rtl borders tradeoff gen-arch-rtl budget formal mutate; do
+for sub in "" sweep eval wave merge info coeffs paper gen gen-rtl borders tradeoff gen-arch-rtl budget formal mutate models; do
   # shellcheck disable=SC2086
   if $b $sub --help > help.txt 2>&1 && grep -qi "usage" help.txt; then ok; else bad "$sub --help"; fi
 done
@@ -38,6 +38,22 @@ printf '16384 1\n16000 8\n# a comment\n\n-5 1000\n20000 0\n16383 1023\n' > v.txt
 $b eval --engine golden -i v.txt > g.txt && $b eval --engine rtl -i v.txt > r.txt || bad "eval runs"
 cmp -s g.txt r.txt && ok || bad "eval rtl != golden"
 [ "$(wc -l < g.txt)" -eq 5 ] && ok || bad "eval line count"
+
+# --arch knobs: the syntax in --help; a bad knob names itself and its range (exit 2); a missing
+# toolchain is named (exit 2); an off-manifest configuration is built once, then found.
+$b sweep --help | grep -q "FAMILY:KEY=VALUE" && ok || bad "sweep --help lacks the knob syntax"
+expect_error 2 "knob l (index bits of the log2 (faithful: g) table) of exp2log2 must be 1..14, not 20" \
+  $b sweep --arch exp2log2:w=17,l=20 --golden-only --n 1 --out never
+expect_error 2 "exp2log2 has no knob 'q'" $b eval --arch exp2log2:q=3 -i v.txt
+expect_error 2 "knob w (input width in bits) of paper must be 16..16, not 17" $b eval --arch paper:w=17 -i v.txt
+expect_error 2 "unknown architecture 'exp3log3:w=16'" $b eval --arch exp3log3:w=16 -i v.txt
+expect_error 2 "needs Verilator" env PATH=/nonexistent "$b" sweep --arch exp2log2:w=13,l=5,e=5,f=17 --n 1 \
+  --quiet --no-plots --out nv
+$b models --arch exp2log2:w=13,l=5,e=5,f=17 --model single > m1.txt 2> m1.err || bad "models builds"
+grep -q "building the RTL model exp2log2:w=13,l=5,e=5,f=17" m1.err && ok || bad "models: no build line"
+$b models --arch exp2log2:w=13,l=5,e=5,f=17 --model single > m2.txt 2> m2.err || bad "models again"
+[ ! -s m2.err ] && cmp -s m1.txt m2.txt && ok || bad "models: the second use built again"
+[ -f "$(awk '{print $3}' m2.txt)" ] && ok || bad "models: no model.so at the printed path"
 grep -q '^16384 1 32768 0$' g.txt && ok || bad "eval 1.0 -> 32768"
 grep -q '^20000 0 32768 3$' g.txt && ok || bad "eval flags for cos > 1 and n = 0"
 

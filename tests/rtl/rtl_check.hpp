@@ -3,12 +3,43 @@
 #pragma once
 
 #include <catch2/catch.hpp>
+#include <string>
 #include <vector>
 
 #include "model/arch.hpp"
 #include "sim/harness.hpp"
 
+#if !defined(BRDF_RTL_CONFIGS) || !defined(BRDF_HANDSHAKE_CONFIGS)
+#error "BRDF_RTL_CONFIGS (the configurations the RTL tests run, comma-separated, empty: all) and BRDF_HANDSHAKE_CONFIGS"
+#endif
+
 namespace brdf::testvec {
+
+/// The configurations whose lanes models the RTL tests run: BRDF_RTL_CONFIGS (the sanitizer
+/// build's few), or every one of the manifest.
+inline std::vector<const arch::ArchInfo*> test_archs() {
+  std::vector<const arch::ArchInfo*> v;
+  const std::string chosen = "," + std::string(BRDF_RTL_CONFIGS) + ",";
+  for (const arch::ArchInfo& a : arch::all()) {
+    if (chosen == ",," || chosen.find("," + a.name + ",") != std::string::npos) v.push_back(&a);
+  }
+  return v;
+}
+
+/// Of those, the ones whose single-unit models the handshake tests run: the first configuration
+/// of each family and input width (BRDF_HANDSHAKE_CONFIGS, from sim/verilate.cmake). The shell is
+/// one RTL for all; what differs between configurations of one family and width is the
+/// arithmetic, which the lanes tests and the exhaustive sweeps cover.
+inline std::vector<const arch::ArchInfo*> handshake_archs() {
+  std::vector<const arch::ArchInfo*> v;
+  const std::string chosen = "," + std::string(BRDF_HANDSHAKE_CONFIGS) + ",";
+  for (const arch::ArchInfo* a : test_archs()) {
+    if (chosen.find("," + a->name + ",") != std::string::npos) v.push_back(a);
+  }
+  return v;
+}
+  return v;
+}
 
 inline void check_delivery(const arch::ArchInfo& a, const std::vector<sim::Vector>& in,
                            const std::vector<sim::Delivered>& out, std::uint64_t dropped) {

@@ -7,6 +7,7 @@
 
 #include "model/arch.hpp"
 #include "sim/harness.hpp"
+#include "tests/rtl/rtl_check.hpp"
 
 using namespace brdf;
 
@@ -25,8 +26,8 @@ std::vector<sim::Vector> random_legal(const arch::ArchInfo& a, std::size_t count
 }  // namespace
 
 TEST_CASE("every architecture's lanes model equals its golden model at every group boundary", "[rtl]") {
-  for (const auto& name : sim::rtl_archs()) {
-    const arch::ArchInfo& a = *arch::find(name);
+  for (const arch::ArchInfo* ap : testvec::test_archs()) {
+    const arch::ArchInfo& a = *ap;
     const int lanes = sim::make_rtl_unit(a.name, sim::Model::kLanes)->lanes();
     REQUIRE(lanes > 1);  // a one-lane "lanes model" would test nothing here
     const auto l = static_cast<std::size_t>(lanes);

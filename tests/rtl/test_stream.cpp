@@ -1,5 +1,5 @@
-// Every architecture's Verilated brdf_unit (every one this build verilated: all but in the
-// sanitizer build) against its golden model: every set of the regression (sim/regression.hpp:
+// The Verilated brdf_unit of every family and input width (testvec::handshake_archs()) against
+// its golden model: every set of the regression (sim/regression.hpp:
 // corners and seeded random vectors at full rate and under gaps and back-pressure, long stalls,
 // the hard cases, the intermediates' extremes), the exact latency and one result per clock,
 // reset in mid-stream. `brdfsim mutate` grades these same sets.
@@ -14,8 +14,8 @@ using namespace brdf;
 using testvec::check_delivery;
 
 TEST_CASE("every architecture passes every regression set", "[rtl]") {
-  for (const auto& name : sim::rtl_archs()) {
-    const arch::ArchInfo& a = *arch::find(name);
+  for (const arch::ArchInfo* ap : testvec::handshake_archs()) {
+    const arch::ArchInfo& a = *ap;
     const auto unit = sim::make_rtl_unit(a.name);
     for (const sim::StimulusSet& s : sim::regression_sets(a)) {
       INFO("arch " << a.name << ", set '" << s.name << "', seed " << s.opts.seed << ", stall " << s.opts.stall);
@@ -25,8 +25,8 @@ TEST_CASE("every architecture passes every regression set", "[rtl]") {
 }
 
 TEST_CASE("every architecture at full rate: exact latency, one result per clock", "[rtl]") {
-  for (const auto& name : sim::rtl_archs()) {
-    const arch::ArchInfo& a = *arch::find(name);
+  for (const arch::ArchInfo* ap : testvec::handshake_archs()) {
+    const arch::ArchInfo& a = *ap;
     SECTION(a.name) {
       const sim::StimulusSet s = sim::regression_sets(a).front();
       REQUIRE(s.opts.stall == 0.0);
@@ -39,8 +39,8 @@ TEST_CASE("every architecture at full rate: exact latency, one result per clock"
 }
 
 TEST_CASE("the back-pressure sets really stall every architecture", "[rtl]") {
-  for (const auto& name : sim::rtl_archs()) {
-    const arch::ArchInfo& a = *arch::find(name);
+  for (const arch::ArchInfo* ap : testvec::handshake_archs()) {
+    const arch::ArchInfo& a = *ap;
     for (const sim::StimulusSet& s : sim::regression_sets(a)) {
       if (s.opts.stall < 0.9) continue;
       INFO("arch " << a.name << ", set '" << s.name << "'");
@@ -53,8 +53,8 @@ TEST_CASE("the back-pressure sets really stall every architecture", "[rtl]") {
 
 TEST_CASE("every architecture: reset in mid-stream drops what is in flight, the stream resumes",
           "[rtl]") {
-  for (const auto& name : sim::rtl_archs()) {
-    const arch::ArchInfo& a = *arch::find(name);
+  for (const arch::ArchInfo* ap : testvec::handshake_archs()) {
+    const arch::ArchInfo& a = *ap;
     SECTION(a.name) {
       INFO("arch " << a.name << " seed 7");
       auto in = sim::regression_sets(a).front().in;
@@ -80,13 +80,15 @@ TEST_CASE("a regression set that differs from the golden model is reported, nami
   CHECK_THAT(why, Catch::Contains("cos ") && Catch::Contains("golden 0x"));
 }
 
-TEST_CASE("the build has the Verilated unit of every configuration of the manifest", "[rtl]") {
-  // The loops above cover what rtl_archs() lists: it must be everything, but in the sanitizer
-  // build (BRDF_RTL_CONFIGS), which verilates a chosen few.
-  std::vector<std::string> all;
-  for (const auto& a : arch::all()) all.push_back(a.name);
-  if (BRDF_RTL_SUBSET == 0) CHECK(sim::rtl_archs() == all);
-  CHECK_FALSE(sim::rtl_archs().empty());
+TEST_CASE("a configuration off the manifest is built on first use and equals its golden model", "[rtl]") {
+  // Knobs no manifest line has: its tables, RTL and models are made for it alone.
+  const arch::ArchInfo& a = arch::resolve("exp2log2:w=13,l=5,e=5,f=18");
+  REQUIRE(arch::find_manifest(a.name) == nullptr);
+  const auto unit = sim::make_rtl_unit(a.name);
+  for (const sim::StimulusSet& s : sim::regression_sets(a)) {
+    INFO("set '" << s.name << "'");
+    CHECK(sim::first_failure(*unit, a, s).empty());
+  }
 }
 
 TEST_CASE("unknown architecture names are refused with the known list", "[rtl]") {

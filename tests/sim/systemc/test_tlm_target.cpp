@@ -11,6 +11,7 @@
 #include <systemc>
 #include <tlm_utils/simple_initiator_socket.h>
 
+#include "sim/cli/command.hpp"
 #include "sim/harness.hpp"
 #include "sim/systemc/shader_core.hpp"
 #include "sim/systemc/tlm_map.hpp"
@@ -37,7 +38,8 @@ struct Bench : sc_core::sc_module {
   int rc = 1;
   SC_HAS_PROCESS(Bench);
   Bench(const sc_core::sc_module_name& n, int c, char** v) : sc_module(n), argc(c), argv(v) {
-    for (const std::string& a : sim::rtl_archs()) {
+    // The family and input-width representatives (sim/verilate.cmake): each a single-unit model.
+    for (const std::string& a : cli::comma_list(BRDF_HANDSHAKE_CONFIGS)) {
       for (Fidelity f : {Fidelity::LooselyTimed, Fidelity::CycleAccurate}) {
         const std::string name = a + "_" + sc::fidelity_name(f);
         Endpoint e;
