@@ -6,7 +6,6 @@
 
 #include "acos_frontend.hpp"
 #include "core_spec.hpp"
-#include "analysis/fit_search.hpp"
 
 namespace brdf::arch {
 namespace {
@@ -44,6 +43,19 @@ bool fits_signed(std::int64_t v, int w) { return v >= -pow2(w - 1) && v < pow2(w
 
 
 }  // namespace
+
+SegShape seg_shape(const Quadratic& q, double psi1) {
+  const double p = q.at(psi1), dp = 2 * q.A * psi1 + q.B;
+  if (!(p > 0 && dp < 0)) return {q, psi1, psi1, 0.0};  // at the root: no tail left
+  const double d = -2 * p / dp;
+  return {q, psi1, psi1 + d, p / (d * d)};
+}
+
+double seg_value(const SegShape& s, double psi) {
+  if (psi < s.psi1) return std::clamp(s.q.at(psi), 0.0, 1.0);
+  if (psi < s.psie) return s.k * (s.psie - psi) * (s.psie - psi);
+  return 0.0;
+}
 
 // ---- minimax -----------------------------------------------------------------------------
 const ChebCoef& mmx_coef(int n) {

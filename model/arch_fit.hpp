@@ -18,6 +18,7 @@
 
 #include "arch.hpp"
 #include "horner.hpp"
+#include "paper_fit.hpp"
 
 namespace brdf::arch {
 
@@ -29,6 +30,16 @@ double mmx_fit_error(int n);
 std::uint32_t mmx_core(std::int32_t t, int n);
 
 // ---- segmented ---------------------------------------------------------------------------
+/// The paper's parabola q up to psi1, then q(psi) = k (psie - psi)^2 joined C1 at psi1,
+/// 0 from psie on.
+struct SegShape {
+  Quadratic q;
+  double psi1, psie, k;
+};
+/// The tail for a join at psi1 (q(psi1) > 0 > q'(psi1)): d = -2 q / q', psie = psi1 + d,
+/// k = q / d^2.
+SegShape seg_shape(const Quadratic& q, double psi1);
+double seg_value(const SegShape& s, double psi);
 struct SegParam {
   std::int64_t a, b;  ///< the paper's A(n), B(n), Q.16 signed (spec::paper_coef's values); C = 1.0
   std::int64_t psi1;  ///< join, Q1.17: the tail starts at psi >= psi1

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "model/arch.hpp"
+#include "model/fixed.hpp"
 #include "model/formats.hpp"
 #include "sim/harness.hpp"
 #include "sim/sweep.hpp"
@@ -19,11 +20,11 @@
 namespace brdf::sim {
 namespace {
 
-// The README's sweep is the paper's unit, on its lanes model unless `model` says otherwise.
-double timed_sweep(bool rtl, unsigned threads, const std::vector<std::uint32_t>& ns,
-                   bool pow_per_vector, SweepResult* keep = nullptr, const char* arch = "paper",
-                   Model model = Model::kLanes) {
-  SweepConfig cfg = sweep_config(*arch::find(arch));
+// A sweep of configuration `arch` (--arch; the README's is the paper's unit), on its lanes model
+// unless `model` says otherwise.
+double timed_sweep(bool rtl, unsigned threads, const std::vector<std::uint32_t>& ns, bool pow_per_vector,
+                   SweepResult* keep, const char* arch, Model model = Model::kLanes) {
+  SweepConfig cfg = sweep_config(arch::resolve(arch));
   if (model != Model::kLanes) cfg.make_unit = [arch, model] { return make_rtl_unit(arch, model); };
   cfg.n_codes = ns;
   cfg.rtl = rtl;
@@ -135,24 +136,26 @@ BenchFigures run_bench(const BenchOptions& opts) {
   f.hardware_threads = std::max(1u, std::thread::hardware_concurrency());
   const unsigned hw = f.hardware_threads;
   const auto all = codes(0, kNCodes - 1);
-  f.full_vectors = double(all.size()) * 65536.0;
-  std::cerr << "bench: golden-only sweep, all codes, " << hw << " threads...\n";
-  f.golden_s = timed_sweep(false, hw, all, false);
+  const char* arch = opts.arch.c_str();
+  f.arch = opts.arch;
+  f.full_vectors = double(all.size()) * double(pow2(arch::resolve(opts.arch).cos_width));
+  std::cerr << "bench: " << arch << ", golden-only sweep, all codes, " << hw << " threads...\n";
+  f.golden_s = timed_sweep(false, hw, all, false, nullptr, arch);
   std::cerr << "bench: co-simulation sweep, all codes, " << hw << " threads...\n";
   SweepResult c;
-  f.cosim_s = timed_sweep(true, hw, all, false, &c);
+  f.cosim_s = timed_sweep(true, hw, all, false, &c, arch);
   f.vectors = c.vectors;
   f.mismatches = c.mismatches;
   f.lanes = c.rtl_lanes;
   std::cerr << "bench: co-simulation sweep on the single-unit model, all codes...\n";
-  f.cosim_single_s = timed_sweep(true, hw, all, false, nullptr, "paper", Model::kSingle);
+  f.cosim_single_s = timed_sweep(true, hw, all, false, nullptr, arch, Model::kSingle);
   // A slice for the single-thread and per-technique figures.
   const auto slice = codes(1, 128);
-  f.slice_vectors = double(slice.size()) * 65536.0;
+  f.slice_vectors = double(slice.size()) * double(pow2(arch::resolve(opts.arch).cos_width));
   std::cerr << "bench: slices (128 n codes): one thread, pow per vector...\n";
-  f.cosim_1thread_s = timed_sweep(true, 1, slice, false);
-  f.golden_1thread_s = timed_sweep(false, 1, slice, false);
-  f.golden_1thread_pow_s = timed_sweep(false, 1, slice, true);
+  f.cosim_1thread_s = timed_sweep(true, 1, slice, false, nullptr, arch);
+  f.golden_1thread_s = timed_sweep(false, 1, slice, false, nullptr, arch);
+  f.golden_1thread_pow_s = timed_sweep(false, 1, slice, true, nullptr, arch);
   if (!opts.skip_icarus) f.icarus = icarus_run(opts);
   if (!opts.systemc.empty()) f.systemc = systemc_run(opts);
   if (opts.per_arch) {
@@ -164,6 +167,7 @@ BenchFigures run_bench(const BenchOptions& opts) {
 
 nlohmann::ordered_json bench_json(const BenchFigures& f) {
   nlohmann::ordered_json j;
+  j["arch"] = f.arch;
   j["machine"] = {{"hardware_threads", f.hardware_threads}};
   j["vectors"] = f.vectors;
   j["mismatches"] = f.mismatches;

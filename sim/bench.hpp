@@ -20,6 +20,7 @@ struct BenchOptions {
   std::string systemc;  ///< the brdf_sc_pipeline executable; empty: leave SystemC out
   std::uint64_t systemc_vectors = 1000000;
   bool per_arch = false;  ///< every built architecture's exhaustive sweep, golden-only and co-sim
+  std::string arch = "paper";  ///< the configuration of the headline sweeps (any --arch value)
 };
 
 /// A timed run of an external simulator on a slice; `error` set when it failed.
@@ -37,10 +38,11 @@ struct ArchRun {
 };
 
 struct BenchFigures {
+  std::string arch;  ///< the configuration of the headline sweeps
   unsigned hardware_threads = 1;
   int lanes = 1;  ///< units in one Verilated model in the co-simulation (BRDF_LANES)
   std::uint64_t vectors = 0, mismatches = 0;  ///< of the full co-simulation sweep
-  double full_vectors = 0, slice_vectors = 0;  ///< all codes x 65536; the 128-n slice
+  double full_vectors = 0, slice_vectors = 0;  ///< all codes x every cos code; the 128-n slice
   double golden_s = 0, cosim_s = 0;            ///< full sweeps, every thread
   double cosim_single_s = 0;                   ///< the full co-simulation on the one-unit model
   double cosim_1thread_s = 0, golden_1thread_s = 0, golden_1thread_pow_s = 0;  ///< the slice

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "model/arch_fit.hpp"
 #include "model/paper_fit.hpp"
 
 namespace brdf::arch {
@@ -37,16 +38,7 @@ std::vector<MmxFit> mmx_fit_all(unsigned threads = 0);
 std::string mmx_table_source(unsigned threads = 0);
 
 // ---- segmented ---------------------------------------------------------------------------
-/// The paper's parabola q up to psi1, then q(psi) = k (psie - psi)^2 joined C1 at psi1,
-/// 0 from psie on.
-struct SegShape {
-  Quadratic q;
-  double psi1, psie, k;
-};
-/// The tail for a join at psi1 (q(psi1) > 0 > q'(psi1)): d = -2 q / q', psie = psi1 + d,
-/// k = q / d^2.
-SegShape seg_shape(const Quadratic& q, double psi1);
-double seg_value(const SegShape& s, double psi);
+// SegShape, seg_shape() and seg_value(): model/arch_fit.hpp (the golden model's tail).
 double seg_max_error(const SegShape& s, int n, int points);
 /// q's first root in (0, pi/2], or pi/2: the join lies before it.
 double seg_root(const Quadratic& q);

@@ -33,9 +33,11 @@ Runner add_bench(CLI::App& app) {
       ->check(CLI::Range(1000, 100000000))
       ->capture_default_str();
   sub->add_option("--work", o->work, "Scratch directory")->capture_default_str();
+  add_arch_option(sub, o->bench.arch, "Configuration of the headline sweeps")->capture_default_str();
   return [o] {
     if (!o->json.empty()) util::check_writable(o->json);
     util::ensure_dir(o->work);
+    arch_option(o->bench.arch);  // a bad --arch exits 2 before any sweep
     sim::BenchOptions b = o->bench;
     b.source_dir = BRDF_SOURCE_DIR;
     b.work = std::filesystem::absolute(o->work).string();

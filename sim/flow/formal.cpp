@@ -9,7 +9,7 @@
 
 #include "model/gen/generated.hpp"
 #include "sim/flow/yosys_chparam.hpp"
-#include "sim/harness.hpp"
+#include "sim/models/config_rtl.hpp"
 #include "sim/util/error.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/util/parallel.hpp"
@@ -18,8 +18,9 @@
 namespace brdf::sim::formal {
 namespace {
 
-std::vector<std::string> sources(const std::string& rtl_dir) {
-  if (rtl_dir.empty()) return rtl_sources();
+// The RTL of --rtl-dir (a scratch tree: the planted-bug test), every configuration from it.
+std::vector<std::string> tree_sources(const std::string& rtl_dir) {
+  if (rtl_dir.empty()) return {};
   const std::string root = rtl_dir + "/..";
   std::vector<std::string> files = gen::rtl_file_list(root);
   if (files.empty()) throw InputError("--rtl-dir: cannot read '" + rtl_dir + "/brdf.f'");
@@ -55,13 +56,16 @@ Check run_check(const std::string& mode, const std::string& smt2, const std::str
   return c;
 }
 
-ConfigResult prove(const Options& opts, const std::vector<std::string>& files, const arch::ArchInfo& a) {
+// Proves configuration `a` from `tree` (--rtl-dir's files) or, when empty, from its own RTL
+// (config_rtl(), written next to its logs).
+ConfigResult prove(const Options& opts, const std::vector<std::string>& tree, const arch::ArchInfo& a) {
   ConfigResult res;
   res.arch = a.name;
   res.latency_cycles = a.latency_cycles;
   res.depth = opts.depth > 0 ? opts.depth : 2 * a.latency_cycles + 4;
   const std::string dir = opts.out + "/" + a.name;
   util::ensure_dir(dir);
+  const std::vector<std::string> files = tree.empty() ? write_sources(config_rtl(a), dir + "/rtl") : tree;
   const std::string smt2 = dir + "/model.smt2";
   const util::CmdResult y = util::run_cmd("yosys -q -p " + util::shell_quote(yosys_script(files, a, smt2)) +
                                           " > " + util::shell_quote(dir + "/yosys.log") + " 2>&1");
@@ -106,13 +110,13 @@ Check parse_log(const std::string& mode, const std::string& log_text, int exit_c
 }
 
 std::vector<ConfigResult> run(const Options& opts, const std::function<void(const std::string&)>& progress) {
-  const std::vector<std::string> files = sources(opts.rtl_dir);
+  const std::vector<std::string> tree = tree_sources(opts.rtl_dir);
   util::ensure_dir(opts.out);
   std::vector<ConfigResult> results(opts.archs.size());
   std::mutex mu;
   std::size_t done = 0;
   util::parallel_for(opts.archs.size(), static_cast<unsigned>(std::max(1, opts.jobs)), [&](std::size_t k) {
-    results[k] = prove(opts, files, *opts.archs[k]);
+    results[k] = prove(opts, tree, *opts.archs[k]);
     const std::lock_guard<std::mutex> lock(mu);
     ++done;
     std::string line = "[" + std::to_string(done) + "/" + std::to_string(results.size()) + "] " +

@@ -12,6 +12,7 @@
 #include "model/formats.hpp"
 #include "sim/flow/yosys_chparam.hpp"
 #include "sim/harness.hpp"
+#include "sim/models/config_rtl.hpp"
 #include "sim/models/model_cache.hpp"
 #include "sim/regression.hpp"
 #include "sim/sweep.hpp"
@@ -24,10 +25,11 @@
 namespace brdf::sim::mutate {
 namespace {
 
-// The design as mutate sees it: flattened, word-level cells; the ROMs stay memories.
-std::string yosys_prefix(const arch::ArchInfo& a) {
+// The design as mutate sees it: flattened, word-level cells; the ROMs stay memories. Its RTL is
+// the configuration's own (config_rtl()), written into `dir`.
+std::string yosys_prefix(const arch::ArchInfo& a, const std::string& dir) {
   std::string s = "read_verilog -sv";
-  for (const auto& f : rtl_sources()) s += " " + f;
+  for (const auto& f : write_sources(config_rtl(a), dir + "/rtl")) s += " " + f;
   return s + "; " + yosys_chparam(a) + "prep -flatten -top " + a.top + "; opt -fast; ";
 }
 
@@ -56,7 +58,7 @@ void write_wrapper(const std::string& dir, const arch::ArchInfo& a, int mutsel_w
 
 // OUT/work/mutant.v: every mutant of the list behind mutsel (0: none).
 void build_netlist(const Options& o, const std::string& dir, std::vector<Mutant>& list) {
-  const std::string prefix = yosys_prefix(*o.arch);
+  const std::string prefix = yosys_prefix(*o.arch, dir);
   const std::string list_file = dir + "/list.ys";
   util::run_or_throw("yosys mutate -list",
                "yosys -q -p " + util::shell_quote(prefix + "mutate -list " + std::to_string(o.mutants) +

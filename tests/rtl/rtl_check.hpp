@@ -38,8 +38,6 @@ inline std::vector<const arch::ArchInfo*> handshake_archs() {
   }
   return v;
 }
-  return v;
-}
 
 inline void check_delivery(const arch::ArchInfo& a, const std::vector<sim::Vector>& in,
                            const std::vector<sim::Delivered>& out, std::uint64_t dropped) {
