@@ -50,6 +50,7 @@ add_library(brdf_model STATIC
   model/golden.cpp
   model/analysis/hard_cases.cpp
   model/metrics.cpp
+  model/nearest.cpp
   model/reference.cpp
   model/gen/generated.cpp
   model/gen/rom_pkg.cpp
@@ -59,7 +60,12 @@ add_library(brdf_model STATIC
 target_include_directories(brdf_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                              $<INSTALL_INTERFACE:include>)
 target_compile_options(brdf_model PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(brdf_model PUBLIC Threads::Threads)
+# GMP (libgmp-dev) decides the exact reference's rare near-midpoint cases (model/nearest.cpp).
+find_library(BRDF_GMP_LIBRARY gmp)
+if(NOT BRDF_GMP_LIBRARY)
+  message(FATAL_ERROR "GMP not found: run scripts/install-deps.sh (libgmp-dev)")
+endif()
+target_link_libraries(brdf_model PUBLIC Threads::Threads gmp)
 include(cmake/package.cmake)
 
 # ---- rtl/ Verilated: one brdf_unit per configuration of model/arch_manifest.def ------------

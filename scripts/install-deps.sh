@@ -9,6 +9,7 @@ packages=(
   libsystemc-dev catch2 libcli11-dev nlohmann-json3-dev libstb-dev
   gnuplot-nox gtkwave python3 linux-perf
   parallel
+  libgmp-dev
   clang libclang-rt-14-dev
   libtinyobjloader-dev libembree-dev assimp-testmodels
 )

@@ -13,6 +13,7 @@ add_executable(test_model
   model/test_fixed.cpp
   model/test_golden.cpp
   model/test_metrics.cpp
+  model/test_nearest.cpp
   model/test_paper_fit.cpp
   model/test_reference.cpp
 )
