@@ -30,6 +30,7 @@ void ErrorStats::merge(const ErrorStats& o) {
   max_abs_cell = std::max(max_abs_cell, o.max_abs_cell);
   max_abs_cell_ideal = std::max(max_abs_cell_ideal, o.max_abs_cell_ideal);
   monotonic_violations += o.monotonic_violations;
+  not_nearest += o.not_nearest;
   if (o_after) {
     if (o.first_out < last_out) ++monotonic_violations;
     last_code = o.last_code;
@@ -56,7 +57,8 @@ bool ErrorStats::operator==(const ErrorStats& o) const {
          sum_sq_fx == o.sum_sq_fx && core_count == o.core_count &&
          max_rel_core == o.max_rel_core && max_rel_code == o.max_rel_code &&
          max_display == o.max_display && display_differ == o.display_differ &&
-         monotonic_violations == o.monotonic_violations && first_code == o.first_code &&
+         monotonic_violations == o.monotonic_violations && not_nearest == o.not_nearest &&
+         first_code == o.first_code &&
          last_code == o.last_code && first_out == o.first_out && last_out == o.last_out &&
          max_abs_cell == o.max_abs_cell && max_abs_cell_ideal == o.max_abs_cell_ideal;
 }

@@ -30,6 +30,9 @@ struct ErrorStats {
   std::uint32_t max_display = 0;        ///< max |round(255 y) - round(255 ref)|
   std::uint64_t display_differ = 0;     ///< codes where that difference is non-zero
   std::uint64_t monotonic_violations = 0;  ///< adjacent codes where output falls as cos rises
+  /// Codes whose output is not the correctly rounded t^n (model/nearest.hpp: Q1.15, ties up).
+  std::uint64_t not_nearest = 0;
+  void add_nearest(std::uint32_t out_code, std::uint32_t nearest) { not_nearest += out_code != nearest; }
   /// Against the continuous input: max over the code's cell [c - 1/2, c + 1/2] LSB of
   /// |y - cos^n|, for the unit (cell) and for an ideal unit that rounds the exact t^n of the
   /// code to the output format (cell_ideal: the floor that input and output quantisation set).

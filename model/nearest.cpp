@@ -61,15 +61,21 @@ std::uint32_t nearest_code(std::int64_t k, int n, int frac) {
   check(k, n, frac);
   if (k <= 0) return 0;
   if (k >= (std::int64_t{1} << frac)) return 1u << kOutFrac;
+  return nearest_code(k, n, frac, nearest_estimate(k, n, frac));
+}
+
+double nearest_estimate(std::int64_t k, int n, int frac) {
   const double t = std::ldexp(static_cast<double>(k), -frac);
   // t^n < 2^-99 (log2's error is far below the margin) rounds to 0, half an LSB being 2^-16;
   // above it no partial product t^m (m <= n) is subnormal, as the bound needs.
-  if (static_cast<double>(n) * std::log2(t) < -100.0) return 0;
+  if (static_cast<double>(n) * std::log2(t) < -100.0) return 0.0;
   double p = 1.0, sq = t;
-  for (int e = n; e != 0; e >>= 1, sq *= sq) {
+  for (int e = n;; sq *= sq) {  // no square past the last bit: it could underflow
     if (e & 1) p *= sq;
+    e >>= 1;
+    if (e == 0) break;
   }
-  return nearest_code(k, n, frac, p);
+  return p;
 }
 
 std::uint64_t nearest_exact_calls() { return exact_calls; }

@@ -28,6 +28,12 @@ inline std::uint32_t nearest_code(std::int64_t k, int n, int frac, double p);
 /// The same with the estimate computed here by squaring (about log2(n) multiplies).
 std::uint32_t nearest_code(std::int64_t k, int n, int frac);
 
+/// That estimate: t^n by squaring, 0 when t^n < 2^-99 (then the code is 0); 0 < k < 2^frac.
+double nearest_estimate(std::int64_t k, int n, int frac);
+
+/// Twice p's proven error bound, in output LSB: |p - t^n| * 2^15 <= nearest_bound_lsb(p, n).
+inline double nearest_bound_lsb(double p, int n) { return p * 32768.0 * n * 0x1p-52; }
+
 /// How many times GMP was called by this thread (nearest_code_exact and the slow path of
 /// nearest_code): the cost figure the bench reports.
 std::uint64_t nearest_exact_calls();
@@ -57,7 +63,7 @@ inline std::uint32_t nearest_code(std::int64_t k, int n, int frac, double p) {
   const double y = p * kOut;  // exact: a power-of-two scale of a normal number
   const double fl = static_cast<double>(static_cast<std::int64_t>(y));
   const double f = y - fl;                        // exact
-  const double bound = y * n * 0x1p-52;           // twice gamma(n-1) * y, in LSB
+  const double bound = nearest_bound_lsb(p, n);
   const double to_mid = f > 0.5 ? f - 0.5 : 0.5 - f;  // exact (Sterbenz), distance to the midpoint
   if (to_mid > bound) return static_cast<std::uint32_t>(fl) + (f > 0.5 ? 1u : 0u);
   return nearest_detail::slow(k, n, frac);

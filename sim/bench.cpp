@@ -11,10 +11,13 @@
 
 #include "model/arch.hpp"
 #include "model/formats.hpp"
+#include "model/nearest.hpp"
+#include "model/reference.hpp"
 #include "sim/harness.hpp"
 #include "sim/sweep.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/util/process.hpp"
+#include "sim/util/timer.hpp"
 
 namespace brdf::sim {
 namespace {
@@ -112,6 +115,33 @@ std::vector<ArchRun> per_arch_runs(unsigned threads, const std::vector<std::uint
   return v;
 }
 
+volatile std::uint64_t reference_sink;  // where reference_run's checksum goes, so it is computed
+
+// One thread: the series t^n of every cos code along n = 1..1000, with (nearest) or without the
+// exact reference's decision per vector; the checksum keeps the compiler from dropping either.
+double reference_seconds(bool nearest, std::uint64_t& checksum) {
+  const util::Stopwatch sw;
+  for (std::int32_t c = kCosMinCode; c <= kCosMaxCode; ++c) {
+    PowSeries s(ref_t(c));
+    for (int n = kNMin; n <= kNMax; ++n, s.next()) {
+      checksum += nearest ? nearest_code(c, n, kCos.frac, s.value())
+                          : static_cast<std::uint64_t>(s.value() * 32768.0);
+    }
+  }
+  return sw.seconds();
+}
+
+void reference_run(BenchFigures& f) {
+  std::cerr << "bench: exact reference, one thread, every cos code x n 1..1000...\n";
+  std::uint64_t sum = 0;
+  f.ref_vectors = double(kCosMaxCode - kCosMinCode + 1) * (kNMax - kNMin + 1);
+  f.ref_series_s = reference_seconds(false, sum);
+  const std::uint64_t calls = nearest_exact_calls();
+  f.ref_nearest_s = reference_seconds(true, sum);
+  f.ref_gmp_calls = nearest_exact_calls() - calls;
+  reference_sink = sum;
+}
+
 bool ok(const std::optional<SliceRun>& r) { return r && r->error.empty(); }
 
 std::string format(const char* fmt, ...) {
@@ -152,6 +182,7 @@ BenchFigures run_bench(const BenchOptions& opts) {
   f.cosim_1thread_s = timed_sweep(true, 1, slice, false);
   f.golden_1thread_s = timed_sweep(false, 1, slice, false);
   f.golden_1thread_pow_s = timed_sweep(false, 1, slice, true);
+  reference_run(f);
   if (!opts.skip_icarus) f.icarus = icarus_run(opts);
   if (!opts.systemc.empty()) f.systemc = systemc_run(opts);
   if (opts.per_arch) {
@@ -176,6 +207,14 @@ nlohmann::ordered_json bench_json(const BenchFigures& f) {
   j["golden_1thread_series_mvps"] = f.slice_vectors / f.golden_1thread_s / 1e6;
   j["golden_1thread_pow_mvps"] = f.slice_vectors / f.golden_1thread_pow_s / 1e6;
   j["series_speedup"] = f.golden_1thread_pow_s / f.golden_1thread_s;
+  j["reference"] = {{"vectors", f.ref_vectors},
+                    {"series_s", f.ref_series_s},
+                    {"series_and_nearest_s", f.ref_nearest_s},
+                    {"ns_per_vector", f.ref_ns_per_vector()},
+                    {"gmp_calls", f.ref_gmp_calls},
+                    // its time on one thread against the golden sweep's, per vector
+                    {"share_of_golden_1thread",
+                     f.ref_ns_per_vector() * 1e-9 / (f.golden_1thread_s / f.slice_vectors)}};
   const double icarus_mvps = f.icarus_mvps();
   if (ok(f.icarus)) {
     j["icarus_vectors"] = f.icarus->vectors;
@@ -262,6 +301,10 @@ std::string bench_table(const BenchFigures& f) {
   }
   t += format("PowSeries instead of pow per vector: %.2fx faster golden sweep\n",
               f.golden_1thread_pow_s / f.golden_1thread_s);
+  t += format("exact reference (nearest code): %.2f ns per vector on one thread, %llu of %.0f inputs "
+              "to GMP; %.0f %% of the golden sweep's time per vector\n",
+              f.ref_ns_per_vector(), static_cast<unsigned long long>(f.ref_gmp_calls), f.ref_vectors,
+              100.0 * f.ref_ns_per_vector() * 1e-9 / (f.golden_1thread_s / f.slice_vectors));
   return t;
 }
 

@@ -12,6 +12,7 @@
 
 #include "model/coeff_table.hpp"
 #include "model/fixed.hpp"
+#include "model/nearest.hpp"
 #include "model/reference.hpp"
 #include "sim/util/parallel.hpp"
 #include "sim/util/timer.hpp"
@@ -158,6 +159,10 @@ void sweep_one_n(std::uint32_t n_code, const SweepConfig& cfg, RefPowers& ref, R
       const double r = cfg.ref_pow_per_vector ? ref_pow(ti, n) : ref.advance(i, from, n);
       const double y = decode(got[i].spec, kOut);
       st.add(c, got[i].spec, y, r, ti >= core_t && ti > 0.0);
+      // The series value carries nearest_code's error bound; pow's does not, so that mode (the
+      // benchmark's) takes nearest_code's own estimate.
+      st.add_nearest(got[i].spec, cfg.ref_pow_per_vector ? nearest_code(c, n, cfg.cos_frac)
+                                                         : nearest_code(c, n, cfg.cos_frac, r));
       if (edges != nullptr) st.add_cell(y, std::floor(r * out_one + 0.5) / out_one, edge_pow[i], edge_pow[i + 1]);
     }
   }

@@ -34,7 +34,7 @@ std::pair<int, const ErrorStats*> worst(const SweepResult& r, Get get) {
 // codes, so they add up rather than ErrorStats::merge).
 struct RangeTotals {
   bool any = false;
-  std::uint64_t count = 0, differ = 0, mono = 0;
+  std::uint64_t count = 0, differ = 0, mono = 0, not_nearest = 0;
   u128 sq = 0;
   double max_abs = 0, max_rel = 0;
   int max_abs_n = 0;
@@ -46,6 +46,7 @@ struct RangeTotals {
       if (n < lo || n > hi) continue;
       any = true;
       count += st.count, differ += st.display_differ, mono += st.monotonic_violations;
+      not_nearest += st.not_nearest;
       sq += st.sum_sq_fx;
       if (st.max_abs > max_abs) max_abs = st.max_abs, max_abs_n = n, max_abs_code = st.max_abs_code;
       max_rel = std::max(max_rel, st.max_rel_core);
@@ -73,6 +74,7 @@ json stats_json(int n, const ErrorStats& s, int cos_frac) {
           {"display_differ", s.display_differ},
           {"display_share", s.display_share()},
           {"monotonic_violations", s.monotonic_violations},
+          {"not_nearest", s.not_nearest},
           {"sum_sq_fx", u128_to_string(s.sum_sq_fx)},
           {"first_code", s.first_code},
           {"last_code", s.last_code},
@@ -132,6 +134,7 @@ json sweep_to_json(const SweepResult& r) {
   j["max_display"] = wd.second ? wd.second->max_display : 0u;
   j["display_share"] = all.display_share();
   j["monotonic_violations"] = all.mono;
+  j["not_nearest"] = all.not_nearest;  // against round(t^n) to Q1.15, ties up
   json mm = json::array();
   for (const auto& m : r.first_mismatches) {
     mm.push_back({{"cos_code", m.cos_code},
@@ -186,6 +189,7 @@ SweepResult sweep_from_json(const nlohmann::json& j) {
     s.max_display = field<std::uint32_t>(e, "max_display", w);
     s.display_differ = field<std::uint64_t>(e, "display_differ", w);
     s.monotonic_violations = field<std::uint64_t>(e, "monotonic_violations", w);
+    s.not_nearest = field<std::uint64_t>(e, "not_nearest", w);
     try {
       s.sum_sq_fx = u128_from_string(field<std::string>(e, "sum_sq_fx", w));
     } catch (const std::invalid_argument&) {
@@ -206,14 +210,15 @@ SweepResult sweep_from_json(const nlohmann::json& j) {
 std::string per_n_csv(const SweepResult& r) {
   std::ostringstream o;
   o << "n,count,max_abs,max_abs_code,max_abs_psi,rms,max_rel_core,max_rel_code,core_count,"
-       "max_display,display_share,monotonic_violations\n";
+       "max_display,display_share,monotonic_violations,not_nearest\n";
   char buf[512];
   for (const auto& [n, s] : r.per_n) {
-    std::snprintf(buf, sizeof buf, "%d,%llu,%.9g,%d,%.9g,%.9g,%.9g,%d,%llu,%u,%.9g,%llu\n", n,
+    std::snprintf(buf, sizeof buf, "%d,%llu,%.9g,%d,%.9g,%.9g,%.9g,%d,%llu,%u,%.9g,%llu,%llu\n", n,
                   static_cast<unsigned long long>(s.count), s.max_abs, s.max_abs_code,
                   psi_of_code(s.max_abs_code, r.cos_frac), s.rms(), s.max_rel_core, s.max_rel_code,
                   static_cast<unsigned long long>(s.core_count), s.max_display, s.display_share(),
-                  static_cast<unsigned long long>(s.monotonic_violations));
+                  static_cast<unsigned long long>(s.monotonic_violations),
+                  static_cast<unsigned long long>(s.not_nearest));
     o << buf;
   }
   return o.str();
@@ -227,18 +232,18 @@ std::string summary_table(const SweepResult& r) {
                 static_cast<unsigned long long>(r.mismatches), r.wall_s, r.threads);
   o << buf;
   const int edges[][2] = {{1, 1}, {2, 2}, {3, 10}, {11, 31}, {32, 63}, {64, 255}, {256, 1000}, {1, 1000}};
-  std::snprintf(buf, sizeof buf, "%-10s %10s %12s %10s %12s %9s %10s %9s\n", "n", "max abs", "(at n, psi)",
-                "rms", "max rel core", "max disp", "disp share", "monotone");
+  std::snprintf(buf, sizeof buf, "%-10s %10s %12s %10s %12s %9s %10s %9s %11s\n", "n", "max abs",
+                "(at n, psi)", "rms", "max rel core", "max disp", "disp share", "monotone", "not nearest");
   o << buf;
   for (const auto& e : edges) {
     const RangeTotals t(r, e[0], e[1]);
     if (!t.any) continue;
     char range[32];
     std::snprintf(range, sizeof range, e[0] == e[1] ? "%d" : "%d..%d", e[0], e[1]);
-    std::snprintf(buf, sizeof buf, "%-10s %10.5f %5d, %5.3f %10.2e %11.2f%% %9u %9.2f%% %9llu\n",
+    std::snprintf(buf, sizeof buf, "%-10s %10.5f %5d, %5.3f %10.2e %11.2f%% %9u %9.2f%% %9llu %11llu\n",
                   range, t.max_abs, t.max_abs_n, psi_of_code(t.max_abs_code, r.cos_frac), t.rms(),
                   100 * t.max_rel, t.max_display, 100.0 * t.display_share(),
-                  static_cast<unsigned long long>(t.mono));
+                  static_cast<unsigned long long>(t.mono), static_cast<unsigned long long>(t.not_nearest));
     o << buf;
   }
   return o.str();

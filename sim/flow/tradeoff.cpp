@@ -60,6 +60,7 @@ void fill_sweep(const SweepResult& s, Row& r) {
     r.max_rel_core = std::max(r.max_rel_core, st.max_rel_core);
     r.max_display = std::max(r.max_display, st.max_display);
     r.monotonic_violations += st.monotonic_violations;
+    r.not_nearest += st.not_nearest;
     count += st.count;
     differ += st.display_differ;
     sum_sq += static_cast<long double>(st.sum_sq_fx) / 0x1p62L;
@@ -77,6 +78,7 @@ void for_sweep_fields(Row& r, F f) {
   f("vectors", r.vectors), f("mismatches", r.mismatches), f("sweep_s", r.sweep_s);
   f("max_abs", r.max_abs), f("max_abs_n", r.max_abs_n), f("max_rel_core", r.max_rel_core);
   f("max_display", r.max_display), f("monotonic_violations", r.monotonic_violations);
+  f("not_nearest", r.not_nearest);
   f("rms", r.rms), f("display_share", r.display_share);
   f("max_abs_cell", r.max_abs_cell), f("max_abs_cell_ideal", r.max_abs_cell_ideal);
 }
@@ -274,6 +276,7 @@ nlohmann::ordered_json to_json(const std::vector<Row>& rows, const Options& opts
     e["max_display"] = r.max_display;
     e["display_share"] = r.display_share;
     e["monotonic_violations"] = r.monotonic_violations;
+    e["not_nearest"] = r.not_nearest;  // against round(t^n) to Q1.15, ties up
     e["latency_cycles"] = r.latency_cycles;
     e["initiation_interval"] = r.initiation_interval;
     e["multipliers"] = r.multipliers;
@@ -319,13 +322,14 @@ std::string to_markdown(const std::vector<Row>& rows, const Options& opts) {
   std::ostringstream s;
   char buf[512];
   s << "| arch | mismatches | max abs | max rel (core) | rms | max display | display share | "
-       "monotonic viol. | max abs, continuous input (ideal unit) | sweep s |\n"
-    << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+       "monotonic viol. | not nearest | max abs, continuous input (ideal unit) | sweep s |\n"
+    << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const Row& r : rows) {
-    std::snprintf(buf, sizeof buf, "| %s | %llu | %.3g | %.3g | %.3g | %u | %.2f %% | %llu | %.3g (%.3g) | %.1f |\n",
+    std::snprintf(buf, sizeof buf, "| %s | %llu | %.3g | %.3g | %.3g | %u | %.2f %% | %llu | %llu | %.3g (%.3g) | %.1f |\n",
                   r.arch.c_str(), static_cast<unsigned long long>(r.mismatches), r.max_abs, r.max_rel_core,
                   r.rms, r.max_display, 100.0 * r.display_share,
-                  static_cast<unsigned long long>(r.monotonic_violations), r.max_abs_cell, r.max_abs_cell_ideal,
+                  static_cast<unsigned long long>(r.monotonic_violations),
+                  static_cast<unsigned long long>(r.not_nearest), r.max_abs_cell, r.max_abs_cell_ideal,
                   r.sweep_s);
     s << buf;
   }

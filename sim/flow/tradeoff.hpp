@@ -72,6 +72,7 @@ struct Row {
   int max_abs_n = 0;
   std::uint32_t max_display = 0;
   std::uint64_t monotonic_violations = 0;
+  std::uint64_t not_nearest = 0;  ///< outputs other than the correctly rounded code
   int latency_cycles = 0, initiation_interval = 1, multipliers = 0;
   std::string multiplier_widths;
   std::int64_t table_bits = 0;

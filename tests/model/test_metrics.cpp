@@ -27,7 +27,11 @@ TEST_CASE("merging code ranges forwards, backwards or pairwise equals one-pass a
     x.core = u(rng) < 0.3;
   }
   ErrorStats one;
-  for (int c = 0; c < N; ++c) one.add(c - 100, s[c].out, s[c].y, s[c].ref, s[c].core);
+  auto nearest = [](const Sample& x) { return static_cast<std::uint32_t>(x.ref * 32768.0 + 0.5); };
+  for (int c = 0; c < N; ++c) {
+    one.add(c - 100, s[c].out, s[c].y, s[c].ref, s[c].core);
+    one.add_nearest(s[c].out, nearest(s[c]));
+  }
   // Split at random points and accumulate each piece on its own.
   std::vector<int> cuts = {0, N};
   for (int i = 0; i < 7; ++i) cuts.push_back(1 + static_cast<int>(rng() % (N - 1)));
@@ -36,7 +40,10 @@ TEST_CASE("merging code ranges forwards, backwards or pairwise equals one-pass a
   std::vector<ErrorStats> parts;
   for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
     ErrorStats p;
-    for (int c = cuts[k]; c < cuts[k + 1]; ++c) p.add(c - 100, s[c].out, s[c].y, s[c].ref, s[c].core);
+    for (int c = cuts[k]; c < cuts[k + 1]; ++c) {
+      p.add(c - 100, s[c].out, s[c].y, s[c].ref, s[c].core);
+      p.add_nearest(s[c].out, nearest(s[c]));
+    }
     parts.push_back(p);
   }
   ErrorStats forwards, backwards;
@@ -62,6 +69,7 @@ TEST_CASE("merging code ranges forwards, backwards or pairwise equals one-pass a
     CHECK(m->rms() == one.rms());
   }
   CHECK(one.monotonic_violations > 0);  // random outputs: the counter is exercised
+  CHECK(one.not_nearest > 0);
 }
 
 TEST_CASE("overlapping ranges refuse to merge", "[metrics]") {
@@ -76,6 +84,10 @@ TEST_CASE("metric definitions on hand-made samples", "[metrics]") {
   s.add(1, 100, 0.5, 0.5, true);      // exact
   s.add(2, 90, 0.4, 0.5, true);       // falls: a monotonicity violation; rel 0.2; display 26
   s.add(3, 95, 0.3, 0.0, false);      // ref 0: not in the core, no relative error
+  s.add_nearest(100, 100);
+  s.add_nearest(90, 91);  // one code off the nearest
+  s.add_nearest(95, 95);
+  CHECK(s.not_nearest == 1);
   CHECK(s.count == 3);
   CHECK(s.monotonic_violations == 1);
   CHECK(s.max_abs == Approx(0.3));
