@@ -47,6 +47,7 @@ add_library(brdf_model STATIC
   model/coeff_table.cpp
   model/analysis/error_budget.cpp
   model/analysis/fit_search.cpp
+  model/analysis/hardest.cpp
   model/golden.cpp
   model/analysis/hard_cases.cpp
   model/metrics.cpp
@@ -124,6 +125,7 @@ add_executable(brdfsim
   sim/cli/cmd_merge.cpp
   sim/cli/cmd_bench.cpp
   sim/cli/cmd_budget.cpp
+  sim/cli/cmd_hardest.cpp
   sim/cli/cmd_borders.cpp
   sim/cli/cmd_scene.cpp
   sim/cli/cmd_tradeoff.cpp

@@ -9,6 +9,7 @@ add_executable(test_model
   model/analysis/test_border_report.cpp
   model/analysis/test_error_budget.cpp
   model/analysis/test_hard_cases.cpp
+  model/analysis/test_hardest.cpp
   model/test_chebyshev.cpp
   model/test_fixed.cpp
   model/test_golden.cpp

@@ -50,6 +50,7 @@ Runner add_wave(CLI::App& app);
 Runner add_merge(CLI::App& app);
 Runner add_bench(CLI::App& app);
 Runner add_budget(CLI::App& app);
+Runner add_hardest(CLI::App& app);
 Runner add_borders(CLI::App& app);
 Runner add_scene(CLI::App& app);
 Runner add_tradeoff(CLI::App& app);     // sim/cli/cmd_tradeoff.cpp

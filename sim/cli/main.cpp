@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   using Add = brdf::cli::Runner (*)(CLI::App&);
   const std::vector<Add> adds = {brdf::cli::add_sweep, brdf::cli::add_eval, brdf::cli::add_wave,
-                                 brdf::cli::add_merge, brdf::cli::add_bench, brdf::cli::add_info, brdf::cli::add_budget, brdf::cli::add_coeffs,
+                                 brdf::cli::add_merge, brdf::cli::add_bench, brdf::cli::add_info, brdf::cli::add_budget, brdf::cli::add_hardest, brdf::cli::add_coeffs,
                                  brdf::cli::add_paper, brdf::cli::add_gen, brdf::cli::add_gen_rtl,
                                  brdf::cli::add_gen_btable, brdf::cli::add_borders,
                                  brdf::cli::add_scene, brdf::cli::add_tradeoff, brdf::cli::add_formal,

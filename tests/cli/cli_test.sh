@@ -19,7 +19,7 @@ expect_error() {
   ok
 }
 
-for sub in "" sweep eval wave merge info coeffs paper gen gen-rtl borders tradeoff gen-arch-rtl budget formal mutate; do
+for sub in "" sweep eval wave merge info coeffs paper gen gen-rtl borders tradeoff gen-arch-rtl budget hardest formal mutate; do
   # shellcheck disable=SC2086
   if $b $sub --help > help.txt 2>&1 && grep -qi "usage" help.txt; then ok; else bad "$sub --help"; fi
 done
@@ -54,6 +54,13 @@ grep -q '^0 5 0 0$' gf.txt && ok || bad "faithful: cos 0 -> 0"
 # budget: the faithful margin is printed; an architecture without a budget is refused by name.
 expect_error 2 "exp2log2: no error budget" $b budget --arch exp2log2
 expect_error 2 "unknown architecture 'nope'" $b budget --arch nope
+
+# hardest: n = 2's 128 exact ties in the JSON; an illegal n is refused by name, nothing written.
+$b hardest --n 2,5 --no-plots --out hard > /dev/null 2>&1 || bad "hardest --n 2,5"
+python3 -c 'import json,sys; j=json.load(open("hard/hardest.json")); sys.exit(j["ties"] != 128 or j["per_n"][1]["hardest"][0]["cos_code"] != 12642)' &&
+  ok || bad "hardest.json: not 128 ties at n = 2 and cos 12642 first at n = 5"
+expect_error 2 "n 1001 is not a legal exponent" $b hardest --n 1001 --out hard_bad
+[ ! -e hard_bad/hardest.json ] && ok || bad "hardest --n 1001 wrote a report"
 
 # Bad eval input: exit 2, the bad value named, nothing written.
 printf '1 2\nabc 5\n' > bad1.txt
