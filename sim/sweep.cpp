@@ -147,6 +147,8 @@ void sweep_one_n(std::uint32_t n_code, const SweepConfig& cfg, RefPowers& ref, R
     edges->n_now = n;
   }
   const double out_one = static_cast<double>(kOutOne);
+  const int frac = cfg.cos_frac;  // locals, so the loop need not reload them after each store
+  const bool pow_mode = cfg.ref_pow_per_vector;
   ErrorStats st;
   for (std::uint64_t i = 0; i < count; ++i) {
     const std::int32_t c = cfg.cos_lo + static_cast<std::int32_t>(i);
@@ -161,8 +163,7 @@ void sweep_one_n(std::uint32_t n_code, const SweepConfig& cfg, RefPowers& ref, R
       st.add(c, got[i].spec, y, r, ti >= core_t && ti > 0.0);
       // The series value carries nearest_code's error bound; pow's does not, so that mode (the
       // benchmark's) takes nearest_code's own estimate.
-      st.add_nearest(got[i].spec, cfg.ref_pow_per_vector ? nearest_code(c, n, cfg.cos_frac)
-                                                         : nearest_code(c, n, cfg.cos_frac, r));
+      st.add_nearest(got[i].spec, pow_mode ? nearest_code(c, n, frac) : nearest_code(c, n, frac, r));
       if (edges != nullptr) st.add_cell(y, std::floor(r * out_one + 0.5) / out_one, edge_pow[i], edge_pow[i + 1]);
     }
   }

@@ -55,6 +55,25 @@ grep -q '^0 5 0 0$' gf.txt && ok || bad "faithful: cos 0 -> 0"
 expect_error 2 "exp2log2: no error budget" $b budget --arch exp2log2
 expect_error 2 "unknown architecture 'nope'" $b budget --arch nope
 
+# not_nearest: the sweep's count at n = 2 and 5 equals Python's own exact rounding of faithful's
+# eval outputs (ties up), so the metric cannot silently count nothing.
+python3 -c 'for n in (2, 5):
+  for c in range(1, 16385): print(c, n)' > nn_in.txt
+$b eval --arch faithful --engine golden -i nn_in.txt > nn_out.txt || bad "eval for not_nearest"
+$b sweep --arch faithful --golden-only --n 2,5 --cos 1:16384 --quiet --no-plots --out nn > /dev/null ||
+  bad "sweep for not_nearest"
+if python3 - <<'EOF'
+import json, sys
+want = {2: 0, 5: 0}
+for line in open("nn_out.txt"):
+    c, n, spec, _ = map(int, line.split())
+    s = 14 * n - 15
+    want[n] += spec != (c ** n + (1 << (s - 1))) >> s
+got = {e["n"]: e["not_nearest"] for e in json.load(open("nn/sweep.json"))["per_n"]}
+sys.exit(0 if got == want and want[2] > 0 else f"not_nearest {got}, Python counts {want}")
+EOF
+then ok; else bad "sweep's not_nearest differs from Python's count"; fi
+
 # hardest: n = 2's 128 exact ties in the JSON; an illegal n is refused by name, nothing written.
 $b hardest --n 2,5 --no-plots --out hard > /dev/null 2>&1 || bad "hardest --n 2,5"
 python3 -c 'import json,sys; j=json.load(open("hard/hardest.json")); sys.exit(j["ties"] != 128 or j["per_n"][1]["hardest"][0]["cos_code"] != 12642)' &&
