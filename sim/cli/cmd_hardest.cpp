@@ -20,19 +20,40 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
+// The figures over every n: ties, checks and table sizes add up; the hardest is the closest.
+struct Totals {
+  std::uint64_t ties = 0, checks = 0;
+  int bits = 0;
+  std::vector<std::uint64_t> table = std::vector<std::uint64_t>(kTableAccHi - kTableAccLo + 1, 0);
+  const HardestN* worst = nullptr;
+
+  explicit Totals(const std::vector<HardestN>& per_n) {
+    for (const HardestN& h : per_n) {
+      ties += h.ties, checks += h.exact_checks, bits = std::max(bits, h.bits_to_round);
+      for (std::size_t i = 0; i < table.size(); ++i) table[i] += h.table[i];
+      if (!h.hardest.empty() && (worst == nullptr || h.hardest[0].lsb < worst->hardest[0].lsb)) worst = &h;
+    }
+  }
+};
+
 json hardest_json(const std::vector<HardestN>& per_n, int frac) {
   json j;
   j["cos_frac"] = frac;
   j["rounding"] = "Q1.15, nearest, ties up";
   j["accuracies_log2"] = {kTableAccLo, kTableAccHi};
-  std::uint64_t ties = 0, checks = 0;
-  std::vector<std::uint64_t> table(kTableAccHi - kTableAccLo + 1, 0);
-  const HardestN* worst = nullptr;
+  const Totals tot(per_n);
+  j["ties"] = tot.ties;
+  j["bits_to_round"] = tot.bits;
+  if (tot.worst != nullptr) {
+    const HardestN& w = *tot.worst;
+    j["hardest"] = {{"n", w.n}, {"cos_code", w.hardest[0].cos_code}, {"lsb", w.hardest[0].lsb},
+                    {"bits_to_round", w.bits_to_round}};
+  }
+  // table[i]: inputs an approximation within 2^-(20+i) absolute cannot round alone (ties included)
+  j["table"] = tot.table;
+  j["exact_checks"] = tot.checks;
   json per = json::array();
   for (const HardestN& h : per_n) {
-    ties += h.ties, checks += h.exact_checks;
-    for (std::size_t i = 0; i < table.size(); ++i) table[i] += h.table[i];
-    if (!h.hardest.empty() && (worst == nullptr || h.hardest[0].lsb < worst->hardest[0].lsb)) worst = &h;
     json hc = json::array();
     for (const HardCase& c : h.hardest) {
       hc.push_back({{"cos_code", c.cos_code}, {"lsb", c.lsb}, {"bits_to_round", c.bits_to_round}});
@@ -40,14 +61,6 @@ json hardest_json(const std::vector<HardestN>& per_n, int frac) {
     per.push_back({{"n", h.n}, {"ties", h.ties}, {"bits_to_round", h.bits_to_round}, {"hardest", hc},
                    {"table", h.table}, {"exact_checks", h.exact_checks}});
   }
-  j["ties"] = ties;
-  if (worst != nullptr) {
-    j["hardest"] = {{"n", worst->n}, {"cos_code", worst->hardest[0].cos_code},
-                    {"lsb", worst->hardest[0].lsb}, {"bits_to_round", worst->bits_to_round}};
-  }
-  // table[i]: inputs an approximation within 2^-(20+i) absolute cannot round alone (ties included)
-  j["table"] = table;
-  j["exact_checks"] = checks;
   j["per_n"] = per;
   return j;
 }
@@ -66,18 +79,12 @@ void print_table(const std::vector<HardestN>& per_n) {
     std::printf("%6d %9lld %13.4e %6d %6llu\n", h->n, static_cast<long long>(h->hardest[0].cos_code),
                 h->hardest[0].lsb, h->bits_to_round, static_cast<unsigned long long>(h->ties));
   }
-  std::uint64_t ties = 0;
-  int bits = 0;
-  std::vector<std::uint64_t> table(kTableAccHi - kTableAccLo + 1, 0);
-  for (const HardestN& h : per_n) {
-    ties += h.ties, bits = std::max(bits, h.bits_to_round);
-    for (std::size_t i = 0; i < table.size(); ++i) table[i] += h.table[i];
-  }
+  const Totals tot(per_n);
   std::printf("\nover %zu n: %llu exact ties; an approximation within 2^-%d absolute rounds every "
-              "other input correctly\n\n%-22s %14s\n", per_n.size(), static_cast<unsigned long long>(ties),
-              bits, "accuracy (absolute)", "table entries");
+              "other input correctly\n\n%-22s %14s\n", per_n.size(), static_cast<unsigned long long>(tot.ties),
+              tot.bits, "accuracy (absolute)", "table entries");
   for (int a = kTableAccLo; a <= kTableAccHi; ++a) {
-    std::printf("2^-%-19d %14llu\n", a, static_cast<unsigned long long>(table[a - kTableAccLo]));
+    std::printf("2^-%-19d %14llu\n", a, static_cast<unsigned long long>(tot.table[a - kTableAccLo]));
   }
 }
 
