@@ -117,29 +117,32 @@ std::vector<ArchRun> per_arch_runs(unsigned threads, const std::vector<std::uint
 
 volatile std::uint64_t reference_sink;  // where reference_run's checksum goes, so it is computed
 
-// One thread: the series t^n of every cos code along n = 1..1000, with (nearest) or without the
-// exact reference's decision per vector; the checksum keeps the compiler from dropping either.
-double reference_seconds(bool nearest, std::uint64_t& checksum) {
+// One thread: the series t^n of every cos code of the width along n = 1..1000, with (nearest) or
+// without the exact reference's decision per vector; the checksum keeps either from being dropped.
+double reference_seconds(int cos_width, bool nearest, std::uint64_t& checksum) {
+  const int frac = cos_width - 2;
   const util::Stopwatch sw;
-  for (std::int32_t c = kCosMinCode; c <= kCosMaxCode; ++c) {
-    PowSeries s(ref_t(c));
+  for (std::int64_t c = -pow2(cos_width - 1); c < pow2(cos_width - 1); ++c) {
+    PowSeries s(ref_t_q(static_cast<double>(c), frac));
     for (int n = kNMin; n <= kNMax; ++n, s.next()) {
-      checksum += nearest ? nearest_code(c, n, kCos.frac, s.value())
-                          : static_cast<std::uint64_t>(s.value() * 32768.0);
+      checksum += nearest ? nearest_code(c, n, frac, s.value()) : static_cast<std::uint64_t>(s.value() * 32768.0);
     }
   }
   return sw.seconds();
 }
 
-void reference_run(BenchFigures& f) {
-  std::cerr << "bench: exact reference, one thread, every cos code x n 1..1000...\n";
+ReferenceRun reference_run(int cos_width) {
+  std::cerr << "bench: exact reference, one thread, every " << cos_width << "-bit cos code x n 1..1000...\n";
+  ReferenceRun r;
+  r.cos_width = cos_width;
   std::uint64_t sum = 0;
-  f.ref_vectors = double(kCosMaxCode - kCosMinCode + 1) * (kNMax - kNMin + 1);
-  f.ref_series_s = reference_seconds(false, sum);
+  r.vectors = double(pow2(cos_width)) * (kNMax - kNMin + 1);
+  r.series_s = reference_seconds(cos_width, false, sum);
   const std::uint64_t calls = nearest_exact_calls();
-  f.ref_nearest_s = reference_seconds(true, sum);
-  f.ref_gmp_calls = nearest_exact_calls() - calls;
+  r.nearest_s = reference_seconds(cos_width, true, sum);
+  r.gmp_calls = nearest_exact_calls() - calls;
   reference_sink = sum;
+  return r;
 }
 
 bool ok(const std::optional<SliceRun>& r) { return r && r->error.empty(); }
@@ -182,7 +185,7 @@ BenchFigures run_bench(const BenchOptions& opts) {
   f.cosim_1thread_s = timed_sweep(true, 1, slice, false);
   f.golden_1thread_s = timed_sweep(false, 1, slice, false);
   f.golden_1thread_pow_s = timed_sweep(false, 1, slice, true);
-  reference_run(f);
+  for (int w : {kCos.width, kCos.width + 2}) f.reference.push_back(reference_run(w));
   if (!opts.skip_icarus) f.icarus = icarus_run(opts);
   if (!opts.systemc.empty()) f.systemc = systemc_run(opts);
   if (opts.per_arch) {
@@ -207,14 +210,17 @@ nlohmann::ordered_json bench_json(const BenchFigures& f) {
   j["golden_1thread_series_mvps"] = f.slice_vectors / f.golden_1thread_s / 1e6;
   j["golden_1thread_pow_mvps"] = f.slice_vectors / f.golden_1thread_pow_s / 1e6;
   j["series_speedup"] = f.golden_1thread_pow_s / f.golden_1thread_s;
-  j["reference"] = {{"vectors", f.ref_vectors},
-                    {"series_s", f.ref_series_s},
-                    {"series_and_nearest_s", f.ref_nearest_s},
-                    {"ns_per_vector", f.ref_ns_per_vector()},
-                    {"gmp_calls", f.ref_gmp_calls},
-                    // its time on one thread against the golden sweep's, per vector
-                    {"share_of_golden_1thread",
-                     f.ref_ns_per_vector() * 1e-9 / (f.golden_1thread_s / f.slice_vectors)}};
+  const double golden_per_vector_s = f.golden_1thread_s / f.slice_vectors;
+  for (const ReferenceRun& r : f.reference) {
+    j["reference"].push_back({{"cos_width", r.cos_width},
+                              {"vectors", r.vectors},
+                              {"series_s", r.series_s},
+                              {"series_and_nearest_s", r.nearest_s},
+                              {"ns_per_vector", r.ns_per_vector()},
+                              {"gmp_calls", r.gmp_calls},
+                              // its time on one thread against the golden sweep's, per vector
+                              {"share_of_golden_1thread", r.ns_per_vector() * 1e-9 / golden_per_vector_s}});
+  }
   const double icarus_mvps = f.icarus_mvps();
   if (ok(f.icarus)) {
     j["icarus_vectors"] = f.icarus->vectors;
@@ -301,10 +307,12 @@ std::string bench_table(const BenchFigures& f) {
   }
   t += format("PowSeries instead of pow per vector: %.2fx faster golden sweep\n",
               f.golden_1thread_pow_s / f.golden_1thread_s);
-  t += format("exact reference (nearest code): %.2f ns per vector on one thread, %llu of %.0f inputs "
-              "to GMP; %.0f %% of the golden sweep's time per vector\n",
-              f.ref_ns_per_vector(), static_cast<unsigned long long>(f.ref_gmp_calls), f.ref_vectors,
-              100.0 * f.ref_ns_per_vector() * 1e-9 / (f.golden_1thread_s / f.slice_vectors));
+  for (const ReferenceRun& r : f.reference) {
+    t += format("exact reference (nearest code), %d-bit cos: %.2f ns per vector on one thread, %llu of "
+                "%.0f inputs to GMP; %.0f %% of the golden sweep's time per vector\n",
+                r.cos_width, r.ns_per_vector(), static_cast<unsigned long long>(r.gmp_calls), r.vectors,
+                100.0 * r.ns_per_vector() * 1e-9 / (f.golden_1thread_s / f.slice_vectors));
+  }
   return t;
 }
 

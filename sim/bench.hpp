@@ -36,6 +36,16 @@ struct ArchRun {
   double golden_s = 0, cosim_s = 0;
 };
 
+/// The exact reference (model/nearest.hpp) on one thread over every code of a cos width x
+/// n = 1..1000, its estimates from the series as the sweep's: the series alone, series plus
+/// reference, and how many inputs went to GMP.
+struct ReferenceRun {
+  int cos_width = 16;
+  double vectors = 0, series_s = 0, nearest_s = 0;
+  std::uint64_t gmp_calls = 0;
+  double ns_per_vector() const { return (nearest_s - series_s) / vectors * 1e9; }
+};
+
 struct BenchFigures {
   unsigned hardware_threads = 1;
   int lanes = 1;  ///< units in one Verilated model in the co-simulation (BRDF_LANES)
@@ -46,12 +56,7 @@ struct BenchFigures {
   double cosim_1thread_s = 0, golden_1thread_s = 0, golden_1thread_pow_s = 0;  ///< the slice
   std::optional<SliceRun> icarus, systemc;  ///< unset: not run
   std::vector<ArchRun> per_arch;            ///< empty unless BenchOptions::per_arch
-  /// The exact reference (model/nearest.hpp) on one thread over every cos code x n = 1..1000,
-  /// its estimates from the series as the sweep's: the series alone, series plus reference, and
-  /// how many inputs went to GMP.
-  double ref_vectors = 0, ref_series_s = 0, ref_nearest_s = 0;
-  std::uint64_t ref_gmp_calls = 0;
-  double ref_ns_per_vector() const { return (ref_nearest_s - ref_series_s) / ref_vectors * 1e9; }
+  std::vector<ReferenceRun> reference;  ///< the unit's 16-bit input, and 18 bits
 
   double golden_mvps() const { return full_vectors / golden_s / 1e6; }
   double cosim_mvps() const { return full_vectors / cosim_s / 1e6; }
