@@ -22,6 +22,9 @@ target_link_libraries(test_model PRIVATE brdf_model brdf_catch_main)
 catch_discover_tests(test_model TEST_SPEC "~[.exhaustive]" PROPERTIES LABELS "model")
 add_test(NAME model_widths_exhaustive COMMAND test_model "[widths][.exhaustive]")
 set_tests_properties(model_widths_exhaustive PROPERTIES LABELS "exhaustive")
+# The exact reference's fast path against an incremental exact k^n on every legal input.
+add_test(NAME model_nearest_exhaustive COMMAND test_model "[nearest][.exhaustive]")
+set_tests_properties(model_nearest_exhaustive PROPERTIES LABELS "exhaustive")
 
 # The architectures' golden models (minimax and segmented fits, the shell contract, exp2log2's
 # derived widths), the trade-off's flow (the knob series of its figures, the place-and-route

@@ -1,5 +1,8 @@
 // The exact reference: hand-computed and Python-fraction values, the exact ties counted from the
-// number theory (n | 16), 128-bit integers for small n, and the fast path against GMP alone.
+// number theory (n | 16), 128-bit integers for small n, the fast path against GMP alone, and
+// (label exhaustive) every legal input against an incremental exact k^n.
+#include <gmp.h>
+
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <random>
@@ -114,4 +117,46 @@ TEST_CASE("nearest_code's fast path equals GMP alone on a random sample", "[near
       REQUIRE(nearest_code(k, n, 14, ser.value()) == nearest_code_exact(k, n, 14));
     }
   }
+}
+
+namespace {
+// Every legal input of a Q1.frac input against an exact rounding done differently from
+// nearest_code_exact's: k^n built by one multiply per n, and round-half-up read off the bits
+// (floor(x / 2^s) plus bit s-1 of x). Returns the mismatches, printing the first few.
+std::uint64_t exhaustive_mismatches(int frac) {
+  mpz_t x, q;
+  mpz_init(x);
+  mpz_init(q);
+  std::uint64_t bad = 0;
+  for (std::int64_t k = 1; k < (std::int64_t{1} << frac); ++k) {
+    mpz_set_ui(x, 1);
+    PowSeries ser(std::ldexp(static_cast<double>(k), -frac));
+    for (int n = 1; n <= 1000; ++n, ser.next()) {
+      mpz_mul_ui(x, x, static_cast<unsigned long>(k));
+      const int s = frac * n - 15;
+      std::uint32_t want;
+      if (s <= 0) {
+        mpz_mul_2exp(q, x, static_cast<mp_bitcnt_t>(-s));
+        want = static_cast<std::uint32_t>(mpz_get_ui(q));
+      } else {
+        mpz_fdiv_q_2exp(q, x, static_cast<mp_bitcnt_t>(s));
+        want = static_cast<std::uint32_t>(mpz_get_ui(q)) +
+               static_cast<std::uint32_t>(mpz_tstbit(x, static_cast<mp_bitcnt_t>(s - 1)));
+      }
+      if (nearest_code(k, n, frac, ser.value()) != want && bad++ < 5) {
+        std::printf("frac %d k %lld n %d: nearest_code %u, exact %u\n", frac, static_cast<long long>(k), n,
+                    nearest_code(k, n, frac, ser.value()), want);
+      }
+    }
+  }
+  mpz_clear(x);
+  mpz_clear(q);
+  return bad;
+}
+}  // namespace
+
+TEST_CASE("nearest_code equals exact rounding on every legal input, 16- and 18-bit input",
+          "[nearest][.exhaustive]") {
+  CHECK(exhaustive_mismatches(14) == 0);
+  CHECK(exhaustive_mismatches(16) == 0);
 }
