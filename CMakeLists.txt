@@ -48,13 +48,19 @@ add_library(brdf_model STATIC
   model/coeff_table.cpp
   model/golden.cpp
   model/metrics.cpp
+  model/nearest.cpp
   model/reference.cpp
 )
 # In the tree "model/golden.hpp"; installed, <brdf/golden.hpp> (cmake/package.cmake).
 target_include_directories(brdf_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                              $<INSTALL_INTERFACE:include>)
 target_compile_options(brdf_model PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(brdf_model PUBLIC Threads::Threads)
+# GMP (libgmp-dev) decides the exact reference's rare near-midpoint cases (model/nearest.cpp).
+find_library(BRDF_GMP_LIBRARY gmp)
+if(NOT BRDF_GMP_LIBRARY)
+  message(FATAL_ERROR "GMP not found: run scripts/install-deps.sh (libgmp-dev)")
+endif()
+target_link_libraries(brdf_model PUBLIC Threads::Threads gmp)
 include(cmake/package.cmake)
 
 # brdf_model_tools: the model's tools, the fits and analyses and the generators of every file
@@ -64,6 +70,7 @@ add_library(brdf_model_tools STATIC
   model/analysis/error_budget.cpp
   model/analysis/fit_search.cpp
   model/analysis/hard_cases.cpp
+  model/analysis/hardest.cpp
   model/gen/generated.cpp
   model/gen/rom_pkg.cpp
   model/gen/rtl_pkg.cpp
@@ -147,6 +154,7 @@ add_executable(brdfsim
   sim/cli/cmd_merge.cpp
   sim/cli/cmd_bench.cpp
   sim/cli/cmd_budget.cpp
+  sim/cli/cmd_hardest.cpp
   sim/cli/cmd_borders.cpp
   sim/cli/cmd_scene.cpp
   sim/cli/cmd_tradeoff.cpp

@@ -19,7 +19,7 @@ expect_error() {
   ok
 }
 
-for sub in "" sweep eval wave merge info coeffs paper gen gen-rtl borders tradeoff gen-arch-rtl budget formal mutate models; do
+for sub in "" sweep eval wave merge info coeffs paper gen gen-rtl borders tradeoff gen-arch-rtl budget hardest formal mutate models; do
   # shellcheck disable=SC2086
   if $b $sub --help > help.txt 2>&1 && grep -qi "usage" help.txt; then ok; else bad "$sub --help"; fi
 done
@@ -70,6 +70,32 @@ grep -q '^0 5 0 0$' gf.txt && ok || bad "faithful: cos 0 -> 0"
 # budget: the faithful margin is printed; an architecture without a budget is refused by name.
 expect_error 2 "exp2log2: no error budget" $b budget --arch exp2log2
 expect_error 2 "unknown architecture 'nope'" $b budget --arch nope
+
+# not_nearest: the sweep's count at n = 2 and 5 equals Python's own exact rounding of faithful's
+# eval outputs (ties up), so the metric cannot silently count nothing.
+python3 -c 'for n in (2, 5):
+  for c in range(1, 16385): print(c, n)' > nn_in.txt
+$b eval --arch faithful --engine golden -i nn_in.txt > nn_out.txt || bad "eval for not_nearest"
+$b sweep --arch faithful --golden-only --n 2,5 --cos 1:16384 --quiet --no-plots --out nn > /dev/null ||
+  bad "sweep for not_nearest"
+if python3 - <<'EOF'
+import json, sys
+want = {2: 0, 5: 0}
+for line in open("nn_out.txt"):
+    c, n, spec, _ = map(int, line.split())
+    s = 14 * n - 15
+    want[n] += spec != (c ** n + (1 << (s - 1))) >> s
+got = {e["n"]: e["not_nearest"] for e in json.load(open("nn/sweep.json"))["per_n"]}
+sys.exit(0 if got == want and want[2] > 0 else f"not_nearest {got}, Python counts {want}")
+EOF
+then ok; else bad "sweep's not_nearest differs from Python's count"; fi
+
+# hardest: n = 2's 128 exact ties in the JSON; an illegal n is refused by name, nothing written.
+$b hardest --n 2,5 --no-plots --out hard > /dev/null 2>&1 || bad "hardest --n 2,5"
+python3 -c 'import json,sys; j=json.load(open("hard/hardest.json")); sys.exit(j["ties"] != 128 or j["per_n"][1]["hardest"][0]["cos_code"] != 12642)' &&
+  ok || bad "hardest.json: not 128 ties at n = 2 and cos 12642 first at n = 5"
+expect_error 2 "n 1001 is not a legal exponent" $b hardest --n 1001 --out hard_bad
+[ ! -e hard_bad/hardest.json ] && ok || bad "hardest --n 1001 wrote a report"
 
 # Bad eval input: exit 2, the bad value named, nothing written.
 printf '1 2\nabc 5\n' > bad1.txt
