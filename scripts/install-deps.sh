@@ -10,7 +10,7 @@ packages=(
   gnuplot-nox gtkwave python3 linux-perf
   parallel
   clang libclang-rt-14-dev
-  libtinyobjloader-dev libembree-dev assimp-testmodels
+  libtinyobjloader-dev libembree-dev libassimp-dev assimp-testmodels
 )
 
 missing=()

@@ -10,10 +10,12 @@
 #include "model/formats.hpp"
 #include "sim/cli/command.hpp"
 #include "sim/cli/eval_parse.hpp"
+#include "sim/scene/obj_load.hpp"
 #include "sim/scene/render.hpp"
 #include "sim/scene/scene_args.hpp"
 #include "sim/scene/scene_parse.hpp"
 #include "sim/scene/scene_report.hpp"
+#include "sim/scene/scene_setup.hpp"
 #include "sim/scene/sequence.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/util/timer.hpp"
@@ -60,9 +62,11 @@ struct SceneOpts {
   int side_width = 0;
   int frames = 1;
   double orbit = 10.0;
+  int light_samples = 16;
 };
 
-bool is_obj(const std::string& path) {
+bool is_model(const std::string& path) {
+  if (scene::is_gltf(path)) return true;
   if (path.size() < 4) return false;
   std::string ext = path.substr(path.size() - 4);
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
@@ -74,8 +78,8 @@ bool is_obj(const std::string& path) {
 scene::Scene load_scene(const SceneOpts& o) {
   scene::Scene s;
   try {
-    if (is_obj(o.file)) {
-      s = scene::obj_scene(o.file);
+    if (is_model(o.file)) {
+      s = scene::model_scene(o.file);
     } else {
       const std::string text = util::read_file(o.file);
       try {
@@ -86,9 +90,14 @@ scene::Scene load_scene(const SceneOpts& o) {
       }
     }
     if (!o.size.empty()) scene::parse_size_arg(o.size, &s.width, &s.height);
-    if (!o.camera.empty()) s.camera = scene::parse_camera_arg(o.camera, s.camera);
-    if (!o.lights.empty()) s.lights.clear();
-    for (const auto& l : o.lights) s.lights.push_back(scene::parse_light_arg(l));
+    if (!o.camera.empty()) {
+      s.camera = scene::parse_camera_arg(o.camera, s.camera);
+      s.camera_from_rule = false;
+      s.camera_source = "--camera";
+    }
+    std::vector<scene::Light> cli_lights;
+    for (const auto& l : o.lights) cli_lights.push_back(scene::parse_light_arg(l));
+    scene::finish_scene(s, o.light_samples, o.lights.empty() ? nullptr : &cli_lights);
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());
   }
@@ -280,7 +289,13 @@ Runner add_scene(CLI::App& app) {
                   "view in degrees (default: the scene's; for an OBJ, framing its bounding box)");
   sub->add_option("--light", o->lights,
                   "point:x,y,z[:r,g,b] or dir:dx,dy,dz[:r,g,b] (repeatable): replace the scene's "
-                  "lights (default for an OBJ: docs/scene.md)");
+                  "lights and emitters (default: the file's lights and emitters, else "
+                  "docs/scene.md's default lights)");
+  sub->add_option("--light-samples", o->light_samples,
+                  "Sample points per emitter (a material with Ke > 0 or a glTF emissive one: an "
+                  "area light), a deterministic stratified set; each sample is a light")
+      ->check(CLI::Range(1, 255))
+      ->capture_default_str();
   sub->add_option("--size", o->size, "WxH image size (default: the scene's; OBJ: 1280x720)");
   sub->add_option("--frames", o->frames,
                   "Render a sequence of N frames, the camera orbiting the scene's centre, with "

@@ -3,8 +3,11 @@
 # fuzzer can link them alone.
 find_package(tinyobjloader REQUIRED)  # Debian libtinyobjloader-dev
 find_package(embree 3 REQUIRED)       # Debian libembree-dev
+find_package(assimp REQUIRED)         # Debian libassimp-dev (glTF 2.0)
 
 add_library(brdf_scene_parse STATIC
+  emitters.cpp
+  gltf_load.cpp
   obj_check.cpp
   obj_load.cpp
   scene_args.cpp
@@ -13,7 +16,7 @@ add_library(brdf_scene_parse STATIC
 target_include_directories(brdf_scene_parse PUBLIC ${PROJECT_SOURCE_DIR})
 # The double-precision build of tinyobjloader: vertices reach the renderer as written.
 target_link_libraries(brdf_scene_parse PUBLIC nlohmann_json::nlohmann_json
-                      tinyobjloader::tinyobjloader_double)
+                      tinyobjloader::tinyobjloader_double PRIVATE assimp::assimp)
 target_compile_options(brdf_scene_parse PRIVATE -Wall -Wextra -Wpedantic)
 
 add_library(brdf_scene STATIC
@@ -21,6 +24,7 @@ add_library(brdf_scene STATIC
   image.cpp
   render.cpp
   scene_report.cpp
+  scene_setup.cpp
   sequence.cpp
   unit_lookup.cpp
 )

@@ -152,7 +152,6 @@ const char* ignored_what(const std::string& k) {
   if (k == "Ni" || k == "Tf") return "refraction";
   if (k == "d" || k == "Tr") return "dissolve";
   if (k == "Ka") return "ambient colour: the scene's ambient light times Kd is used";
-  if (k == "Ke") return "emission";
   return "not modelled";
 }
 
@@ -190,7 +189,7 @@ void check_mtl_text(const std::string& path, const std::string& text, MtlScan* s
         l.fail("illum expects an integer 0..10, got '" + l.values[0] + "'");
       (*scan)[current] = true;
     }
-    if (k != "Kd" && k != "Ks" && k != "Ns" && k != "illum")
+    if (k != "Kd" && k != "Ks" && k != "Ns" && k != "illum" && k != "Ke")
       add_note(notes, file + ": " + k + " ignored (" + ignored_what(k) + ")");
   });
 }

@@ -3,12 +3,14 @@
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/scene/gltf_load.hpp"
 #include "sim/scene/obj_check.hpp"
 
 namespace brdf::scene {
@@ -113,6 +115,21 @@ Material default_obj_material() {
   return m;
 }
 
+void set_exponent(Material* m, double x, const std::string& what,
+                  std::vector<std::string>* notes) {
+  if (!(x >= 1)) {  // NaN cannot reach here from a file; below 1 includes it anyway
+    m->n = 1;
+    m->ns_clamp = -1;
+    add_note(notes, what + " " + fmt(x) + " below 1, n = 1");
+  } else if (x > 1000) {
+    m->n = 1000;
+    m->ns_clamp = 1;
+    add_note(notes, what + " " + fmt(x) + " above 1000, n = 1000");
+  } else {
+    m->n = static_cast<int>(std::lround(x));
+  }
+}
+
 Material mtl_material(const std::string& name, const Vec3& kd, const Vec3& ks, double ns,
                       int illum, std::vector<std::string>* notes) {
   Material m;
@@ -123,17 +140,7 @@ Material mtl_material(const std::string& name, const Vec3& kd, const Vec3& ks, d
   m.ns = ns;
   const bool ks_zero = !(std::max({m.specular.x, m.specular.y, m.specular.z}) > 0);
   m.illum = illum >= 0 ? illum : (ks_zero ? 0 : 2);  // no illum line: Ks > 0 counts as illum 2
-  if (ns < 1) {
-    m.n = 1;
-    m.ns_clamp = -1;
-    add_note(notes, "material '" + name + "': Ns " + fmt(ns) + " below 1, n = 1");
-  } else if (ns > 1000) {
-    m.n = 1000;
-    m.ns_clamp = 1;
-    add_note(notes, "material '" + name + "': Ns " + fmt(ns) + " above 1000, n = 1000");
-  } else {
-    m.n = static_cast<int>(std::lround(ns));
-  }
+  set_exponent(&m, ns, "material '" + name + "': Ns", notes);
   if (ks_zero) {
     m.specular_on = false;
     m.reason_off = "Ks = 0";
@@ -169,6 +176,11 @@ ObjMesh parse_obj(const std::string& path, const std::string& text, const FileTe
     out.materials.push_back(mtl_material(m.name, {m.diffuse[0], m.diffuse[1], m.diffuse[2]},
                                          {m.specular[0], m.specular[1], m.specular[2]},
                                          m.shininess, illum, &out.notes));
+    // Ke: its faces are an area light (emitters.hpp); any brightness, never negative.
+    const Vec3 ke{m.emission[0], m.emission[1], m.emission[2]};
+    out.materials.back().emission = vmax(ke, Vec3{0, 0, 0});
+    if (!(ke.x >= 0 && ke.y >= 0 && ke.z >= 0))
+      add_note(&out.notes, "material '" + m.name + "': negative Ke clamped to 0");
   }
   // tinyobjloader warns "material [ 'NAME' ] not found in .mtl" for such a usemtl.
   for (std::size_t at = 0; (at = warn.find("material [ '", at)) != std::string::npos;) {
@@ -215,6 +227,17 @@ ObjMesh load_obj(const std::string& path, bool use_mtl, bool smooth) {
   std::ifstream probe(path, std::ios::binary);
   if (!probe) throw std::invalid_argument(path + ": cannot read the OBJ file");
   return parse_obj(path, read(path), read, use_mtl, smooth);
+}
+
+bool is_gltf(const std::string& path) {
+  std::string ext = path.substr(path.rfind('.') == std::string::npos ? path.size() : path.rfind('.'));
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return ext == ".gltf" || ext == ".glb";
+}
+
+ObjMesh load_model(const std::string& path, bool use_materials, bool smooth) {
+  return is_gltf(path) ? load_gltf(path, use_materials, smooth)
+                       : load_obj(path, use_materials, smooth);
 }
 
 }  // namespace brdf::scene

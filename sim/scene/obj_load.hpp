@@ -22,6 +22,8 @@ struct ObjMesh {
   std::vector<Triangle> triangles;
   std::vector<Material> materials;
   std::vector<std::string> notes;
+  std::vector<Camera> cameras;  ///< the file's own cameras (glTF), in world space
+  std::vector<Light> lights;    ///< the file's own lights (glTF KHR_lights_punctual)
 };
 
 /// Returns the text of a file the OBJ names (`mtllib`), or throws std::invalid_argument
@@ -38,10 +40,22 @@ ObjMesh parse_obj(const std::string& path, const std::string& text, const FileTe
 /// Reads `path` and its MTL files (relative to the OBJ's directory) and parses them.
 ObjMesh load_obj(const std::string& path, bool use_mtl, bool smooth);
 
+/// Whether `path` ends in .gltf or .glb (any case): a file for load_gltf().
+bool is_gltf(const std::string& path);
+
+/// The one entry for every mesh file: load_gltf() for .gltf/.glb, load_obj() otherwise.
+/// `use_materials`: the file's materials (MTL, glTF); without, one default material.
+ObjMesh load_model(const std::string& path, bool use_materials, bool smooth);
+
 /// The MTL rules for one material: `ns` as written, `illum` (-1: no illum line), Ks and Kd.
 /// Appends a note to `notes` when Ns is clamped.
 Material mtl_material(const std::string& name, const Vec3& kd, const Vec3& ks, double ns,
                       int illum, std::vector<std::string>* notes);
+
+/// m->n = `x` rounded to the nearest integer, clamped to the unit's 1..1000 with
+/// Material::ns_clamp set and the note "WHAT X below 1, n = 1" (or above 1000).
+void set_exponent(Material* m, double x, const std::string& what,
+                  std::vector<std::string>* notes);
 
 /// The material of faces without `usemtl` (and of every face without use_mtl): documented in
 /// docs/scene.md.

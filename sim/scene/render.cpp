@@ -75,36 +75,53 @@ struct Lit {
 // Embree intersects in float, so the offset must clear float rounding of the hit point.
 constexpr double kShadowOffset = 1e-5;
 
-Lit classify(const Scene& s, const Tracer& tracer, const Sample& f, int l) {
-  const Light& light = s.lights[l];
-  const Material& m = s.materials[f.hit.material];
-  const Vec3& n = f.hit.n;
+// Where light l reaches the hit from, and whether it is blocked: the part of a fragment that
+// every lobe of the material shares (one shadow ray however many lobes).
+struct LightPath {
   Vec3 L;
+  double nl;
+  bool shadowed;
+};
+
+LightPath light_path(const Scene& s, const Tracer& tracer, const Sample& f, int l) {
+  const Light& light = s.lights[l];
+  const Vec3& n = f.hit.n;
+  LightPath r{};
   double dist = std::numeric_limits<double>::infinity();
   if (light.type == LightType::kPoint) {
     const Vec3 d = light.position - f.hit.p;
     dist = length(d);
-    L = dist > 0 ? d * (1.0 / dist) : n;
+    r.L = dist > 0 ? d * (1.0 / dist) : n;
+    // A sample on an emitter: stop before the emitter's own surface, which the ray ends on.
+    if (light.emitter >= 0) dist -= kShadowOffset * (1.0 + length(light.position));
   } else {
-    L = -light.direction;
+    r.L = -light.direction;
   }
+  r.nl = dot(n, r.L);
+  r.shadowed = r.nl > 0 && s.shadows &&
+               tracer.occluded(
+                   {f.hit.p + f.hit.n_geo * (kShadowOffset * (1.0 + length(f.hit.p))), r.L}, 0.0,
+                   dist);
+  return r;
+}
+
+// The fragment of lobe `m` (the hit's material or its clearcoat) lit along `lp`.
+Lit classify_lobe(const Material& m, const Sample& f, const LightPath& lp) {
+  const Vec3& n = f.hit.n;
   Lit r{};
-  r.nl = dot(n, L);
+  r.nl = lp.nl;
   if (m.model == SpecModel::kPhong) {
-    const Vec3 R = n * (2.0 * r.nl) - L;  // mirror direction of L about N
+    const Vec3 R = n * (2.0 * r.nl) - lp.L;  // mirror direction of L about N
     r.t = dot(R, f.v);
   } else {
-    const Vec3 h = L + f.v;
+    const Vec3 h = lp.L + f.v;
     const double hl = length(h);
     r.t = hl > 1e-12 ? dot(n, h * (1.0 / hl)) : 0.0;
   }
   r.code = static_cast<std::int32_t>(encode(r.t, kCos));
   if (r.nl <= 0) {
     r.fate = Fate::kLightBehind;
-  } else if (s.shadows &&
-             tracer.occluded(
-                 {f.hit.p + f.hit.n_geo * (kShadowOffset * (1.0 + length(f.hit.p))), L}, 0.0,
-                 dist)) {
+  } else if (lp.shadowed) {
     r.fate = Fate::kShadow;
   } else if (!m.specular_on) {
     r.fate = Fate::kSpecularOff;
@@ -116,7 +133,15 @@ Lit classify(const Scene& s, const Tracer& tracer, const Sample& f, int l) {
   return r;
 }
 
-bool lit(Fate f) { return f != Fate::kLightBehind && f != Fate::kShadow; }
+// The lobes of the hit's material: itself, then its clearcoat when it has one.
+int lobes(const Scene& s, std::uint32_t material, std::uint32_t out[2]) {
+  out[0] = material;
+  const int coat = s.materials[material].coat;
+  if (coat < 0) return 1;
+  out[1] = static_cast<std::uint32_t>(coat);
+  return 2;
+}
+
 bool lit_specular(Fate f) { return f == Fate::kSent || f == Fate::kCosNonpositive; }
 
 void put(std::vector<float>& img, std::size_t p, const Vec3& c) {
@@ -160,26 +185,34 @@ struct Images {
   std::vector<float>& ref;
 };
 
-// One hit pixel: its diffuse colour, the reference, and the fragments for the unit.
+// One hit pixel: its diffuse colour, the reference, and the fragments (one per light and lobe)
+// for the unit.
 void light_pixel(const Scene& s, const Tracer& tracer, const Sample& f, std::uint32_t p,
                  bool cull, Images im, Band* out) {
   const Material& m = s.materials[f.hit.material];
-  Vec3 col = s.ambient * m.diffuse;
+  Vec3 col = s.ambient * m.diffuse + m.emission;
   Vec3 spec_ref;
+  std::uint32_t lobe[2];
+  const int nlobes = lobes(s, f.hit.material, lobe);
   for (int l = 0; l < static_cast<int>(s.lights.size()); ++l) {
-    const Lit r = classify(s, tracer, f, l);
+    if (m.unlit) break;
+    const LightPath lp = light_path(s, tracer, f, l);
     const Vec3& lc = s.lights[l].color;
-    ++out->counts.fragments;
-    ++out->fragments[f.hit.material];
-    if (lit(r.fate)) col += m.diffuse * lc * r.nl;
-    if (lit_specular(r.fate)) spec_ref += m.specular * lc * ref_pow(std::clamp(r.t, 0.0, 1.0), m.n);
-    if (cull && r.fate != Fate::kSent) {
-      count_culled(r.fate, out->counts);
-      continue;
+    if (lp.nl > 0 && !lp.shadowed) col += m.diffuse * lc * lp.nl;
+    for (int k = 0; k < nlobes; ++k) {
+      const Material& lm = s.materials[lobe[k]];
+      const Lit r = classify_lobe(lm, f, lp);
+      ++out->counts.fragments;
+      ++out->fragments[lobe[k]];
+      if (lit_specular(r.fate))
+        spec_ref += lm.specular * lc * ref_pow(std::clamp(r.t, 0.0, 1.0), lm.n);
+      if (cull && r.fate != Fate::kSent) {
+        count_culled(r.fate, out->counts);
+        continue;
+      }
+      out->terms.push_back({p, static_cast<std::uint16_t>(lobe[k]), static_cast<std::uint8_t>(l),
+                            lit_specular(r.fate), r.code, static_cast<std::uint32_t>(lm.n), 0});
     }
-    out->terms.push_back({p, static_cast<std::uint16_t>(f.hit.material),
-                          static_cast<std::uint8_t>(l), lit_specular(r.fate), r.code,
-                          static_cast<std::uint32_t>(m.n), 0});
   }
   ++out->counts.hit_pixels;
   put(im.base, p, col);
@@ -372,10 +405,16 @@ PixelInfo inspect_pixel(const Scene& s, int x, int y) {
   smp.v = -r.d;
   info.hit = true;
   info.object = smp.hit.object;
+  std::uint32_t lobe[2];
+  const int nlobes = lobes(s, smp.hit.material, lobe);
   for (int l = 0; l < static_cast<int>(s.lights.size()); ++l) {
-    const Lit lt = classify(s, tracer, smp, l);
-    info.fragments.push_back(
-        {l, lt.fate, lt.nl, lt.t, lt.code, s.materials[smp.hit.material].n});
+    if (s.materials[smp.hit.material].unlit) break;
+    const LightPath lp = light_path(s, tracer, smp, l);
+    for (int k = 0; k < nlobes; ++k) {
+      const Material& lm = s.materials[lobe[k]];
+      const Lit lt = classify_lobe(lm, smp, lp);
+      info.fragments.push_back({l, lt.fate, lt.nl, lt.t, lt.code, lm.n, lm.lobe});
+    }
   }
   return info;
 }

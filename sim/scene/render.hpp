@@ -5,7 +5,8 @@
 //
 // Pipeline (render()): ray casting + lighting (cull + quantise; bands of rows on every core) ->
 // dedup -> simulate (only what the result cache does not hold) -> shade.
-// A fragment is one (hit pixel, light) pair. Culling reasons, tested in this order:
+// A fragment is one (hit pixel, light, lobe): a light sample of an area light is a light, and a
+// material with a clearcoat has two lobes (scene.hpp). Culling reasons, tested in this order:
 //   light_behind   N.L <= 0 (no diffuse, no specular)
 //   shadow         a shadow ray to the light is blocked (scene "shadows": true)
 //   specular_off   the material's specular effect is off (the diffuse term is still added)
@@ -110,6 +111,7 @@ struct PixelFragment {
   double t;               ///< exact specular dot product
   std::int32_t cos_code;  ///< its Q1.14 code
   int n;
+  std::string lobe;  ///< Material::lobe of the lobe it lights ("base", "clearcoat")
 };
 struct PixelInfo {
   bool hit = false;

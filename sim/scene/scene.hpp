@@ -28,12 +28,43 @@ struct Material {
   int illum = -1;          ///< MTL illum as it counts (a missing line with Ks > 0: 2); -1: JSON
   std::string reason_off;  ///< why specular_on is false ("" when on)
   int ns_clamp = 0;        ///< -1: Ns below 1 gave n = 1; +1: Ns above 1000 gave n = 1000
+  /// Emitted radiance (MTL Ke, glTF emissive): added to the surface's colour; > 0 makes its
+  /// faces an area light (emitters.hpp) unless `unlit`.
+  Vec3 emission;
+  bool unlit = false;  ///< glTF KHR_materials_unlit: shows `emission` (its base colour), unlit
+  /// The specular lobe this entry is: "base", or "clearcoat" for a second lobe that no face
+  /// refers to directly (the base material's `coat` names it; its diffuse is not added).
+  std::string lobe = "base";
+  int coat = -1;  ///< index into Scene::materials of this material's clearcoat lobe, or -1
+  std::string mapping;  ///< how n was derived when not from Ns/n (glTF: "roughness 0.3")
 };
 
 struct Triangle {
   Vec3 p[3];
   Vec3 n[3];                  ///< vertex normals (unit length); the face normal when flat
   std::uint32_t material = 0;  ///< index into Scene::materials (after load_meshes)
+};
+
+enum class LightType { kPoint, kDirectional };
+
+struct Light {
+  LightType type = LightType::kPoint;
+  Vec3 position;        ///< point light
+  Vec3 direction;       ///< directional light: the direction the light travels (unit length)
+  Vec3 color{1, 1, 1};  ///< linear RGB, already multiplied by the intensity
+  /// A sample point of an area light (emitters.hpp): the index of its emitter material, or -1.
+  /// Its shadow ray stops short of the emitter's own surface.
+  int emitter = -1;
+};
+
+struct Camera {
+  Vec3 position{0, 0, -10};
+  Vec3 look_at{0, 0, 0};
+  Vec3 up{0, 1, 0};
+  double fov_y_deg = 40.0;  ///< vertical field of view
+  /// false (JSON scenes): +x is right when looking along +z (left-handed, as the bundled JSON
+  /// scenes are written); true (an OBJ file rendered directly): right-handed, the OBJ convention.
+  bool right_handed = false;
 };
 
 /// kMesh: an OBJ whose triangles all take the object's JSON material; kObj: an OBJ whose faces
@@ -56,25 +87,10 @@ struct Object {
   double scale = 1.0;
   bool smooth = true;  ///< use the file's vertex normals (vn); false or none: face normals
   std::vector<Triangle> triangles;
-};
-
-enum class LightType { kPoint, kDirectional };
-
-struct Light {
-  LightType type = LightType::kPoint;
-  Vec3 position;        ///< point light
-  Vec3 direction;       ///< directional light: the direction the light travels (unit length)
-  Vec3 color{1, 1, 1};  ///< linear RGB, already multiplied by the intensity
-};
-
-struct Camera {
-  Vec3 position{0, 0, -10};
-  Vec3 look_at{0, 0, 0};
-  Vec3 up{0, 1, 0};
-  double fov_y_deg = 40.0;  ///< vertical field of view
-  /// false (JSON scenes): +x is right when looking along +z (left-handed, as the bundled JSON
-  /// scenes are written); true (an OBJ file rendered directly): right-handed, the OBJ convention.
-  bool right_handed = false;
+  /// A glTF file's own cameras and punctual lights, placed like its triangles: used when the
+  /// file is rendered on its own (model_scene()), not inside a JSON scene.
+  std::vector<Camera> cameras;
+  std::vector<Light> lights;
 };
 
 struct Scene {
@@ -90,6 +106,12 @@ struct Scene {
   /// What the loaders noticed once: MTL/OBJ features the unit does not model (ignored), Ns
   /// values clamped to the unit's range. Reported in metrics.json and the table.
   std::vector<std::string> notes;
+  /// Where the camera and the lights came from (reported): e.g. "file", "--camera",
+  /// "rule: open side +z"; "scene", "emitters", "default", "--light" (joined by " + ").
+  std::string camera_source = "the file's";
+  std::string light_source = "the file's";
+  /// Set by the loaders: the file holds no camera (the camera rule decides, scene_setup.hpp).
+  bool camera_from_rule = false;
 };
 
 }  // namespace brdf::scene

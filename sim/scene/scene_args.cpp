@@ -59,7 +59,7 @@ std::vector<Light> default_lights(const Camera& c, const Bounds& b) {
   return {key, fill};
 }
 
-Scene obj_scene(const std::string& path) {
+Scene model_scene(const std::string& path) {
   Scene s;
   s.width = 1280;
   s.height = 720;
@@ -70,9 +70,15 @@ Scene obj_scene(const std::string& path) {
   o.file = path;
   s.objects.push_back(o);
   load_meshes(s, "");
-  const Bounds b = scene_bounds(s);
-  s.camera = frame_camera(b, static_cast<double>(s.width) / s.height, /*right_handed=*/true);
-  s.lights = default_lights(s.camera, b);
+  s.camera.right_handed = true;  // the OBJ and glTF convention
+  const Object& file = s.objects[0];
+  s.lights = file.lights;
+  s.camera_from_rule = file.cameras.empty();  // finish_scene() applies the camera rule
+  if (!file.cameras.empty()) {
+    s.camera = file.cameras[0];
+    s.camera_source = "the file's" + std::string(file.cameras.size() > 1 ? " (the first of " +
+                                                 std::to_string(file.cameras.size()) + ")" : "");
+  }
   return s;
 }
 

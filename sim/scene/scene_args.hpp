@@ -17,19 +17,21 @@ struct Bounds {
 };
 Bounds scene_bounds(const Scene& s);
 
-/// The default camera: looks at the box's centre from the front (+z) and 19 degrees above,
+/// The camera rule's fallback (scene_setup.hpp): looks at the box's centre from the front (+z) and 19 degrees above,
 /// vertical field of view 40 degrees, as near as lets the box's width and height fit the image
 /// of `aspect` (width / height) with a 10 % margin.
 Camera frame_camera(const Bounds& b, double aspect, bool right_handed);
 
-/// The default lights: a white point light above and to the left of the camera (0.8) and a
+/// The default lights (scene_setup.hpp: when the scene has no light and no emitter): a white point light above and to the left of the camera (0.8) and a
 /// warm directional light from the upper right behind it (0.4).
 std::vector<Light> default_lights(const Camera& c, const Bounds& b);
 
-/// `path` (an OBJ and its MTL files) as a scene: 1280x720, its MTL materials, the default
-/// camera (right-handed, the OBJ convention) and lights, ambient 0.05, shadows on.
+/// `path` (an OBJ and its MTL files, or a glTF file) as a scene: 1280x720, its materials,
+/// ambient 0.05, shadows on, the file's lights (glTF) and its first camera (glTF); without one,
+/// a right-handed camera (the OBJ and glTF convention) left to the camera rule
+/// (scene_setup.hpp: finish_scene()).
 /// Throws std::invalid_argument "PATH:LINE: ..." as load_obj().
-Scene obj_scene(const std::string& path);
+Scene model_scene(const std::string& path);
 
 /// --camera "px,py,pz:lx,ly,lz:fov" (keeps `base`'s up and handedness). Throws
 /// std::invalid_argument naming the value.

@@ -313,15 +313,23 @@ void load_meshes(Scene& scene, const std::string& scene_dir) {
         (o.file[0] == '/' || scene_dir.empty()) ? o.file : scene_dir + "/" + o.file;
     ObjMesh mesh;
     try {
-      mesh = load_obj(path, o.type == ObjectType::kObj, o.smooth);
+      mesh = load_model(path, o.type == ObjectType::kObj, o.smooth);
     } catch (const std::invalid_argument& e) {
       fail("objects[" + std::to_string(i) + "].file", e.what());
     }
     // kObj: its MTL materials join the scene's; kMesh: every triangle takes the JSON material.
     const auto first = static_cast<std::uint32_t>(scene.materials.size());
     if (o.type == ObjectType::kObj) {
+      for (Material& m : mesh.materials) m.coat += m.coat >= 0 ? static_cast<int>(first) : 0;
       scene.materials.insert(scene.materials.end(), mesh.materials.begin(), mesh.materials.end());
     }
+    for (Camera& c : mesh.cameras) {
+      c.position = c.position * o.scale + o.translate;
+      c.look_at = c.look_at * o.scale + o.translate;
+    }
+    for (Light& l : mesh.lights) l.position = l.position * o.scale + o.translate;
+    o.cameras = std::move(mesh.cameras);
+    o.lights = std::move(mesh.lights);
     for (const auto& note : mesh.notes) add_note(&scene.notes, note);
     for (auto& t : mesh.triangles) {
       for (auto& p : t.p) p = p * o.scale + o.translate;

@@ -124,7 +124,8 @@ PixelTrace trace_pixel(const Scene& scene, const Frame& fr, int x, int y, const 
   for (const auto& f : info.fragments) {
     nlohmann::ordered_json jf = {{"light", f.light},       {"fate", fate_name(f.fate)},
                                  {"n_dot_l", f.n_dot_l},   {"t", f.t},
-                                 {"cos_code", f.cos_code}, {"n", f.n}};
+                                 {"cos_code", f.cos_code}, {"n", f.n},
+                                 {"lobe", f.lobe}};
     if (f.fate == Fate::kSent) {
       if (res[k] != fr.outputs[sent[k]->input])
         throw std::runtime_error("trace: RTL result differs from the frame's");
@@ -139,6 +140,14 @@ PixelTrace trace_pixel(const Scene& scene, const Frame& fr, int x, int y, const 
   return pt;
 }
 
+nlohmann::ordered_json camera_json(const Camera& c, const std::string& source) {
+  return {{"source", source},
+          {"position", {c.position.x, c.position.y, c.position.z}},
+          {"look_at", {c.look_at.x, c.look_at.y, c.look_at.z}},
+          {"up", {c.up.x, c.up.y, c.up.z}},
+          {"fov_y_deg", c.fov_y_deg}};
+}
+
 nlohmann::ordered_json materials_json(const Scene& s, const Frame& fr) {
   nlohmann::ordered_json all = nlohmann::ordered_json::array();
   for (std::size_t k = 0; k < s.materials.size(); ++k) {
@@ -146,6 +155,7 @@ nlohmann::ordered_json materials_json(const Scene& s, const Frame& fr) {
     const MaterialStats st = k < fr.materials.size() ? fr.materials[k] : MaterialStats{};
     nlohmann::ordered_json j;
     j["name"] = m.name;
+    j["lobe"] = m.lobe;
     j["ns"] = m.ns;
     j["n"] = m.n;
     j["illum"] = m.illum >= 0 ? nlohmann::ordered_json(m.illum) : nlohmann::ordered_json();
@@ -153,6 +163,9 @@ nlohmann::ordered_json materials_json(const Scene& s, const Frame& fr) {
     j["specular_on"] = m.specular_on;
     if (!m.specular_on) j["reason_off"] = m.reason_off;
     if (m.ns_clamp != 0) j["ns_clamped"] = m.ns_clamp < 0 ? "below 1" : "above 1000";
+    if (!m.mapping.empty()) j["n_from"] = m.mapping;
+    if (std::max({m.emission.x, m.emission.y, m.emission.z}) > 0)
+      j[m.unlit ? "unlit_color" : "emission"] = {m.emission.x, m.emission.y, m.emission.z};
     j["fragments"] = st.fragments;
     j["fragments_sent"] = st.sent;
     j["distinct_inputs"] = st.distinct;
@@ -179,6 +192,8 @@ nlohmann::ordered_json metrics_json(const Scene& s, const Frame& fr, const Scene
   j["engine"] = run.engine;
   j["arch"] = run.arch;
   j["image"] = {{"width", fr.width}, {"height", fr.height}};
+  j["camera"] = camera_json(s.camera, s.camera_source);
+  j["lights"] = {{"source", s.light_source}, {"count", s.lights.size()}};
   nlohmann::ordered_json f;
   f["pixels"] = c.pixels;
   f["hit_pixels"] = c.hit_pixels;
@@ -266,8 +281,8 @@ std::string diff_line(const DiffStats& d) {
 std::string materials_table(const Scene& s, const Frame& fr) {
   std::ostringstream o;
   char b[256];
-  std::snprintf(b, sizeof b, "  %-24s %8s %5s %5s %-16s %-28s %10s %10s %9s\n", "material", "Ns",
-                "n", "illum", "Ks", "specular", "fragments", "sent", "distinct");
+  std::snprintf(b, sizeof b, "  %-24s %-9s %8s %5s %5s %-16s %-28s %10s %10s %9s\n", "material",
+                "lobe", "Ns", "n", "illum", "Ks", "specular", "fragments", "sent", "distinct");
   o << b;
   const auto j = materials_json(s, fr);
   for (const auto& m : j) {
@@ -281,8 +296,8 @@ std::string materials_table(const Scene& s, const Frame& fr) {
     const std::string illum = m["illum"].is_null() ? "-" : std::to_string(m["illum"].get<int>());
     std::string name = m["name"].get<std::string>();
     if (name.size() > 24) name = name.substr(0, 21) + "...";
-    std::snprintf(b, sizeof b, "  %-24s %8s %5d %5s %-16s %-28s %10s %10s %9s\n", name.c_str(),
-                  ns, m["n"].get<int>(), illum.c_str(), ks, on.c_str(),
+    std::snprintf(b, sizeof b, "  %-24s %-9s %8s %5d %5s %-16s %-28s %10s %10s %9s\n",
+                  name.c_str(), m["lobe"].get<std::string>().c_str(), ns, m["n"].get<int>(), illum.c_str(), ks, on.c_str(),
                   grouped(m["fragments"].get<std::uint64_t>()).c_str(),
                   grouped(m["fragments_sent"].get<std::uint64_t>()).c_str(),
                   grouped(m["distinct_inputs"].get<std::uint64_t>()).c_str());
@@ -297,14 +312,16 @@ std::string summary_table(const Scene& s, const Frame& fr, const SceneImages& im
   std::ostringstream o;
   char b[200];
   o << "scene " << run.scene_file << "  " << fr.width << "x" << fr.height << "  engine "
-    << run.engine << "  arch " << run.arch << "\n\n";
+    << run.engine << "  arch " << run.arch << "\n"
+    << "camera: " << s.camera_source << "; lights: " << s.light_source << " (" << s.lights.size()
+    << ")\n\n";
   auto row = [&](const std::string& name, const std::string& value, const std::string& note = "") {
     std::snprintf(b, sizeof b, "  %-34s %15s  %s\n", name.c_str(), value.c_str(), note.c_str());
     o << b;
   };
   o << "work\n";
   row("pixels (hit)", grouped(c.pixels), grouped(c.hit_pixels) + " hit");
-  row("fragments (hit pixel x light)", grouped(c.fragments));
+  row("fragments (hit pixel x light x lobe)", grouped(c.fragments));
   row("culled", grouped(c.culled()), pct(c.culled(), c.fragments));
   row("  light behind (N.L <= 0)", grouped(c.light_behind));
   row("  in shadow", grouped(c.shadow));
