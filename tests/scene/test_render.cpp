@@ -230,7 +230,7 @@ TEST_CASE("image helpers: sRGB codes, difference statistics", "[scene][image]") 
 namespace {
 
 Scene showcase(int w, int h) {
-  Scene s = obj_scene(std::string(BRDF_SCENES_DIR) + "/obj/showcase.obj");
+  Scene s = model_scene(std::string(BRDF_SCENES_DIR) + "/obj/showcase.obj");
   s.width = w;
   s.height = h;
   s.camera = frame_camera(scene_bounds(s), static_cast<double>(w) / h, true);
