@@ -3,8 +3,10 @@
 
   python3 gen_obj_scenes.py [--out D]  writes showcase.obj + showcase.mtl next to itself (or into
                                        D): seven spheres on a floor, one material each
-                                       (docs/scene.md); the test scene_showcase_generated
-                                       regenerates them into a scratch folder and compares
+                                       (docs/scene.md), and cornell.obj + cornell.mtl: a
+                                       Cornell box lit by its own Ke lamp; the test
+                                       scene_showcase_generated regenerates them into a
+                                       scratch folder and compares
   python3 gen_obj_scenes.py --dense D  writes D/dense.obj + D/dense.mtl: one bumpy sphere of
                                        160,000 triangles for the speed figure (not bundled)
 """
@@ -104,6 +106,73 @@ def showcase(d=HERE):
             f.write(mtl_block(name, kd, ks, ns, illum))
 
 
+# The Cornell box: x, z in [-1, 1], y in [0, 2], open towards +z. name, Kd, Ks, Ns, Ke.
+CORNELL = {
+    "white": ((0.73, 0.73, 0.73), (0, 0, 0), 1, None),
+    "red": ((0.63, 0.065, 0.05), (0, 0, 0), 1, None),
+    "green": ((0.14, 0.45, 0.091), (0, 0, 0), 1, None),
+    "light": ((0.78, 0.78, 0.78), (0, 0, 0), 1, (1.2, 1.1, 0.9)),
+    "glossy_sphere": ((0.2, 0.3, 0.6), (0.8, 0.8, 0.8), 5, None),
+    "shiny_sphere": ((0.6, 0.5, 0.15), (0.9, 0.9, 0.9), 300, None),
+    "tall_box": ((0.6, 0.6, 0.6), (0.4, 0.4, 0.4), 40, None),
+}
+
+
+def quad(obj, count, corners):
+    """Appends one quad (4 corners, counter-clockwise seen from its lit side); returns count."""
+    for c in corners:
+        obj.append("v %g %g %g" % c)
+    obj.append("f %d %d %d %d" % (count + 1, count + 2, count + 3, count + 4))
+    return count + 4
+
+
+def cornell(d=HERE):
+    obj = ["# a Cornell box lit by its own Ke lamp, open towards +z; written by gen_obj_scenes.py",
+           "mtllib cornell.mtl"]
+    walls = [("white", [(-1, 0, 1), (1, 0, 1), (1, 0, -1), (-1, 0, -1)]),      # floor
+             ("white", [(-1, 2, -1), (1, 2, -1), (1, 2, 1), (-1, 2, 1)]),      # ceiling
+             ("white", [(-1, 0, -1), (1, 0, -1), (1, 2, -1), (-1, 2, -1)]),    # back
+             ("red", [(-1, 0, 1), (-1, 0, -1), (-1, 2, -1), (-1, 2, 1)]),      # left
+             ("green", [(1, 0, -1), (1, 0, 1), (1, 2, 1), (1, 2, -1)]),        # right
+             ("light", [(-0.25, 1.99, -0.25), (0.25, 1.99, -0.25), (0.25, 1.99, 0.25),
+                        (-0.25, 1.99, 0.25)])]
+    count = 0
+    for name, corners in walls:
+        obj += ["usemtl " + name]
+        count = quad(obj, count, corners)
+    # The tall box: 0.6 x 1.2 x 0.6, turned by 17 degrees, at the back left.
+    a = math.radians(17)
+    foot = [(-0.3, -0.3), (0.3, -0.3), (0.3, 0.3), (-0.3, 0.3)]
+    foot = [(-0.35 + x * math.cos(a) - z * math.sin(a), -0.35 + x * math.sin(a) + z * math.cos(a))
+            for x, z in foot]
+    obj += ["o tall_box", "usemtl tall_box"]
+    count = quad(obj, count, [(x, 1.2, z) for x, z in reversed(foot)])
+    for k in range(4):
+        (x0, z0), (x1, z1) = foot[k], foot[(k + 1) % 4]
+        count = quad(obj, count, [(x1, 0, z1), (x0, 0, z0), (x0, 1.2, z0), (x1, 1.2, z1)])
+    normals = 0
+    for name, (cx, cy, cz, r) in (("glossy_sphere", (0.4, 0.35, 0.3, 0.35)),
+                                  ("shiny_sphere", (-0.45, 0.25, 0.55, 0.25))):
+        obj += ["o " + name, "usemtl " + name]
+        lines = []
+        n = sphere(lines, cx, cy, cz, r, 48, 24, True, count)
+        for ln in lines:  # shift the vn references past the normals written before
+            if ln.startswith("f "):
+                ln = "f " + " ".join("%s//%d" % (c.split("//")[0], int(c.split("//")[1]) - count
+                                                 + normals) for c in ln.split()[1:])
+            obj.append(ln)
+        normals += n
+        count += n
+    os.makedirs(d, exist_ok=True)
+    with open(os.path.join(d, "cornell.obj"), "w") as f:
+        f.write("\n".join(obj) + "\n")
+    with open(os.path.join(d, "cornell.mtl"), "w") as f:
+        f.write("# materials of cornell.obj: matte walls, a Ke lamp, three glossy objects\n\n")
+        for name, (kd, ks, ns, ke) in CORNELL.items():
+            block = mtl_block(name, kd, ks, ns, 2 if max(ks) > 0 else 1)
+            f.write(block if ke is None else block.replace("\n\n", "\nKe %g %g %g\n\n" % ke))
+
+
 def dense(d):
     """A bumpy sphere: 400 x 200 quads less the poles' halves, 159,600 triangles."""
     obj = ["# a bumpy sphere for the speed figure; written by gen_obj_scenes.py --dense",
@@ -136,7 +205,9 @@ if __name__ == "__main__":
         dense(sys.argv[2])
     elif len(sys.argv) == 3 and sys.argv[1] == "--out":
         showcase(sys.argv[2])
+        cornell(sys.argv[2])
     elif len(sys.argv) == 1:
         showcase()
+        cornell()
     else:
         sys.exit(__doc__)

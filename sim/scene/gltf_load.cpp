@@ -116,10 +116,13 @@ std::vector<Material> gltf_material(const aiMaterial* am, unsigned i, const json
   m.diffuse = b * (1.0 - metallic);
   m.emission = rgb(emissive) * ext_number(doc, i, "KHR_materials_emissive_strength",
                                            "emissiveStrength", 1.0);
-  set_lobe(&m, rough, Vec3{0.04, 0.04, 0.04} * (1.0 - metallic) + b * metallic, "roughness",
-           notes);
   int shading = 0;
-  if (am->Get(AI_MATKEY_SHADING_MODEL, shading) == AI_SUCCESS && shading == aiShadingMode_Unlit) {
+  const bool unlit =
+      am->Get(AI_MATKEY_SHADING_MODEL, shading) == AI_SUCCESS && shading == aiShadingMode_Unlit;
+  std::vector<std::string> unused;  // an unlit material's exponent is never used: no note
+  set_lobe(&m, rough, Vec3{0.04, 0.04, 0.04} * (1.0 - metallic) + b * metallic, "roughness",
+           unlit ? &unused : notes);
+  if (unlit) {
     m.unlit = true;
     m.emission = b;  // shown as its base colour, whatever the lights
     m.diffuse = {0, 0, 0};
@@ -220,11 +223,15 @@ void cameras_and_lights(const aiScene* sc, ObjMesh* out) {
     const aiMatrix4x4 w = world_of(sc->mRootNode->FindNode(ac->mName));
     Camera c;
     c.right_handed = true;  // glTF's convention
-    c.position = point(w, ac->mPosition);
+    // A glTF camera sits at its node's origin; Assimp 5.2.5 also copies the node's translation
+    // into mPosition, which would count it twice (checked on scenes/gltf/clearcoat.gltf).
+    c.position = point(w, aiVector3D(0, 0, 0));
     c.look_at = c.position + normalize(direction(w, ac->mLookAt));
     c.up = normalize(direction(w, ac->mUp));
-    // Assimp 5.2.5 stores glTF's yfov (vertical, radians) in mHorizontalFOV.
-    c.fov_y_deg = std::clamp(ac->mHorizontalFOV * 180.0 / M_PI, 1.0, 179.0);
+    // Assimp 5.2.5 stores glTF's yfov times its aspectRatio in mHorizontalFOV (measured: yfov
+    // 36 degrees, aspectRatio 16/9 gives 64 degrees; aspect 0 when the file has none).
+    const double yfov = ac->mHorizontalFOV / (ac->mAspect > 0 ? ac->mAspect : 1.0);
+    c.fov_y_deg = std::clamp(yfov * 180.0 / M_PI, 1.0, 179.0);
     out->cameras.push_back(c);
   }
   for (unsigned i = 0; i < sc->mNumLights; ++i) {
@@ -276,8 +283,11 @@ ObjMesh load_gltf(const std::string& path, bool use_materials, bool smooth) {
   Build b{sc, path, {}, smooth, &out};
   if (use_materials) {
     const json doc = gltf_json(path);
+    std::vector<bool> used(sc->mNumMaterials, false);  // Assimp adds a default one of its own
+    for (unsigned k = 0; k < sc->mNumMeshes; ++k) used[sc->mMeshes[k]->mMaterialIndex] = true;
     for (unsigned i = 0; i < sc->mNumMaterials; ++i) {
       b.first_lobe.push_back(static_cast<std::uint32_t>(out.materials.size()));
+      if (!used[i]) continue;
       std::vector<Material> lobes = gltf_material(sc->mMaterials[i], i, doc, &out.notes);
       if (lobes.size() > 1) lobes[0].coat = static_cast<int>(out.materials.size() + 1);
       out.materials.insert(out.materials.end(), lobes.begin(), lobes.end());
