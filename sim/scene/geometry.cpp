@@ -275,6 +275,30 @@ void Tracer::finish(const Ray& r, double tmin, const EmbreeHit& e, Hit* hit) con
   }
 }
 
+void Tracer::occluded8(const Ray* r, const double* tmax, int count, bool* blocked) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // one origin, nearby directions
+  RTCRay8 rays{};
+  alignas(32) int valid[8];
+  for (int i = 0; i < 8; ++i) {
+    valid[i] = i < count ? -1 : 0;
+    const int k = i < count ? i : 0;
+    const RTCRay one = embree_ray(r[k], 0.0, tmax[k]);
+    rays.org_x[i] = one.org_x;
+    rays.org_y[i] = one.org_y;
+    rays.org_z[i] = one.org_z;
+    rays.dir_x[i] = one.dir_x;
+    rays.dir_y[i] = one.dir_y;
+    rays.dir_z[i] = one.dir_z;
+    rays.tnear[i] = one.tnear;
+    rays.tfar[i] = one.tfar;
+    rays.mask[i] = one.mask;
+  }
+  rtcOccluded8(valid, impl_->scene, &ctx, &rays);
+  for (int i = 0; i < count; ++i) blocked[i] = rays.tfar[i] < 0;
+}
+
 bool Tracer::occluded(const Ray& r, double tmin, double tmax) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);

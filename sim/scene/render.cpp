@@ -83,26 +83,46 @@ struct LightPath {
   bool shadowed;
 };
 
-LightPath light_path(const Scene& s, const Tracer& tracer, const Sample& f, int l) {
-  const Light& light = s.lights[l];
+// The paths of every light to the hit: N.L, then the shadow rays of the lights in front, eight
+// to an Embree packet (they share the origin).
+void light_paths(const Scene& s, const Tracer& tracer, const Sample& f,
+                 std::vector<LightPath>* out) {
   const Vec3& n = f.hit.n;
-  LightPath r{};
-  double dist = std::numeric_limits<double>::infinity();
-  if (light.type == LightType::kPoint) {
-    const Vec3 d = light.position - f.hit.p;
-    dist = length(d);
-    r.L = dist > 0 ? d * (1.0 / dist) : n;
-    // A sample on an emitter: stop before the emitter's own surface, which the ray ends on.
-    if (light.emitter >= 0) dist -= kShadowOffset * (1.0 + length(light.position));
-  } else {
-    r.L = -light.direction;
+  const std::size_t nl = s.lights.size();
+  out->resize(nl);
+  Ray rays[8];
+  double tmax[8];
+  int which[8];
+  int queued = 0;
+  bool blocked[8];
+  const Vec3 origin = f.hit.p + f.hit.n_geo * (kShadowOffset * (1.0 + length(f.hit.p)));
+  auto flush = [&] {
+    tracer.occluded8(rays, tmax, queued, blocked);
+    for (int i = 0; i < queued; ++i) (*out)[which[i]].shadowed = blocked[i];
+    queued = 0;
+  };
+  for (std::size_t l = 0; l < nl; ++l) {
+    const Light& light = s.lights[l];
+    LightPath& r = (*out)[l];
+    double dist = std::numeric_limits<double>::infinity();
+    if (light.type == LightType::kPoint) {
+      const Vec3 d = light.position - f.hit.p;
+      dist = length(d);
+      r.L = dist > 0 ? d * (1.0 / dist) : n;
+      // A sample on an emitter: stop before the emitter's own surface, which the ray ends on.
+      if (light.emitter >= 0) dist -= kShadowOffset * (1.0 + length(light.position));
+    } else {
+      r.L = -light.direction;
+    }
+    r.nl = dot(n, r.L);
+    r.shadowed = false;
+    if (!(r.nl > 0 && s.shadows)) continue;
+    rays[queued] = {origin, r.L};
+    tmax[queued] = dist;
+    which[queued++] = static_cast<int>(l);
+    if (queued == 8) flush();
   }
-  r.nl = dot(n, r.L);
-  r.shadowed = r.nl > 0 && s.shadows &&
-               tracer.occluded(
-                   {f.hit.p + f.hit.n_geo * (kShadowOffset * (1.0 + length(f.hit.p))), r.L}, 0.0,
-                   dist);
-  return r;
+  if (queued > 0) flush();
 }
 
 // The fragment of lobe `m` (the hit's material or its clearcoat) lit along `lp`.
@@ -194,9 +214,11 @@ void light_pixel(const Scene& s, const Tracer& tracer, const Sample& f, std::uin
   Vec3 spec_ref;
   std::uint32_t lobe[2];
   const int nlobes = lobes(s, f.hit.material, lobe);
+  thread_local std::vector<LightPath> paths;
+  if (!m.unlit) light_paths(s, tracer, f, &paths);
   for (int l = 0; l < static_cast<int>(s.lights.size()); ++l) {
     if (m.unlit) break;
-    const LightPath lp = light_path(s, tracer, f, l);
+    const LightPath& lp = paths[l];
     const Vec3& lc = s.lights[l].color;
     if (lp.nl > 0 && !lp.shadowed) col += m.diffuse * lc * lp.nl;
     for (int k = 0; k < nlobes; ++k) {
@@ -407,9 +429,11 @@ PixelInfo inspect_pixel(const Scene& s, int x, int y) {
   info.object = smp.hit.object;
   std::uint32_t lobe[2];
   const int nlobes = lobes(s, smp.hit.material, lobe);
+  std::vector<LightPath> paths;
+  light_paths(s, tracer, smp, &paths);
   for (int l = 0; l < static_cast<int>(s.lights.size()); ++l) {
     if (s.materials[smp.hit.material].unlit) break;
-    const LightPath lp = light_path(s, tracer, smp, l);
+    const LightPath& lp = paths[l];
     for (int k = 0; k < nlobes; ++k) {
       const Material& lm = s.materials[lobe[k]];
       const Lit lt = classify_lobe(lm, smp, lp);

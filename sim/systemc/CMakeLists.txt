@@ -81,6 +81,11 @@ add_test(NAME systemc_sequence_frame_times
   COMMAND sh -c "$<TARGET_FILE:brdfsim> scene ${PROJECT_SOURCE_DIR}/scenes/obj/showcase.obj --engine golden --size 160x90 --frames 3 --orbit 15 --out ${_out}/sequence --dump-fragments ${_out}/sequence/f.txt > ${_out}/sequence.log && ${CMAKE_CURRENT_SOURCE_DIR}/sequence_frame_times.sh ${_sc} ${_out}/sequence 2")
 set_tests_properties(systemc_sequence_frame_times PROPERTIES LABELS "systemc;scene")
 
+# The same for a glTF file's sequence and a Cornell box lit by its Ke lamp (16 light samples).
+add_test(NAME systemc_sequence_frame_times_gltf
+  COMMAND sh -c "$<TARGET_FILE:brdfsim> scene ${PROJECT_SOURCE_DIR}/scenes/gltf/clearcoat.gltf --engine golden --size 160x90 --frames 2 --out ${_out}/sequence_gltf --dump-fragments ${_out}/sequence_gltf/f.txt > ${_out}/sequence_gltf.log && ${CMAKE_CURRENT_SOURCE_DIR}/sequence_frame_times.sh ${_sc} ${_out}/sequence_gltf 2")
+set_tests_properties(systemc_sequence_frame_times_gltf PROPERTIES LABELS "systemc;scene")
+
 # An FST of a short run is readable and holds the output port.
 add_test(NAME systemc_fst
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fst_check.sh ${_sc} ${_out}/fst)
@@ -96,6 +101,13 @@ set_tests_properties(systemc_bad_options PROPERTIES LABELS "systemc")
 add_test(NAME systemc_tlm_scene
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tlm_vs_harness.sh $<TARGET_FILE:brdf_tlm>
           $<TARGET_FILE:brdfsim> ${PROJECT_SOURCE_DIR}/scenes/default.json ${_out}/tlm_scene)
+add_test(NAME systemc_tlm_scene_gltf
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tlm_vs_harness.sh $<TARGET_FILE:brdf_tlm>
+          $<TARGET_FILE:brdfsim> ${PROJECT_SOURCE_DIR}/scenes/gltf/clearcoat.gltf ${_out}/tlm_gltf)
+add_test(NAME systemc_tlm_scene_cornell
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tlm_vs_harness.sh $<TARGET_FILE:brdf_tlm>
+          $<TARGET_FILE:brdfsim> ${PROJECT_SOURCE_DIR}/scenes/obj/cornell.obj ${_out}/tlm_cornell)
+set_tests_properties(systemc_tlm_scene_gltf systemc_tlm_scene_cornell PROPERTIES LABELS "systemc;scene")
 # Bad options: exit code 2 and a message naming the value.
 add_test(NAME systemc_tlm_bad_options
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tlm_bad_options.sh $<TARGET_FILE:brdf_tlm> ${_out}/tlm_bad)
@@ -104,6 +116,7 @@ set_tests_properties(systemc_tlm_scene systemc_tlm_bad_options PROPERTIES LABELS
 # SystemC prints its banner to stderr before sc_main; keep the test logs to the reports.
 set_tests_properties(systemc_random_1e6 systemc_4units_first_free systemc_4units_rr
                      systemc_fragments_vs_harness systemc_scene_vs_harness systemc_fst
-                     systemc_sequence_frame_times
+                     systemc_sequence_frame_times systemc_sequence_frame_times_gltf
+                     systemc_tlm_scene_gltf systemc_tlm_scene_cornell
                      systemc_bad_options systemc_tlm_scene systemc_tlm_bad_options
   PROPERTIES ENVIRONMENT "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1")

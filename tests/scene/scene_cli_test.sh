@@ -110,5 +110,31 @@ for key in '"per_frame"' '"new_inputs_simulated"' '"cache_hits"' '"distinct_inpu
 done
 expect_error 2 "trace-pixel traces one frame" $b scene "$scenes/obj/showcase.obj" --out x2 --frames 2 --trace-pixel 1,1
 
+# ---- scenes as their files make them: a Ke lamp, the camera rule, glTF with its camera ----
+$b scene "$scenes/obj/cornell.obj" --out cb --size 96x54 --light-samples 4 > cb.txt || { bad "cornell run"; cat cb.txt; }
+grep -q "camera: rule: the open side +z" cb.txt || bad "cornell: not seen from its open side"
+grep -q '"source": "emitters (1 x 4 samples)"' cb/metrics.json || bad "cornell: lights not its lamp's 4 samples"
+grep -q "Ke ignored" cb.txt && bad "cornell: Ke still ignored"
+gl="$scenes/gltf/clearcoat.gltf"
+$b scene "$gl" --out gl --size 96x54 --engine rtl --trace-pixel 18,26 --dump-fragments gl/f.txt > gl.txt \
+  || { bad "gltf run"; cat gl.txt; }
+grep -q "clearcoat_red  *clearcoat  *510  *510 " gl.txt || bad "gltf table: the clearcoat lobe and its n"
+grep -q "clearcoat_red  *base  *13.4321  *13 " gl.txt || bad "gltf table: the base lobe and its n"
+grep -q '"lobe": "clearcoat"' gl/metrics.json || bad "gltf metrics.json: no lobe"
+grep -q "camera: the file's; lights: the file's (2)" gl.txt || bad "gltf: not its own camera and lights"
+[ -s gl/pixel_18_26.fst ] && [ -s gl/f.txt ] || bad "gltf: --trace-pixel or --dump-fragments wrote nothing"
+grep -q '"lobe": "clearcoat"' <(python3 -c 'import json,sys; print(json.dumps(json.load(open(sys.argv[1]))["trace_pixel"]))' gl/metrics.json) \
+  || bad "gltf: the traced pixel shows no clearcoat fragment"
+$b scene "$gl" --out glseq --size 64x36 --frames 2 --dump-fragments glseq/f.txt > glseq.txt || bad "gltf sequence"
+[ -s glseq/frame_001.png ] && [ -s glseq/f_001.txt ] || bad "gltf sequence: files missing"
+ga=/usr/share/assimp/models/glTF2
+expect_error 2 "$ga/IndexOutOfRange/IndexOutOfRange.gltf: Some faces had out-of-range indices" $b scene "$ga/IndexOutOfRange/IndexOutOfRange.gltf" --out x3
+expect_error 2 "$ga/MissingBin/BoxTextured.gltf: GLTF: could not open referenced file" $b scene "$ga/MissingBin/BoxTextured.gltf" --out x3
+expect_error 2 "$ga/wrongTypes/badArray.gltf: .* was not of type \"array\"" $b scene "$ga/wrongTypes/badArray.gltf" --out x3
+expect_error 2 "$ga/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb: .*not finite" $b scene "$ga/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb" --out x3
+expect_error 2 "bad/none.glb: cannot read the glTF file" $b scene bad/none.glb --out x3
+expect_error 2 "light-samples" $b scene "$gl" --out x3 --light-samples 0
+[ ! -e x3 ] || bad "a failed glTF run left the directory x3"
+
 [ "$fails" -eq 0 ] && echo "scene cli: all passed" && exit 0
 exit 1
