@@ -58,6 +58,24 @@ def sphere(out, cx, cy, cz, r, nu, nv, smooth, base):
     return len(pts)
 
 
+def shift_normals(lines, count, normals):
+    """A smooth sphere's lines with its vn references moved past the normals written before it.
+
+    sphere() numbers a vertex's normal as the vertex itself (count vertices came before it);
+    vertex normals are counted per file, so a face's vn is shifted to follow the `normals` before.
+    """
+    fixed = []
+    for ln in lines:
+        if ln.startswith("f "):
+            parts = []
+            for c in ln.split()[1:]:
+                v, vn = c.split("//")
+                parts.append("%s//%d" % (v, int(vn) - count + normals))
+            ln = "f " + " ".join(parts)
+        fixed.append(ln)
+    return fixed
+
+
 def mtl_block(name, kd, ks, ns, illum):
     lines = ["newmtl " + name, "Ka 0.1 0.1 0.1", "Kd %g %g %g" % kd, "Ks %g %g %g" % ks,
              "Ns %g" % ns, "d 1"]
@@ -81,18 +99,8 @@ def showcase(d=HERE):
         obj += ["o " + name, "usemtl " + name]
         lines = []
         n = sphere(lines, cx, 0.05, 0, 1.05, 48, 24, smooth, count)
-        if smooth:  # shift the vn references of this sphere past the normals written before
-            fixed = []
-            for ln in lines:
-                if ln.startswith("f "):
-                    parts = []
-                    for c in ln.split()[1:]:
-                        v, vn = c.split("//")
-                        parts.append("%s//%d" % (v, int(vn) - count + normals))
-                    fixed.append("f " + " ".join(parts))
-                else:
-                    fixed.append(ln)
-            lines = fixed
+        if smooth:
+            lines = shift_normals(lines, count, normals)
             normals += n
         obj += lines
         count += n
@@ -156,11 +164,7 @@ def cornell(d=HERE):
         obj += ["o " + name, "usemtl " + name]
         lines = []
         n = sphere(lines, cx, cy, cz, r, 48, 24, True, count)
-        for ln in lines:  # shift the vn references past the normals written before
-            if ln.startswith("f "):
-                ln = "f " + " ".join("%s//%d" % (c.split("//")[0], int(c.split("//")[1]) - count
-                                                 + normals) for c in ln.split()[1:])
-            obj.append(ln)
+        obj += shift_normals(lines, count, normals)
         normals += n
         count += n
     os.makedirs(d, exist_ok=True)

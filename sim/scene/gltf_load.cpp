@@ -276,7 +276,8 @@ double gltf_exponent(double roughness) {
 }
 
 ObjMesh load_gltf(const std::string& path, bool use_materials, bool smooth) {
-  if (!std::ifstream(path, std::ios::binary)) throw std::invalid_argument(path + ": cannot read the glTF file");
+  if (!std::ifstream(path, std::ios::binary))
+    throw std::invalid_argument(path + ": cannot read the glTF file");
   Assimp::Importer imp;
   const aiScene* sc = import(imp, path);
   ObjMesh out;

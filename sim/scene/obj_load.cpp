@@ -230,7 +230,8 @@ ObjMesh load_obj(const std::string& path, bool use_mtl, bool smooth) {
 }
 
 bool is_gltf(const std::string& path) {
-  std::string ext = path.substr(path.rfind('.') == std::string::npos ? path.size() : path.rfind('.'));
+  const auto dot = path.rfind('.');
+  std::string ext = path.substr(dot == std::string::npos ? path.size() : dot);
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   return ext == ".gltf" || ext == ".glb";
 }

@@ -17,13 +17,14 @@ struct Bounds {
 };
 Bounds scene_bounds(const Scene& s);
 
-/// The camera rule's fallback (scene_setup.hpp): looks at the box's centre from the front (+z) and 19 degrees above,
-/// vertical field of view 40 degrees, as near as lets the box's width and height fit the image
-/// of `aspect` (width / height) with a 10 % margin.
+/// The camera rule's fallback (scene_setup.hpp): looks at the box's centre from the front (+z)
+/// and 19 degrees above, vertical field of view 40 degrees, as near as lets the box's width and
+/// height fit the image of `aspect` (width / height) with a 10 % margin.
 Camera frame_camera(const Bounds& b, double aspect, bool right_handed);
 
-/// The default lights (scene_setup.hpp: when the scene has no light and no emitter): a white point light above and to the left of the camera (0.8) and a
-/// warm directional light from the upper right behind it (0.4).
+/// The default lights (scene_setup.hpp: when the scene has no light and no emitter): a white
+/// point light above and to the left of the camera (0.8) and a warm directional light from the
+/// upper right behind it (0.4).
 std::vector<Light> default_lights(const Camera& c, const Bounds& b);
 
 /// `path` (an OBJ and its MTL files, or a glTF file) as a scene: 1280x720, its materials,

@@ -297,7 +297,8 @@ std::string materials_table(const Scene& s, const Frame& fr) {
     std::string name = m["name"].get<std::string>();
     if (name.size() > 24) name = name.substr(0, 21) + "...";
     std::snprintf(b, sizeof b, "  %-24s %-9s %8s %5d %5s %-16s %-28s %10s %10s %9s\n",
-                  name.c_str(), m["lobe"].get<std::string>().c_str(), ns, m["n"].get<int>(), illum.c_str(), ks, on.c_str(),
+                  name.c_str(), m["lobe"].get<std::string>().c_str(), ns, m["n"].get<int>(),
+                  illum.c_str(), ks, on.c_str(),
                   grouped(m["fragments"].get<std::uint64_t>()).c_str(),
                   grouped(m["fragments_sent"].get<std::uint64_t>()).c_str(),
                   grouped(m["distinct_inputs"].get<std::uint64_t>()).c_str());

@@ -60,8 +60,8 @@ PixelTrace trace_pixel(const Scene& scene, const Frame& fr, int x, int y, const 
 /// The camera as reported: where it came from (Scene::camera_source), position, look-at, up, fov.
 nlohmann::ordered_json camera_json(const Camera& c, const std::string& source);
 
-/// Per material of `s` (one entry per lobe): name, lobe, ns, n, illum, ks, specular_on, reason_off (when off), fragments,
-/// fragments_sent, distinct_inputs (from fr.materials).
+/// Per material of `s` (one entry per lobe): name, lobe, ns, n, illum, ks, specular_on,
+/// reason_off (when off), fragments, fragments_sent, distinct_inputs (from fr.materials).
 nlohmann::ordered_json materials_json(const Scene& s, const Frame& fr);
 /// The same as a table.
 std::string materials_table(const Scene& s, const Frame& fr);
