@@ -16,9 +16,11 @@ case "$target" in
     sources=("$here/fuzz_eval_parse.cpp" "$root/sim/cli/eval_parse.cpp" "$root/sim/cli/ranges.cpp")
     corpus="$here/corpus_eval" dict="$here/eval.dict" libs=() ;;
   scene_parse)
+    # gltf_load.cpp: obj_load.cpp's load_model() reaches it (the fuzzer drives the OBJ path).
     sources=("$here/fuzz_scene_parse.cpp" "$root/sim/scene/scene_parse.cpp"
-             "$root/sim/scene/obj_check.cpp" "$root/sim/scene/obj_load.cpp")
-    libs=(-DTINYOBJLOADER_USE_DOUBLE -ltinyobjloader_double)
+             "$root/sim/scene/obj_check.cpp" "$root/sim/scene/obj_load.cpp"
+             "$root/sim/scene/gltf_load.cpp")
+    libs=(-DTINYOBJLOADER_USE_DOUBLE -ltinyobjloader_double -lassimp)
     corpus="$here/corpus_scene" dict="$here/scene.dict" ;;
   *) echo "run_fuzz: unknown target '$target'" >&2; exit 2 ;;
 esac
