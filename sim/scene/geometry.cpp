@@ -299,12 +299,4 @@ void Tracer::occluded8(const Ray* r, const double* tmax, int count, bool* blocke
   for (int i = 0; i < count; ++i) blocked[i] = rays.tfar[i] < 0;
 }
 
-bool Tracer::occluded(const Ray& r, double tmin, double tmax) const {
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
-  RTCRay ray = embree_ray(r, tmin, tmax);
-  rtcOccluded1(impl_->scene, &ctx, &ray);
-  return ray.tfar < 0;
-}
-
 }  // namespace brdf::scene

@@ -43,10 +43,8 @@ class Tracer {
   /// nearest() for `count` (1..8) neighbouring rays at once (one Embree packet, coherent), tmin
   /// 1e-9: the same hits as eight nearest() calls. found[i]: ray i hit something.
   void nearest8(const Ray* r, int count, Hit* hits, bool* found) const;
-  /// Whether anything lies on the ray at tmin < t < tmax (shadow rays).
-  bool occluded(const Ray& r, double tmin, double tmax) const;
-  /// occluded() for `count` (1..8) rays at once, tmin 0, in one Embree packet (the shadow rays
-  /// of one hit point to several lights): blocked[i] for ray i with its tmax[i].
+  /// Shadow rays: for `count` (1..8) rays at once, in one Embree packet (the rays of one hit
+  /// point to several lights), blocked[i]: something lies on ray i at 0 < t < tmax[i].
   void occluded8(const Ray* r, const double* tmax, int count, bool* blocked) const;
 
   std::size_t triangle_count() const { return triangles_; }
