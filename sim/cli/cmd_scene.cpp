@@ -1,6 +1,7 @@
-// brdfsim scene: render a scene file (JSON or OBJ/MTL) through the specular unit, simulating
-// only the fragments that need it and each distinct (cos_code, n) input once; reference,
-// hardware, heat-map and side-by-side PNGs plus metrics.json in --out, or a sequence of frames.
+// brdfsim scene: render a scene file (JSON, OBJ/MTL or glTF 2.0) through the specular unit,
+// simulating only the fragments that need it and each distinct (cos_code, n) input once;
+// reference, hardware, heat-map and side-by-side PNGs plus metrics.json in --out, or a sequence
+// of frames.
 #include <cctype>
 #include <cstdio>
 #include <iostream>
@@ -270,13 +271,15 @@ int run_scene(const SceneOpts& o) {
 Runner add_scene(CLI::App& app) {
   auto* sub = app.add_subcommand(
       "scene",
-      "Render a scene (JSON, see docs/scene.md, or a Wavefront OBJ with its MTL materials) "
+      "Render a scene (JSON, see docs/scene.md; a Wavefront OBJ with its MTL materials; a glTF "
+      "2.0 file with its cameras, lights and material extensions) "
       "through the specular unit: only lit fragments with the specular effect on and cos > 0 "
       "reach the unit, each distinct (cos_code, n) input is simulated once. Writes "
       "reference.png, hardware.png, diff_heatmap.png, side_by_side.png and metrics.json to "
       "--out; with --frames N, frame_NNN.png, frames.png and metrics.json.");
   auto o = std::make_shared<SceneOpts>();
-  sub->add_option("file", o->file, "Scene file: JSON, or .obj (its MTL files next to it)")
+  sub->add_option("file", o->file,
+                  "Scene file: JSON, .obj (its MTL files next to it), or .gltf/.glb")
       ->required();
   sub->add_option("--out", o->out, "Output directory (created if missing)")->required();
   sub->add_option("--arch", o->arch, "Specular unit architecture (available: " + arch_list() + ")")
@@ -286,7 +289,8 @@ Runner add_scene(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--camera", o->camera,
                   "px,py,pz:lx,ly,lz:fov: camera position, look-at point and vertical field of "
-                  "view in degrees (default: the scene's; for an OBJ, framing its bounding box)");
+                  "view in degrees (default: the file's; else the open-side rule of "
+                  "docs/scene.md)");
   sub->add_option("--light", o->lights,
                   "point:x,y,z[:r,g,b] or dir:dx,dy,dz[:r,g,b] (repeatable): replace the scene's "
                   "lights and emitters (default: the file's lights and emitters, else "
@@ -296,7 +300,8 @@ Runner add_scene(CLI::App& app) {
                   "area light), a deterministic stratified set; each sample is a light")
       ->check(CLI::Range(1, 255))
       ->capture_default_str();
-  sub->add_option("--size", o->size, "WxH image size (default: the scene's; OBJ: 1280x720)");
+  sub->add_option("--size", o->size,
+                  "WxH image size (default: the scene's; OBJ and glTF: 1280x720)");
   sub->add_option("--frames", o->frames,
                   "Render a sequence of N frames, the camera orbiting the scene's centre, with "
                   "one result cache")
