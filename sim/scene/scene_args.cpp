@@ -169,14 +169,18 @@ void parse_size_arg(const std::string& text, int* width, int* height) {
 }
 
 Camera orbit(const Camera& c, const Vec3& centre, double deg) {
-  // Rodrigues' rotation of the offset from the centre about the unit axis c.up.
+  // Rodrigues' rotation of a point's offset from the centre about the unit axis c.up. The
+  // look-at point turns with the position, so frame 0 is the file's own camera.
   const double a = deg * M_PI / 180.0;
   const Vec3 k = normalize(c.up);
-  const Vec3 v = c.position - centre;
-  const Vec3 r = v * std::cos(a) + cross(k, v) * std::sin(a) + k * (dot(k, v) * (1 - std::cos(a)));
+  const auto turn = [&](const Vec3& p) {
+    const Vec3 v = p - centre;
+    return centre + v * std::cos(a) + cross(k, v) * std::sin(a) +
+           k * (dot(k, v) * (1 - std::cos(a)));
+  };
   Camera out = c;
-  out.position = centre + r;
-  out.look_at = centre;
+  out.position = turn(c.position);
+  out.look_at = turn(c.look_at);
   return out;
 }
 

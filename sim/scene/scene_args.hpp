@@ -43,8 +43,8 @@ Light parse_light_arg(const std::string& text);
 /// --size "WxH". Throws std::invalid_argument naming the value.
 void parse_size_arg(const std::string& text, int* width, int* height);
 
-/// `c` with its position turned by `deg` degrees about the vertical axis (c.up) through
-/// `centre`, looking at `centre`.
+/// `c` with its position and look-at point turned by `deg` degrees about the vertical axis
+/// (c.up) through `centre`: deg 0 gives `c` (to the last bit of rounding).
 Camera orbit(const Camera& c, const Vec3& centre, double deg);
 
 }  // namespace brdf::scene
