@@ -11,7 +11,7 @@ packages=(
   parallel
   libgmp-dev
   clang libclang-rt-14-dev
-  libtinyobjloader-dev libembree-dev assimp-testmodels
+  libtinyobjloader-dev libembree-dev libassimp-dev assimp-testmodels
 )
 
 missing=()

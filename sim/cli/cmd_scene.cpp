@@ -1,6 +1,7 @@
-// brdfsim scene: render a scene file (JSON or OBJ/MTL) through the specular unit, simulating
-// only the fragments that need it and each distinct (cos_code, n) input once; reference,
-// hardware, heat-map and side-by-side PNGs plus metrics.json in --out, or a sequence of frames.
+// brdfsim scene: render a scene file (JSON, OBJ/MTL or glTF 2.0) through the specular unit,
+// simulating only the fragments that need it and each distinct (cos_code, n) input once;
+// reference, hardware, heat-map and side-by-side PNGs plus metrics.json in --out, or a sequence
+// of frames.
 #include <cctype>
 #include <cstdio>
 #include <iostream>
@@ -10,10 +11,12 @@
 #include "model/formats.hpp"
 #include "sim/cli/command.hpp"
 #include "sim/cli/eval_parse.hpp"
+#include "sim/scene/obj_load.hpp"
 #include "sim/scene/render.hpp"
 #include "sim/scene/scene_args.hpp"
 #include "sim/scene/scene_parse.hpp"
 #include "sim/scene/scene_report.hpp"
+#include "sim/scene/scene_setup.hpp"
 #include "sim/scene/sequence.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/util/timer.hpp"
@@ -60,9 +63,11 @@ struct SceneOpts {
   int side_width = 0;
   int frames = 1;
   double orbit = 10.0;
+  int light_samples = 16;
 };
 
-bool is_obj(const std::string& path) {
+bool is_model(const std::string& path) {
+  if (scene::is_gltf(path)) return true;
   if (path.size() < 4) return false;
   std::string ext = path.substr(path.size() - 4);
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
@@ -74,8 +79,8 @@ bool is_obj(const std::string& path) {
 scene::Scene load_scene(const SceneOpts& o) {
   scene::Scene s;
   try {
-    if (is_obj(o.file)) {
-      s = scene::obj_scene(o.file);
+    if (is_model(o.file)) {
+      s = scene::model_scene(o.file);
     } else {
       const std::string text = util::read_file(o.file);
       try {
@@ -86,9 +91,14 @@ scene::Scene load_scene(const SceneOpts& o) {
       }
     }
     if (!o.size.empty()) scene::parse_size_arg(o.size, &s.width, &s.height);
-    if (!o.camera.empty()) s.camera = scene::parse_camera_arg(o.camera, s.camera);
-    if (!o.lights.empty()) s.lights.clear();
-    for (const auto& l : o.lights) s.lights.push_back(scene::parse_light_arg(l));
+    if (!o.camera.empty()) {
+      s.camera = scene::parse_camera_arg(o.camera, s.camera);
+      s.camera_from_rule = false;
+      s.camera_source = "--camera";
+    }
+    std::vector<scene::Light> cli_lights;
+    for (const auto& l : o.lights) cli_lights.push_back(scene::parse_light_arg(l));
+    scene::finish_scene(s, o.light_samples, o.lights.empty() ? nullptr : &cli_lights);
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());
   }
@@ -261,13 +271,15 @@ int run_scene(const SceneOpts& o) {
 Runner add_scene(CLI::App& app) {
   auto* sub = app.add_subcommand(
       "scene",
-      "Render a scene (JSON, see docs/scene.md, or a Wavefront OBJ with its MTL materials) "
+      "Render a scene (JSON, see docs/scene.md; a Wavefront OBJ with its MTL materials; a glTF "
+      "2.0 file with its cameras, lights and material extensions) "
       "through the specular unit: only lit fragments with the specular effect on and cos > 0 "
       "reach the unit, each distinct (cos_code, n) input is simulated once. Writes "
       "reference.png, hardware.png, diff_heatmap.png, side_by_side.png and metrics.json to "
       "--out; with --frames N, frame_NNN.png, frames.png and metrics.json.");
   auto o = std::make_shared<SceneOpts>();
-  sub->add_option("file", o->file, "Scene file: JSON, or .obj (its MTL files next to it)")
+  sub->add_option("file", o->file,
+                  "Scene file: JSON, .obj (its MTL files next to it), or .gltf/.glb")
       ->required();
   sub->add_option("--out", o->out, "Output directory (created if missing)")->required();
   sub->add_option("--arch", o->arch, "Specular unit architecture (available: " + arch_list() + ")")
@@ -277,11 +289,19 @@ Runner add_scene(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--camera", o->camera,
                   "px,py,pz:lx,ly,lz:fov: camera position, look-at point and vertical field of "
-                  "view in degrees (default: the scene's; for an OBJ, framing its bounding box)");
+                  "view in degrees (default: the file's; else the open-side rule of "
+                  "docs/scene.md)");
   sub->add_option("--light", o->lights,
                   "point:x,y,z[:r,g,b] or dir:dx,dy,dz[:r,g,b] (repeatable): replace the scene's "
-                  "lights (default for an OBJ: docs/scene.md)");
-  sub->add_option("--size", o->size, "WxH image size (default: the scene's; OBJ: 1280x720)");
+                  "lights and emitters (default: the file's lights and emitters, else "
+                  "docs/scene.md's default lights)");
+  sub->add_option("--light-samples", o->light_samples,
+                  "Sample points per emitter (a material with Ke > 0 or a glTF emissive one: an "
+                  "area light), a deterministic stratified set; each sample is a light")
+      ->check(CLI::Range(1, 255))
+      ->capture_default_str();
+  sub->add_option("--size", o->size,
+                  "WxH image size (default: the scene's; OBJ and glTF: 1280x720)");
   sub->add_option("--frames", o->frames,
                   "Render a sequence of N frames, the camera orbiting the scene's centre, with "
                   "one result cache")

@@ -59,7 +59,7 @@ std::vector<Light> default_lights(const Camera& c, const Bounds& b) {
   return {key, fill};
 }
 
-Scene obj_scene(const std::string& path) {
+Scene model_scene(const std::string& path) {
   Scene s;
   s.width = 1280;
   s.height = 720;
@@ -70,9 +70,15 @@ Scene obj_scene(const std::string& path) {
   o.file = path;
   s.objects.push_back(o);
   load_meshes(s, "");
-  const Bounds b = scene_bounds(s);
-  s.camera = frame_camera(b, static_cast<double>(s.width) / s.height, /*right_handed=*/true);
-  s.lights = default_lights(s.camera, b);
+  s.camera.right_handed = true;  // the OBJ and glTF convention
+  const Object& file = s.objects[0];
+  s.lights = file.lights;
+  s.camera_from_rule = file.cameras.empty();  // finish_scene() applies the camera rule
+  if (!file.cameras.empty()) {
+    s.camera = file.cameras[0];
+    s.camera_source = "the file's" + std::string(file.cameras.size() > 1 ? " (the first of " +
+                                                 std::to_string(file.cameras.size()) + ")" : "");
+  }
   return s;
 }
 
@@ -163,14 +169,18 @@ void parse_size_arg(const std::string& text, int* width, int* height) {
 }
 
 Camera orbit(const Camera& c, const Vec3& centre, double deg) {
-  // Rodrigues' rotation of the offset from the centre about the unit axis c.up.
+  // Rodrigues' rotation of a point's offset from the centre about the unit axis c.up. The
+  // look-at point turns with the position, so frame 0 is the file's own camera.
   const double a = deg * M_PI / 180.0;
   const Vec3 k = normalize(c.up);
-  const Vec3 v = c.position - centre;
-  const Vec3 r = v * std::cos(a) + cross(k, v) * std::sin(a) + k * (dot(k, v) * (1 - std::cos(a)));
+  const auto turn = [&](const Vec3& p) {
+    const Vec3 v = p - centre;
+    return centre + v * std::cos(a) + cross(k, v) * std::sin(a) +
+           k * (dot(k, v) * (1 - std::cos(a)));
+  };
   Camera out = c;
-  out.position = centre + r;
-  out.look_at = centre;
+  out.position = turn(c.position);
+  out.look_at = turn(c.look_at);
   return out;
 }
 
