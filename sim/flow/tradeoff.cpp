@@ -21,6 +21,7 @@
 #include "sim/report/plot.hpp"
 #include "sim/sweep.hpp"
 #include "sim/util/fs.hpp"
+#include "sim/util/hash.hpp"
 #include "sim/util/parallel.hpp"
 
 namespace brdf::sim::tradeoff {
@@ -107,7 +108,7 @@ SweepConfig row_sweep_config(const arch::ArchInfo& a, const Options& opts) {
 // (the executable holds every Verilated and golden model: its bytes are the key).
 void sweep_row(const arch::ArchInfo& a, const Options& opts, Progress& prog, Row& r) {
   const SweepConfig cfg = row_sweep_config(a, opts);
-  std::string key = "sweep\n" + self_hash() + "\n" + a.name + " cos " + std::to_string(cfg.cos_lo) + ".." +
+  std::string key = "sweep\n" + util::self_exe_hash() + "\n" + a.name + " cos " + std::to_string(cfg.cos_lo) + ".." +
                     std::to_string(cfg.cos_hi) + " cell_error n";
   for (std::uint32_t n : cfg.n_codes) key += " " + std::to_string(n);
   const std::string path = entry_path(opts.cache_dir, a.name + "-sweep", key);

@@ -36,11 +36,6 @@ const std::string& tool_versions() {
   return v;
 }
 
-const std::string& self_hash() {
-  static const std::string h = util::hash_hex(util::read_file("/proc/self/exe"));
-  return h;
-}
-
 std::string entry_path(const std::string& dir, const std::string& tag, const std::string& key) {
   return dir + "/" + tag + "-" + util::hash_hex(key) + ".json";
 }

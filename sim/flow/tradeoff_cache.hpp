@@ -4,8 +4,8 @@
 // An entry is a file DIR/<tag>-<key hash>.<ext>. The key text is given by the caller and must
 // hold everything that changes the result: for a tool run the text of every RTL file and
 // generated harness, the script with its paths made canonical (the folders of this checkout and
-// of --out do not change a netlist), and tool_versions(); for a sweep the bytes of the running
-// executable (every Verilated model and golden model is in it) and the sweep's slice. A failed
+// of --out do not change a netlist), and tool_versions(); for a sweep util::self_exe_hash() (every
+// Verilated model and golden model is in the executable) and the sweep's slice. A failed
 // tool run is kept too (a design that does not fit stays not fitting until its key changes).
 // Entries are written through a rename, so concurrent runs on one cache never see half a file.
 #pragma once
@@ -20,9 +20,6 @@ std::string default_cache_dir();
 
 /// `yosys -V` and `nextpnr-ice40 --version`, run once per process: part of every tool key.
 const std::string& tool_versions();
-
-/// util::hash_hex of the running executable's bytes (/proc/self/exe), computed once per process.
-const std::string& self_hash();
 
 struct ToolRun {
   std::string text;  ///< the command's output (stdout and stderr)

@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "sim/util/fs.hpp"
+
 namespace brdf::util {
 
 std::string hash_hex(const std::string& text) {
@@ -11,6 +13,11 @@ std::string hash_hex(const std::string& text) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
+}
+
+const std::string& self_exe_hash() {
+  static const std::string h = hash_hex(read_file("/proc/self/exe"));
+  return h;
 }
 
 }  // namespace brdf::util

@@ -62,7 +62,6 @@ TEST_CASE("a failed tool run is cached as a failure", "[arch][cache]") {
 TEST_CASE("the tool key holds the tool versions and the cache follows XDG_CACHE_HOME", "[arch][cache]") {
   CHECK(tool_versions().find("Yosys") != std::string::npos);
   CHECK(tool_versions().find("nextpnr-ice40") != std::string::npos);
-  CHECK(self_hash().size() == 16);
   const char* old = std::getenv("XDG_CACHE_HOME");
   const std::string saved = old ? old : "";
   ::setenv("XDG_CACHE_HOME", "/x/cache", 1);
