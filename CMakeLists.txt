@@ -81,6 +81,7 @@ add_library(brdf_sim STATIC
   sim/regression.cpp
   sim/rtl_units.cpp
   sim/sweep.cpp
+  sim/sweep_checkpoint.cpp
   sim/sweep_report.cpp
   sim/wave.cpp
   sim/report/paper_report.cpp

@@ -97,7 +97,35 @@ struct ThreadResult {
   std::uint64_t vectors = 0, mismatches = 0, cycles = 0;
   std::vector<Mismatch> first;
   std::map<int, ErrorStats> per_n;
+
+  // Adds the result of a later n code, keeping the first `keep` mismatches in sweep order.
+  void add(const ThreadResult& o, std::size_t keep) {
+    vectors += o.vectors, mismatches += o.mismatches, cycles += o.cycles;
+    for (const Mismatch& m : o.first) {
+      if (first.size() < keep) first.push_back(m);
+    }
+    for (const auto& [n, st] : o.per_n) per_n[n].merge(st);
+  }
 };
+
+// One n code's part of the sweep as a result of its own (SweepConfig::on_n_done). It names no
+// shard, so that joining the parts does not repeat the run's.
+SweepResult n_code_result(const ThreadResult& one, std::uint32_t n_code, const SweepConfig& cfg,
+                          const RtlUnit* unit) {
+  SweepResult r;
+  r.engine = cfg.rtl ? "rtl" : "golden";
+  r.vectors = one.vectors;
+  r.mismatches = one.mismatches;
+  r.first_mismatches = one.first;
+  r.per_n = one.per_n;
+  r.n_codes = {n_code};
+  r.cos_lo = cfg.cos_lo;
+  r.cos_hi = cfg.cos_hi;
+  r.cos_frac = cfg.cos_frac;
+  r.rtl_cycles = one.cycles;
+  r.rtl_lanes = unit != nullptr ? unit->lanes() : 0;
+  return r;
+}
 
 // The reference t^n of every code of the sweep's range, advanced along the thread's n codes
 // (which it takes in increasing order) by PowSeries steps instead of a pow per vector.
@@ -236,7 +264,10 @@ SweepResult run_sweep(const SweepConfig& cfg) {
       if (cfg.cell_error) edges = std::make_unique<RefPowers>(t_edges);
       // The shared counter hands each thread increasing n codes, as RefPowers needs.
       for (std::size_t i = next++; i < cfg.n_codes.size(); i = next++) {
-        sweep_one_n(sorted_codes[i], cfg, ref, edges.get(), unit.get(), tr);
+        ThreadResult one;
+        sweep_one_n(sorted_codes[i], cfg, ref, edges.get(), unit.get(), one);
+        if (cfg.on_n_done) cfg.on_n_done(n_code_result(one, sorted_codes[i], cfg, unit.get()));
+        tr.add(one, cfg.keep_mismatches);
         ++done;
       }
       std::lock_guard<std::mutex> lock(mu);

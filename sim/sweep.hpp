@@ -34,6 +34,8 @@ Shard parse_shard(const std::string& text);
 /// The n codes of `all` that shard k/N takes: every N-th, starting at k (balances load).
 std::vector<std::uint32_t> shard_codes(const std::vector<std::uint32_t>& all, const Shard& s);
 
+struct SweepResult;
+
 struct SweepConfig {
   std::vector<std::uint32_t> n_codes;  ///< n codes to sweep, each 0..1023
   std::int32_t cos_lo = kCosMinCode;   ///< first cos code (inclusive)
@@ -54,6 +56,10 @@ struct SweepConfig {
   /// each thread); sweep_config() sets both.
   arch::BlockEval golden_block;
   std::function<std::unique_ptr<RtlUnit>()> make_unit;
+  /// Called on a worker thread with each n code's part of the result as soon as that code is
+  /// swept (a result over it alone, joined with SweepResult::merge): what a checkpoint records.
+  /// Must be thread-safe; unset: not called.
+  std::function<void(const SweepResult&)> on_n_done;
 };
 
 /// A sweep of architecture `a` over its whole input format (every cos code, every n code).

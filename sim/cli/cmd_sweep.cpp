@@ -6,7 +6,9 @@
 #include "sim/cli/command.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/cli/ranges.hpp"
+#include "sim/cli/exit_codes.hpp"
 #include "sim/sweep.hpp"
+#include "sim/sweep_checkpoint.hpp"
 #include "sim/sweep_report.hpp"
 
 namespace brdf::cli {
@@ -20,7 +22,8 @@ Runner add_sweep(CLI::App& app) {
   struct Opts {
     std::string n = "all", cos = "all", out = "sweep-out", json, shard = "0/1";
     unsigned threads = 0;
-    bool golden_only = false, no_plots = false, quiet = false;
+    double checkpoint_every = 5.0;
+    bool golden_only = false, no_plots = false, quiet = false, resume = false;
     std::string psi_ns = "1,8,32,128,512,1000";
     std::string arch = "paper";
   };
@@ -41,6 +44,15 @@ Runner add_sweep(CLI::App& app) {
   sub->add_option("--plot-n", o->psi_ns, "n values for the error-against-psi plot")->capture_default_str();
   sub->add_flag("--quiet", o->quiet, "No progress on stderr");
   sub->add_option("--arch", o->arch, "Architecture: " + arch::names())->capture_default_str();
+  sub->add_option("--checkpoint-every", o->checkpoint_every,
+                  "Seconds between writes of the partial result to OUT/checkpoint.json (removed when "
+                  "the report is written); SIGINT and SIGTERM write a last one and exit with code " +
+                      std::to_string(kExitCheckpointed) + ". 0: no checkpoint")
+      ->check(CLI::Range(0.0, 86400.0))
+      ->capture_default_str();
+  sub->add_flag("--resume", o->resume,
+                "Continue from OUT/checkpoint.json when it is there (else start from the first n "
+                "code); one of other options or another build of brdfsim is refused (exit code 2)");
   return [o] {
     const arch::ArchInfo& info = arch_option(o->arch);
     sim::SweepConfig cfg = sim::sweep_config(info);
@@ -69,11 +81,19 @@ Runner add_sweep(CLI::App& app) {
     if (!o->json.empty()) util::check_writable(json_path);
     util::ensure_dir(o->out);
     util::check_writable(json_path);
-    const sim::SweepResult r = sim::run_sweep(cfg);
+    if (o->resume && o->checkpoint_every == 0) throw InputError("--resume needs --checkpoint-every above 0");
+    const std::string checkpoint = o->out + "/checkpoint.json";
+    if (o->checkpoint_every > 0) util::check_writable(checkpoint);
+    const sim::SweepResult r =
+        o->checkpoint_every > 0
+            ? sim::run_checkpointed(cfg, {checkpoint, o->arch, o->checkpoint_every, o->resume, true,
+                                          kExitCheckpointed})
+            : sim::run_sweep(cfg);
     auto json = sim::sweep_to_json(r);
     json["arch"] = o->arch;  // every report names its architecture: merge refuses to mix them
     util::write_file_atomic(json_path, json.dump(1) + "\n");
     util::write_file_atomic(o->out + "/per_n.csv", sim::per_n_csv(r));
+    if (o->checkpoint_every > 0) sim::remove_checkpoint(checkpoint);  // the report supersedes it
     if (!o->no_plots) sim::write_sweep_plots(r, psi_ns, o->out, info.eval);
     std::cout << "architecture: " << o->arch << "\n";
     std::cout << sim::summary_table(r);

@@ -1,6 +1,7 @@
 // The exit codes of every executable of the tree, in one place: 0 done (or --help), 2 bad options
 // or bad input (the message names the bad value), 1 anything else (a failed check, an internal
-// error). brdfsim, brdf_sc_pipeline and brdf_tlm parse and run through these two functions.
+// error), and kExitCheckpointed for a sweep stopped by a signal. brdfsim, brdf_sc_pipeline and
+// brdf_tlm parse and run through these two functions.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -10,6 +11,10 @@
 #include "sim/util/error.hpp"
 
 namespace brdf::cli {
+
+/// `brdfsim sweep` stopped by SIGINT or SIGTERM after writing its checkpoint: run it again with
+/// --resume. EX_TEMPFAIL of sysexits.h ("try again later"), so Slurm's RequeueExit can name it.
+constexpr int kExitCheckpointed = 75;
 
 /// Parses the command line into `app`. Returns -1 to go on; otherwise the exit code: 0 after
 /// --help, 2 after a bad option (CLI11 prints the message naming it).

@@ -1,0 +1,279 @@
+#include "sim/sweep_checkpoint.hpp"
+
+#include <pthread.h>
+#include <signal.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "sim/sweep_report.hpp"
+#include "sim/util/error.hpp"
+#include "sim/util/fs.hpp"
+#include "sim/util/hash.hpp"
+#include "sim/util/parallel.hpp"
+#include "sim/util/timer.hpp"
+
+namespace brdf::sim {
+namespace {
+
+using ojson = nlohmann::ordered_json;
+
+constexpr int kFormat = 1;  // of the checkpoint file; another value is refused
+
+// What changes the result besides the architecture and the build: compared on resume.
+ojson options_json(const SweepConfig& cfg) {
+  std::vector<std::uint32_t> codes = cfg.n_codes;
+  std::sort(codes.begin(), codes.end());
+  return {{"engine", cfg.rtl ? "rtl" : "golden"}, {"shard", cfg.shard.str()},
+          {"n_codes", codes},   {"cos_range", {cfg.cos_lo, cfg.cos_hi}},
+          {"cos_frac", cfg.cos_frac}, {"cell_error", cfg.cell_error},
+          {"keep_mismatches", cfg.keep_mismatches}};
+}
+
+// A value in a message: its JSON, shortened.
+std::string shown(const ojson& v) {
+  const std::string s = v.dump();
+  return s.size() <= 60 ? s : s.substr(0, 57) + "...";
+}
+
+// A list of n codes as --n takes it ("0-511,700"), shortened; other values as shown().
+std::string shown_codes(const ojson& v) {
+  if (!v.is_array() || !std::all_of(v.begin(), v.end(), [](const ojson& e) { return e.is_number_unsigned(); })) {
+    return shown(v);
+  }
+  std::string s;
+  for (std::size_t i = 0; i < v.size();) {
+    std::size_t j = i;
+    while (j + 1 < v.size() && v[j + 1].get<std::uint64_t>() == v[j].get<std::uint64_t>() + 1) ++j;
+    s += (i ? "," : "") + std::to_string(v[i].get<std::uint64_t>()) +
+         (j > i ? "-" + std::to_string(v[j].get<std::uint64_t>()) : "");
+    i = j + 1;
+  }
+  return "'" + (s.size() <= 60 ? s : s.substr(0, 57) + "...") + "'";
+}
+
+// The result of no n code yet, ready to merge the first ones into.
+SweepResult empty_result(const SweepConfig& cfg) {
+  SweepResult r;
+  r.engine = cfg.rtl ? "rtl" : "golden";
+  r.cos_lo = cfg.cos_lo;
+  r.cos_hi = cfg.cos_hi;
+  r.cos_frac = cfg.cos_frac;
+  r.threads = 0;
+  return r;
+}
+
+// The header of every checkpoint of this sweep: what a resume compares.
+ojson header_json(const CheckpointOptions& o, const SweepConfig& cfg) {
+  return {{"brdfsim_checkpoint", kFormat}, {"arch", o.arch}, {"model", util::self_exe_hash()},
+          {"options", options_json(cfg)}};
+}
+
+std::string checkpoint_text(ojson header, const SweepResult& r) {
+  ojson res = sweep_to_json(r);
+  header["result_hash"] = util::hash_hex(res.dump());
+  header["result"] = std::move(res);
+  return header.dump() + "\n";
+}
+
+// The part of the sweep a checkpoint holds, after every check that it is this sweep's.
+SweepResult load(const CheckpointOptions& o, const SweepConfig& cfg) {
+  auto refuse = [&](const std::string& why) {
+    return InputError("--resume: checkpoint '" + o.path + "' " + why +
+                      " (run without --resume to start the sweep again)");
+  };
+  ojson j;
+  try {
+    j = ojson::parse(util::read_file(o.path));
+  } catch (const nlohmann::json::parse_error& e) {
+    throw refuse(std::string("is corrupt: not valid JSON (") + e.what() + ")");
+  }
+  const ojson want = header_json(o, cfg);
+  if (!j.is_object() || !j.contains("brdfsim_checkpoint") || j["brdfsim_checkpoint"] != kFormat) {
+    throw refuse("is not a brdfsim sweep checkpoint of format " + std::to_string(kFormat));
+  }
+  if (!j.contains("result") || !j.contains("result_hash") ||
+      j["result_hash"] != util::hash_hex(j["result"].dump())) {
+    throw refuse("is corrupt: its result does not match its hash");
+  }
+  if (j.value("model", ojson()) != want["model"]) {
+    throw refuse("was written by another build of the models (brdfsim executable hash " +
+                 shown(j.value("model", ojson())) + ", this one \"" + util::self_exe_hash() + "\")");
+  }
+  if (j.value("arch", ojson()) != want["arch"]) {
+    throw refuse("is of architecture " + shown(j.value("arch", ojson())) + ", this sweep is of '" + o.arch + "'");
+  }
+  const ojson theirs = j.value("options", ojson::object());
+  for (const auto& [key, value] : want["options"].items()) {
+    const ojson t = theirs.is_object() ? theirs.value(key, ojson()) : ojson();
+    if (t != value) {
+      auto show = key == "n_codes" ? shown_codes : shown;
+      throw refuse("was written with other options: " + key + " " + show(t) + " there, " + show(value) + " here");
+    }
+  }
+  SweepResult r;
+  try {
+    r = sweep_from_json(j["result"]);
+  } catch (const std::invalid_argument& e) {
+    throw refuse(std::string("is corrupt: ") + e.what());
+  }
+  const auto& all = want["options"]["n_codes"];
+  for (std::uint32_t n : r.n_codes) {
+    if (std::find(all.begin(), all.end(), n) == all.end()) {
+      throw refuse("is corrupt: it holds n code " + std::to_string(n) + ", not one of this sweep's");
+    }
+  }
+  return r;
+}
+
+// The thread that writes the checkpoint every o.every_s seconds and on SIGINT/SIGTERM, and the
+// part of the sweep done so far, joined from each n code's result as it comes.
+class Writer {
+ public:
+  Writer(const CheckpointOptions& o, ojson header, SweepResult done)
+      : o_(o), header_(std::move(header)), done_(std::move(done)), wall_before_(done_.wall_s) {
+    // Blocked here, before the sweep's threads exist, so every thread inherits it and only
+    // sigtimedwait() in loop() takes them. kWake only ends the loop.
+    sigemptyset(&set_);
+    sigaddset(&set_, wake());
+    if (o_.handle_signals) {
+      sigaddset(&set_, SIGINT);
+      sigaddset(&set_, SIGTERM);
+    }
+    pthread_sigmask(SIG_BLOCK, &set_, nullptr);
+    thread_ = std::thread([this] { loop(); });
+  }
+  ~Writer() { stop(); }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+
+  // SweepConfig::on_n_done, on the sweep's threads.
+  void record(const SweepResult& piece) {
+    const util::Stopwatch t;
+    const std::lock_guard<std::mutex> lock(mu_);
+    done_.merge(piece);
+    changed_ = true;
+    cost_.record_s += t.seconds();
+  }
+
+  // Ends the thread and writes the whole result once more.
+  CheckpointCost finish(const SweepResult& whole) {
+    stop();
+    write(whole);
+    return cost_;
+  }
+
+ private:
+  static int wake() { return SIGRTMIN; }
+
+  void stop() {
+    if (!thread_.joinable()) return;
+    stop_ = true;
+    pthread_kill(thread_.native_handle(), wake());
+    thread_.join();
+  }
+
+  void loop() {
+    util::Stopwatch since;
+    while (!stop_) {
+      const double wait = std::max(0.0, o_.every_s - since.seconds());
+      timespec ts{static_cast<time_t>(wait), static_cast<long>((wait - std::floor(wait)) * 1e9)};
+      const int sig = sigtimedwait(&set_, nullptr, &ts);
+      if (sig == SIGINT || sig == SIGTERM) stopped_by(sig);
+      if (stop_ || since.seconds() < o_.every_s) continue;
+      since.restart();
+      if (changed_) write(snapshot());
+    }
+  }
+
+  [[noreturn]] void stopped_by(int sig) {
+    const SweepResult r = snapshot();
+    const bool ok = write(r);
+    std::fprintf(stderr, "\nsweep: %s: %s '%s' holds %zu n codes: run again with --resume (exit code %d)\n",
+                 sig == SIGINT ? "SIGINT" : "SIGTERM", ok ? "stopped; checkpoint" : "stopped; the older checkpoint",
+                 o_.path.c_str(), r.n_codes.size(), ok ? o_.signal_exit_code : 1);
+    // _Exit, not exit: the sweep's threads still run and static destructors would race them.
+    std::_Exit(ok ? o_.signal_exit_code : 1);
+  }
+
+  SweepResult snapshot() {
+    const std::lock_guard<std::mutex> lock(mu_);
+    SweepResult r = done_;
+    changed_ = false;
+    r.wall_s = wall_before_ + run_.seconds();
+    return r;
+  }
+
+  // A failed write is reported and the sweep goes on: the next write may succeed, and the
+  // report at the end is written (or fails) on its own.
+  bool write(const SweepResult& r) {
+    const util::Stopwatch t;
+    try {
+      util::write_file_atomic(o_.path, checkpoint_text(header_, r));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "sweep: checkpoint not written: %s\n", e.what());
+      return false;
+    }
+    ++cost_.writes;
+    cost_.write_s += t.seconds();
+    return true;
+  }
+
+  const CheckpointOptions o_;
+  const ojson header_;
+  std::mutex mu_;
+  SweepResult done_;
+  bool changed_ = false;
+  const double wall_before_;
+  const util::Stopwatch run_;
+  CheckpointCost cost_;
+  sigset_t set_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+}  // namespace
+
+SweepResult run_checkpointed(SweepConfig cfg, const CheckpointOptions& o, CheckpointCost* cost) {
+  const std::size_t total = cfg.n_codes.size();
+  const unsigned threads = util::thread_count(cfg.threads, total);
+  const bool found = o.resume && util::exists(o.path);
+  if (o.resume && !found) std::cerr << "sweep: no checkpoint '" << o.path << "' yet: starting from the first n code\n";
+  if (!o.resume && util::exists(o.path)) std::cerr << "sweep: replacing the checkpoint '" << o.path << "' (--resume continues one)\n";
+  const SweepResult before = found ? load(o, cfg) : empty_result(cfg);
+  std::vector<std::uint32_t> rest_codes;
+  for (std::uint32_t n : cfg.n_codes) {
+    if (!std::binary_search(before.n_codes.begin(), before.n_codes.end(), n)) rest_codes.push_back(n);
+  }
+  if (found) {
+    std::cerr << "sweep: resumed from '" << o.path << "': " << before.n_codes.size() << " of " << total
+              << " n codes done, " << rest_codes.size() << " to go\n";
+  }
+  SweepResult whole = before;
+  Writer w(o, header_json(o, cfg), before);
+  cfg.on_n_done = [&w](const SweepResult& piece) { w.record(piece); };
+  cfg.n_codes = rest_codes;
+  if (!rest_codes.empty()) {
+    const SweepResult rest = run_sweep(cfg);
+    whole.merge(rest);
+    whole.wall_s = before.wall_s + rest.wall_s;
+  }
+  // As one uninterrupted run of these options reports them.
+  whole.shards = {cfg.shard.str()};
+  whole.threads = threads;
+  CheckpointCost c = w.finish(whole);
+  c.resumed_codes = before.n_codes.size();
+  if (cost != nullptr) *cost = c;
+  return whole;
+}
+
+void remove_checkpoint(const std::string& path) { std::remove(path.c_str()); }
+
+}  // namespace brdf::sim
