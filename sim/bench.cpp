@@ -13,6 +13,7 @@
 #include "model/formats.hpp"
 #include "sim/harness.hpp"
 #include "sim/sweep.hpp"
+#include "sim/sweep_checkpoint.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/util/process.hpp"
 
@@ -33,6 +34,29 @@ double timed_sweep(bool rtl, unsigned threads, const std::vector<std::uint32_t>&
   const SweepResult r = run_sweep(cfg);
   if (keep != nullptr) *keep = r;
   return r.wall_s;
+}
+
+// The README's sweep with a checkpoint in `work`: its wall time, writes and the time spent on
+// them (the writer thread) and on recording each n code's result (the sweep's threads).
+void checkpointed_sweep(unsigned threads, const std::vector<std::uint32_t>& ns, const std::string& work,
+                        BenchFigures& f) {
+  SweepConfig cfg = sweep_config(*arch::find("paper"));
+  cfg.n_codes = ns;
+  cfg.threads = threads;
+  cfg.progress = false;
+  CheckpointOptions o;
+  o.path = work + "/checkpoint.json";
+  o.arch = "paper";
+  o.every_s = BenchFigures::kCheckpointEveryS;
+  o.handle_signals = false;  // Ctrl-C stops the benchmark as usual
+  CheckpointCost cost;
+  const SweepResult r = run_checkpointed(cfg, o, &cost);
+  remove_checkpoint(o.path);
+  f.checkpointed_s = r.wall_s;
+  f.checkpoint_writes = cost.writes;
+  f.checkpoint_write_s = cost.write_cpu_s;
+  f.checkpoint_record_s = cost.record_cpu_s;
+  f.mismatches += r.mismatches;
 }
 
 std::vector<std::uint32_t> codes(std::uint32_t lo, std::uint32_t hi) {
@@ -143,6 +167,10 @@ BenchFigures run_bench(const BenchOptions& opts) {
   f.vectors = c.vectors;
   f.mismatches = c.mismatches;
   f.lanes = c.rtl_lanes;
+  std::cerr << "bench: co-simulation sweep, all codes, a checkpoint every " << BenchFigures::kCheckpointEveryS
+            << " s...\n";
+  util::ensure_dir(opts.work);
+  checkpointed_sweep(hw, all, opts.work, f);
   std::cerr << "bench: co-simulation sweep on the single-unit model, all codes...\n";
   f.cosim_single_s = timed_sweep(true, hw, all, false, nullptr, "paper", Model::kSingle);
   // A slice for the single-thread and per-technique figures.
@@ -195,6 +223,14 @@ nlohmann::ordered_json bench_json(const BenchFigures& f) {
   } else if (f.systemc) {
     j["systemc_error"] = f.systemc->error;
   }
+  j["checkpoint"] = {{"every_s", BenchFigures::kCheckpointEveryS},
+                     {"sweep_s", f.checkpointed_s},
+                     {"writes", f.checkpoint_writes},
+                     {"write_cpu_s", f.checkpoint_write_s},
+                     {"write_each_cpu_s", f.checkpoint_write_each_s()},
+                     {"record_s", f.checkpoint_record_s},
+                     {"share", f.checkpoint_share()},
+                     {"wall_over_plain", f.checkpointed_s / f.cosim_s - 1.0}};
   j["lanes"] = f.lanes;
   j["cosim_single_model_s"] = f.cosim_single_s;
   j["lanes_speedup"] = f.cosim_single_s / f.cosim_s;
@@ -212,7 +248,8 @@ nlohmann::ordered_json bench_json(const BenchFigures& f) {
                   {"icarus_100x", icarus_mvps > 0 && f.cosim_mvps() >= 100 * icarus_mvps},
                   {"full_sweep_within_1_4s", f.cosim_s <= 1.4},
                   {"cosim_within_1_6x_golden", f.cosim_s <= 1.6 * f.golden_s},
-                  {"thread_scaling_1_9", f.thread_scaling() >= 1.9}};
+                  {"thread_scaling_1_9", f.thread_scaling() >= 1.9},
+                  {"checkpoint_within_2pct", f.checkpoint_share() <= 0.02}};
   if (!f.per_arch.empty()) j["targets"]["per_arch_within_2x_golden"] = all_2x;
   return j;
 }
@@ -222,6 +259,8 @@ std::string bench_table(const BenchFigures& f) {
   std::string t = format("%-44s %10s %12s\n", "measurement", "wall s", "M vectors/s");
   t += format(row, "golden model only, full sweep", f.golden_s, f.golden_mvps());
   t += format(row, "co-simulation (RTL + golden), full sweep", f.cosim_s, f.cosim_mvps());
+  t += format(row, "co-simulation, full sweep, checkpointed", f.checkpointed_s,
+              f.full_vectors / f.checkpointed_s / 1e6);
   t += format(row, "co-simulation, single-unit model, full sweep", f.cosim_single_s,
               f.full_vectors / f.cosim_single_s / 1e6);
   t += format(row, "co-simulation, 1 thread, 128 n", f.cosim_1thread_s,
@@ -254,6 +293,11 @@ std::string bench_table(const BenchFigures& f) {
   t += format("full sweep: %.2f s (targets <= 2 s, <= 1.4 s), %llu mismatches\n", f.cosim_s,
               static_cast<unsigned long long>(f.mismatches));
   t += format("thread scaling: %.2f (target >= 1.9)\n", f.thread_scaling());
+  t += format("checkpoint every %.0f s: %u writes of %.1f ms CPU each, %.1f ms recording n codes: "
+              "%.2f %% of the sweep (target <= 2 %%; wall %+.1f %% over the plain sweep, noise included)\n",
+              BenchFigures::kCheckpointEveryS, f.checkpoint_writes, 1e3 * f.checkpoint_write_each_s(),
+              1e3 * f.checkpoint_record_s, 100.0 * f.checkpoint_share(),
+              100.0 * (f.checkpointed_s / f.cosim_s - 1.0));
   if (icarus_mvps > 0) {
     t += format("Verilator / Icarus: %.0fx (target >= 100x)\n", f.cosim_mvps() / icarus_mvps);
   }

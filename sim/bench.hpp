@@ -44,10 +44,23 @@ struct BenchFigures {
   double golden_s = 0, cosim_s = 0;            ///< full sweeps, every thread
   double cosim_single_s = 0;                   ///< the full co-simulation on the one-unit model
   double cosim_1thread_s = 0, golden_1thread_s = 0, golden_1thread_pow_s = 0;  ///< the slice
+  /// The full co-simulation again with a checkpoint written every kCheckpointEveryS seconds.
+  double checkpointed_s = 0;
+  unsigned checkpoint_writes = 0;
+  double checkpoint_write_s = 0;   ///< CPU time of the writes
+  double checkpoint_record_s = 0;  ///< CPU time recording each n code's result (sweep's threads)
   std::optional<SliceRun> icarus, systemc;  ///< unset: not run
   std::vector<ArchRun> per_arch;            ///< empty unless BenchOptions::per_arch
 
+  static constexpr double kCheckpointEveryS = 1.0;  ///< 5x as often as brdfsim sweep's default
+
   double golden_mvps() const { return full_vectors / golden_s / 1e6; }
+  /// The checkpoint's work as a share of the sweep it was part of.
+  double checkpoint_share() const { return (checkpoint_write_s + checkpoint_record_s) / checkpointed_s; }
+  /// CPU time of one write (0: none made).
+  double checkpoint_write_each_s() const {
+    return checkpoint_writes ? checkpoint_write_s / checkpoint_writes : 0.0;
+  }
   double cosim_mvps() const { return full_vectors / cosim_s / 1e6; }
   /// Co-simulation rate on every thread over the rate on one.
   double thread_scaling() const { return (full_vectors / cosim_s) / (slice_vectors / cosim_1thread_s); }

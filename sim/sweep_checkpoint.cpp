@@ -70,17 +70,22 @@ SweepResult empty_result(const SweepConfig& cfg) {
   return r;
 }
 
-// The header of every checkpoint of this sweep: what a resume compares.
-ojson header_json(const CheckpointOptions& o, const SweepConfig& cfg) {
+// The header of every checkpoint of this sweep: what a resume compares. The build's hash is
+// taken only here, when a checkpoint is written or read: a sweep shorter than its checkpoint
+// interval never reads the executable.
+ojson header_json(const CheckpointOptions& o, const ojson& options) {
   return {{"brdfsim_checkpoint", kFormat}, {"arch", o.arch}, {"model", util::self_exe_hash()},
-          {"options", options_json(cfg)}};
+          {"options", options}};
 }
 
-std::string checkpoint_text(ojson header, const SweepResult& r) {
-  ojson res = sweep_to_json(r);
-  header["result_hash"] = util::hash_hex(res.dump());
-  header["result"] = std::move(res);
-  return header.dump() + "\n";
+// The header, the hash of the result's text and the result, serialised once.
+std::string checkpoint_text(const CheckpointOptions& o, const ojson& options, const SweepResult& r) {
+  const std::string result = sweep_to_json(r).dump();
+  ojson head = header_json(o, options);
+  head["result_hash"] = util::hash_hex(result);
+  std::string text = head.dump();
+  text.pop_back();  // its closing brace: the result goes last
+  return text + ",\"result\":" + result + "}\n";
 }
 
 // The part of the sweep a checkpoint holds, after every check that it is this sweep's.
@@ -95,7 +100,7 @@ SweepResult load(const CheckpointOptions& o, const SweepConfig& cfg) {
   } catch (const nlohmann::json::parse_error& e) {
     throw refuse(std::string("is corrupt: not valid JSON (") + e.what() + ")");
   }
-  const ojson want = header_json(o, cfg);
+  const ojson want = header_json(o, options_json(cfg));
   if (!j.is_object() || !j.contains("brdfsim_checkpoint") || j["brdfsim_checkpoint"] != kFormat) {
     throw refuse("is not a brdfsim sweep checkpoint of format " + std::to_string(kFormat));
   }
@@ -137,8 +142,8 @@ SweepResult load(const CheckpointOptions& o, const SweepConfig& cfg) {
 // part of the sweep done so far, joined from each n code's result as it comes.
 class Writer {
  public:
-  Writer(const CheckpointOptions& o, ojson header, SweepResult done)
-      : o_(o), header_(std::move(header)), done_(std::move(done)), wall_before_(done_.wall_s) {
+  Writer(const CheckpointOptions& o, ojson options, SweepResult done)
+      : o_(o), options_(std::move(options)), done_(std::move(done)), wall_before_(done_.wall_s) {
     // Blocked here, before the sweep's threads exist, so every thread inherits it and only
     // sigtimedwait() in loop() takes them. kWake only ends the loop.
     sigemptyset(&set_);
@@ -156,17 +161,17 @@ class Writer {
 
   // SweepConfig::on_n_done, on the sweep's threads.
   void record(const SweepResult& piece) {
-    const util::Stopwatch t;
+    const double cpu0 = util::thread_cpu_seconds();
     const std::lock_guard<std::mutex> lock(mu_);
     done_.merge(piece);
     changed_ = true;
-    cost_.record_s += t.seconds();
+    cost_.record_cpu_s += util::thread_cpu_seconds() - cpu0;
   }
 
-  // Ends the thread and writes the whole result once more.
-  CheckpointCost finish(const SweepResult& whole) {
+  // Ends the thread. No last write: the caller's report follows at once, and a stop before it
+  // is written costs at most one interval of the sweep.
+  CheckpointCost finish() {
     stop();
-    write(whole);
     return cost_;
   }
 
@@ -214,20 +219,20 @@ class Writer {
   // A failed write is reported and the sweep goes on: the next write may succeed, and the
   // report at the end is written (or fails) on its own.
   bool write(const SweepResult& r) {
-    const util::Stopwatch t;
+    const double cpu0 = util::thread_cpu_seconds();
     try {
-      util::write_file_atomic(o_.path, checkpoint_text(header_, r));
+      util::write_file_atomic(o_.path, checkpoint_text(o_, options_, r));
     } catch (const std::exception& e) {
       std::fprintf(stderr, "sweep: checkpoint not written: %s\n", e.what());
       return false;
     }
     ++cost_.writes;
-    cost_.write_s += t.seconds();
+    cost_.write_cpu_s += util::thread_cpu_seconds() - cpu0;
     return true;
   }
 
   const CheckpointOptions o_;
-  const ojson header_;
+  const ojson options_;
   std::mutex mu_;
   SweepResult done_;
   bool changed_ = false;
@@ -257,7 +262,7 @@ SweepResult run_checkpointed(SweepConfig cfg, const CheckpointOptions& o, Checkp
               << " n codes done, " << rest_codes.size() << " to go\n";
   }
   SweepResult whole = before;
-  Writer w(o, header_json(o, cfg), before);
+  Writer w(o, options_json(cfg), before);
   cfg.on_n_done = [&w](const SweepResult& piece) { w.record(piece); };
   cfg.n_codes = rest_codes;
   if (!rest_codes.empty()) {
@@ -268,7 +273,7 @@ SweepResult run_checkpointed(SweepConfig cfg, const CheckpointOptions& o, Checkp
   // As one uninterrupted run of these options reports them.
   whole.shards = {cfg.shard.str()};
   whole.threads = threads;
-  CheckpointCost c = w.finish(whole);
+  CheckpointCost c = w.finish();
   c.resumed_codes = before.n_codes.size();
   if (cost != nullptr) *cost = c;
   return whole;

@@ -27,10 +27,14 @@
 
 namespace brdf::sim {
 
+/// brdfsim sweep's --checkpoint-every. A write of 1,024 n codes' statistics took 10-13 ms of CPU
+/// here (brdfsim bench measures it): a quarter of a percent of the interval.
+constexpr double kCheckpointEveryS = 5.0;
+
 struct CheckpointOptions {
   std::string path;        ///< the checkpoint file (brdfsim: OUT/checkpoint.json)
   std::string arch;        ///< the architecture's name, recorded and compared
-  double every_s = 5.0;    ///< seconds between writes while the sweep runs
+  double every_s = kCheckpointEveryS;  ///< seconds between writes while the sweep runs
   bool resume = false;     ///< continue from `path` if it exists (else start from scratch)
   bool handle_signals = true;  ///< SIGINT/SIGTERM write a last checkpoint and exit
   int signal_exit_code = 75;   ///< the exit code after such a signal
@@ -39,16 +43,15 @@ struct CheckpointOptions {
 /// What the checkpointing of one sweep cost (brdfsim bench reports it).
 struct CheckpointCost {
   unsigned writes = 0;           ///< checkpoint files written
-  double write_s = 0;            ///< wall time spent serialising and writing them
-  double record_s = 0;           ///< time in on_n_done, summed over the worker threads
+  double write_cpu_s = 0;        ///< CPU time of the writer thread serialising and writing them
+  double record_cpu_s = 0;       ///< CPU time in on_n_done, summed over the sweep's threads
   std::size_t resumed_codes = 0; ///< n codes taken from the checkpoint instead of swept
 };
 
 /// The sweep `cfg` with a checkpoint: resumed from `o.path` when asked and present, written
-/// every o.every_s seconds and once more when done (so a stop while the report is written loses
-/// nothing). The result is what run_sweep(cfg) returns for the whole sweep. The caller removes
-/// the checkpoint (remove_checkpoint) once its report is safely written. `cost`, if given,
-/// receives what the checkpointing cost.
+/// every o.every_s seconds while it runs. The result is what run_sweep(cfg) returns for the
+/// whole sweep. The caller removes the checkpoint (remove_checkpoint) once its report is
+/// written. `cost`, if given, receives what the checkpointing cost.
 SweepResult run_checkpointed(SweepConfig cfg, const CheckpointOptions& o, CheckpointCost* cost = nullptr);
 
 /// Deletes the checkpoint file, if any.

@@ -22,7 +22,7 @@ Runner add_sweep(CLI::App& app) {
   struct Opts {
     std::string n = "all", cos = "all", out = "sweep-out", json, shard = "0/1";
     unsigned threads = 0;
-    double checkpoint_every = 5.0;
+    double checkpoint_every = sim::kCheckpointEveryS;
     bool golden_only = false, no_plots = false, quiet = false, resume = false;
     std::string psi_ns = "1,8,32,128,512,1000";
     std::string arch = "paper";

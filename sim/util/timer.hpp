@@ -1,5 +1,7 @@
-// Wall time of a stretch of work, for the figures the reports and benchmarks print.
+// Wall and CPU time of a stretch of work, for the figures the reports and benchmarks print.
 #pragma once
+
+#include <time.h>
 
 #include <chrono>
 
@@ -16,5 +18,13 @@ class Stopwatch {
   using Clock = std::chrono::steady_clock;
   Clock::time_point t0_;
 };
+
+/// CPU time of the calling thread: what work on a busy machine costs, without the time it
+/// waited for a core.
+inline double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 }  // namespace brdf::util
