@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs every Debian package brdfsim needs. Idempotent: it asks apt only for what is missing,
 # so a second run on a set-up machine does nothing and needs no network.
+#   scripts/install-deps.sh [--slurm]
+# --slurm: also Slurm and munge, for the CTest label `slurm` (tests/slurm/, a one-node cluster
+# started by the test itself; the packages start no daemon).
 set -euo pipefail
 
 packages=(
@@ -12,6 +15,11 @@ packages=(
   clang libclang-rt-14-dev
   libtinyobjloader-dev libembree-dev assimp-testmodels
 )
+case "${1:-}" in
+  "") ;;
+  --slurm) packages+=(slurmctld slurmd slurm-client munge) ;;
+  *) echo "install-deps: unknown option '$1' (known: --slurm)" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do

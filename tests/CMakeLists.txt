@@ -131,6 +131,22 @@ add_test(NAME cli_shard_readme
           ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/scripts/slurm-sweep)
 set_tests_properties(cli_shard_readme PROPERTIES LABELS "cli" TIMEOUT 300)
 
+# Label `kill-resume`: the whole paper sweep SIGKILLed at random times (at least 5 kills) and
+# resumed, and a sharded run with one shard killed, equal to one run; SIGTERM/SIGINT exit 75;
+# checkpoints of other options, another build or corrupt ones refused.
+add_test(NAME sweep_kill_resume
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill_resume_test.sh $<TARGET_FILE:brdfsim>
+          ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)
+set_tests_properties(sweep_kill_resume PROPERTIES LABELS "kill-resume" TIMEOUT 600)
+
+# Label `slurm` (scripts/test leaves it out): a one-node Slurm cluster started as root by the
+# test runs scripts/slurm-sweep's array (plain, with a task requeued, with a task failing) and
+# the merge after it. Needs `scripts/install-deps.sh --slurm`.
+add_test(NAME slurm_cluster
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_cluster_test.sh $<TARGET_FILE:brdfsim>
+          ${PROJECT_SOURCE_DIR}/scripts/slurm-sweep ${CMAKE_CURRENT_BINARY_DIR}/slurm)
+set_tests_properties(slurm_cluster PROPERTIES LABELS "slurm" TIMEOUT 1200 RUN_SERIAL TRUE)
+
 # ---- generated files: `brdfsim gen --check` ----------------------------------------------
 # The fast check (everything but the fits) on the tree, and the proof that it fails on a changed
 # table entry and on an orphan, in a scratch copy. The full check (the fits solved again) runs
