@@ -10,6 +10,7 @@
 # usage: kill_resume_test.sh BRDFSIM WORK_DIR [KILLS]
 set -uo pipefail
 b=$(realpath "$1")
+here=$(cd "$(dirname "$0")" && pwd)
 work=$2
 kills_wanted=${3:-5}
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
@@ -20,18 +21,8 @@ fail() { echo "FAIL: $*"; exit 1; }
 opts=(--quiet --no-plots --threads 2)
 run=("${opts[@]}" --checkpoint-every 0.2)
 
-# Equal reports: every field but wall_s (and those named in $2, comma-separated).
-same() {
-  python3 - "$1" "$2" "${3:-}" <<'EOF'
-import json, sys
-skip = {"wall_s"} | set(filter(None, sys.argv[3].split(",")))
-a, b = (json.load(open(p)) for p in sys.argv[1:3])
-bad = sorted(k for k in set(a) | set(b) if k not in skip and a.get(k) != b.get(k))
-if bad:
-    print("differ in:", ", ".join(bad))
-    sys.exit(1)
-EOF
-}
+# Equal reports: every field but wall_s (and those named in $3, comma-separated).
+same() { python3 "$here/same_report.py" "$@"; }
 # n codes held by a checkpoint (0 when there is none).
 held() {
   [ -f "$1" ] || { echo 0; return; }

@@ -7,6 +7,7 @@ set -euo pipefail
 brdfsim=$(realpath "$1")
 readme=$(realpath "$2")
 slurm_sweep=$(realpath "$3")
+here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
@@ -31,17 +32,7 @@ eval "$merge_line" >/dev/null
 
 # Same JSON except what describes the run, not the result: wall time, the thread count and the
 # list of shards joined. Same per-n CSV, byte for byte.
-same() {
-  python3 - "$1" "$2" <<'EOF'
-import json, sys
-run_only = {"wall_s", "threads", "shards"}
-a, b = (json.load(open(p)) for p in sys.argv[1:3])
-bad = sorted(k for k in set(a) | set(b) if k not in run_only and a.get(k) != b.get(k))
-if bad:
-    print("differ in:", ", ".join(bad))
-    sys.exit(1)
-EOF
-}
+same() { python3 "$here/same_report.py" "$1" "$2" wall_s,threads,shards; }
 same one.json all.json || { echo "FAIL: README's merge of 2 shards differs from one run"; exit 1; }
 cmp one/per_n.csv all.csv || { echo "FAIL: merged per_n CSV differs from one run's"; exit 1; }
 # The comparison can fail: one shard alone is not the whole run.

@@ -17,6 +17,7 @@
 #   timed (the README's 20-bit run: --only 2 --arch faithful-w20-l6-e7-f20).
 set -uo pipefail
 b=$(realpath "$1")
+here=$(cd "$(dirname "$0")" && pwd)
 slurm_sweep=$(realpath "$2")
 work=$3
 shift 3
@@ -118,17 +119,7 @@ wait_gone() {
   fail "jobs $* still queued after 20 minutes: $(squeue)"
 }
 # Equal reports: every field but wall_s, threads and shards.
-same() {
-  python3 - "$1" "$2" <<'EOF'
-import json, sys
-skip = {"wall_s", "threads", "shards"}
-a, b = (json.load(open(p)) for p in sys.argv[1:3])
-bad = sorted(k for k in set(a) | set(b) if k not in skip and a.get(k) != b.get(k))
-if bad:
-    print("differ in:", ", ".join(bad))
-    sys.exit(1)
-EOF
-}
+same() { python3 "$here/../cli/same_report.py" "$1" "$2" threads,shards; }
 # submit DIR SHARDS OPTS...: the array in DIR, then the merge after it; sets J and M.
 submit() {
   local dir=$1 shards=$2; shift 2
