@@ -36,8 +36,7 @@ double timed_sweep(bool rtl, unsigned threads, const std::vector<std::uint32_t>&
   return r.wall_s;
 }
 
-// The README's sweep with a checkpoint in `work`: its wall time, writes and the time spent on
-// them (the writer thread) and on recording each n code's result (the sweep's threads).
+// The README's sweep with a checkpoint in `work`: its wall time, its writes and their CPU time.
 void checkpointed_sweep(unsigned threads, const std::vector<std::uint32_t>& ns, const std::string& work,
                         BenchFigures& f) {
   SweepConfig cfg = sweep_config(*arch::find("paper"));
@@ -55,7 +54,6 @@ void checkpointed_sweep(unsigned threads, const std::vector<std::uint32_t>& ns, 
   f.checkpointed_s = r.wall_s;
   f.checkpoint_writes = cost.writes;
   f.checkpoint_write_s = cost.write_cpu_s;
-  f.checkpoint_record_s = cost.record_cpu_s;
   f.mismatches += r.mismatches;
 }
 
@@ -228,7 +226,6 @@ nlohmann::ordered_json bench_json(const BenchFigures& f) {
                      {"writes", f.checkpoint_writes},
                      {"write_cpu_s", f.checkpoint_write_s},
                      {"write_each_cpu_s", f.checkpoint_write_each_s()},
-                     {"record_s", f.checkpoint_record_s},
                      {"share", f.checkpoint_share()},
                      {"wall_over_plain", f.checkpointed_s / f.cosim_s - 1.0}};
   j["lanes"] = f.lanes;
@@ -293,11 +290,10 @@ std::string bench_table(const BenchFigures& f) {
   t += format("full sweep: %.2f s (targets <= 2 s, <= 1.4 s), %llu mismatches\n", f.cosim_s,
               static_cast<unsigned long long>(f.mismatches));
   t += format("thread scaling: %.2f (target >= 1.9)\n", f.thread_scaling());
-  t += format("checkpoint every %.0f s: %u writes of %.1f ms CPU each, %.1f ms recording n codes: "
-              "%.2f %% of the sweep (target <= 2 %%; wall %+.1f %% over the plain sweep, noise included)\n",
+  t += format("checkpoint every %.0f s: %u writes of %.1f ms CPU each: %.2f %% of the sweep (target <= 2 %%; "
+              "wall %+.1f %% over the plain sweep, noise included)\n",
               BenchFigures::kCheckpointEveryS, f.checkpoint_writes, 1e3 * f.checkpoint_write_each_s(),
-              1e3 * f.checkpoint_record_s, 100.0 * f.checkpoint_share(),
-              100.0 * (f.checkpointed_s / f.cosim_s - 1.0));
+              100.0 * f.checkpoint_share(), 100.0 * (f.checkpointed_s / f.cosim_s - 1.0));
   if (icarus_mvps > 0) {
     t += format("Verilator / Icarus: %.0fx (target >= 100x)\n", f.cosim_mvps() / icarus_mvps);
   }

@@ -47,8 +47,7 @@ struct BenchFigures {
   /// The full co-simulation again with a checkpoint written every kCheckpointEveryS seconds.
   double checkpointed_s = 0;
   unsigned checkpoint_writes = 0;
-  double checkpoint_write_s = 0;   ///< CPU time of the writes
-  double checkpoint_record_s = 0;  ///< CPU time recording each n code's result (sweep's threads)
+  double checkpoint_write_s = 0;  ///< CPU time of the writes (CheckpointCost::write_cpu_s)
   std::optional<SliceRun> icarus, systemc;  ///< unset: not run
   std::vector<ArchRun> per_arch;            ///< empty unless BenchOptions::per_arch
 
@@ -56,7 +55,7 @@ struct BenchFigures {
 
   double golden_mvps() const { return full_vectors / golden_s / 1e6; }
   /// The checkpoint's work as a share of the sweep it was part of.
-  double checkpoint_share() const { return (checkpoint_write_s + checkpoint_record_s) / checkpointed_s; }
+  double checkpoint_share() const { return checkpoint_write_s / checkpointed_s; }
   /// CPU time of one write (0: none made).
   double checkpoint_write_each_s() const {
     return checkpoint_writes ? checkpoint_write_s / checkpoint_writes : 0.0;

@@ -31,9 +31,8 @@ constexpr int kFormat = 1;  // of the checkpoint file; another value is refused
 ojson options_json(const SweepConfig& cfg) {
   std::vector<std::uint32_t> codes = cfg.n_codes;
   std::sort(codes.begin(), codes.end());
-  return {{"engine", cfg.rtl ? "rtl" : "golden"}, {"shard", cfg.shard.str()},
-          {"n_codes", codes},   {"cos_range", {cfg.cos_lo, cfg.cos_hi}},
-          {"cos_frac", cfg.cos_frac}, {"cell_error", cfg.cell_error},
+  return {{"engine", cfg.rtl ? "rtl" : "golden"},  {"shard", cfg.shard.str()}, {"n_codes", codes},
+          {"cos_range", {cfg.cos_lo, cfg.cos_hi}}, {"cos_frac", cfg.cos_frac}, {"cell_error", cfg.cell_error},
           {"keep_mismatches", cfg.keep_mismatches}};
 }
 
@@ -45,7 +44,8 @@ std::string shown(const ojson& v) {
 
 // A list of n codes as --n takes it ("0-511,700"), shortened; other values as shown().
 std::string shown_codes(const ojson& v) {
-  if (!v.is_array() || !std::all_of(v.begin(), v.end(), [](const ojson& e) { return e.is_number_unsigned(); })) {
+  if (!v.is_array() ||
+      !std::all_of(v.begin(), v.end(), [](const ojson& e) { return e.is_number_unsigned(); })) {
     return shown(v);
   }
   std::string s;
@@ -74,7 +74,9 @@ SweepResult empty_result(const SweepConfig& cfg) {
 // taken only here, when a checkpoint is written or read: a sweep shorter than its checkpoint
 // interval never reads the executable.
 ojson header_json(const CheckpointOptions& o, const ojson& options) {
-  return {{"brdfsim_checkpoint", kFormat}, {"arch", o.arch}, {"model", util::self_exe_hash()},
+  return {{"brdfsim_checkpoint", kFormat},
+          {"arch", o.arch},
+          {"model", util::self_exe_hash()},
           {"options", options}};
 }
 
@@ -113,14 +115,16 @@ SweepResult load(const CheckpointOptions& o, const SweepConfig& cfg) {
                  shown(j.value("model", ojson())) + ", this one \"" + util::self_exe_hash() + "\")");
   }
   if (j.value("arch", ojson()) != want["arch"]) {
-    throw refuse("is of architecture " + shown(j.value("arch", ojson())) + ", this sweep is of '" + o.arch + "'");
+    throw refuse("is of architecture " + shown(j.value("arch", ojson())) + ", this sweep is of '" + o.arch +
+                 "'");
   }
   const ojson theirs = j.value("options", ojson::object());
   for (const auto& [key, value] : want["options"].items()) {
     const ojson t = theirs.is_object() ? theirs.value(key, ojson()) : ojson();
     if (t != value) {
       auto show = key == "n_codes" ? shown_codes : shown;
-      throw refuse("was written with other options: " + key + " " + show(t) + " there, " + show(value) + " here");
+      throw refuse("was written with other options: " + key + " " + show(t) + " there, " + show(value) +
+                   " here");
     }
   }
   SweepResult r;
@@ -145,7 +149,7 @@ class Writer {
   Writer(const CheckpointOptions& o, ojson options, SweepResult done)
       : o_(o), options_(std::move(options)), done_(std::move(done)), wall_before_(done_.wall_s) {
     // Blocked here, before the sweep's threads exist, so every thread inherits it and only
-    // sigtimedwait() in loop() takes them. kWake only ends the loop.
+    // sigtimedwait() in loop() takes them; wake() only ends the loop.
     sigemptyset(&set_);
     sigaddset(&set_, wake());
     if (o_.handle_signals) {
@@ -159,13 +163,11 @@ class Writer {
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
-  // SweepConfig::on_n_done, on the sweep's threads.
+  // SweepConfig::on_n_done, on the sweep's threads: only queued, so they spend no more than a
+  // copy on it; the writer joins the queue into the result when it writes.
   void record(const SweepResult& piece) {
-    const double cpu0 = util::thread_cpu_seconds();
     const std::lock_guard<std::mutex> lock(mu_);
-    done_.merge(piece);
-    changed_ = true;
-    cost_.record_cpu_s += util::thread_cpu_seconds() - cpu0;
+    queued_.push_back(piece);
   }
 
   // Ends the thread. No last write: the caller's report follows at once, and a stop before it
@@ -194,34 +196,40 @@ class Writer {
       if (sig == SIGINT || sig == SIGTERM) stopped_by(sig);
       if (stop_ || since.seconds() < o_.every_s) continue;
       since.restart();
-      if (changed_) write(snapshot());
+      write(false);
     }
   }
 
   [[noreturn]] void stopped_by(int sig) {
-    const SweepResult r = snapshot();
-    const bool ok = write(r);
-    std::fprintf(stderr, "\nsweep: %s: %s '%s' holds %zu n codes: run again with --resume (exit code %d)\n",
-                 sig == SIGINT ? "SIGINT" : "SIGTERM", ok ? "stopped; checkpoint" : "stopped; the older checkpoint",
-                 o_.path.c_str(), r.n_codes.size(), ok ? o_.signal_exit_code : 1);
-    // _Exit, not exit: the sweep's threads still run and static destructors would race them.
-    std::_Exit(ok ? o_.signal_exit_code : 1);
+    const char* name = sig == SIGINT ? "SIGINT" : "SIGTERM";
+    if (write(true)) {
+      std::fprintf(
+          stderr,
+          "\nsweep: %s: stopped; checkpoint '%s' holds %zu n codes: run again with --resume (exit code %d)\n",
+          name, o_.path.c_str(), done_.n_codes.size(), o_.signal_exit_code);
+      // _Exit, not exit: the sweep's threads still run and static destructors would race them.
+      std::_Exit(o_.signal_exit_code);
+    }
+    std::fprintf(stderr, "\nsweep: %s: stopped; no new checkpoint written\n", name);
+    std::_Exit(1);
   }
 
-  SweepResult snapshot() {
-    const std::lock_guard<std::mutex> lock(mu_);
-    SweepResult r = done_;
-    changed_ = false;
-    r.wall_s = wall_before_ + run_.seconds();
-    return r;
-  }
-
-  // A failed write is reported and the sweep goes on: the next write may succeed, and the
-  // report at the end is written (or fails) on its own.
-  bool write(const SweepResult& r) {
+  // Joins the queued n codes into the result and writes it, when something is new (or always).
+  // A failed write is reported and the sweep goes on: the next may succeed, and the report at
+  // the end is written (or fails) on its own. Its CPU time, not wall: what it takes from the
+  // sweep's threads on a busy machine.
+  bool write(bool always) {
     const double cpu0 = util::thread_cpu_seconds();
+    std::vector<SweepResult> queued;
+    {
+      const std::lock_guard<std::mutex> lock(mu_);
+      queued.swap(queued_);
+    }
+    if (queued.empty() && !always) return true;
+    for (const SweepResult& p : queued) done_.merge(p);
+    done_.wall_s = wall_before_ + run_.seconds();
     try {
-      util::write_file_atomic(o_.path, checkpoint_text(o_, options_, r));
+      util::write_file_atomic(o_.path, checkpoint_text(o_, options_, done_));
     } catch (const std::exception& e) {
       std::fprintf(stderr, "sweep: checkpoint not written: %s\n", e.what());
       return false;
@@ -234,8 +242,8 @@ class Writer {
   const CheckpointOptions o_;
   const ojson options_;
   std::mutex mu_;
-  SweepResult done_;
-  bool changed_ = false;
+  std::vector<SweepResult> queued_;  // under mu_
+  SweepResult done_;                 // the writer thread's only
   const double wall_before_;
   const util::Stopwatch run_;
   CheckpointCost cost_;
@@ -250,8 +258,10 @@ SweepResult run_checkpointed(SweepConfig cfg, const CheckpointOptions& o, Checkp
   const std::size_t total = cfg.n_codes.size();
   const unsigned threads = util::thread_count(cfg.threads, total);
   const bool found = o.resume && util::exists(o.path);
-  if (o.resume && !found) std::cerr << "sweep: no checkpoint '" << o.path << "' yet: starting from the first n code\n";
-  if (!o.resume && util::exists(o.path)) std::cerr << "sweep: replacing the checkpoint '" << o.path << "' (--resume continues one)\n";
+  if (o.resume && !found)
+    std::cerr << "sweep: no checkpoint '" << o.path << "' yet: starting from the first n code\n";
+  if (!o.resume && util::exists(o.path))
+    std::cerr << "sweep: replacing the checkpoint '" << o.path << "' (--resume continues one)\n";
   const SweepResult before = found ? load(o, cfg) : empty_result(cfg);
   std::vector<std::uint32_t> rest_codes;
   for (std::uint32_t n : cfg.n_codes) {

@@ -32,20 +32,21 @@ namespace brdf::sim {
 constexpr double kCheckpointEveryS = 5.0;
 
 struct CheckpointOptions {
-  std::string path;        ///< the checkpoint file (brdfsim: OUT/checkpoint.json)
-  std::string arch;        ///< the architecture's name, recorded and compared
+  std::string path;                    ///< the checkpoint file (brdfsim: OUT/checkpoint.json)
+  std::string arch;                    ///< the architecture's name, recorded and compared
   double every_s = kCheckpointEveryS;  ///< seconds between writes while the sweep runs
-  bool resume = false;     ///< continue from `path` if it exists (else start from scratch)
-  bool handle_signals = true;  ///< SIGINT/SIGTERM write a last checkpoint and exit
-  int signal_exit_code = 75;   ///< the exit code after such a signal
+  bool resume = false;                 ///< continue from `path` if it exists (else start from scratch)
+  bool handle_signals = true;          ///< SIGINT/SIGTERM write a last checkpoint and exit
+  int signal_exit_code = 75;           ///< the exit code after such a signal
 };
 
 /// What the checkpointing of one sweep cost (brdfsim bench reports it).
 struct CheckpointCost {
-  unsigned writes = 0;           ///< checkpoint files written
-  double write_cpu_s = 0;        ///< CPU time of the writer thread serialising and writing them
-  double record_cpu_s = 0;       ///< CPU time in on_n_done, summed over the sweep's threads
-  std::size_t resumed_codes = 0; ///< n codes taken from the checkpoint instead of swept
+  unsigned writes = 0;  ///< checkpoint files written
+  /// CPU time of the writer thread: joining the n codes done, serialising, writing. The sweep's
+  /// threads only queue a copy of each n code's result.
+  double write_cpu_s = 0;
+  std::size_t resumed_codes = 0;  ///< n codes taken from the checkpoint instead of swept
 };
 
 /// The sweep `cfg` with a checkpoint: resumed from `o.path` when asked and present, written

@@ -3,7 +3,7 @@
 # uninterrupted run, and a checkpoint that is not this sweep's must be refused.
 # The paper unit's whole sweep (1,024 n codes, 67,108,864 vectors) on 2 threads, a checkpoint
 # every 0.2 s: SIGKILL at random times until at least KILLS (default 5) kills hit a running
-# sweep after its first checkpoint, then a resume to the end; sweep.json equal but for wall_s,
+# sweep whose checkpoint grew, then a resume to the end; sweep.json equal but for wall_s,
 # per_n.csv byte for byte. The same with 2 shards, shard 1 killed (SIGKILL) and resumed, merged.
 # SIGTERM and SIGINT: a last checkpoint and exit code 75. Refused with exit code 2, the file
 # left as it was: other options, another build of brdfsim, a corrupt file.
@@ -41,23 +41,32 @@ sweeping() {
   fail "the sweep of process $1 did not start"
 }
 
+start=$(date +%s%N)
 "$b" sweep "${run[@]}" --out one > /dev/null || fail "uninterrupted sweep"
 [ ! -e one/checkpoint.json ] || fail "a finished sweep left its checkpoint"
+# Kills come 0.25 s to 0.25 s + a fifth of this run's time after each start: on a quiet machine
+# and on a busy one, 5 kills leave most of the sweep to do.
+span_ms=$(( ($(date +%s%N) - start) / 5000000 ))
 
 # kill_until OUT N ARGS...: SIGKILL `sweep ARGS --out OUT --resume` at random times until N kills
-# hit a sweep whose checkpoint held some but not all n codes, then let it finish.
+# hit a sweep whose checkpoint held some but not all n codes, then let it finish. A sweep that
+# finishes before its N kills is started again from nothing.
 kill_until() {
   local out=$1 want=$2; shift 2
-  local kills=0 tries=0 last=0 pid now
+  local kills=0 tries=0 last=0 pid now ms
   while [ "$kills" -lt "$want" ]; do
     tries=$((tries + 1))
-    [ "$tries" -le $((want * 6)) ] || fail "$out: only $kills of $want kills in $tries tries"
+    [ "$tries" -le $((want * 8)) ] || fail "$out: only $kills of $want kills in $tries tries"
     "$b" sweep "$@" "${run[@]}" --out "$out" --resume > /dev/null 2>> "$out.log" &
     pid=$!
-    sleep "0.$((3 + RANDOM % 7))$((RANDOM % 10))"
+    ms=$((250 + RANDOM % (span_ms + 1)))
+    sleep "$((ms / 1000)).$(printf %03d $((ms % 1000)))"
     if ! kill -0 "$pid" 2> /dev/null; then
       wait "$pid" || fail "$out: sweep failed before the kill"
-      break  # finished before this kill: the comparison below still holds
+      echo "  $out finished before $want kills: again from the start"
+      rm -rf "$out" "$out.log"
+      kills=0 last=0
+      continue
     fi
     kill -KILL "$pid"
     wait "$pid" 2> /dev/null
