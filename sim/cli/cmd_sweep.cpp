@@ -54,6 +54,7 @@ Runner add_sweep(CLI::App& app) {
                 "Continue from OUT/checkpoint.json when it is there (else start from the first n "
                 "code); one of other options or another build of brdfsim is refused (exit code 2)");
   return [o] {
+    if (o->resume && o->checkpoint_every == 0) throw InputError("--resume needs --checkpoint-every above 0");
     const arch::ArchInfo& info = arch_option(o->arch);
     sim::SweepConfig cfg = sim::sweep_config(info);
     try {
@@ -81,7 +82,6 @@ Runner add_sweep(CLI::App& app) {
     if (!o->json.empty()) util::check_writable(json_path);
     util::ensure_dir(o->out);
     util::check_writable(json_path);
-    if (o->resume && o->checkpoint_every == 0) throw InputError("--resume needs --checkpoint-every above 0");
     const std::string checkpoint = o->out + "/checkpoint.json";
     if (o->checkpoint_every > 0) util::check_writable(checkpoint);
     const sim::SweepResult r =

@@ -114,6 +114,13 @@ done
 "$b" sweep "${run[@]}" --out t --resume > /dev/null 2> t.err || fail "resume after SIGINT"
 same one/sweep.json t/sweep.json || fail "resumed after SIGINT differs from one run"
 
+# Bad options: exit code 2, the value named.
+"$b" sweep "${opts[@]}" --checkpoint-every 0 --resume --out x > /dev/null 2> err.txt
+[ $? -eq 2 ] && grep -q -- "--resume needs --checkpoint-every above 0" err.txt || fail "--resume without checkpoints: $(cat err.txt)"
+[ ! -e x ] || fail "a refused sweep created its --out directory"
+"$b" sweep "${opts[@]}" --checkpoint-every=-1 --out x > /dev/null 2> err.txt
+[ $? -eq 2 ] && grep -q -- "--checkpoint-every" err.txt || fail "--checkpoint-every -1: $(cat err.txt)"
+
 # Refusals: exit code 2, the reason named, the checkpoint left as it was.
 sigdfl "$b" sweep "${opts[@]}" --checkpoint-every 60 --out r > /dev/null 2>&1 &
 pid=$!
