@@ -120,6 +120,7 @@ add_library(brdf_sim STATIC
   sim/bench.cpp
   sim/regression.cpp
   sim/sweep.cpp
+  sim/sweep_checkpoint.cpp
   sim/sweep_report.cpp
   sim/wave.cpp
   sim/report/paper_report.cpp

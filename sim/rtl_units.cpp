@@ -1,5 +1,6 @@
 // The Verilated brdf_unit of any configuration behind RtlUnit: its models are built on first use
 // into the model cache (sim/models/model_cache.hpp) and loaded from there.
+#include <filesystem>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 #include "sim/models/model_cache.hpp"
 #include "sim/util/error.hpp"
 #include "sim/util/fs.hpp"
+#include "sim/util/hash.hpp"
 
 #ifndef BRDF_LANES
 #error "BRDF_LANES: units in one lanes model (CMake)"
@@ -52,6 +54,12 @@ std::string rtl_model_library(const std::string& arch_name, Model model, unsigne
   const std::string so = model_library(recipe(a, model), jobs);  // the cache's own lock serialises builds
   const std::lock_guard<std::mutex> lock(mu);
   return built[{a.name, model}] = so;
+}
+
+std::string sweep_build_id(const std::string& arch_name, bool rtl) {
+  std::string id = util::self_exe_hash();
+  if (rtl) id += " " + std::filesystem::path(model_entry(recipe(known(arch_name), Model::kLanes))).filename().string();
+  return id;
 }
 
 std::unique_ptr<RtlUnit> make_rtl_unit(const std::string& arch_name, Model model) {
