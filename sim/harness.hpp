@@ -85,11 +85,6 @@ enum class Model { kSingle, kLanes };
 /// known architectures for an unknown name, InputError when the toolchain is missing.
 std::unique_ptr<RtlUnit> make_rtl_unit(const std::string& arch, Model model = Model::kSingle);
 
-/// What decides a sweep's results besides its options: this executable's bytes (the golden
-/// models) and, with `rtl`, the key of the configuration's lanes model in the model cache
-/// (computed, not built). The trade-off's sweep cache and the sweep's checkpoints are keyed by it.
-std::string sweep_build_id(const std::string& arch, bool rtl);
-
 /// The shared object of that model in the cache, built first when missing (`jobs` compiles at
 /// once, 0: one per core).
 std::string rtl_model_library(const std::string& arch, Model model, unsigned jobs = 0);

@@ -11,6 +11,7 @@
 #include "sim/harness.hpp"
 #include "sim/models/config_rtl.hpp"
 #include "sim/models/model_cache.hpp"
+#include "sim/sweep.hpp"
 #include "sim/util/error.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/util/hash.hpp"

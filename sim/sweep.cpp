@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -14,6 +15,7 @@
 #include "model/fixed.hpp"
 #include "model/nearest.hpp"
 #include "model/reference.hpp"
+#include "sim/util/error.hpp"
 #include "sim/util/parallel.hpp"
 #include "sim/util/timer.hpp"
 
@@ -259,7 +261,7 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   std::mutex mu;
   SweepResult res;
   res.engine = cfg.rtl ? "rtl" : "golden";
-  std::vector<std::string> errors;
+  std::exception_ptr error;  // the first thread's failure
   auto work = [&] {
     try {
       std::unique_ptr<RtlUnit> unit;
@@ -283,9 +285,9 @@ SweepResult run_sweep(const SweepConfig& cfg) {
       if (unit) res.rtl_lanes = unit->lanes();
       res.first_mismatches.insert(res.first_mismatches.end(), tr.first.begin(), tr.first.end());
       for (const auto& [n, st] : tr.per_n) res.per_n[n].merge(st);
-    } catch (const std::exception& e) {
+    } catch (...) {
       std::lock_guard<std::mutex> lock(mu);
-      errors.push_back(e.what());
+      if (!error) error = std::current_exception();
       next = cfg.n_codes.size();
       failed = true;
     }
@@ -293,7 +295,15 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   util::run_workers(threads, work, [&] {
     if (cfg.progress) show_progress(done, cfg.n_codes.size(), t.size(), failed, start);
   });
-  if (!errors.empty()) throw std::runtime_error("sweep failed: " + errors.front());
+  if (error) {
+    try {
+      std::rethrow_exception(error);
+    } catch (const InputError&) {
+      throw;  // bad input, such as a missing toolchain: exit code 2
+    } catch (const std::exception& e) {
+      throw std::runtime_error(std::string("sweep failed: ") + e.what());
+    }
+  }
   std::sort(res.first_mismatches.begin(), res.first_mismatches.end(), by_n_then_cos);
   if (res.first_mismatches.size() > cfg.keep_mismatches) res.first_mismatches.resize(cfg.keep_mismatches);
   res.n_codes = sorted_codes;

@@ -97,4 +97,10 @@ double core_cos_threshold(int n);
 
 SweepResult run_sweep(const SweepConfig& cfg);
 
+/// What decides a sweep's results besides its options: this executable's bytes (the golden
+/// models) and, with `rtl`, the key of the configuration's lanes model in the model cache
+/// (computed, not built; defined with the model factory, sim/rtl_units.cpp). The trade-off's
+/// sweep cache and the sweep's checkpoints are keyed by it.
+std::string sweep_build_id(const std::string& arch, bool rtl);
+
 }  // namespace brdf::sim

@@ -4,9 +4,10 @@
 # (the exhaustive tests are hidden tags and stay out). Any sanitizer report fails the run.
 # Usage: tests/sanitize.sh [BUILD_DIR]   (default: build-asan next to build/)
 # With BRDF_JUNIT_DIR set, each binary writes DIR/junit-<binary>.xml instead of console output.
-# It verilates two configurations (BRDF_RTL_CONFIGS): the paper's unit and the 18-bit-input
-# exp2log2, so the one harness runs under the sanitizers with both port widths and both
-# kinds of core; the other 21 share that harness code.
+# Its RTL tests run two configurations (BRDF_RTL_CONFIGS): the paper's unit and the 18-bit-input
+# exp2log2, so the one harness runs under the sanitizers with both port widths and both kinds of
+# core; the others share that harness code. Their models are built on first use into
+# BUILD_DIR/cache/models with the sanitizer flags (part of each model's key).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 dir=${1:-$root/build-asan}

@@ -26,17 +26,20 @@ class GoldenEngine final : public BlockEngine {
   const arch::ArchInfo& a_;
 };
 
-// Cycle-accurate: the Verilated RTL through the one harness; the time is what the RTL took.
+// Cycle-accurate: the Verilated RTL through the one harness; the time is what the RTL took. The
+// unit is made at the first block, so elaborating a target builds no model.
 class RtlEngine final : public BlockEngine {
  public:
-  explicit RtlEngine(const arch::ArchInfo& a) : unit_(sim::make_rtl_unit(a.name)) {}
+  explicit RtlEngine(const arch::ArchInfo& a) : a_(a) {}
   std::uint64_t run(const std::vector<sim::Vector>& in, std::vector<UnitResult>* out) override {
+    if (!unit_) unit_ = sim::make_rtl_unit(a_.name);
     sim::StreamStats st;
     *out = sim::run_in_order(*unit_, in, &st);
     return st.cycles;
   }
 
  private:
+  const arch::ArchInfo& a_;
   std::unique_ptr<sim::RtlUnit> unit_;
 };
 

@@ -101,7 +101,9 @@ for sig in TERM INT; do
   sigdfl "$b" sweep "${opts[@]}" --checkpoint-every 60 --out t > /dev/null 2> t.err &
   pid=$!
   sweeping "$pid"
-  sleep 0.3
+  # Late enough for some n codes on a busy machine (each thread loads its model first), early
+  # enough to leave most: a fifth of the uninterrupted run.
+  sleep "$(awk -v ms="$span_ms" 'BEGIN { print 0.3 + ms / 1000 }')"
   kill -"$sig" "$pid"
   wait "$pid"
   rc=$?
