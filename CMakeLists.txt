@@ -152,6 +152,7 @@ add_executable(brdfsim
   sim/cli/cmd_tradeoff.cpp
   sim/cli/cmd_formal.cpp
   sim/cli/cmd_models.cpp
+  sim/cli/cmd_emit.cpp
   sim/cli/cmd_mutate.cpp
 )
 target_link_libraries(brdfsim PRIVATE brdf_cli brdf_scene brdf_flow)

@@ -81,6 +81,7 @@ Runner add_tradeoff(CLI::App& app);     // sim/cli/cmd_tradeoff.cpp
 Runner add_formal(CLI::App& app);
 Runner add_mutate(CLI::App& app);
 Runner add_models(CLI::App& app);     // sim/cli/cmd_models.cpp
+Runner add_emit(CLI::App& app);       // sim/cli/cmd_emit.cpp
 Runner add_gen_arch_rtl(CLI::App& app);
 Runner add_gen_fit_tables(CLI::App& app);
 

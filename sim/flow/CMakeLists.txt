@@ -1,7 +1,10 @@
-# The tool flows: the trade-off (`brdfsim tradeoff`: every architecture's sweep, Yosys, nextpnr
+# The tool flows: `brdfsim emit` (a configuration as IP), the trade-off (`brdfsim tradeoff`: every architecture's sweep, Yosys, nextpnr
 # on generated harnesses, the tables and plots), formal and mutate. The Verilated models come
 # from the model cache (sim/models/).
 add_library(brdf_flow STATIC
+  emit.cpp
+  emit_text.cpp
+  emit_vectors.cpp
   formal.cpp
   mutate.cpp
   knob_report.cpp
