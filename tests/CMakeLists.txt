@@ -140,6 +140,24 @@ add_test(NAME cli_behaviour
           ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set_tests_properties(cli_behaviour PROPERTIES LABELS "cli")
 
+# ---- `brdfsim emit`: each configuration as IP, checked from a copy of its folder alone -----------
+# Label `emit` (in scripts/test): two configurations not in the manifest, and the bench failing
+# on a wrong expected value plus emit's bad input. Label `emit-full` (left out of scripts/test):
+# every manifest configuration.
+set(emit_script ${CMAKE_CURRENT_SOURCE_DIR}/sim/flow/emit_test.sh)
+add_test(NAME emit_off_manifest
+  COMMAND ${emit_script} $<TARGET_FILE:brdfsim> ${CMAKE_CURRENT_BINARY_DIR}/emit
+          exp2log2:w=17,l=9,e=6,f=19 faithful:w=24,l=7,e=7,f=22)
+add_test(NAME emit_bench_fails
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/flow/emit_fail_test.sh $<TARGET_FILE:brdfsim>
+          ${CMAKE_CURRENT_BINARY_DIR}/emit_fail)
+set_tests_properties(emit_off_manifest emit_bench_fails PROPERTIES LABELS "emit" TIMEOUT 600)
+foreach(name ${BRDF_ARCH_NAMES})
+  add_test(NAME emit_${name}
+    COMMAND ${emit_script} $<TARGET_FILE:brdfsim> ${CMAKE_CURRENT_BINARY_DIR}/emit_full ${name})
+  set_tests_properties(emit_${name} PROPERTIES LABELS "emit-full" TIMEOUT 600)
+endforeach()
+
 # ---- the installed package: an outside project against `cmake --install`'s prefix ----------
 add_test(NAME package_consumer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.sh ${PROJECT_BINARY_DIR}

@@ -28,7 +28,8 @@ module tb_brdf_unit;
   logic [SpecWidth-1:0] out_spec, spec_q = '0, want_spec;
   logic [FlagWidth-1:0] out_flags, flags_q = '0, want_flags;
   logic [31:0]          vec [0:Fields*VectorCount-1];
-  logic [15:0]          lfsr = 16'hace1;
+  logic [15:0]          lfsr_in = 16'hace1;  // input gaps (x^16 + x^14 + x^13 + x^11 + 1)
+  logic [14:0]          lfsr_out = 15'h1234;  // output stalls, uncorrelated (x^15 + x^14 + 1)
   logic                 stall_q = 1'b0;  // a result waited at the last edge
   string                vector_file;
 
@@ -53,9 +54,10 @@ module tb_brdf_unit;
   // Inputs change at the falling edge: the next vector, and the stress phase's coin flips.
   always @(negedge clk) begin
     if (rst_n) begin
-      lfsr      = {lfsr[14:0], lfsr[15] ^ lfsr[13] ^ lfsr[12] ^ lfsr[10]};
-      in_valid  = (sent < VectorCount) && (sent < StressFrom || lfsr[1:0] != 2'b00);
-      out_ready = (got < StressFrom) || (lfsr[5:4] != 2'b00);
+      lfsr_in   = {lfsr_in[14:0], lfsr_in[15] ^ lfsr_in[13] ^ lfsr_in[12] ^ lfsr_in[10]};
+      lfsr_out  = {lfsr_out[13:0], lfsr_out[14] ^ lfsr_out[13]};
+      in_valid  = (sent < VectorCount) && (sent < StressFrom || lfsr_in[1:0] != 2'b00);
+      out_ready = (got < StressFrom) || (lfsr_out[1:0] != 2'b00);
       if (sent < VectorCount) begin
         in_cos = vec[Fields*sent][CosWidth-1:0];
         in_n   = vec[Fields*sent+1][NWidth-1:0];

@@ -25,14 +25,14 @@ std::vector<Port> ports(const arch::ArchInfo& a) {
       {"in_valid_i", "in", 1, "input offered"},
       {"in_ready_o", "out", 1, "input taken (= !out_valid_o || out_ready_i, combinational)"},
       {"in_cos_i", "in", a.cos_width,
-       "cos psi, " + q(1, cos_frac) + " two's complement, 1.0 = " + one + "; above 1.0 saturates (flag bit 1), <= 0 gives 0"},
+       "cos psi, " + q(1, cos_frac) + " two's complement, 1.0 = " + one + "; above 1.0 saturates (flag 1)"},
       {"in_n_i", "in", kNWidth,
        "exponent n, unsigned, legal " + std::to_string(kNMin) + ".." + std::to_string(kNMax) +
-           "; others are clamped (flag bit 0)"},
+           "; others are clamped (flag 0)"},
       {"out_valid_o", "out", 1, "result offered (a register)"},
       {"out_ready_i", "in", 1, "result taken; low stalls the whole pipe"},
       {"out_spec_o", "out", kOut.width,
-       "cos^n, " + q(kOut.width - kOut.frac, kOut.frac) + " unsigned, 0.." + std::to_string(kOutOne) + " (= 1.0)"},
+       "cos^n, " + q(kOut.width - kOut.frac, kOut.frac) + " unsigned, 0.." + std::to_string(kOutOne) + " (= 1.0); 0 if cos <= 0"},
       {"out_flags_o", "out", kFlagWidth, "bit 0: n was out of range, bit 1: cos was above 1.0"},
   };
 }
@@ -52,7 +52,8 @@ std::string fill(std::string t, const std::vector<std::pair<std::string, std::st
 
 std::vector<std::string> header_lines(const arch::ArchInfo& a, const std::string& top_text) {
   std::vector<std::string> s = {
-      "brdf_unit, configuration " + a.name + " (" + a.family_name() + ": " + a.summary + ")",
+      "brdf_unit, configuration " + a.name + " (family " + a.family_name() + "):",
+      a.summary + ".",
       "Emitted by `brdfsim emit --arch " + a.name + "`: its parameter defaults are this configuration,",
       "so an instance without parameters is it. Tables: " + std::to_string(a.table_bits) + " ROM bits.",
       "",
@@ -68,7 +69,7 @@ std::vector<std::string> header_lines(const arch::ArchInfo& a, const std::string
                      "Latency: " + lat + " cycles: a transfer accepted at edge c leaves at edge c + " + lat +
                          " while out_ready_i is high.",
                      "Throughput: initiation interval " + std::to_string(a.initiation_interval) +
-                         " (one result per clock); the pipe holds, nothing lost, while out_ready_i is low.",
+                         " (one result per clock); out_ready_i low holds the whole pipe.",
                      "No input reaches an output in the same cycle except out_ready_i -> in_ready_o."});
   return s;
 }
