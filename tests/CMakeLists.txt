@@ -145,13 +145,14 @@ set_tests_properties(cli_behaviour PROPERTIES LABELS "cli")
 # on a wrong expected value plus emit's bad input. Label `emit-full` (left out of scripts/test):
 # every manifest configuration.
 set(emit_script ${CMAKE_CURRENT_SOURCE_DIR}/sim/flow/emit_test.sh)
-add_test(NAME emit_off_manifest
-  COMMAND ${emit_script} $<TARGET_FILE:brdfsim> ${CMAKE_CURRENT_BINARY_DIR}/emit
-          exp2log2:w=17,l=9,e=6,f=19 faithful:w=24,l=7,e=7,f=22)
+add_test(NAME emit_exp2log2_w17
+  COMMAND ${emit_script} $<TARGET_FILE:brdfsim> ${CMAKE_CURRENT_BINARY_DIR}/emit exp2log2:w=17,l=9,e=6,f=19)
+add_test(NAME emit_faithful_w24
+  COMMAND ${emit_script} $<TARGET_FILE:brdfsim> ${CMAKE_CURRENT_BINARY_DIR}/emit faithful:w=24,l=7,e=7,f=22)
 add_test(NAME emit_bench_fails
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/flow/emit_fail_test.sh $<TARGET_FILE:brdfsim>
           ${CMAKE_CURRENT_BINARY_DIR}/emit_fail)
-set_tests_properties(emit_off_manifest emit_bench_fails PROPERTIES LABELS "emit" TIMEOUT 600)
+set_tests_properties(emit_exp2log2_w17 emit_faithful_w24 emit_bench_fails PROPERTIES LABELS "emit" TIMEOUT 600)
 foreach(name ${BRDF_ARCH_NAMES})
   add_test(NAME emit_${name}
     COMMAND ${emit_script} $<TARGET_FILE:brdfsim> ${CMAKE_CURRENT_BINARY_DIR}/emit_full ${name})
