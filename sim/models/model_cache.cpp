@@ -136,9 +136,11 @@ std::string runtime_archive(const Toolchain& t) {
 // Builds the entry for `r` into `tmp`: sources, Verilator, the plug-in.
 void build_entry(const ModelRecipe& r, const Toolchain& t, const std::string& tmp, const std::string& key_text,
                  unsigned jobs) {
-  const std::vector<std::string> files = write_sources(r.sources, tmp + "/rtl");
+  write_sources(r.sources, tmp + "/rtl");
+  // Relative to the entry, so no entry's path reaches the generated C++ (ccache then hits
+  // across entries whose Verilated code is the same).
   std::string list;
-  for (const std::string& f : files) list += " " + util::shell_quote(f);
+  for (const SourceFile& f : r.sources) list += " " + util::shell_quote("rtl/" + f.path);
   const std::string obj = tmp + "/obj";
   const std::string cache = t.ccache.empty() ? "" : " OBJCACHE=ccache";
   util::run_or_throw("verilating " + r.label,
