@@ -95,6 +95,7 @@ target_compile_options(brdf_sim PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
 # Subsystems with their own lists: the trade-off flow, the scene renderer, SystemC.
 add_subdirectory(sim/flow)
+add_subdirectory(sim/gates)
 add_subdirectory(sim/scene)
 add_subdirectory(sim/systemc)
 
@@ -123,8 +124,9 @@ add_executable(brdfsim
   sim/cli/cmd_tradeoff.cpp
   sim/cli/cmd_formal.cpp
   sim/cli/cmd_mutate.cpp
+  sim/cli/cmd_energy.cpp
 )
-target_link_libraries(brdfsim PRIVATE brdf_cli brdf_scene brdf_flow)
+target_link_libraries(brdfsim PRIVATE brdf_cli brdf_scene brdf_flow brdf_gates)
 target_compile_options(brdfsim PRIVATE -Wall -Wextra -Wno-unused-parameter)
 set_target_properties(brdfsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # bench finds the Icarus test bench and the SystemC executable through these.

@@ -11,6 +11,7 @@ packages=(
   parallel
   clang libclang-rt-14-dev
   libtinyobjloader-dev libembree-dev assimp-testmodels
+  qflow-tech-osu018 opensta
 )
 
 missing=()

@@ -22,9 +22,10 @@ namespace {
 // The README's sweep is the paper's unit, on its lanes model unless `model` says otherwise.
 double timed_sweep(bool rtl, unsigned threads, const std::vector<std::uint32_t>& ns,
                    bool pow_per_vector, SweepResult* keep = nullptr, const char* arch = "paper",
-                   Model model = Model::kLanes) {
+                   Model model = Model::kLanes, const std::function<std::unique_ptr<RtlUnit>()>& make = nullptr) {
   SweepConfig cfg = sweep_config(*arch::find(arch));
   if (model != Model::kLanes) cfg.make_unit = [arch, model] { return make_rtl_unit(arch, model); };
+  if (make) cfg.make_unit = make;
   cfg.n_codes = ns;
   cfg.rtl = rtl;
   cfg.threads = threads;
@@ -112,6 +113,35 @@ std::vector<ArchRun> per_arch_runs(unsigned threads, const std::vector<std::uint
   return v;
 }
 
+// Each architecture on both engines: a one-thread slice (RTL side per vector) and the full sweep.
+std::vector<EngineRun> engine_runs(const BenchOptions& o, unsigned threads, const std::vector<std::uint32_t>& all) {
+  std::vector<EngineRun> v;
+  const auto slice = codes(1, 32);
+  for (const std::string& name : o.engine_archs) {
+    const GateSource g = o.gates(name);
+    const double golden_full = timed_sweep(false, threads, all, false, nullptr, name.c_str());
+    const double golden_slice = timed_sweep(false, 1, slice, false, nullptr, name.c_str());
+    for (const bool gates : {false, true}) {
+      std::cerr << "bench: " << name << " on " << (gates ? "the gate engine" : "Verilator") << "...\n";
+      EngineRun r;
+      r.arch = name;
+      r.engine = gates ? "gates" : "verilator";
+      r.isa = gates ? g.isa : "";
+      const auto make = gates ? g.make : nullptr;
+      r.slice_vectors = double(slice.size()) * double(1u << arch::find(name)->cos_width);
+      r.golden_1thread_s = golden_slice;
+      r.golden_full_s = golden_full;
+      r.cosim_1thread_s = timed_sweep(true, 1, slice, false, nullptr, name.c_str(), Model::kLanes, make);
+      SweepResult c;
+      r.full_s = timed_sweep(true, threads, all, false, &c, name.c_str(), Model::kLanes, make);
+      r.lanes = c.rtl_lanes;
+      r.mismatches = c.mismatches;
+      v.push_back(r);
+    }
+  }
+  return v;
+}
+
 bool ok(const std::optional<SliceRun>& r) { return r && r->error.empty(); }
 
 std::string format(const char* fmt, ...) {
@@ -157,6 +187,10 @@ BenchFigures run_bench(const BenchOptions& opts) {
   if (opts.per_arch) {
     f.per_arch = per_arch_runs(hw, all);
     for (const ArchRun& a : f.per_arch) f.mismatches += a.mismatches;
+  }
+  if (opts.gates) {
+    f.engines = engine_runs(opts, hw, all);
+    for (const EngineRun& e : f.engines) f.mismatches += e.mismatches;
   }
   return f;
 }
@@ -207,6 +241,14 @@ nlohmann::ordered_json bench_json(const BenchFigures& f) {
     all_2x = all_2x && a.cosim_s <= 2.0 * a.golden_s;
   }
   if (!f.per_arch.empty()) j["per_arch"] = per;
+  nlohmann::ordered_json eng = nlohmann::ordered_json::array();
+  for (const EngineRun& e : f.engines) {
+    eng.push_back({{"arch", e.arch}, {"engine", e.engine}, {"isa", e.isa}, {"lanes", e.lanes},
+                   {"rtl_ns_per_vector_1thread", e.rtl_ns_per_vector()}, {"full_sweep_s", e.full_s},
+                   {"golden_full_sweep_s", e.golden_full_s}, {"ratio_cosim_golden", e.full_s / e.golden_full_s},
+                   {"mismatches", e.mismatches}});
+  }
+  if (!f.engines.empty()) j["engines"] = eng;
   j["targets"] = {{"full_sweep_within_2s", f.cosim_s <= 2.0},
                   {"cosim_within_3x_golden", f.cosim_s <= 3.0 * f.golden_s},
                   {"icarus_100x", icarus_mvps > 0 && f.cosim_mvps() >= 100 * icarus_mvps},
@@ -247,6 +289,17 @@ std::string bench_table(const BenchFigures& f) {
       t += format("%-30s %10.2f %10.2f %7.2fx %11llu\n", a.arch.c_str(), a.golden_s, a.cosim_s,
                   a.cosim_s / a.golden_s, static_cast<unsigned long long>(a.mismatches));
     }
+  }
+  if (!f.engines.empty()) {
+    t += format("\n%-24s %-10s %6s %12s %10s %8s %11s\n", "engine comparison", "engine", "lanes", "RTL ns/vec",
+                "full s", "/golden", "mismatches");
+    for (const EngineRun& e : f.engines) {
+      t += format("%-24s %-10s %6d %12.2f %10.2f %7.2fx %11llu\n", e.arch.c_str(), e.engine.c_str(), e.lanes,
+                  e.rtl_ns_per_vector(), e.full_s, e.full_s / e.golden_full_s,
+                  static_cast<unsigned long long>(e.mismatches));
+    }
+    t += format("RTL ns/vec: one thread, co-simulated slice (n 1..32) minus golden-only slice (transposes and "
+                "comparison included); gate engine: %s\n", f.engines.back().isa.c_str());
   }
   t += format("\nco-simulation with %d units a Verilated model (lanes): %.2fx the single-unit model\n",
               f.lanes, f.cosim_single_s / f.cosim_s);

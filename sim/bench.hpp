@@ -5,12 +5,23 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "sim/harness.hpp"
+
 namespace brdf::sim {
+
+/// The gate engine's units of an architecture (sim/gates/gate_engine.hpp), given by the caller
+/// so that this library needs no gate engine; the string names the word width for the report.
+struct GateSource {
+  std::function<std::unique_ptr<RtlUnit>()> make;
+  std::string isa;
+};
 
 struct BenchOptions {
   std::string source_dir;  ///< the checkout: rtl/brdf.f and tests/rtl/brdf_unit_tb.sv for Icarus
@@ -20,6 +31,22 @@ struct BenchOptions {
   std::string systemc;  ///< the brdf_sc_pipeline executable; empty: leave SystemC out
   std::uint64_t systemc_vectors = 1000000;
   bool per_arch = false;  ///< every built architecture's exhaustive sweep, golden-only and co-sim
+  /// Set: both engines on these architectures (EngineRun); unset: no gate engine.
+  std::function<GateSource(const std::string& arch)> gates;
+  std::vector<std::string> engine_archs = {"paper", "exp2log2-w16-l8-e6-f18"};
+};
+
+/// One architecture on one engine: the RTL side's cost per vector on one thread (co-simulated
+/// slice minus golden-only slice: the transposes and the comparison included) and the full
+/// exhaustive sweep on every thread.
+struct EngineRun {
+  std::string arch, engine;  ///< engine: "verilator" or "gates"
+  std::string isa;           ///< the gate engine's word ("AVX-512, 512 lanes")
+  int lanes = 0;
+  double slice_vectors = 0, cosim_1thread_s = 0, golden_1thread_s = 0;
+  double full_s = 0, golden_full_s = 0;
+  std::uint64_t mismatches = 0;
+  double rtl_ns_per_vector() const { return (cosim_1thread_s - golden_1thread_s) / slice_vectors * 1e9; }
 };
 
 /// A timed run of an external simulator on a slice; `error` set when it failed.
@@ -46,6 +73,7 @@ struct BenchFigures {
   double cosim_1thread_s = 0, golden_1thread_s = 0, golden_1thread_pow_s = 0;  ///< the slice
   std::optional<SliceRun> icarus, systemc;  ///< unset: not run
   std::vector<ArchRun> per_arch;            ///< empty unless BenchOptions::per_arch
+  std::vector<EngineRun> engines;           ///< empty unless BenchOptions::gates
 
   double golden_mvps() const { return full_vectors / golden_s / 1e6; }
   double cosim_mvps() const { return full_vectors / cosim_s / 1e6; }

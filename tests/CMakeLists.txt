@@ -193,8 +193,25 @@ foreach(name ${BRDF_ARCH_NAMES})
   add_test(NAME ${test}
     COMMAND brdfsim sweep --arch ${name} --quiet --no-plots --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_${name})
   set_tests_properties(${test} PROPERTIES LABELS "exhaustive" TIMEOUT 1800)
+  # The synthesised netlist swept by the gate engine: synthesis kept the behaviour, every input.
+  add_test(NAME gates_sweep_exhaustive_${name}
+    COMMAND brdfsim sweep --engine gates --arch ${name} --quiet --no-plots
+            --out ${CMAKE_CURRENT_BINARY_DIR}/gates_sweep_${name})
+  set_tests_properties(gates_sweep_exhaustive_${name} PROPERTIES LABELS "exhaustive" TIMEOUT 1800)
+endforeach()
+# The OSU-mapped netlist of the three README configurations, swept the same way.
+foreach(name paper exp2log2-w16-l8-e6-f18 faithful)
+  add_test(NAME gates_osu018_sweep_exhaustive_${name}
+    COMMAND brdfsim sweep --engine gates --netlist osu018 --arch ${name} --quiet --no-plots
+            --out ${CMAKE_CURRENT_BINARY_DIR}/gates_osu018_sweep_${name})
+  set_tests_properties(gates_osu018_sweep_exhaustive_${name} PROPERTIES LABELS "exhaustive" TIMEOUT 1800)
 endforeach()
 add_subdirectory(scene)
+
+# ---- the gate engine: Yosys and a run-time compilation (a minute the first time) -----------
+add_executable(test_gates sim/gates/test_gate_engine.cpp)
+target_link_libraries(test_gates PRIVATE brdf_gates brdf_catch_main)
+catch_discover_tests(test_gates PROPERTIES LABELS "gates" TIMEOUT 900)
 
 # libFuzzer on the input parsers: built with Debian's clang (ASan + UBSan) by a script, apart
 # from the g++ build. Label `fuzz`: every seed of tests/fuzz/corpus_* run once (seconds);

@@ -4,6 +4,7 @@
 
 #include "sim/bench.hpp"
 #include "sim/cli/command.hpp"
+#include "sim/cli/gate_option.hpp"
 #include "sim/util/fs.hpp"
 
 namespace brdf::cli {
@@ -17,6 +18,7 @@ Runner add_bench(CLI::App& app) {
   struct Opts {
     sim::BenchOptions bench;
     std::string json, work = "bench-work";
+    bool gates = false;
   };
   auto o = std::make_shared<Opts>();
   sub->add_option("--json", o->json, "Write the figures as JSON here");
@@ -33,6 +35,9 @@ Runner add_bench(CLI::App& app) {
       ->check(CLI::Range(1000, 100000000))
       ->capture_default_str();
   sub->add_option("--work", o->work, "Scratch directory")->capture_default_str();
+  sub->add_flag("--gates", o->gates,
+                "Also Verilator against the gate engine (generic netlist) on paper and exp2log2-w16-l8-e6-f18: "
+                "RTL side ns per vector on one thread, full sweep and its ratio to golden-only");
   return [o] {
     if (!o->json.empty()) util::check_writable(o->json);
     util::ensure_dir(o->work);
@@ -42,6 +47,15 @@ Runner add_bench(CLI::App& app) {
     if (b.systemc.empty()) {
       const auto guess = std::filesystem::path(BRDF_BINARY_DIR) / "sim/systemc/brdf_sc_pipeline";
       if (std::filesystem::exists(guess)) b.systemc = guess.string();
+    }
+    if (o->gates) {
+      b.gates = [](const std::string& arch) {
+        const arch::ArchInfo& a = arch_option(arch);
+        sim::GateSource g;
+        g.make = gate_factory({"gates", "generic"}, a, true);
+        g.isa = sim::gates::best_isa().name + ", " + std::to_string(sim::gates::best_isa().lanes) + " lanes";
+        return g;
+      };
     }
     const sim::BenchFigures f = sim::run_bench(b);
     std::cout << sim::bench_table(f);

@@ -7,6 +7,7 @@
 #include "model/golden.hpp"
 #include "sim/cli/command.hpp"
 #include "sim/cli/eval_parse.hpp"
+#include "sim/cli/gate_option.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/harness.hpp"
 
@@ -19,11 +20,15 @@ Runner add_eval(CLI::App& app) {
       "'#' starts a comment) from --input or stdin; writes 'cos_code n_code spec_code flags'. "
       "All input is checked before anything is written.");
   struct Opts {
-    std::string engine = "golden", input, output, arch = "paper";
+    std::string engine = "golden", input, output, arch = "paper", netlist = "generic";
   };
   auto o = std::make_shared<Opts>();
-  sub->add_option("--engine", o->engine, "rtl (the Verilated unit) or golden (the C++ model)")
-      ->check(CLI::IsMember({"rtl", "golden"}))
+  sub->add_option("--engine", o->engine,
+                  "rtl (the Verilated unit), gates (the synthesised netlist, bit-sliced; full rate only: "
+                  "no waveforms, back-pressure or X) or golden (the C++ model)")
+      ->check(CLI::IsMember({"rtl", "gates", "golden"}))
+      ->capture_default_str();
+  sub->add_option("--netlist", o->netlist, "With --engine gates: " + std::string(kNetlistHelp))
       ->capture_default_str();
   sub->add_option("--input,-i", o->input, "Input file (default: stdin)");
   sub->add_option("--output,-o", o->output, "Output file (default: stdout)");
@@ -50,7 +55,14 @@ Runner add_eval(CLI::App& app) {
     } catch (const std::invalid_argument& e) {
       throw InputError((o->input.empty() ? std::string("stdin") : o->input) + ": " + e.what());
     }
-    const std::vector<UnitResult> res = sim::evaluate(o->arch, in, o->engine == "rtl");
+    std::vector<UnitResult> res;
+    if (o->engine == "gates") {
+      const auto make = gate_factory({"gates", o->netlist}, *a, false);  // holds the plug-in
+      const auto unit = make();
+      res = sim::run_in_order(*unit, in);
+    } else {
+      res = sim::evaluate(o->arch, in, o->engine == "rtl");
+    }
     const std::string out = format_results(in, res);
     if (o->output.empty()) {
       std::cout << out;

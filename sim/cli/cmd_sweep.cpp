@@ -6,6 +6,7 @@
 #include "sim/cli/command.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/cli/ranges.hpp"
+#include "sim/cli/gate_option.hpp"
 #include "sim/sweep.hpp"
 #include "sim/sweep_report.hpp"
 
@@ -23,6 +24,7 @@ Runner add_sweep(CLI::App& app) {
     bool golden_only = false, no_plots = false, quiet = false;
     std::string psi_ns = "1,8,32,128,512,1000";
     std::string arch = "paper";
+    GateOption gates;
   };
   auto o = std::make_shared<Opts>();
   sub->add_option("--n", o->n, "n codes: 'all' (0..1023), 'legal' (1..1000), or a list like 1,8,30-34")
@@ -41,9 +43,11 @@ Runner add_sweep(CLI::App& app) {
   sub->add_option("--plot-n", o->psi_ns, "n values for the error-against-psi plot")->capture_default_str();
   sub->add_flag("--quiet", o->quiet, "No progress on stderr");
   sub->add_option("--arch", o->arch, "Architecture: " + arch::names())->capture_default_str();
+  add_gate_options(*sub, o->gates);
   return [o] {
     const arch::ArchInfo& info = arch_option(o->arch);
     sim::SweepConfig cfg = sim::sweep_config(info);
+    if (o->gates.on() && !o->golden_only) cfg.make_unit = gate_factory(o->gates, info, !o->quiet);
     try {
       cfg.shard = sim::parse_shard(o->shard);
     } catch (const std::invalid_argument& e) {
@@ -69,7 +73,8 @@ Runner add_sweep(CLI::App& app) {
     if (!o->json.empty()) util::check_writable(json_path);
     util::ensure_dir(o->out);
     util::check_writable(json_path);
-    const sim::SweepResult r = sim::run_sweep(cfg);
+    sim::SweepResult r = sim::run_sweep(cfg);
+    if (o->gates.on() && !o->golden_only) r.engine = o->gates.engine_name();
     auto json = sim::sweep_to_json(r);
     json["arch"] = o->arch;  // every report names its architecture: merge refuses to mix them
     util::write_file_atomic(json_path, json.dump(1) + "\n");

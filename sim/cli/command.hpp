@@ -55,6 +55,7 @@ Runner add_scene(CLI::App& app);
 Runner add_tradeoff(CLI::App& app);     // sim/cli/cmd_tradeoff.cpp
 Runner add_formal(CLI::App& app);
 Runner add_mutate(CLI::App& app);
+Runner add_energy(CLI::App& app);     // sim/cli/cmd_energy.cpp
 Runner add_gen_arch_rtl(CLI::App& app);
 Runner add_gen_fit_tables(CLI::App& app);
 

@@ -2,6 +2,7 @@
 # nextpnr on generated harnesses, the tables and plots. The Verilated models come from
 # sim/verilate.cmake.
 add_library(brdf_flow STATIC
+  asic.cpp
   formal.cpp
   mutate.cpp
   knob_report.cpp

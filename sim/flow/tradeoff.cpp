@@ -14,6 +14,7 @@
 
 #include "model/arch.hpp"
 #include "sim/harness.hpp"
+#include "sim/flow/asic.hpp"
 #include "sim/flow/pnr_wrapper.hpp"
 #include "sim/flow/tradeoff_cache.hpp"
 #include "sim/flow/tradeoff_progress.hpp"
@@ -129,12 +130,22 @@ std::vector<ToolResult> run_all_tools(const std::vector<const arch::ArchInfo*>& 
   ctx.started = [&prog](const std::string& w) { prog.started(w); };
   ctx.finished = [&prog](const std::string& w, bool c) { prog.finished(w, c); };
   std::vector<ToolResult> out(archs.size());
-  util::parallel_for(archs.size(), opts.jobs, [&](std::size_t k) { out[k] = run_tools(ctx, *archs[k]); });
+  std::vector<AsicResult> asic(archs.size());
+  // The ASIC runs are tasks of their own beside the FPGA ones: the pool keeps every core busy.
+  util::parallel_for(2 * archs.size(), opts.jobs, [&](std::size_t k) {
+    if (k < archs.size()) out[k] = run_tools(ctx, *archs[k]);
+    else asic[k - archs.size()] = run_asic(ctx, *archs[k - archs.size()]);
+  });
+  for (std::size_t k = 0; k < archs.size(); ++k) out[k].asic = asic[k];
   return out;
 }
 
 void add_tools(const ToolResult& t, Row& r) {
   r.yosys_cells = t.yosys_cells;
+  r.asic_area_um2 = t.asic.area_um2;
+  r.asic_cells = t.asic.cells;
+  r.asic_critical_ns = t.asic.critical_ns;
+  r.asic_note = t.asic.note;
   r.yosys_s = t.yosys_s;
   r.pnr = t.pnr;
   if (r.pnr.empty()) return;
@@ -180,6 +191,7 @@ std::vector<Row> run(const Options& options) {
     const double vectors = double(row_sweep_config(*a, opts).n_codes.size()) * double(1 << a->cos_width);
     prog.add("sweep " + a->name, vectors / kVectorsPerSecond);
     if (synth) prog.add("yosys " + a->name, kYosysWeight);
+    if (synth) prog.add("asic " + a->name, kYosysWeight);
     for (const pnr::Device* d : ctx.devices) {
       prog.add("yosys " + a->name + " " + d->label, kYosysWeight);
       prog.add("nextpnr-ice40 " + a->name + " " + d->label, kPnrWeight);
@@ -280,6 +292,11 @@ nlohmann::ordered_json to_json(const std::vector<Row>& rows, const Options& opts
     e["multiplier_widths"] = r.multiplier_widths;
     e["table_bits"] = r.table_bits;
     e["yosys_cells"] = opt_json(r.yosys_cells);
+    // OSU 0.18 um, typical corner, no wires, no placement: for ranking, not sign-off.
+    e["asic_area_um2"] = opt_json(r.asic_area_um2);
+    e["asic_cells"] = opt_json(r.asic_cells);
+    e["asic_critical_ns"] = opt_json(r.asic_critical_ns);
+    e["asic_note"] = r.asic_note;
     // The primary device's figures (null without place and route or when it does not fit).
     e["primary_device"] = r.pnr.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(r.pnr.front().device);
     e["ice40_lcs"] = opt_json(r.ice40_lcs);
@@ -336,6 +353,7 @@ std::string to_markdown(const std::vector<Row>& rows, const Options& opts) {
        "against cos^n of the continuous cos each code stands for (the code +- 1/2 LSB), and in\n"
        "brackets what an ideal unit (exact t^n of the code, rounded to Q1.15) reaches there: the floor\n"
        "that the input and output quantisation set.\n\n";
+  s << asic_markdown(rows);
   std::string target;
   for (const Row& r : rows) {
     if (r.meets_target) target += (target.empty() ? "" : ", ") + r.arch + (r.recommended ? " (recommended)" : "");

@@ -85,6 +85,10 @@ struct Row {
   std::optional<double> latency_ns;      ///< latency_cycles * 1000 / fmax_mhz
   std::optional<double> throughput_mps;  ///< million results/s: fmax_mhz / initiation_interval
   std::string pnr_note;  ///< why the primary device has no figure, when it has none
+  /// OSU 0.18 um (sim/flow/asic.hpp): area, cells, critical path; unset without synthesis.
+  std::optional<double> asic_area_um2, asic_critical_ns;
+  std::optional<long> asic_cells;
+  std::string asic_note;
   double sweep_s = 0;        ///< from the run that filled the cache
   bool sweep_cached = false;  ///< the sweep's figures from the cache
 };

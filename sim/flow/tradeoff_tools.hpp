@@ -38,8 +38,18 @@ struct ToolContext {
   std::function<void(const std::string& what, bool cached)> finished;
 };
 
+/// OSU 0.18 um figures of one architecture (sim/flow/asic.hpp).
+struct AsicResult {
+  std::optional<double> area_um2, critical_ns;
+  std::optional<long> cells;
+  std::string note;  ///< why a figure is missing
+  double tool_s = 0;
+  bool cached = false;
+};
+
 struct ToolResult {
   std::optional<long> yosys_cells;  ///< generic `synth` cells of the bare unit
+  AsicResult asic;
   std::vector<PnrResult> pnr;       ///< one per ToolContext::devices, in order
   double yosys_s = 0;               ///< wall s of the Yosys runs, from the runs that filled the cache
   bool cached = true;               ///< every figure from the cache

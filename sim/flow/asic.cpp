@@ -1,0 +1,120 @@
+#include "sim/flow/asic.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <regex>
+#include <cstdio>
+#include <sstream>
+#include <thread>
+
+#include "sim/flow/tradeoff_cache.hpp"
+#include "sim/flow/yosys_chparam.hpp"
+#include "sim/util/fs.hpp"
+#include "sim/util/process.hpp"
+
+namespace brdf::sim::tradeoff {
+namespace {
+
+// OpenSTA 2.0.17: every input but the clock driven by a BUFX2 and every output loaded with
+// 0.01 pF, as ABC was told; ideal clock.
+std::string sta_script(const std::string& netlist, double period_ns = kAsicPeriodNs) {
+  std::ostringstream s;
+  s << "read_liberty " << kOsu018Lib << "\nread_verilog " << netlist << "\nlink_design brdf_unit\n"
+    << "create_clock -name clk -period " << period_ns << " [get_ports clk_i]\n"
+    << "set data_in [delete_from_list [all_inputs] [get_ports clk_i]]\n"
+    << "set_input_delay 0 -clock clk $data_in\nset_output_delay 0 -clock clk [all_outputs]\n"
+    << "set_driving_cell -lib_cell BUFX2 $data_in\nset_load 0.01 [all_outputs]\n";
+  return s.str();
+}
+
+}  // namespace
+
+std::string osu_script(const ToolContext& ctx, const arch::ArchInfo& a) {
+  const std::string lib = kOsu018Lib;
+  std::string s = "read_liberty -lib " + lib + "; read_verilog -sv";
+  for (const auto& f : ctx.rtl_files) s += " " + f;
+  return s + "; " + yosys_chparam(a) + "synth -flatten -top " + a.top + "; dfflibmap -liberty " + lib +
+         "; abc -liberty " + lib + " -constr OUT.constr -D 4000; opt_clean -purge; tee -q -o OUT.stat stat -liberty " +
+         lib + "; write_json OUT.json; write_verilog -noattr -noexpr -simple-lhs OUT.v";
+}
+
+AsicResult read_asic_log(const std::string& log) {
+  AsicResult r;
+  std::smatch m;
+  if (std::regex_search(log, m, std::regex(R"(Chip area for module '\\?\w+': ([0-9.]+))"))) r.area_um2 = std::stod(m[1]);
+  if (std::regex_search(log, m, std::regex(R"(Number of cells:\s+(\d+))"))) r.cells = std::stol(m[1]);
+  if (std::regex_search(log, m, std::regex(R"((-?[0-9.]+)\s+slack \((MET|VIOLATED)\))"))) {
+    r.critical_ns = kAsicPeriodNs - std::stod(m[1]);
+  }
+  if (!r.area_um2 || !r.critical_ns) r.note = "no area or no timed path in the log";
+  return r;
+}
+
+AsicResult run_asic(const ToolContext& ctx, const arch::ArchInfo& a) {
+  std::ostringstream tid;
+  tid << std::this_thread::get_id();
+  const std::string work = ctx.cache_dir + "/work/asic-" + a.name + "-" + std::to_string(::getpid()) + "-" + tid.str();
+  util::ensure_dir(work);
+  util::write_file_atomic(work + "/net.constr", kAsicConstraints);
+  const std::string sta = sta_script("net.v") + "report_checks -path_delay max -digits 3\n";
+  util::write_file_atomic(work + "/sta.tcl", sta);
+  std::string yosys = osu_script(ctx, a);
+  for (auto p = yosys.find("OUT"); p != std::string::npos; p = yosys.find("OUT", p)) yosys.replace(p, 3, work + "/net");
+  // The key: the script with its folder left out, the RTL, the library, the STA script, the tools.
+  const std::string key = "asic\n" + osu_script(ctx, a) + "\n" + sta + ctx.rtl_text +
+                          util::read_file(kOsu018Lib) + util::run_cmd("sta -version 2>&1").out;
+  const std::string cmd = "cd " + util::shell_quote(ctx.source_root) + " && yosys -q -p " + util::shell_quote(yosys) +
+                          " && cat " + util::shell_quote(work + "/net.stat") + " && cd " + util::shell_quote(work) +
+                          " && sta -no_splash -exit sta.tcl";
+  if (ctx.started) ctx.started("asic " + a.name);
+  const ToolRun t = run_tool(ctx.cache_dir, "asic-" + a.name, key, cmd);
+  std::error_code ec;
+  std::filesystem::remove_all(work, ec);
+  if (ctx.finished) ctx.finished("asic " + a.name, t.cached);
+  AsicResult r = t.ok ? read_asic_log(t.text) : AsicResult{};
+  if (!t.ok) r.note = "yosys or OpenSTA failed: see " + t.path;
+  r.tool_s = t.total_s.value_or(0);
+  r.cached = t.cached;
+  return r;
+}
+
+std::string asic_markdown(const std::vector<Row>& rows) {
+  std::ostringstream s;
+  char buf[256];
+  bool any = false;
+  for (const Row& r : rows) any = any || r.asic_area_um2 || !r.asic_note.empty();
+  if (!any) return "";
+  s << "| arch | OSU 0.18 um area mm2 | cells | critical path ns | MHz |\n|---|---:|---:|---:|---:|\n";
+  for (const Row& r : rows) {
+    if (r.asic_area_um2 && r.asic_critical_ns && r.asic_cells) {
+      std::snprintf(buf, sizeof buf, "| %s | %.4f | %s | %.2f | %.0f |\n", r.arch.c_str(), *r.asic_area_um2 * 1e-6,
+                    with_commas(*r.asic_cells).c_str(), *r.asic_critical_ns, 1000.0 / *r.asic_critical_ns);
+      s << buf;
+    } else {
+      s << "| " << r.arch << " | - | - | - | - (" << r.asic_note << ") |\n";
+    }
+  }
+  s << "\nASIC: OSU 0.18 um standard cells (qflow-tech-osu018), an academic library at its typical corner "
+       "(1.8 V, 25 C); Yosys `synth -flatten; dfflibmap; abc -liberty -constr` (BUFX2 drive, 0.01 pF loads) and "
+       "OpenSTA `report_checks`: critical path = worst register-to-register, input-to-register or "
+       "register-to-output path with setup, ideal clock. No wires, no placement: for ranking, not sign-off.\n\n";
+  return s.str();
+}
+
+double sta_power_mw(const std::string& netlist_v, double activity, double clock_mhz) {
+  // Every activity is set before the first report_power: OpenSTA 2.0.17 caches power after it.
+  const std::string tcl = netlist_v + ".power." + std::to_string(::getpid()) + ".tcl";
+  char act[96];
+  std::snprintf(act, sizeof act, "set_power_activity -global -activity %.6f -duty 0.5\nreport_power\n", activity);
+  util::write_file_atomic(tcl, sta_script(netlist_v, 1000.0 / clock_mhz) + act);
+  const util::CmdResult r = util::run_cmd("sta -no_splash -exit " + util::shell_quote(tcl) + " 2>&1");
+  std::remove(tcl.c_str());
+  std::smatch m;
+  if (r.exit_code() != 0 || !std::regex_search(r.out, m, std::regex(R"(\nTotal\s+\S+\s+\S+\s+\S+\s+(\S+))"))) {
+    throw std::runtime_error("OpenSTA report_power failed:\n" + r.out);
+  }
+  return std::stod(m[1]) * 1e3;
+}
+
+}  // namespace brdf::sim::tradeoff

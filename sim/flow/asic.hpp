@@ -1,0 +1,46 @@
+// The ASIC figures of `brdfsim tradeoff`: brdf_unit mapped by Yosys to the OSU 0.18 um standard
+// cells (qflow-tech-osu018: an academic library, typical corner, 1.8 V) and timed by OpenSTA,
+// with no wires and no placement: for ranking configurations, not for sign-off. The one
+// Yosys script of that mapping lives here; the gate engine's OSU netlist uses it too.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/arch.hpp"
+#include "sim/flow/tradeoff_tools.hpp"
+
+namespace brdf::sim::tradeoff {
+
+/// OSU 0.18 um from qflow-tech-osu018.
+const char* const kOsu018Lib = "/usr/share/qflow/tech/osu018/osu018_stdcells.lib";
+
+/// The clock OpenSTA times against (ns): a path's delay is this minus the worst slack.
+constexpr double kAsicPeriodNs = 10.0;
+
+/// The Yosys script that maps `a` to the library, relative to the checkout, writing
+/// OUT.constr's constraints first: `stat -liberty` into OUT.stat, the netlist as OUT.json and as
+/// OUT.v (the simple Verilog OpenSTA reads). The caller writes OUT.constr (asic_constraints()).
+std::string osu_script(const ToolContext& ctx, const arch::ArchInfo& a);
+
+/// ABC's constraints: without a driving cell and a load, ABC leaves fan-out unbuffered (a 47.8 ns
+/// path instead of 6.47 on paper).
+const char* const kAsicConstraints = "set_driving_cell BUFX2\nset_load 0.01\n";
+
+/// Yosys and OpenSTA for `a`, one cached tool run (the trade-off's cache). A failed run gives a
+/// note instead of figures.
+AsicResult run_asic(const ToolContext& ctx, const arch::ArchInfo& a);
+
+/// The figures of one run's log: Yosys's `stat -liberty` and OpenSTA's `report_checks`.
+AsicResult read_asic_log(const std::string& log);
+
+/// The trade-off's ASIC table (empty when no row has figures), with its label.
+std::string asic_markdown(const std::vector<Row>& rows);
+
+/// OpenSTA's report_power (mW, total) of an OSU netlist (`netlist_v`) with every net but the
+/// clock at `activity` toggles a clock and duty 0.5, clocked at `clock_mhz`: the vectorless
+/// figure to set beside the toggle-counted energy. Throws std::runtime_error when sta fails.
+double sta_power_mw(const std::string& netlist_v, double activity, double clock_mhz);
+
+}  // namespace brdf::sim::tradeoff

@@ -1,0 +1,47 @@
+// The one place the gate engine compiles and loads code: generated C++ (sim/gates/codegen.hpp)
+// built into a shared object with the word width of this CPU, cached by the source text, the
+// runtime headers it includes and the compiler flags, and loaded with dlopen, as `brdfsim
+// mutate` loads its plug-in.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "sim/gates/gate_unit.hpp"
+
+namespace brdf::sim::gates {
+
+/// A word width and how to compile for it.
+struct Isa {
+  std::string name;   ///< "AVX-512", "AVX2" or "64-bit"
+  int lanes = 64;     ///< W
+  std::string flags;  ///< compiler flags (-DBRDF_GATE_BYTES=... -m...)
+};
+
+/// The widest this CPU runs: AVX-512 (F, BW and VPOPCNTDQ), else AVX2, else 64-bit words.
+/// BRDF_GATE_ISA=avx512|avx2|64 in the environment asks for a narrower one.
+Isa best_isa();
+
+/// A loaded plug-in; units made from it must not outlive it.
+class GatePlugin {
+ public:
+  explicit GatePlugin(const std::string& so);
+  ~GatePlugin();
+  GatePlugin(const GatePlugin&) = delete;
+  GatePlugin& operator=(const GatePlugin&) = delete;
+  std::unique_ptr<GateUnit> make() const;
+
+ private:
+  void* handle_;
+  GateUnit* (*make_)() = nullptr;
+};
+
+/// `source` compiled for `isa` into cache_dir/gates/<hash>.so (reused when present) and loaded.
+/// `progress` hears when a compilation starts. Throws std::runtime_error when the compiler
+/// fails (its log is named) or the object cannot be loaded.
+std::shared_ptr<const GatePlugin> load_gate_unit(const std::string& source, const Isa& isa,
+                                                 const std::string& cache_dir,
+                                                 const std::function<void(const std::string&)>& progress);
+
+}  // namespace brdf::sim::gates
