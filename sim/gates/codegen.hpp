@@ -15,8 +15,8 @@ namespace brdf::sim::gates {
 
 struct CodegenOptions {
   int cos_width = 16;
-  /// Also a step that counts, per entry of Netlist::cell_outputs, the lanes whose output toggled
-  /// (for the energy estimate; a second copy of the netlist in the source).
+  /// A step that also writes every entry of Netlist::cell_outputs, whose toggles the runtime
+  /// counts (for the energy estimate), in place of the plain one.
   bool count_toggles = false;
 };
 

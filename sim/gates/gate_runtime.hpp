@@ -51,9 +51,9 @@ inline int uniform(const W& x) {
 struct Design {
   int cos_width = 16;
   const char* reset_state = "";  ///< per flop '0' or '1'
-  void (*step)(W*, const W*, W*) = nullptr;
-  void (*step_count)(W*, const W*, W*, W*, W*) = nullptr;
-  std::size_t counted = 0;  ///< toggle counters of step_count
+  void (*step)(W*, const W*, W*) = nullptr;  ///< null in a counting plug-in
+  void (*step_count)(W*, const W*, W*, W*) = nullptr;
+  std::size_t counted = 0;  ///< cell outputs step_count writes
 };
 
 class GateUnitImpl final : public GateUnit {
@@ -99,10 +99,10 @@ class GateUnitImpl final : public GateUnit {
   void pack_any(const Vector* in, std::uint64_t n);
   void unpack(UnitResult* dst, std::uint64_t m) const;
   /// One clock; whether results came out. Throws when the netlist breaks the full-rate handshake.
-  bool clock(void (*count)(W*, const W*, W*, W*, W*), W* prev, W* acc);
+  bool clock(W* vals);
 
   Design d_;
-  std::vector<W> q_, in_, out_;
+  std::vector<W> q_, in_, out_, scratch_;
   std::deque<std::pair<std::uint64_t, std::uint64_t>> in_flight_;  // first index, lanes read
   std::uint64_t cycles_ = 0;
 };
@@ -165,8 +165,12 @@ inline void GateUnitImpl::unpack(UnitResult* dst, std::uint64_t m) const {
   }
 }
 
-inline bool GateUnitImpl::clock(void (*count)(W*, const W*, W*, W*, W*), W* prev, W* acc) {
-  if (count != nullptr) count(q_.data(), in_.data(), out_.data(), prev, acc);
+inline bool GateUnitImpl::clock(W* vals) {
+  if (d_.step == nullptr && vals == nullptr) {  // a counting plug-in run as a plain one
+    scratch_.resize(d_.counted);
+    vals = scratch_.data();
+  }
+  if (vals != nullptr) d_.step_count(q_.data(), in_.data(), out_.data(), vals);
   else d_.step(q_.data(), in_.data(), out_.data());
   ++cycles_;
   if (uniform(out_[kOutBits + 1]) != 1) throw std::runtime_error("gate unit: in_ready_o low at full rate");
@@ -186,7 +190,7 @@ inline void GateUnitImpl::run_full_rate(const Vector* in, std::uint64_t count, U
     if (n > 0) pack(in + sent, n);
     in_flight_.emplace_back(sent, n);
     sent += n;
-    if (clock(nullptr, nullptr, nullptr)) {
+    if (clock(nullptr)) {
       const auto [first, m] = in_flight_.front();
       in_flight_.pop_front();
       unpack(out + first, m);
@@ -210,14 +214,15 @@ inline std::uint64_t GateUnitImpl::count_toggles(const Vector* in, std::uint64_t
     }
     pack_any(lanes.data(), kLanes);
   };
-  std::vector<W> prev(d_.counted), acc(d_.counted);
+  std::vector<W> prev(d_.counted), vals(d_.counted), acc(d_.counted);
   fill(0);
-  clock(d_.step_count, prev.data(), acc.data());  // from the reset state: not counted
-  std::fill(acc.begin(), acc.end(), W{});
+  clock(prev.data());  // from the reset state: not counted
   std::uint64_t t = 1, latency = 0, clocks = 0;
   for (; t < len || latency == 0 || t < len + latency; ++t, ++clocks) {
     fill(t);
-    const bool valid = clock(d_.step_count, prev.data(), acc.data());
+    const bool valid = clock(vals.data());
+    for (std::size_t k = 0; k < d_.counted; ++k) acc[k] += popcount(vals[k] ^ prev[k]);
+    prev.swap(vals);
     if (valid && latency == 0) latency = t;
     if (t > len + 1000) throw std::runtime_error("gate unit: no results after 1000 clocks");
   }

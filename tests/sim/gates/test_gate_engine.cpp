@@ -21,21 +21,23 @@ SweepResult slice_sweep(const gates::GateEngine& e, const brdf::arch::ArchInfo& 
   return run_sweep(cfg);
 }
 
-// The netlist with an inverter put in front of the flop behind out_spec_o[5].
+// The netlist with an inverter planted after the cell that drives out_spec_o[5].
 std::string invert_spec_bit(const std::string& text) {
   nlohmann::json j = nlohmann::json::parse(text);
   auto& m = j["modules"]["brdf_unit"];
   const auto out = m["ports"]["out_spec_o"]["bits"][5];
+  const int fresh = 99999999;  // a net id Yosys did not use
   for (auto& [name, c] : m["cells"].items()) {
-    if (c["type"].get<std::string>().rfind("$_DFF", 0) != 0 || c["connections"]["Q"][0] != out) continue;
-    const auto d = c["connections"]["D"][0];
-    c["connections"]["D"][0] = 99999999;  // a net id Yosys did not use
-    m["cells"]["planted_not"] = {{"type", "$_NOT_"},
-                                 {"port_directions", {{"A", "input"}, {"Y", "output"}}},
-                                 {"connections", {{"A", {d}}, {"Y", {99999999}}}}};
-    return j.dump();
+    for (const char* pin : {"Y", "Q"}) {
+      if (!c["connections"].contains(pin) || c["connections"][pin][0] != out) continue;
+      c["connections"][pin][0] = fresh;
+      m["cells"]["planted_not"] = {{"type", "$_NOT_"},
+                                   {"port_directions", {{"A", "input"}, {"Y", "output"}}},
+                                   {"connections", {{"A", {fresh}}, {"Y", {out}}}}};
+      return j.dump();
+    }
   }
-  FAIL("no flop drives out_spec_o[5]");
+  FAIL("no cell drives out_spec_o[5]");
   return "";
 }
 
