@@ -27,6 +27,7 @@ set_tests_properties(model_widths_exhaustive PROPERTIES LABELS "exhaustive")
 add_executable(test_arch
   model/test_arch_fit.cpp
   model/test_arch_model.cpp
+  sim/flow/test_asic_log.cpp
   sim/flow/test_formal_mutate.cpp
   sim/flow/test_knob_report.cpp
   sim/flow/test_pnr_wrapper.cpp

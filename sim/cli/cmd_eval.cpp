@@ -29,6 +29,7 @@ Runner add_eval(CLI::App& app) {
       ->check(CLI::IsMember({"rtl", "gates", "golden"}))
       ->capture_default_str();
   sub->add_option("--netlist", o->netlist, "With --engine gates: " + std::string(kNetlistHelp))
+      ->check(CLI::IsMember({"generic", "osu018"}))
       ->capture_default_str();
   sub->add_option("--input,-i", o->input, "Input file (default: stdin)");
   sub->add_option("--output,-o", o->output, "Output file (default: stdout)");

@@ -27,7 +27,9 @@ inline void add_gate_options(CLI::App& sub, GateOption& g) {
                  "bit-sliced over the CPU's widest word; full rate only: no waveforms, back-pressure or X)")
       ->check(CLI::IsMember({"rtl", "gates"}))
       ->capture_default_str();
-  sub.add_option("--netlist", g.netlist, std::string("With --engine gates: ") + kNetlistHelp)->capture_default_str();
+  sub.add_option("--netlist", g.netlist, std::string("With --engine gates: ") + kNetlistHelp)
+      ->check(CLI::IsMember({"generic", "osu018"}))
+      ->capture_default_str();
 }
 
 /// Builds (or loads from the cache) the gate engine and reports the word width on stderr.

@@ -44,8 +44,18 @@ AsicResult read_asic_log(const std::string& log) {
   std::smatch m;
   if (std::regex_search(log, m, std::regex(R"(Chip area for module '\\?\w+': ([0-9.]+))"))) r.area_um2 = std::stod(m[1]);
   if (std::regex_search(log, m, std::regex(R"(Number of cells:\s+(\d+))"))) r.cells = std::stol(m[1]);
-  if (std::regex_search(log, m, std::regex(R"((-?[0-9.]+)\s+slack \((MET|VIOLATED)\))"))) {
-    r.critical_ns = kAsicPeriodNs - std::stod(m[1]);
+  // report_checks gives one path per group; the reset's recovery check (rst_ni through its
+  // buffer tree to the flops' R pins) is not a path of the data: the worst of the others.
+  const std::regex slack(R"((-?[0-9.]+)\s+slack \((MET|VIOLATED)\))");
+  for (std::size_t at = log.find("Startpoint:"); at != std::string::npos;) {
+    const std::size_t next = log.find("Startpoint:", at + 1);
+    const std::string path = log.substr(at, next == std::string::npos ? std::string::npos : next - at);
+    if (path.find("recovery check") == std::string::npos && path.find("removal check") == std::string::npos &&
+        std::regex_search(path, m, slack)) {
+      const double ns = kAsicPeriodNs - std::stod(m[1]);
+      if (!r.critical_ns || ns > *r.critical_ns) r.critical_ns = ns;
+    }
+    at = next;
   }
   if (!r.area_um2 || !r.critical_ns) r.note = "no area or no timed path in the log";
   return r;
@@ -64,9 +74,10 @@ AsicResult run_asic(const ToolContext& ctx, const arch::ArchInfo& a) {
   // The key: the script with its folder left out, the RTL, the library, the STA script, the tools.
   const std::string key = "asic\n" + osu_script(ctx, a) + "\n" + sta + ctx.rtl_text +
                           util::read_file(kOsu018Lib) + util::run_cmd("sta -version 2>&1").out;
-  const std::string cmd = "cd " + util::shell_quote(ctx.source_root) + " && yosys -q -p " + util::shell_quote(yosys) +
+  // In a subshell: run_tool's 2>&1 then catches every step's stderr, not only the last one's.
+  const std::string cmd = "(cd " + util::shell_quote(ctx.source_root) + " && yosys -q -p " + util::shell_quote(yosys) +
                           " && cat " + util::shell_quote(work + "/net.stat") + " && cd " + util::shell_quote(work) +
-                          " && sta -no_splash -exit sta.tcl";
+                          " && sta -no_splash -exit sta.tcl)";
   if (ctx.started) ctx.started("asic " + a.name);
   const ToolRun t = run_tool(ctx.cache_dir, "asic-" + a.name, key, cmd);
   std::error_code ec;
