@@ -195,10 +195,17 @@ foreach(name ${BRDF_ARCH_NAMES})
     COMMAND brdfsim sweep --arch ${name} --quiet --no-plots --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_${name})
   set_tests_properties(${test} PROPERTIES LABELS "exhaustive" TIMEOUT 1800)
   # The synthesised netlist swept by the gate engine: synthesis kept the behaviour, every input.
+  # A Yosys run and a compilation each (a minute or two): label `exhaustive` for the three
+  # README configurations, `gates-full` (left out of scripts/test) for the others.
   add_test(NAME gates_sweep_exhaustive_${name}
     COMMAND brdfsim sweep --engine gates --arch ${name} --quiet --no-plots
             --out ${CMAKE_CURRENT_BINARY_DIR}/gates_sweep_${name})
-  set_tests_properties(gates_sweep_exhaustive_${name} PROPERTIES LABELS "exhaustive" TIMEOUT 1800)
+  if(name MATCHES "^(paper|exp2log2-w16-l8-e6-f18|faithful)$")
+    set(label exhaustive)
+  else()
+    set(label gates-full)
+  endif()
+  set_tests_properties(gates_sweep_exhaustive_${name} PROPERTIES LABELS "${label}" TIMEOUT 1800)
 endforeach()
 # The OSU-mapped netlist of the three README configurations, swept the same way.
 foreach(name paper exp2log2-w16-l8-e6-f18 faithful)

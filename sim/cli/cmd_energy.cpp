@@ -2,7 +2,6 @@
 // stream, from toggles the gate engine counts (sim/gates/energy.hpp); optionally beside
 // OpenSTA's report_power at the same average activity.
 #include <iostream>
-#include <random>
 
 #include "sim/cli/command.hpp"
 #include "sim/cli/eval_parse.hpp"
@@ -25,10 +24,7 @@ std::vector<sim::Vector> fragments(const std::string& f, const arch::ArchInfo& a
       for (std::int32_t c = lo; c <= hi; ++c) v.push_back({c, n});
     }
   } else if (f == "random") {
-    std::mt19937_64 rng(seed);
-    for (std::uint64_t i = 0; i < count; ++i) {
-      v.push_back({lo + static_cast<std::int32_t>(rng() % (1u << a.cos_width)), static_cast<std::uint32_t>(rng() % kNCodes)});
-    }
+    v = sim::gates::random_fragments(a.cos_width, count, seed);
   } else {
     if (a.cos_width != kCos.width) {
       throw InputError("--fragments " + f + ": a fragment file holds 16-bit cos codes; " + a.name + " takes " +

@@ -8,6 +8,7 @@
 #include "sim/flow/tradeoff.hpp"
 #include "sim/flow/tradeoff_cache.hpp"
 #include "sim/cli/command.hpp"
+#include "sim/gates/energy.hpp"
 #include "sim/util/fs.hpp"
 
 namespace brdf::cli {
@@ -50,9 +51,21 @@ Runner add_tradeoff(CLI::App& app) {
   sub->add_option("--threads", o->threads, "Sweep threads (0: all cores)")->capture_default_str();
   sub->add_option("--jobs", o->jobs, "Yosys / nextpnr processes at once (0: one per core)")->capture_default_str();
   sub->add_flag("--quiet", [o](std::int64_t) { o->progress = false; }, "No progress on stderr");
+  auto energy = std::make_shared<bool>(false);
+  sub->add_flag("--energy", *energy,
+                "Also pJ per fragment of each OSU 0.18 um netlist over 1 M uniform random fragments (brdfsim energy; "
+                "a counting plug-in compiled per configuration, a few minutes each the first time)");
   auto no_plots = std::make_shared<bool>(false);
   sub->add_flag("--no-plots", *no_plots, "Do not draw the PNG plots");
-  return [o, archs, devices, no_plots] {
+  return [o, archs, devices, no_plots, energy] {
+    if (*energy) {
+      o->energy = [](const std::string& name) {
+        const arch::ArchInfo& a = arch_option(name);
+        const auto e = sim::gates::gate_engine(a, sim::gates::NetlistKind::kOsu018, true, nullptr);
+        return sim::gates::estimate_energy(*e, name, "random", sim::gates::random_fragments(a.cos_width, 1000000, 1), {})
+            .total_pj();
+      };
+    }
     o->devices.clear();
     for (const std::string& dev : comma_list(*devices)) {
       if (sim::pnr::find_device(dev) == nullptr) {

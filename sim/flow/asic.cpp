@@ -96,20 +96,33 @@ std::string asic_markdown(const std::vector<Row>& rows) {
   bool any = false;
   for (const Row& r : rows) any = any || r.asic_area_um2 || !r.asic_note.empty();
   if (!any) return "";
-  s << "| arch | OSU 0.18 um area mm2 | cells | critical path ns | MHz |\n|---|---:|---:|---:|---:|\n";
+  bool energy = false;
+  for (const Row& r : rows) energy = energy || r.energy_pj;
+  s << "| arch | OSU 0.18 um area mm2 | cells | critical path ns | MHz |" << (energy ? " pJ/fragment |" : "")
+    << "\n|---|---:|---:|---:|---:|" << (energy ? "---:|" : "") << "\n";
   for (const Row& r : rows) {
     if (r.asic_area_um2 && r.asic_critical_ns && r.asic_cells) {
-      std::snprintf(buf, sizeof buf, "| %s | %.4f | %s | %.2f | %.0f |\n", r.arch.c_str(), *r.asic_area_um2 * 1e-6,
+      std::snprintf(buf, sizeof buf, "| %s | %.4f | %s | %.2f | %.0f |", r.arch.c_str(), *r.asic_area_um2 * 1e-6,
                     with_commas(*r.asic_cells).c_str(), *r.asic_critical_ns, 1000.0 / *r.asic_critical_ns);
       s << buf;
     } else {
-      s << "| " << r.arch << " | - | - | - | - (" << r.asic_note << ") |\n";
+      s << "| " << r.arch << " | - | - | - | - (" << r.asic_note << ") |";
     }
+    if (energy) {
+      std::snprintf(buf, sizeof buf, " %.1f |", r.energy_pj.value_or(0.0));
+      s << (r.energy_pj ? std::string(buf) : std::string(" - |"));
+    }
+    s << "\n";
   }
   s << "\nASIC: OSU 0.18 um standard cells (qflow-tech-osu018), an academic library at its typical corner "
        "(1.8 V, 25 C); Yosys `synth -flatten; dfflibmap; abc -liberty -constr` (BUFX2 drive, 0.01 pF loads) and "
        "OpenSTA `report_checks`: critical path = worst register-to-register, input-to-register or "
-       "register-to-output path with setup, ideal clock. No wires, no placement: for ranking, not sign-off.\n\n";
+       "register-to-output path with setup, ideal clock. No wires, no placement: for ranking, not sign-off.";
+  if (energy) {
+    s << " pJ/fragment (--energy): toggles counted on the OSU netlist over 1 M uniform random fragments at "
+         "100 MHz, one a clock; zero delay, so no glitches: a lower bound (docs/gates.md).";
+  }
+  s << "\n\n";
   return s.str();
 }
 

@@ -223,6 +223,9 @@ std::vector<Row> run(const Options& options) {
   if (sweep_error) std::rethrow_exception(sweep_error);
   if (tool_error) std::rethrow_exception(tool_error);
   for (size_t k = 0; k < tools.size(); ++k) add_tools(tools[k], rows[k]);
+  if (opts.energy && synth) {
+    for (size_t k = 0; k < archs.size(); ++k) rows[k].energy_pj = opts.energy(archs[k]->name);
+  }
   mark_target(rows);
   return rows;
 }
@@ -297,6 +300,7 @@ nlohmann::ordered_json to_json(const std::vector<Row>& rows, const Options& opts
     e["asic_cells"] = opt_json(r.asic_cells);
     e["asic_critical_ns"] = opt_json(r.asic_critical_ns);
     e["asic_note"] = r.asic_note;
+    e["energy_pj_per_fragment"] = opt_json(r.energy_pj);  // OSU netlist, 1 M uniform random fragments
     // The primary device's figures (null without place and route or when it does not fit).
     e["primary_device"] = r.pnr.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(r.pnr.front().device);
     e["ice40_lcs"] = opt_json(r.ice40_lcs);

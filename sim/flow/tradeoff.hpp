@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <array>
 #include <nlohmann/json.hpp>
@@ -33,6 +34,9 @@ struct Options {
   unsigned threads = 0;  ///< sweep threads, 0: every core
   unsigned jobs = 0;     ///< tool processes at once, 0: one per core
   bool progress = true;
+  /// pJ per fragment of an architecture's OSU netlist (sim/gates/energy.hpp), given by the
+  /// caller (the gate engine is built on this library); unset: no energy column.
+  std::function<double(const std::string& arch)> energy;
 };
 
 /// One place and route of the unit inside its harness on one iCE40 device.
@@ -89,6 +93,7 @@ struct Row {
   std::optional<double> asic_area_um2, asic_critical_ns;
   std::optional<long> asic_cells;
   std::string asic_note;
+  std::optional<double> energy_pj;  ///< Options::energy's figure
   double sweep_s = 0;        ///< from the run that filled the cache
   bool sweep_cached = false;  ///< the sweep's figures from the cache
 };

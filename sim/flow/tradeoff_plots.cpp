@@ -321,6 +321,21 @@ void write_plots(const std::vector<Row>& rows, const std::string& dir) {
            [](const Row& r) { return r.yosys_cells ? double(*r.yosys_cells) : 0.0; }, true,
            std::nullopt, "pareto_area.png");
   }
+  bool have_asic = false;
+  for (const Row& r : rows) have_asic |= r.asic_area_um2.has_value();
+  if (have_asic) {
+    figure("Accuracy vs ASIC area (OSU 0.18 um, academic library, typical corner; no wires: for ranking)",
+           "area (mm2), OSU 0.18 um standard cells",
+           [](const Row& r) { return r.asic_area_um2 ? *r.asic_area_um2 * 1e-6 : 0.0; }, true, std::nullopt,
+           "pareto_asic_area.png");
+  }
+  bool have_energy = false;
+  for (const Row& r : rows) have_energy |= r.energy_pj.has_value();
+  if (have_energy) {
+    figure("Accuracy vs energy per fragment (OSU 0.18 um, 1.8 V; zero-delay toggles over 1 M random fragments: a lower bound)",
+           "pJ per fragment, OSU 0.18 um", [](const Row& r) { return r.energy_pj ? *r.energy_pj : 0.0; }, true,
+           std::nullopt, "pareto_energy.png");
+  }
 }
 
 }  // namespace brdf::sim::tradeoff

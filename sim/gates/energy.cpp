@@ -1,6 +1,9 @@
 #include "sim/gates/energy.hpp"
 
+#include "model/formats.hpp"
+
 #include <cstdio>
+#include <random>
 #include <stdexcept>
 
 namespace brdf::sim::gates {
@@ -29,6 +32,17 @@ double load_pf(const Library& lib, const CellOutput& c, bool top_output, const E
 }
 
 }  // namespace
+
+std::vector<Vector> random_fragments(int cos_width, std::uint64_t count, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const auto lo = -static_cast<std::int32_t>(1u << (cos_width - 1));
+  std::vector<Vector> v;
+  v.reserve(count);
+  for (std::uint64_t i = 0; i < count; ++i) {
+    v.push_back({lo + static_cast<std::int32_t>(rng() % (1u << cos_width)), static_cast<std::uint32_t>(rng() % kNCodes)});
+  }
+  return v;
+}
 
 EnergyResult estimate_energy(const GateEngine& e, const std::string& arch, const std::string& stream_name,
                              const std::vector<Vector>& stream, const EnergyOptions& o) {

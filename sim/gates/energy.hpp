@@ -32,6 +32,9 @@ struct EnergyResult {
   double power_mw(double mhz) const { return total_pj() * mhz * 1e-3; }
 };
 
+/// `count` uniform random fragments: cos codes of `cos_width` bits, n codes 0..1023.
+std::vector<Vector> random_fragments(int cos_width, std::uint64_t count, std::uint64_t seed);
+
 /// `engine` must be the OSU netlist's, generated with toggle counting.
 EnergyResult estimate_energy(const GateEngine& engine, const std::string& arch, const std::string& stream_name,
                              const std::vector<Vector>& stream, const EnergyOptions& o);
