@@ -39,6 +39,13 @@ std::string osu_script(const ToolContext& ctx, const arch::ArchInfo& a) {
          lib + "; write_json OUT.json; write_verilog -noattr -noexpr -simple-lhs OUT.v";
 }
 
+std::string with_out(std::string script, const std::string& stem) {
+  for (auto p = script.find("OUT"); p != std::string::npos; p = script.find("OUT", p + stem.size())) {
+    script.replace(p, 3, stem);
+  }
+  return script;
+}
+
 AsicResult read_asic_log(const std::string& log) {
   AsicResult r;
   std::smatch m;
@@ -69,8 +76,7 @@ AsicResult run_asic(const ToolContext& ctx, const arch::ArchInfo& a) {
   util::write_file_atomic(work + "/net.constr", kAsicConstraints);
   const std::string sta = sta_script("net.v") + "report_checks -path_delay max -digits 3\n";
   util::write_file_atomic(work + "/sta.tcl", sta);
-  std::string yosys = osu_script(ctx, a);
-  for (auto p = yosys.find("OUT"); p != std::string::npos; p = yosys.find("OUT", p)) yosys.replace(p, 3, work + "/net");
+  const std::string yosys = with_out(osu_script(ctx, a), work + "/net");
   // The key: the script with its folder left out, the RTL, the library, the STA script, the tools.
   const std::string key = "asic\n" + osu_script(ctx, a) + "\n" + sta + ctx.rtl_text +
                           util::read_file(kOsu018Lib) + util::run_cmd("sta -version 2>&1").out;

@@ -24,6 +24,9 @@ constexpr double kAsicPeriodNs = 10.0;
 /// OUT.v (the simple Verilog OpenSTA reads). The caller writes OUT.constr (asic_constraints()).
 std::string osu_script(const ToolContext& ctx, const arch::ArchInfo& a);
 
+/// `script` with its OUT placeholders replaced by `stem` (a path without extension).
+std::string with_out(std::string script, const std::string& stem);
+
 /// ABC's constraints: without a driving cell and a load, ABC leaves fan-out unbuffered (a 47.8 ns
 /// path instead of 6.47 on paper).
 const char* const kAsicConstraints = "set_driving_cell BUFX2\nset_load 0.01\n";

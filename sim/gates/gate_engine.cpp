@@ -28,11 +28,6 @@ std::string script(const tradeoff::ToolContext& ctx, const arch::ArchInfo& a, Ne
          "; opt_clean -purge; tee -q -o OUT.stat stat; write_json OUT.json";
 }
 
-std::string replace_all(std::string s, const std::string& from, const std::string& to) {
-  for (auto p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size())) s.replace(p, from.size(), to);
-  return s;
-}
-
 }  // namespace
 
 std::string kind_name(NetlistKind k) { return k == NetlistKind::kGeneric ? "generic" : "osu018"; }
@@ -62,7 +57,7 @@ Synthesis synthesise(const arch::ArchInfo& a, NetlistKind kind, const std::strin
     const std::string tmp = stem + "." + std::to_string(::getpid());
     util::write_file_atomic(tmp + ".constr", tradeoff::kAsicConstraints);
     const util::CmdResult r = util::run_cmd("cd " + util::shell_quote(ctx.source_root) + " && yosys -q -p " +
-                                            util::shell_quote(replace_all(s, "OUT", tmp)) + " > " +
+                                            util::shell_quote(tradeoff::with_out(s, tmp)) + " > " +
                                             util::shell_quote(tmp + ".log") + " 2>&1");
     if (r.exit_code() != 0) throw std::runtime_error("yosys failed on " + a.name + ": see " + tmp + ".log");
     // The last file renamed last: its presence says the set is complete.
