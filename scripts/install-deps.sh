@@ -15,6 +15,7 @@ packages=(
   libgmp-dev
   clang libclang-rt-14-dev
   libtinyobjloader-dev libembree-dev libassimp-dev assimp-testmodels
+  qflow-tech-osu018 opensta
 )
 case "${1:-}" in
   "") ;;

@@ -32,6 +32,7 @@ set_tests_properties(model_nearest_exhaustive PROPERTIES LABELS "exhaustive")
 add_executable(test_arch
   model/test_arch_fit.cpp
   model/test_arch_model.cpp
+  sim/flow/test_asic_log.cpp
   sim/flow/test_formal_mutate.cpp
   sim/flow/test_knob_report.cpp
   sim/flow/test_pnr_wrapper.cpp
@@ -255,8 +256,32 @@ foreach(name ${BRDF_ARCH_NAMES})
   add_test(NAME ${test}
     COMMAND brdfsim sweep --arch ${name} --quiet --no-plots --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_${name})
   set_tests_properties(${test} PROPERTIES LABELS "exhaustive" TIMEOUT 1800 FIXTURES_REQUIRED rtl_models)
+  # The synthesised netlist swept by the gate engine: synthesis kept the behaviour, every input.
+  # A Yosys run and a compilation each (a minute or two): label `exhaustive` for the three
+  # README configurations, `gates-full` (left out of scripts/test) for the others.
+  add_test(NAME gates_sweep_exhaustive_${name}
+    COMMAND brdfsim sweep --engine gates --arch ${name} --quiet --no-plots
+            --out ${CMAKE_CURRENT_BINARY_DIR}/gates_sweep_${name})
+  if(name MATCHES "^(paper|exp2log2-w16-l8-e6-f18|faithful)$")
+    set(label exhaustive)
+  else()
+    set(label gates-full)
+  endif()
+  set_tests_properties(gates_sweep_exhaustive_${name} PROPERTIES LABELS "${label}" TIMEOUT 1800)
+endforeach()
+# The OSU-mapped netlist of the three README configurations, swept the same way.
+foreach(name paper exp2log2-w16-l8-e6-f18 faithful)
+  add_test(NAME gates_osu018_sweep_exhaustive_${name}
+    COMMAND brdfsim sweep --engine gates --netlist osu018 --arch ${name} --quiet --no-plots
+            --out ${CMAKE_CURRENT_BINARY_DIR}/gates_osu018_sweep_${name})
+  set_tests_properties(gates_osu018_sweep_exhaustive_${name} PROPERTIES LABELS "exhaustive" TIMEOUT 1800)
 endforeach()
 add_subdirectory(scene)
+
+# ---- the gate engine: Yosys and a run-time compilation (a minute the first time) -----------
+add_executable(test_gates sim/gates/test_gate_engine.cpp)
+target_link_libraries(test_gates PRIVATE brdf_gates brdf_catch_main)
+catch_discover_tests(test_gates PROPERTIES LABELS "gates" TIMEOUT 900)
 
 # libFuzzer on the input parsers: built with Debian's clang (ASan + UBSan) by a script, apart
 # from the g++ build. Label `fuzz`: every seed of tests/fuzz/corpus_* run once (seconds);

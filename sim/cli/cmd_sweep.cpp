@@ -7,6 +7,7 @@
 #include "sim/util/fs.hpp"
 #include "sim/cli/ranges.hpp"
 #include "sim/cli/exit_codes.hpp"
+#include "sim/cli/gate_option.hpp"
 #include "sim/sweep.hpp"
 #include "sim/sweep_checkpoint.hpp"
 #include "sim/sweep_report.hpp"
@@ -26,6 +27,7 @@ Runner add_sweep(CLI::App& app) {
     bool golden_only = false, no_plots = false, quiet = false, resume = false;
     std::string psi_ns = "1,8,32,128,512,1000";
     std::string arch = "paper";
+    GateOption gates;
   };
   auto o = std::make_shared<Opts>();
   sub->add_option("--n", o->n, "n codes: 'all' (0..1023), 'legal' (1..1000), or a list like 1,8,30-34")
@@ -53,10 +55,12 @@ Runner add_sweep(CLI::App& app) {
   sub->add_flag("--resume", o->resume,
                 "Continue from OUT/checkpoint.json when it is there (else start from the first n "
                 "code); one of other options or another build of brdfsim is refused (exit code 2)");
+  add_gate_options(*sub, o->gates);
   return [o] {
     if (o->resume && o->checkpoint_every == 0) throw InputError("--resume needs --checkpoint-every above 0");
     const arch::ArchInfo& info = arch_option(o->arch);
     sim::SweepConfig cfg = sim::sweep_config(info);
+    if (o->gates.on() && !o->golden_only) cfg.make_unit = gate_factory(o->gates, info, !o->quiet);
     try {
       cfg.shard = sim::parse_shard(o->shard);
     } catch (const std::invalid_argument& e) {
@@ -84,11 +88,12 @@ Runner add_sweep(CLI::App& app) {
     util::check_writable(json_path);
     const std::string checkpoint = o->out + "/checkpoint.json";
     if (o->checkpoint_every > 0) util::check_writable(checkpoint);
-    const sim::SweepResult r =
+    sim::SweepResult r =
         o->checkpoint_every > 0
             ? sim::run_checkpointed(cfg, {checkpoint, o->arch, o->checkpoint_every, o->resume, true,
                                           kExitCheckpointed})
             : sim::run_sweep(cfg);
+    if (o->gates.on() && !o->golden_only) r.engine = o->gates.engine_name();
     auto json = sim::sweep_to_json(r);
     json["arch"] = o->arch;  // every report names its architecture: merge refuses to mix them
     util::write_file_atomic(json_path, json.dump(1) + "\n");

@@ -2,6 +2,7 @@
 # on generated harnesses, the tables and plots), formal and mutate. The Verilated models come
 # from the model cache (sim/models/).
 add_library(brdf_flow STATIC
+  asic.cpp
   emit.cpp
   emit_text.cpp
   emit_vectors.cpp
