@@ -150,6 +150,7 @@ add_executable(brdfsim
   sim/cli/cmd_borders.cpp
   sim/cli/cmd_scene.cpp
   sim/cli/cmd_tradeoff.cpp
+  sim/cli/cmd_design.cpp
   sim/cli/cmd_formal.cpp
   sim/cli/cmd_models.cpp
   sim/cli/cmd_mutate.cpp

@@ -27,6 +27,7 @@ set_tests_properties(model_widths_exhaustive PROPERTIES LABELS "exhaustive")
 add_executable(test_arch
   model/test_arch_fit.cpp
   model/test_arch_model.cpp
+  sim/flow/test_design.cpp
   sim/flow/test_formal_mutate.cpp
   sim/flow/test_knob_report.cpp
   sim/flow/test_pnr_wrapper.cpp
@@ -203,6 +204,13 @@ add_test(NAME arch_tradeoff_quick
           $<TARGET_FILE:brdfsim> ${CMAKE_CURRENT_BINARY_DIR}/tradeoff_quick_cache
           ${CMAKE_CURRENT_BINARY_DIR}/tradeoff_quick)
 set_tests_properties(arch_tradeoff_quick PROPERTIES LABELS "arch" TIMEOUT 300)
+
+# A small `brdfsim design` (8-bit input, generic cells) from its own empty cache, its winner
+# checked by `brdfsim sweep`. Label `design`: a few Yosys runs and one model build.
+add_test(NAME design_small
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/flow/design_run.sh $<TARGET_FILE:brdfsim>
+          ${CMAKE_CURRENT_BINARY_DIR}/design_small)
+set_tests_properties(design_small PROPERTIES LABELS "design" TIMEOUT 1200)
 
 # Every architecture's full sweep: RTL against golden, zero mismatches (the paper's unit:
 # sweep_exhaustive, the README's main job).

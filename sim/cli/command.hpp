@@ -78,6 +78,7 @@ Runner add_budget(CLI::App& app);
 Runner add_borders(CLI::App& app);
 Runner add_scene(CLI::App& app);
 Runner add_tradeoff(CLI::App& app);     // sim/cli/cmd_tradeoff.cpp
+Runner add_design(CLI::App& app);       // sim/cli/cmd_design.cpp
 Runner add_formal(CLI::App& app);
 Runner add_mutate(CLI::App& app);
 Runner add_models(CLI::App& app);     // sim/cli/cmd_models.cpp

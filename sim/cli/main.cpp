@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
                                  brdf::cli::add_merge, brdf::cli::add_bench, brdf::cli::add_info, brdf::cli::add_budget, brdf::cli::add_coeffs,
                                  brdf::cli::add_paper, brdf::cli::add_gen, brdf::cli::add_gen_rtl,
                                  brdf::cli::add_gen_btable, brdf::cli::add_borders,
-                                 brdf::cli::add_scene, brdf::cli::add_tradeoff, brdf::cli::add_formal,
+                                 brdf::cli::add_scene, brdf::cli::add_tradeoff, brdf::cli::add_design,
+                                 brdf::cli::add_formal,
                                  brdf::cli::add_mutate, brdf::cli::add_models,
                                  brdf::cli::add_gen_arch_rtl, brdf::cli::add_gen_fit_tables};
   std::vector<std::pair<CLI::App*, brdf::cli::Runner>> runners;

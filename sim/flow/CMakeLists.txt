@@ -4,6 +4,9 @@
 add_library(brdf_flow STATIC
   formal.cpp
   mutate.cpp
+  design.cpp
+  design_report.cpp
+  design_search.cpp
   knob_report.cpp
   pnr_wrapper.cpp
   tradeoff.cpp

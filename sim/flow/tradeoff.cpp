@@ -26,8 +26,6 @@
 namespace brdf::sim::tradeoff {
 namespace {
 
-std::vector<std::uint32_t> quick_n_codes() { return {0, 1, 2, 8, 31, 64, 255, 256, 700, 1000, 1023}; }
-
 // Rough expected seconds of each step on one core, for the ETA only.
 constexpr double kYosysWeight = 40, kPnrWeight = 25, kVectorsPerSecond = 8e6;
 
@@ -162,6 +160,8 @@ std::vector<const arch::ArchInfo*> selected(const Options& opts) {
 }
 
 }  // namespace
+
+std::vector<std::uint32_t> quick_n_codes() { return {0, 1, 2, 8, 31, 64, 255, 256, 700, 1000, 1023}; }
 
 // Tool runs (on their own threads) and sweeps (each on every core) go on at once: the tools
 // are single-threaded, and the sweeps fill the cores they leave.
@@ -301,6 +301,7 @@ nlohmann::ordered_json to_json(const std::vector<Row>& rows, const Options& opts
       d["fmax_mhz"] = opt_json(p.fmax_mhz);
       d["fmax_clk_mhz"] = opt_json(p.fmax_clk_mhz);  // nextpnr's clk_i figure, DSP paths left out
       d["fmax_dsp_paths"] = p.dsp_paths;
+      d["skipped"] = p.skipped;  // no synth_ice40 or nextpnr: the generic cells cannot fit (note)
       d["note"] = p.note;
       d["pnr_s"] = opt_json(p.pnr_s);
       d["cached"] = p.cached;
@@ -396,7 +397,8 @@ std::string to_markdown(const std::vector<Row>& rows, const Options& opts) {
         if (!p->note.empty()) s << " [" << notes.size() + 1 << "]";
         s << " |";
       } else {
-        const bool over = p && ((p->lcs && *p->lcs > p->lc_capacity) || (p->dsps && *p->dsps > p->dsp_capacity));
+        const bool over = p && (p->skipped || (p->lcs && *p->lcs > p->lc_capacity) ||
+                                (p->dsps && *p->dsps > p->dsp_capacity));
         s << " " << (over ? "no fit" : "n/a");
         if (p && !p->note.empty()) s << " [" << notes.size() + 1 << "]";
         s << " |";

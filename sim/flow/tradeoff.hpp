@@ -45,6 +45,7 @@ struct PnrResult {
   std::optional<double> fmax_mhz;  ///< post-route Fmax of clk_i, paths through DSPs included
   std::optional<double> fmax_clk_mhz;  ///< nextpnr's own clk_i figure (leaves DSP paths out)
   bool dsp_paths = false;              ///< fmax_mhz had to add paths through DSPs
+  bool skipped = false;  ///< not synthesised for the device: its generic cells cannot fit (note)
   std::string note;                ///< no Fmax (does not fit, failed), or a fallback taken
   std::optional<double> pnr_s;  ///< wall s of nextpnr, from the run that filled the cache
   bool cached = false;          ///< figures from the cache
@@ -90,6 +91,8 @@ struct Row {
 };
 
 std::vector<Row> run(const Options& opts);
+/// --quick's slice of n codes: both ends, small n, and the codes around the powers of two.
+std::vector<std::uint32_t> quick_n_codes();
 /// Sets meets_target and recommended on every row (run() calls it).
 void mark_target(std::vector<Row>& rows);
 constexpr double kTargetMaxAbs = 1.0 / 1024;  ///< "visually lossless" of issue 5

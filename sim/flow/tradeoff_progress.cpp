@@ -50,7 +50,7 @@ std::string Progress::status() const {
 
 void Progress::print(const std::string& event) {
   if (!print_) return;
-  std::string line = "tradeoff: [" + status() + "] " + event;
+  std::string line = label_ + ": [" + status() + "] " + event;
   if (!running_.empty()) {
     line += "; running:";
     for (const auto& r : running_) line += " " + r + ",";

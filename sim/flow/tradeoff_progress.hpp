@@ -13,6 +13,7 @@
 #include <mutex>
 #include <set>
 #include <string>
+#include <utility>
 
 #include "sim/util/timer.hpp"
 
@@ -20,7 +21,8 @@ namespace brdf::sim::tradeoff {
 
 class Progress {
  public:
-  explicit Progress(bool print) : print_(print) {}
+  /// `label` heads every line ("tradeoff", "design").
+  explicit Progress(bool print, std::string label = "tradeoff") : print_(print), label_(std::move(label)) {}
   /// Announces a step before the run starts; `weight` in expected seconds.
   void add(const std::string& what, double weight);
   void started(const std::string& what);
@@ -32,6 +34,7 @@ class Progress {
   void print(const std::string& event);
   mutable std::mutex m_;
   bool print_;
+  std::string label_;
   util::Stopwatch clock_;
   std::map<std::string, double> weight_;
   std::set<std::string> running_, finished_;

@@ -10,8 +10,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "model/gen/generated.hpp"
 #include "sim/flow/tradeoff_cache.hpp"
+#include "sim/models/config_rtl.hpp"
 #include "sim/flow/yosys_chparam.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/util/process.hpp"
@@ -31,6 +31,35 @@ struct Plan {
   std::string json() const { return id() + ".json"; }
 };
 
+// A configuration's RTL as the tools read it: the files under the work folder's rtl/, their
+// names in compile order, and every name with its text (part of each cache key: the generated
+// ROM package makes the key differ between configurations whose tables differ).
+struct ConfigRtl {
+  std::vector<SourceFile> sources;
+  std::vector<std::string> files;  ///< "rtl/common/brdf_pkg.sv", ...
+  std::string text;
+};
+
+ConfigRtl config_rtl_for_tools(const arch::ArchInfo& a) {
+  ConfigRtl r;
+  r.sources = config_rtl(a);
+  for (const SourceFile& f : r.sources) {
+    r.files.push_back("rtl/" + f.path);
+    r.text += r.files.back() + "\n" + f.text + "\n";
+  }
+  return r;
+}
+
+// A file-name form of the configuration's name: a knob spec's ':', ',' and '=' are left out.
+std::string file_tag(const arch::ArchInfo& a) {
+  std::string t;
+  for (char c : a.name) {
+    if (c == ':' || c == ',') t += '-';
+    else if (c != '=') t += c;
+  }
+  return t;
+}
+
 long last_number_after(const std::string& text, const std::string& label) {
   const std::regex re(label + R"(\s*(\d+))");
   long v = -1;
@@ -48,9 +77,9 @@ long last_number_after(const std::string& text, const std::string& label) {
 // A -dsp plan stops after synth_ice40's coarse stage, where every multiplier is an SB_MAC16,
 // prints their count and asserts that it fits: the script ends there when it does not, before
 // the rest of the synthesis and any nextpnr run.
-std::string yosys_script(const ToolContext& ctx, const arch::ArchInfo& a, const Plan* plan) {
+std::string yosys_script(const ConfigRtl& rtl, const arch::ArchInfo& a, const Plan* plan) {
   std::string s = "read_verilog -sv";
-  for (const auto& f : ctx.rtl_files) s += " " + f;
+  for (const auto& f : rtl.files) s += " " + f;
   if (plan == nullptr) return s + "; " + yosys_chparam(a) + "synth -flatten -top " + a.top + "; tee -o /dev/stdout stat";
   const Plan& p = *plan;
   s += " " + p.w.module + ".sv; ";
@@ -61,16 +90,19 @@ std::string yosys_script(const ToolContext& ctx, const arch::ArchInfo& a, const 
          " -run map_ram: -json " + p.json() + done;
 }
 
-// The work folder of one architecture: `rtl` links to the checkout's, the harnesses beside it.
+// The work folder of one architecture: the configuration's own RTL under `rtl/` (its ROM
+// package holds its tables, which an off-manifest configuration's committed package lacks), the
+// harnesses beside it.
 class WorkDir {
  public:
-  WorkDir(const ToolContext& ctx, const std::string& arch, const std::vector<Plan>& plans) {
+  WorkDir(const ToolContext& ctx, const arch::ArchInfo& a, const std::vector<SourceFile>& rtl,
+          const std::vector<Plan>& plans) {
     std::ostringstream tid;
     tid << std::this_thread::get_id();
-    dir_ = ctx.cache_dir + "/work/" + arch + "-" + std::to_string(::getpid()) + "-" + tid.str();
+    dir_ = ctx.cache_dir + "/work/" + file_tag(a) + "-" + std::to_string(::getpid()) + "-" + tid.str();
     std::filesystem::remove_all(dir_);
     util::ensure_dir(dir_);
-    std::filesystem::create_directory_symlink(ctx.source_root + "/rtl", dir_ + "/rtl");
+    write_sources(rtl, dir_ + "/rtl");
     for (const Plan& p : plans) util::write_file_atomic(dir_ + "/" + p.w.module + ".sv", p.w.text);
   }
   ~WorkDir() {
@@ -139,6 +171,8 @@ void timing(const std::string& log, PnrResult& p) {
   p.fmax_mhz = 1000.0 / period;
 }
 
+struct NotCached {};  // ToolContext::cache_only, and a run is not in the cache
+
 // One Yosys run: its output and, for a plan, whether synth_ice40 finished or the DSPs it needs.
 struct Round {
   ToolRun run;
@@ -147,13 +181,15 @@ struct Round {
   std::optional<long> dsp_needed;  ///< the count that ended a -dsp script
 };
 
-Round synth_round(const ToolContext& ctx, const arch::ArchInfo& a, const Plan* p, const WorkDir& wd, bool refresh) {
+Round synth_round(const ToolContext& ctx, const ConfigRtl& rtl, const arch::ArchInfo& a, const Plan* p,
+                  const WorkDir& wd, bool refresh) {
   Round r;
-  const std::string script = yosys_script(ctx, a, p);
-  r.key = "yosys\n" + ctx.rtl_text + script + (p ? "\n" + p->w.text : "");
+  const std::string script = yosys_script(rtl, a, p);
+  r.key = "yosys\n" + rtl.text + script + (p ? "\n" + p->w.text : "");
   const std::string what = "yosys " + a.name + (p ? " " + p->dev->label : "");
+  if (ctx.cache_only && !util::exists(tool_path(ctx.cache_dir, file_tag(a) + "-yosys", r.key))) throw NotCached{};
   if (ctx.started) ctx.started(what);
-  r.run = run_tool(ctx.cache_dir, a.name + "-yosys", r.key, wd.cd() + "yosys -q -p " + util::shell_quote(script),
+  r.run = run_tool(ctx.cache_dir, file_tag(a) + "-yosys", r.key, wd.cd() + "yosys -q -p " + util::shell_quote(script),
                    refresh);
   if (ctx.finished) ctx.finished(what, r.run.cached);
   if (p) r.done = r.run.text.find(std::string(kSynthDone) + " " + p->id() + "\n") != std::string::npos;
@@ -175,8 +211,11 @@ PnrResult place(const ToolContext& ctx, const arch::ArchInfo& a, const Round& r,
   res.lc_capacity = p.dev->lcs;
   res.dsp_capacity = p.dev->dsps;
   const std::string what = "nextpnr-ice40 " + a.name + " " + p.dev->label;
+  if (ctx.cache_only && !util::exists(tool_path(ctx.cache_dir, file_tag(a) + "-" + p.dev->id, pnr_key(r, p)))) {
+    throw NotCached{};
+  }
   if (ctx.started) ctx.started(what);
-  const ToolRun t = run_tool(ctx.cache_dir, a.name + "-" + p.dev->id, pnr_key(r, p),
+  const ToolRun t = run_tool(ctx.cache_dir, file_tag(a) + "-" + p.dev->id, pnr_key(r, p),
                              wd.cd() + "nextpnr-ice40 " + p.dev->nextpnr + " --json " + p.json() + kPnrArgs);
   if (ctx.finished) ctx.finished(what, t.cached);
   res.cached = t.cached;
@@ -185,15 +224,41 @@ PnrResult place(const ToolContext& ctx, const arch::ArchInfo& a, const Round& r,
   return res;
 }
 
-// One device: synth_ice40 (again without -dsp when the DSPs do not fit), then nextpnr. A Yosys
-// run read from the cache is run again (refresh) when its nextpnr result is missing, since only
-// the run makes the netlist.
-PnrResult synth_and_place(const ToolContext& ctx, const arch::ArchInfo& a, Plan p, const WorkDir& wd, double& yosys_s) {
+// A device whose LUT mapping cannot fit, judged from the generic cell count: over
+// kCellsPerLc generic cells per logic cell. The manifest's LUT-only mappings (HX8K) take 2.2 to
+// 3.7 generic cells per LC (segmented 17,050 / 7,881, minimax 13,753 / 3,716 with its ROMs in
+// block RAM); pow-exact, 45,955 cells, is 6.0x the HX8K and 8.7x the UP5K. A -dsp plan is not
+// judged this way (its multipliers leave the LUTs), only its LUT fallback.
+constexpr long kCellsPerLc = 5;
+
+bool cannot_fit(const Plan& p, long generic_cells) { return !p.dsp && generic_cells > kCellsPerLc * p.dev->lcs; }
+
+PnrResult unplaced(const Plan& p, bool cached) {
+  PnrResult f;
+  f.device = p.dev->id, f.harness = pnr::harness_name(p.w.harness), f.dsp = p.dsp;
+  f.lc_capacity = p.dev->lcs, f.dsp_capacity = p.dev->dsps, f.cached = cached;
+  return f;
+}
+
+// One device: synth_ice40 (again without -dsp when the DSPs do not fit), then nextpnr; neither
+// when the generic cells already rule the LUT mapping out (cannot_fit). A Yosys run read from
+// the cache is run again (refresh) when its nextpnr result is missing, since only the run makes
+// the netlist.
+PnrResult synth_and_place(const ToolContext& ctx, const ConfigRtl& rtl, const arch::ArchInfo& a, Plan p,
+                          const WorkDir& wd, long generic_cells, bool generic_cached, double& yosys_s) {
   std::string note;
   for (;;) {
-    Round r = synth_round(ctx, a, &p, wd, false);
-    if (r.done && r.run.cached && !util::exists(tool_path(ctx.cache_dir, a.name + "-" + p.dev->id, pnr_key(r, p)))) {
-      r = synth_round(ctx, a, &p, wd, true);
+    if (cannot_fit(p, generic_cells)) {
+      PnrResult f = unplaced(p, generic_cached);
+      f.skipped = true;
+      f.note = (note.empty() ? "" : note + "; ") + "not synthesised: " + with_commas(generic_cells) +
+               " Yosys cells, over " + std::to_string(kCellsPerLc) + " per LC of the " + p.dev->label + "'s " +
+               with_commas(p.dev->lcs);
+      return f;
+    }
+    Round r = synth_round(ctx, rtl, a, &p, wd, false);
+    if (r.done && r.run.cached && !util::exists(tool_path(ctx.cache_dir, file_tag(a) + "-" + p.dev->id, pnr_key(r, p)))) {
+      r = synth_round(ctx, rtl, a, &p, wd, true);
     }
     if (r.run.total_s) yosys_s += *r.run.total_s;
     if (r.done) {
@@ -208,12 +273,27 @@ PnrResult synth_and_place(const ToolContext& ctx, const arch::ArchInfo& a, Plan 
       p.dsp = false;
       continue;
     }
-    PnrResult f;
-    f.device = p.dev->id, f.harness = pnr::harness_name(p.w.harness), f.dsp = p.dsp;
-    f.lc_capacity = p.dev->lcs, f.dsp_capacity = p.dev->dsps, f.cached = r.run.cached;
+    PnrResult f = unplaced(p, r.run.cached);
     f.note = "synth_ice40 failed (" + r.run.path + ")";
     return f;
   }
+}
+
+// The generic synthesis, then every device's plan.
+ToolResult run_plans(const ToolContext& ctx, const ConfigRtl& rtl, const arch::ArchInfo& a,
+                     const std::vector<Plan>& plans, const WorkDir& wd) {
+  ToolResult out;
+  const Round g = synth_round(ctx, rtl, a, nullptr, wd, false);
+  const long cells = last_number_after(g.run.text, "Number of cells:");
+  if (!g.run.ok || cells < 0) throw std::runtime_error("Yosys synthesis of " + a.name + " failed: " + g.run.path);
+  out.yosys_cells = cells;
+  out.cached = g.run.cached;
+  if (g.run.total_s) out.yosys_s += *g.run.total_s;
+  for (const Plan& p : plans) {
+    out.pnr.push_back(synth_and_place(ctx, rtl, a, p, wd, cells, g.run.cached, out.yosys_s));
+    out.cached &= out.pnr.back().cached;
+  }
+  return out;
 }
 
 }  // namespace
@@ -253,10 +333,6 @@ ToolContext tool_context(const std::string& cache_dir, const std::vector<std::st
                          const std::string& harness_dir) {
   ToolContext c;
   c.cache_dir = cache_dir;
-  c.source_root = BRDF_SOURCE_DIR;
-  c.rtl_files = gen::rtl_file_list(c.source_root);
-  if (c.rtl_files.empty()) throw std::runtime_error("cannot read " + c.source_root + "/rtl/brdf.f");
-  for (const auto& f : c.rtl_files) c.rtl_text += f + "\n" + util::read_file(c.source_root + "/" + f) + "\n";
   if (pnr) {
     for (const std::string& d : devices) {
       const pnr::Device* dev = pnr::find_device(d);
@@ -274,22 +350,16 @@ ToolResult run_tools(const ToolContext& ctx, const arch::ArchInfo& a) {
     const pnr::Harness h = pnr::harness_for(*d, a.cos_width);
     plans.push_back({d, pnr::make_wrapper({a.rtl_name, a.top, a.params, a.cos_width}, h), d->dsps > 0});
     if (!ctx.harness_dir.empty()) {
-      util::write_file_atomic(ctx.harness_dir + "/" + a.name + "-" + plans.back().w.module + ".sv", plans.back().w.text);
+      util::write_file_atomic(ctx.harness_dir + "/" + file_tag(a) + "-" + plans.back().w.module + ".sv", plans.back().w.text);
     }
   }
-  const WorkDir wd(ctx, a.name, plans);
-  ToolResult out;
-  const Round g = synth_round(ctx, a, nullptr, wd, false);
-  const long cells = last_number_after(g.run.text, "Number of cells:");
-  if (!g.run.ok || cells < 0) throw std::runtime_error("Yosys synthesis of " + a.name + " failed: " + g.run.path);
-  out.yosys_cells = cells;
-  out.cached = g.run.cached;
-  if (g.run.total_s) out.yosys_s += *g.run.total_s;
-  for (const Plan& p : plans) {
-    out.pnr.push_back(synth_and_place(ctx, a, p, wd, out.yosys_s));
-    out.cached &= out.pnr.back().cached;
+  const ConfigRtl rtl = config_rtl_for_tools(a);
+  const WorkDir wd(ctx, a, rtl.sources, plans);
+  try {
+    return run_plans(ctx, rtl, a, plans, wd);
+  } catch (const NotCached&) {
+    return {};  // ctx.cache_only: no figure
   }
-  return out;
 }
 
 }  // namespace brdf::sim::tradeoff

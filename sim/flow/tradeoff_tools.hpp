@@ -9,9 +9,11 @@
 // DSPs; the device is then synthesised with every multiplier in LUTs. No full -dsp synthesis
 // and no nextpnr run is spent on a design whose DSPs do not fit.
 //
-// Every tool runs in a work folder of the cache with the RTL reached through a relative `rtl`
-// link, so the netlists (whose cell names hold source paths) are the same from any checkout and
-// any --out, and the cache key needs no path.
+// Every tool runs in a work folder of the cache holding the configuration's own RTL
+// (sim::config_rtl: its ROM package has that configuration's tables alone) under `rtl/`, so the
+// netlists (whose cell names hold source paths) are the same from any checkout and any --out,
+// and the cache key needs no path. A device whose LUTs the generic cell count already overflows
+// gets neither synth_ice40 nor nextpnr (PnrResult::skipped).
 #pragma once
 
 #include <functional>
@@ -22,17 +24,16 @@
 #include "model/arch.hpp"
 #include "sim/flow/pnr_wrapper.hpp"
 #include "sim/flow/tradeoff.hpp"
+#include "sim/models/config_rtl.hpp"
 
 namespace brdf::sim::tradeoff {
 
 /// What every architecture's tool runs share, fixed once per trade-off run.
 struct ToolContext {
   std::string cache_dir;
-  std::string source_root;             ///< holds rtl/
-  std::vector<std::string> rtl_files;  ///< relative to source_root, compile order
-  std::string rtl_text;                ///< every RTL file's name and text: part of each key
   std::vector<const pnr::Device*> devices;  ///< empty: no place and route
   std::string harness_dir;  ///< where the generated harnesses are written for the reader
+  bool cache_only = false;  ///< run no tool: a result the cache lacks comes back empty
   /// Called as each tool starts ("yosys exp2log2") and ends (cached or not).
   std::function<void(const std::string& what)> started;
   std::function<void(const std::string& what, bool cached)> finished;
@@ -45,7 +46,7 @@ struct ToolResult {
   bool cached = true;               ///< every figure from the cache
 };
 
-/// The context of this checkout: rtl/brdf.f's files, the cache folder, the devices.
+/// The cache folder and the devices (each configuration's RTL is sim::config_rtl()'s).
 ToolContext tool_context(const std::string& cache_dir, const std::vector<std::string>& devices,
                          bool pnr, const std::string& harness_dir);
 

@@ -1,0 +1,304 @@
+// `brdfsim design`: the search of sim/flow/design.hpp, its sweeps and tool runs.
+#include "sim/flow/design.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "sim/flow/pnr_wrapper.hpp"
+#include "sim/flow/tradeoff.hpp"
+#include "sim/flow/tradeoff_progress.hpp"
+#include "sim/flow/tradeoff_tools.hpp"
+#include "sim/sweep.hpp"
+#include "sim/util/fs.hpp"
+#include "sim/util/parallel.hpp"
+#include "sim/util/timer.hpp"
+
+namespace brdf::sim::design {
+namespace {
+
+using tradeoff::Progress;
+
+// Expected seconds of each step, for the ETA only: a screen and a golden sweep per candidate,
+// a configuration's tool runs (generic synth, synth_ice40, nextpnr), the winner's RTL sweep
+// with its model build.
+constexpr double kScreenWeight = 0.05, kSweepWeight = 3, kToolWeight = 110, kRtlWeight = 150;
+// Exhaustive golden sweeps before the search gives up on finding `finalists` that pass.
+constexpr std::size_t kSweepLimit = 60;
+
+bool device_cost(const Options& o) { return o.device != "generic"; }
+
+double max_abs(const SweepResult& s) {
+  double m = 0;
+  for (const auto& [n, st] : s.per_n) m = std::max(m, st.max_abs);
+  return m;
+}
+
+// The golden model alone over `n_codes` (empty: every n code).
+double golden_max_abs(const arch::ArchInfo& a, const std::vector<std::uint32_t>& n_codes, unsigned threads) {
+  SweepConfig cfg = sweep_config(a);
+  cfg.rtl = false;
+  cfg.progress = false;
+  cfg.threads = threads;
+  if (!n_codes.empty()) cfg.n_codes = n_codes;
+  return max_abs(run_sweep(cfg));
+}
+
+tradeoff::ToolContext tool_context(const Options& o, Progress& prog, bool cache_only) {
+  const bool dev = device_cost(o);
+  tradeoff::ToolContext ctx = tradeoff::tool_context(o.cache_dir, dev ? std::vector<std::string>{o.device}
+                                                                        : std::vector<std::string>{},
+                                                     dev, "");
+  ctx.cache_only = cache_only;
+  if (!cache_only) {
+    ctx.started = [&prog](const std::string& w) { prog.started(w); };
+    ctx.finished = [&prog](const std::string& w, bool c) { prog.finished(w, c); };
+  }
+  return ctx;
+}
+
+// A tool result into a candidate's measured cost (the one device's figures).
+void take_cost(const tradeoff::ToolResult& t, const Options& o, Candidate& c) {
+  c.cells = t.yosys_cells;
+  if (t.pnr.empty()) return;
+  const tradeoff::PnrResult& p = t.pnr.front();
+  c.lcs = p.lcs, c.dsps = p.dsps, c.rams = p.rams, c.fmax_mhz = p.fmax_mhz;
+  if (!p.fmax_mhz) c.note = p.note.empty() ? "does not fit" : p.note;
+  if (p.fmax_mhz && o.min_fmax && *p.fmax_mhz < *o.min_fmax) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%.1f MHz, under --min-fmax %.1f", *p.fmax_mhz, *o.min_fmax);
+    c.note = buf;
+  }
+}
+
+// The figure the cost model fits: LCs on a device, generic cells otherwise; none when it did
+// not fit (its LC count is not a cost of a working unit).
+std::optional<double> model_cost(const Candidate& c, const Options& o) {
+  if (!device_cost(o)) return c.cells ? std::optional<double>(double(*c.cells)) : std::nullopt;
+  if (!c.fmax_mhz || !c.lcs) return std::nullopt;
+  return double(*c.lcs);
+}
+
+// Configurations of `family` at the width whose tool runs the cache holds: the manifest's, and
+// every knob configuration named by a cache file ("faithful-w16-l5-e7-f17-yosys-<hash>.log").
+std::vector<const arch::ArchInfo*> cached_configs(const Options& o, const std::string& family) {
+  std::set<const arch::ArchInfo*> out;
+  for (const arch::ArchInfo& a : arch::all()) {
+    if (a.family_name() == family && a.cos_width == o.cos_width) out.insert(&a);
+  }
+  const std::regex re("(" + family + ")-w(\\d+)-l(\\d+)-e(\\d+)-f(\\d+)-yosys-[0-9a-f]+\\.log");
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(o.cache_dir, ec)) {
+    std::smatch m;
+    const std::string n = e.path().filename().string();
+    if (!std::regex_match(n, m, re) || std::stoi(m[2]) != o.cos_width) continue;
+    const arch::ArchInfo* a = arch::find(family + ":w=" + std::string(m[2]) + ",l=" + std::string(m[3]) +
+                                         ",e=" + std::string(m[4]) + ",f=" + std::string(m[5]));
+    if (a) out.insert(a);
+  }
+  return {out.begin(), out.end()};
+}
+
+// Runs the trade-off's tools on `archs` (jobs at once), each into a candidate.
+std::vector<Candidate> measure(const std::vector<const arch::ArchInfo*>& archs, const Options& o, Progress& prog,
+                               bool cache_only) {
+  const tradeoff::ToolContext ctx = tool_context(o, prog, cache_only);
+  std::vector<Candidate> out(archs.size());
+  util::parallel_for(archs.size(), o.jobs, [&](std::size_t k) {
+    out[k].arch = archs[k];
+    take_cost(tradeoff::run_tools(ctx, *archs[k]), o, out[k]);
+  });
+  return out;
+}
+
+// The cost model of the knob families in `families` (each with its survivors of the screen):
+// fitted on the cache, topped up with calibration syntheses where a family has fewer than three
+// points.
+CostFit calibrate(const std::map<std::string, std::vector<const arch::ArchInfo*>>& families, const Options& o,
+                  Progress& prog, Result& res) {
+  std::vector<CostPoint> points;
+  for (const auto& [fam, survivors] : families) {
+    std::vector<Candidate> have = measure(cached_configs(o, fam), o, prog, true);
+    std::size_t n = 0;
+    for (const Candidate& c : have) {
+      if (const auto v = model_cost(c, o)) points.push_back({c.arch, *v}), ++n;
+    }
+    if (n >= 3) continue;
+    std::vector<const arch::ArchInfo*> more;
+    for (const arch::ArchInfo* a : calibration_specs(survivors)) {
+      const bool known = std::any_of(points.begin(), points.end(), [&](const CostPoint& p) { return p.arch == a; });
+      if (!known) more.push_back(a), prog.add("yosys " + a->name, kToolWeight);
+    }
+    res.calibrated += more.size();
+    for (const Candidate& c : measure(more, o, prog, false)) {
+      if (const auto v = model_cost(c, o)) points.push_back({c.arch, *v});
+    }
+  }
+  return CostFit(points);
+}
+
+// The screen of every candidate, in steps of kScreenStep candidates on the progress line.
+void screen(std::vector<Candidate>& cands, Progress& prog) {
+  constexpr std::size_t kScreenStep = 50;
+  const std::vector<std::uint32_t> slice = tradeoff::quick_n_codes();
+  std::vector<std::string> steps;
+  for (std::size_t lo = 0; lo < cands.size(); lo += kScreenStep) {
+    const std::size_t hi = std::min(cands.size(), lo + kScreenStep);
+    steps.push_back("screen " + std::to_string(lo + 1) + "-" + std::to_string(hi) + " of " +
+                    std::to_string(cands.size()));
+    prog.add(steps.back(), double(hi - lo) * kScreenWeight);
+  }
+  for (std::size_t lo = 0, s = 0; lo < cands.size(); lo += kScreenStep, ++s) {
+    prog.started(steps[s]);
+    for (std::size_t k = lo; k < std::min(cands.size(), lo + kScreenStep); ++k) {
+      cands[k].screen_abs = golden_max_abs(*cands[k].arch, slice, 0);
+    }
+    prog.finished(steps[s], false);
+  }
+}
+
+// Predicted cost of every survivor: the fit for a knob family, the measurement for a knobless
+// one (synthesised here; a knobless candidate that does not fit drops out).
+std::vector<std::size_t> cost_order(std::vector<Candidate>& cands, const std::vector<std::size_t>& alive,
+                                    const Options& o, Progress& prog, Result& res) {
+  std::map<std::string, std::vector<const arch::ArchInfo*>> knob_families;
+  std::vector<const arch::ArchInfo*> single;
+  for (std::size_t i : alive) {
+    if (!knob_family(*cands[i].arch)) {
+      single.push_back(cands[i].arch), prog.add("yosys " + cands[i].arch->name, kToolWeight);
+    } else {
+      knob_families[cands[i].arch->family_name()].push_back(cands[i].arch);
+    }
+  }
+  const CostFit fit = calibrate(knob_families, o, prog, res);
+  const std::vector<Candidate> measured = measure(single, o, prog, false);
+  std::vector<std::size_t> order;
+  for (std::size_t i : alive) {
+    Candidate& c = cands[i];
+    const auto m = std::find_if(measured.begin(), measured.end(), [&](const Candidate& x) { return x.arch == c.arch; });
+    if (m != measured.end()) {
+      const Candidate keep = c;
+      c = *m;
+      c.screen_abs = keep.screen_abs;
+      c.predicted = model_cost(c, o);
+    } else {
+      c.predicted = fit.predict(*c.arch);
+    }
+    if (c.predicted) order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return *cands[a].predicted < *cands[b].predicted;
+  });
+  return order;
+}
+
+// The finalists' syntheses (those not measured yet), then their order by measured cost: those
+// that fit (and meet --min-fmax) first.
+std::vector<Candidate> rank_finalists(std::vector<Candidate> fin, const Options& o, Progress& prog) {
+  std::vector<const arch::ArchInfo*> todo;
+  for (const Candidate& c : fin) {
+    if (!c.measured_cost()) todo.push_back(c.arch), prog.add("yosys " + c.arch->name, kToolWeight);
+  }
+  const std::vector<Candidate> m = measure(todo, o, prog, false);
+  for (Candidate& c : fin) {
+    for (const Candidate& x : m) {
+      if (x.arch != c.arch) continue;
+      const Candidate keep = c;
+      c = x;
+      c.screen_abs = keep.screen_abs, c.max_abs = keep.max_abs, c.predicted = keep.predicted;
+    }
+  }
+  const bool dev = device_cost(o);
+  auto usable = [&](const Candidate& c) { return c.note.empty() && (dev ? c.lcs.has_value() : c.cells.has_value()); };
+  std::stable_sort(fin.begin(), fin.end(), [&](const Candidate& a, const Candidate& b) {
+    if (usable(a) != usable(b)) return usable(a);
+    return cost_key(a, dev) < cost_key(b, dev);
+  });
+  return fin;
+}
+
+// The exhaustive RTL sweep of the first usable finalist with 0 mismatches: the winner.
+std::optional<std::size_t> pick_winner(std::vector<Candidate>& ranked, Progress& prog) {
+  for (std::size_t k = 0; k < ranked.size(); ++k) {
+    Candidate& c = ranked[k];
+    if (!c.note.empty() || !c.measured_cost()) continue;
+    const std::string what = "RTL sweep " + c.arch->name;
+    prog.add(what, kRtlWeight);
+    prog.started(what);
+    SweepConfig cfg = sweep_config(*c.arch);
+    cfg.progress = false;
+    const SweepResult s = run_sweep(cfg);
+    prog.finished(what, false);
+    c.rtl_vectors = s.vectors, c.rtl_mismatches = s.mismatches;
+    if (s.mismatches == 0) return k;
+    c.note = std::to_string(s.mismatches) + " RTL mismatches";
+  }
+  return std::nullopt;
+}
+
+// Why there is no winner, in one sentence for the report.
+std::string why_none(const std::vector<Candidate>& cands, const Result& res, const Options& o) {
+  const Candidate* best = nullptr;
+  for (const Candidate& c : cands) {
+    if (c.screen_abs && (!best || *c.screen_abs < *best->screen_abs)) best = &c;
+  }
+  char buf[160];
+  if (res.screen_passed == 0) {
+    std::snprintf(buf, sizeof buf, "the most accurate, %s, has max abs %.3g on the screen's n codes alone",
+                  best ? best->arch->name.c_str() : "-", best ? *best->screen_abs : 0.0);
+    return "no configuration of " + std::to_string(res.screened) + " at " + std::to_string(o.cos_width) +
+           " bits meets " + o.target.text + ": " + buf;
+  }
+  if (res.ranked.empty()) {
+    return std::to_string(res.screen_passed) + " passed the screen, but none of the " + std::to_string(res.swept) +
+           " swept exhaustively (cheapest first) meets " + o.target.text;
+  }
+  std::string notes;
+  for (const Candidate& c : res.ranked) notes += (notes.empty() ? "" : "; ") + c.arch->name + ": " + c.note;
+  return "no finalist is usable on " + o.device + " (" + notes + ")";
+}
+
+}  // namespace
+
+Result run(const Options& options) {
+  Options o = options;
+  if (o.cache_dir.empty()) o.cache_dir = util::cache_root();
+  util::ensure_dir(o.cache_dir);
+  const util::Stopwatch clock;
+  Progress prog(o.progress, "design");
+  Result res;
+  std::vector<Candidate> cands;
+  for (const arch::ArchInfo* a : candidates(o.cos_width)) {
+    cands.emplace_back();
+    cands.back().arch = a;
+  }
+  res.screened = cands.size();
+  screen(cands, prog);
+  std::vector<std::size_t> alive;
+  for (std::size_t i = 0; i < cands.size(); ++i) {
+    if (o.target.met(*cands[i].screen_abs)) alive.push_back(i);
+  }
+  res.screen_passed = alive.size();
+  const std::vector<std::size_t> order = cost_order(cands, alive, o, prog, res);
+  const std::vector<std::size_t> pass = sweep_in_order(order, o.finalists, kSweepLimit, [&](std::size_t i) {
+    const std::string what = "golden sweep " + cands[i].arch->name;
+    prog.add(what, kSweepWeight);
+    prog.started(what);
+    cands[i].max_abs = golden_max_abs(*cands[i].arch, {}, 0);
+    prog.finished(what, false);
+    ++res.swept;
+    return o.target.met(*cands[i].max_abs);
+  });
+  std::vector<Candidate> fin;
+  for (std::size_t i : pass) fin.push_back(cands[i]);
+  res.ranked = rank_finalists(fin, o, prog);
+  res.winner = pick_winner(res.ranked, prog);
+  if (!res.winner) res.why_none = why_none(cands, res, o);
+  res.wall_s = clock.seconds();
+  return res;
+}
+
+}  // namespace brdf::sim::design
