@@ -66,8 +66,8 @@ TEST_CASE("the tool key holds the tool versions and the cache follows XDG_CACHE_
   const char* old = std::getenv("XDG_CACHE_HOME");
   const std::string saved = old ? old : "";
   ::setenv("XDG_CACHE_HOME", "/x/cache", 1);
-  CHECK(util::cache_root() == "/x/cache/brdfsim");
+  CHECK(brdf::util::cache_root() == "/x/cache/brdfsim");
   ::unsetenv("XDG_CACHE_HOME");
-  CHECK(util::cache_root().find("/cache") != std::string::npos);
+  CHECK(brdf::util::cache_root().find("/cache") != std::string::npos);
   if (old) ::setenv("XDG_CACHE_HOME", saved.c_str(), 1);
 }
