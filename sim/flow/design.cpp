@@ -160,18 +160,56 @@ void screen(std::vector<Candidate>& cands, Progress& prog) {
   }
 }
 
+// The exhaustive golden sweep of candidate c (once), as a progress step.
+bool passes(Candidate& c, const Options& o, Progress& prog, Result& res) {
+  if (!c.max_abs) {
+    const std::string what = "golden sweep " + c.arch->name;
+    prog.add(what, kSweepWeight);
+    prog.started(what);
+    c.max_abs = golden_max_abs(*c.arch, {}, 0);
+    prog.finished(what, false);
+    ++res.swept;
+  }
+  return o.target.met(*c.max_abs);
+}
+
+// A knob family is worth calibrating only when one of its kGateSweeps most accurate survivors
+// of the screen passes the exhaustive sweep: the screen's slice can miss the worst n by far
+// (exp2log2 at l = 10, f = 24 passes the faithful screen and fails the sweep).
+bool family_can_meet(std::vector<Candidate>& cands, std::vector<std::size_t> idx, const Options& o, Progress& prog,
+                     Result& res) {
+  constexpr std::size_t kGateSweeps = 3;
+  std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
+    return *cands[a].screen_abs < *cands[b].screen_abs;
+  });
+  for (std::size_t k = 0; k < std::min(kGateSweeps, idx.size()); ++k) {
+    if (passes(cands[idx[k]], o, prog, res)) return true;
+  }
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3g", *cands[idx.front()].max_abs);
+  res.dropped.push_back(cands[idx.front()].arch->family_name() + ": its " +
+                        std::to_string(std::min(kGateSweeps, idx.size())) +
+                        " most accurate on the screen fail the exhaustive sweep (best " + buf + ")");
+  return false;
+}
+
 // Predicted cost of every survivor: the fit for a knob family, the measurement for a knobless
 // one (synthesised here; a knobless candidate that does not fit drops out).
 std::vector<std::size_t> cost_order(std::vector<Candidate>& cands, const std::vector<std::size_t>& alive,
                                     const Options& o, Progress& prog, Result& res) {
-  std::map<std::string, std::vector<const arch::ArchInfo*>> knob_families;
+  std::map<std::string, std::vector<std::size_t>> by_family;
   std::vector<const arch::ArchInfo*> single;
   for (std::size_t i : alive) {
     if (!knob_family(*cands[i].arch)) {
       single.push_back(cands[i].arch), prog.add("yosys " + cands[i].arch->name, kToolWeight);
     } else {
-      knob_families[cands[i].arch->family_name()].push_back(cands[i].arch);
+      by_family[cands[i].arch->family_name()].push_back(i);
     }
+  }
+  std::map<std::string, std::vector<const arch::ArchInfo*>> knob_families;
+  for (const auto& [fam, idx] : by_family) {
+    if (!family_can_meet(cands, idx, o, prog, res)) continue;
+    for (std::size_t i : idx) knob_families[fam].push_back(cands[i].arch);
   }
   const CostFit fit = calibrate(knob_families, o, prog, res);
   const std::vector<Candidate> measured = measure(single, o, prog, false);
@@ -182,10 +220,10 @@ std::vector<std::size_t> cost_order(std::vector<Candidate>& cands, const std::ve
     if (m != measured.end()) {
       const Candidate keep = c;
       c = *m;
-      c.screen_abs = keep.screen_abs;
+      c.screen_abs = keep.screen_abs, c.max_abs = keep.max_abs;
       c.predicted = model_cost(c, o);
     } else {
-      c.predicted = fit.predict(*c.arch);
+      if (knob_families.count(c.arch->family_name())) c.predicted = fit.predict(*c.arch);
     }
     if (c.predicted) order.push_back(i);
   }
@@ -283,15 +321,8 @@ Result run(const Options& options) {
   }
   res.screen_passed = alive.size();
   const std::vector<std::size_t> order = cost_order(cands, alive, o, prog, res);
-  const std::vector<std::size_t> pass = sweep_in_order(order, o.finalists, kSweepLimit, [&](std::size_t i) {
-    const std::string what = "golden sweep " + cands[i].arch->name;
-    prog.add(what, kSweepWeight);
-    prog.started(what);
-    cands[i].max_abs = golden_max_abs(*cands[i].arch, {}, 0);
-    prog.finished(what, false);
-    ++res.swept;
-    return o.target.met(*cands[i].max_abs);
-  });
+  const std::vector<std::size_t> pass = sweep_in_order(
+      order, o.finalists, kSweepLimit, [&](std::size_t i) { return passes(cands[i], o, prog, res); });
   std::vector<Candidate> fin;
   for (std::size_t i : pass) fin.push_back(cands[i]);
   res.ranked = rank_finalists(fin, o, prog);

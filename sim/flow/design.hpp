@@ -5,13 +5,15 @@
 //    of their knobs (l, e, f), the knobless families as one candidate each.
 // 2. A screen: the golden model on a slice of n codes. Its max abs is a lower bound of the
 //    exhaustive one, so a candidate that fails it fails the target (a sound prune).
-// 3. The cost model (CostFit): per family, cost ~ c0 + c1 table bits + c2 f (the datapath
+// 3. A knob family goes on only when one of its three most accurate survivors passes the
+//    exhaustive golden sweep (the slice can miss the worst n by far).
+// 4. The cost model (CostFit): per family, cost ~ c0 + c1 table bits + c2 f (the datapath
 //    width), least squares over the configurations whose synthesis the trade-off cache holds;
 //    with fewer than three, three survivors of the screen are synthesised first. Knobless
 //    candidates are measured (one synthesis each): they are their own calibration.
-// 4. In predicted-cost order, the golden model's exhaustive sweep of each survivor until
+// 5. In predicted-cost order, the golden model's exhaustive sweep of each survivor until
 //    `finalists` meet the target (the rest cost more by the model: pruned).
-// 5. The finalists synthesised and placed by the trade-off's flow (run_tools); the cheapest that
+// 6. The finalists synthesised and placed by the trade-off's flow (run_tools); the cheapest that
 //    fits (and meets --min-fmax) gets the exhaustive RTL sweep: 0 mismatches or the next one.
 #pragma once
 
@@ -120,6 +122,7 @@ struct Result {
   std::optional<std::size_t> winner;
   std::size_t screened = 0, screen_passed = 0, swept = 0, calibrated = 0;
   std::string why_none;  ///< when no winner
+  std::vector<std::string> dropped;  ///< knob families left out before calibration, and why
   double wall_s = 0;
 };
 

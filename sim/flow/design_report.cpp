@@ -54,6 +54,7 @@ nlohmann::ordered_json to_json(const Result& r, const Options& o) {
   }
   j["runners_up"] = others;
   j["why_none"] = r.why_none;
+  j["families_dropped"] = r.dropped;
   j["search"] = {{"candidates", r.screened},     {"passed_screen", r.screen_passed},
                  {"golden_sweeps", r.swept},     {"calibration_syntheses", r.calibrated},
                  {"wall_s", r.wall_s}};
@@ -84,6 +85,7 @@ std::string to_table(const Result& r, const Options& o) {
   std::snprintf(buf, sizeof buf, "\n%zu candidates, %zu passed the screen, %zu golden sweeps, %zu calibration "
                 "syntheses, %.0f s\n", r.screened, r.screen_passed, r.swept, r.calibrated, r.wall_s);
   s << buf;
+  for (const std::string& d : r.dropped) s << "left out: " << d << "\n";
   if (r.winner) {
     s << "winner: --arch " << r.ranked[*r.winner].arch->name << "\n"
       << "manifest line: " << manifest_line(*r.ranked[*r.winner].arch) << "\n";

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "model/gen/rom_pkg.hpp"
 #include "sim/flow/tradeoff_cache.hpp"
 #include "sim/models/config_rtl.hpp"
 #include "sim/flow/yosys_chparam.hpp"
@@ -40,9 +41,19 @@ struct ConfigRtl {
   std::string text;
 };
 
+// The ROM package holds every manifest configuration's tables, and an off-manifest one's too:
+// Yosys's results depend on the names it reads (a package of lyon's tables alone, none, moved
+// lyon from 6,518 to 6,605 generic cells), so a manifest configuration reads the committed
+// package's exact text and keeps its cell counts and cache entries.
 ConfigRtl config_rtl_for_tools(const arch::ArchInfo& a) {
   ConfigRtl r;
   r.sources = config_rtl(a);
+  std::vector<const arch::ArchInfo*> tables;
+  for (const arch::ArchInfo& m : arch::all()) tables.push_back(&m);
+  if (arch::find_manifest(a.name) != &a) tables.push_back(&a);
+  for (SourceFile& f : r.sources) {
+    if (f.path == "common/brdf_rom_pkg.sv") f.text = gen::rom_package(tables);
+  }
   for (const SourceFile& f : r.sources) {
     r.files.push_back("rtl/" + f.path);
     r.text += r.files.back() + "\n" + f.text + "\n";
