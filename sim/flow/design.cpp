@@ -23,13 +23,22 @@ namespace {
 using tradeoff::Progress;
 
 // Expected seconds of each step, for the ETA only: a screen and a golden sweep per candidate,
-// a configuration's tool runs (generic synth, synth_ice40, nextpnr), the winner's RTL sweep
-// with its model build.
-constexpr double kScreenWeight = 0.05, kSweepWeight = 3, kToolWeight = 110, kRtlWeight = 150;
+// each tool run (generic synth, synth_ice40, nextpnr: 25 to 130 s measured on a loaded
+// machine), the winner's RTL sweep with its model build.
+constexpr double kScreenWeight = 0.05, kSweepWeight = 3, kToolWeight = 40, kRtlWeight = 150;
 // Exhaustive golden sweeps before the search gives up on finding `finalists` that pass.
 constexpr std::size_t kSweepLimit = 60;
 
 bool device_cost(const Options& o) { return o.device != "generic"; }
+
+// The progress steps of one configuration's tool runs (the names run_tools announces).
+void add_tool_steps(Progress& prog, const arch::ArchInfo& a, const Options& o) {
+  prog.add("yosys " + a.name, kToolWeight);
+  if (!device_cost(o)) return;
+  const std::string label = pnr::find_device(o.device)->label;
+  prog.add("yosys " + a.name + " " + label, kToolWeight);
+  prog.add("nextpnr-ice40 " + a.name + " " + label, kToolWeight);
+}
 
 double max_abs(const SweepResult& s) {
   double m = 0;
@@ -130,7 +139,7 @@ CostFit calibrate(const std::map<std::string, std::vector<const arch::ArchInfo*>
     std::vector<const arch::ArchInfo*> more;
     for (const arch::ArchInfo* a : calibration_specs(survivors)) {
       const bool known = std::any_of(points.begin(), points.end(), [&](const CostPoint& p) { return p.arch == a; });
-      if (!known) more.push_back(a), prog.add("yosys " + a->name, kToolWeight);
+      if (!known) more.push_back(a), add_tool_steps(prog, *a, o);
     }
     res.calibrated += more.size();
     for (const Candidate& c : measure(more, o, prog, false)) {
@@ -201,7 +210,7 @@ std::vector<std::size_t> cost_order(std::vector<Candidate>& cands, const std::ve
   std::vector<const arch::ArchInfo*> single;
   for (std::size_t i : alive) {
     if (!knob_family(*cands[i].arch)) {
-      single.push_back(cands[i].arch), prog.add("yosys " + cands[i].arch->name, kToolWeight);
+      single.push_back(cands[i].arch), add_tool_steps(prog, *cands[i].arch, o);
     } else {
       by_family[cands[i].arch->family_name()].push_back(i);
     }
@@ -238,7 +247,7 @@ std::vector<std::size_t> cost_order(std::vector<Candidate>& cands, const std::ve
 std::vector<Candidate> rank_finalists(std::vector<Candidate> fin, const Options& o, Progress& prog) {
   std::vector<const arch::ArchInfo*> todo;
   for (const Candidate& c : fin) {
-    if (!c.measured_cost()) todo.push_back(c.arch), prog.add("yosys " + c.arch->name, kToolWeight);
+    if (!c.measured_cost()) todo.push_back(c.arch), add_tool_steps(prog, *c.arch, o);
   }
   const std::vector<Candidate> m = measure(todo, o, prog, false);
   for (Candidate& c : fin) {
