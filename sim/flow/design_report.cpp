@@ -76,8 +76,10 @@ std::string to_table(const Result& r, const Options& o) {
                   num(c.cells).c_str());
     s << buf;
     if (dev) {
+      char mhz[32] = "-";
+      if (c.fmax_mhz) std::snprintf(mhz, sizeof mhz, "%.1f", *c.fmax_mhz);
       std::snprintf(buf, sizeof buf, " %s | %s | %s | %s |", num(c.lcs).c_str(), num(c.dsps).c_str(),
-                    num(c.rams).c_str(), c.fmax_mhz ? (std::to_string(*c.fmax_mhz).substr(0, 5)).c_str() : "-");
+                    num(c.rams).c_str(), mhz);
       s << buf;
     }
     s << " " << (c.rtl_mismatches ? std::to_string(*c.rtl_mismatches) : std::string("-")) << " | " << c.note << " |\n";
