@@ -8,6 +8,9 @@ add_library(brdf_flow STATIC
   emit_vectors.cpp
   formal.cpp
   mutate.cpp
+  design.cpp
+  design_report.cpp
+  design_search.cpp
   knob_report.cpp
   pnr_wrapper.cpp
   tradeoff.cpp
