@@ -80,7 +80,7 @@ Runner add_energy(CLI::App& app) {
     nlohmann::ordered_json j = sim::gates::energy_json(r, eo);
     std::cout << sim::gates::energy_table({r}, eo);
     if (o->sta) {
-      const auto s = sim::gates::synthesise(a, sim::gates::NetlistKind::kOsu018, sim::tradeoff::default_cache_dir());
+      const auto s = sim::gates::synthesise(a, sim::gates::NetlistKind::kOsu018, util::cache_root());
       const double mw = sim::tradeoff::sta_power_mw(s.verilog_path, r.activity, o->clock_mhz);
       j["sta_power_mw"] = mw;
       j["sta_pj_per_fragment"] = mw / o->clock_mhz * 1e3;

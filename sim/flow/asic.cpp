@@ -30,10 +30,10 @@ std::string sta_script(const std::string& netlist, double period_ns = kAsicPerio
 
 }  // namespace
 
-std::string osu_script(const ToolContext& ctx, const arch::ArchInfo& a) {
+std::string osu_script(const ConfigRtl& rtl, const arch::ArchInfo& a) {
   const std::string lib = kOsu018Lib;
   std::string s = "read_liberty -lib " + lib + "; read_verilog -sv";
-  for (const auto& f : ctx.rtl_files) s += " " + f;
+  for (const auto& f : rtl.files) s += " " + f;
   return s + "; " + yosys_chparam(a) + "synth -flatten -top " + a.top + "; dfflibmap -liberty " + lib +
          "; abc -liberty " + lib + " -constr OUT.constr -D 4000; opt_clean -purge; tee -q -o OUT.stat stat -liberty " +
          lib + "; write_json OUT.json; write_verilog -noattr -noexpr -simple-lhs OUT.v";
@@ -73,17 +73,18 @@ AsicResult run_asic(const ToolContext& ctx, const arch::ArchInfo& a) {
   tid << std::this_thread::get_id();
   const std::string work = ctx.cache_dir + "/work/asic-" + a.name + "-" + std::to_string(::getpid()) + "-" + tid.str();
   util::ensure_dir(work);
+  const ConfigRtl rtl = config_rtl_for_tools(a);
+  write_sources(rtl.sources, work + "/rtl");
   util::write_file_atomic(work + "/net.constr", kAsicConstraints);
   const std::string sta = sta_script("net.v") + "report_checks -path_delay max -digits 3\n";
   util::write_file_atomic(work + "/sta.tcl", sta);
-  const std::string yosys = with_out(osu_script(ctx, a), work + "/net");
+  const std::string yosys = with_out(osu_script(rtl, a), work + "/net");
   // The key: the script with its folder left out, the RTL, the library, the STA script, the tools.
-  const std::string key = "asic\n" + osu_script(ctx, a) + "\n" + sta + ctx.rtl_text +
+  const std::string key = "asic\n" + osu_script(rtl, a) + "\n" + sta + rtl.text +
                           util::read_file(kOsu018Lib) + util::run_cmd("sta -version 2>&1").out;
   // In a subshell: run_tool's 2>&1 then catches every step's stderr, not only the last one's.
-  const std::string cmd = "(cd " + util::shell_quote(ctx.source_root) + " && yosys -q -p " + util::shell_quote(yosys) +
-                          " && cat " + util::shell_quote(work + "/net.stat") + " && cd " + util::shell_quote(work) +
-                          " && sta -no_splash -exit sta.tcl)";
+  const std::string cmd = "(cd " + util::shell_quote(work) + " && yosys -q -p " + util::shell_quote(yosys) +
+                          " && cat net.stat && sta -no_splash -exit sta.tcl)";
   if (ctx.started) ctx.started("asic " + a.name);
   const ToolRun t = run_tool(ctx.cache_dir, "asic-" + a.name, key, cmd);
   std::error_code ec;

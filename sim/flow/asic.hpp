@@ -22,7 +22,7 @@ constexpr double kAsicPeriodNs = 10.0;
 /// The Yosys script that maps `a` to the library, relative to the checkout, writing
 /// OUT.constr's constraints first: `stat -liberty` into OUT.stat, the netlist as OUT.json and as
 /// OUT.v (the simple Verilog OpenSTA reads). The caller writes OUT.constr (asic_constraints()).
-std::string osu_script(const ToolContext& ctx, const arch::ArchInfo& a);
+std::string osu_script(const ConfigRtl& rtl, const arch::ArchInfo& a);
 
 /// `script` with its OUT placeholders replaced by `stem` (a path without extension).
 std::string with_out(std::string script, const std::string& stem);

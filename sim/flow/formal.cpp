@@ -57,7 +57,7 @@ Check run_check(const std::string& mode, const std::string& smt2, const std::str
 }
 
 // Proves configuration `a` from `tree` (--rtl-dir's files) or, when empty, from its own RTL
-// (config_rtl(), written next to its logs).
+// (tool_rtl(), written next to its logs).
 ConfigResult prove(const Options& opts, const std::vector<std::string>& tree, const arch::ArchInfo& a) {
   ConfigResult res;
   res.arch = a.name;
@@ -65,7 +65,7 @@ ConfigResult prove(const Options& opts, const std::vector<std::string>& tree, co
   res.depth = opts.depth > 0 ? opts.depth : 2 * a.latency_cycles + 4;
   const std::string dir = opts.out + "/" + a.name;
   util::ensure_dir(dir);
-  const std::vector<std::string> files = tree.empty() ? write_sources(config_rtl(a), dir + "/rtl") : tree;
+  const std::vector<std::string> files = tree.empty() ? write_sources(tool_rtl(a), dir + "/rtl") : tree;
   const std::string smt2 = dir + "/model.smt2";
   const util::CmdResult y = util::run_cmd("yosys -q -p " + util::shell_quote(yosys_script(files, a, smt2)) +
                                           " > " + util::shell_quote(dir + "/yosys.log") + " 2>&1");

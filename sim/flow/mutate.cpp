@@ -26,10 +26,10 @@ namespace brdf::sim::mutate {
 namespace {
 
 // The design as mutate sees it: flattened, word-level cells; the ROMs stay memories. Its RTL is
-// the configuration's own (config_rtl()), written into `dir`.
+// the configuration's (tool_rtl()), written into `dir`.
 std::string yosys_prefix(const arch::ArchInfo& a, const std::string& dir) {
   std::string s = "read_verilog -sv";
-  for (const auto& f : write_sources(config_rtl(a), dir + "/rtl")) s += " " + f;
+  for (const auto& f : write_sources(tool_rtl(a), dir + "/rtl")) s += " " + f;
   return s + "; " + yosys_chparam(a) + "prep -flatten -top " + a.top + "; opt -fast; ";
 }
 

@@ -10,7 +10,6 @@
 #include <stdexcept>
 #include <thread>
 
-#include "model/gen/rom_pkg.hpp"
 #include "sim/flow/tradeoff_cache.hpp"
 #include "sim/models/config_rtl.hpp"
 #include "sim/flow/yosys_chparam.hpp"
@@ -32,34 +31,19 @@ struct Plan {
   std::string json() const { return id() + ".json"; }
 };
 
-// A configuration's RTL as the tools read it: the files under the work folder's rtl/, their
-// names in compile order, and every name with its text (part of each cache key: the generated
-// ROM package makes the key differ between configurations whose tables differ).
-struct ConfigRtl {
-  std::vector<SourceFile> sources;
-  std::vector<std::string> files;  ///< "rtl/common/brdf_pkg.sv", ...
-  std::string text;
-};
+}  // namespace
 
-// The ROM package holds every manifest configuration's tables, and an off-manifest one's too:
-// Yosys's results depend on the names it reads (a package of lyon's tables alone, none, moved
-// lyon from 6,518 to 6,605 generic cells), so a manifest configuration reads the committed
-// package's exact text and keeps its cell counts and cache entries.
 ConfigRtl config_rtl_for_tools(const arch::ArchInfo& a) {
   ConfigRtl r;
-  r.sources = config_rtl(a);
-  std::vector<const arch::ArchInfo*> tables;
-  for (const arch::ArchInfo& m : arch::all()) tables.push_back(&m);
-  if (arch::find_manifest(a.name) != &a) tables.push_back(&a);
-  for (SourceFile& f : r.sources) {
-    if (f.path == "common/brdf_rom_pkg.sv") f.text = gen::rom_package(tables);
-  }
+  r.sources = tool_rtl(a);
   for (const SourceFile& f : r.sources) {
     r.files.push_back("rtl/" + f.path);
     r.text += r.files.back() + "\n" + f.text + "\n";
   }
   return r;
 }
+
+namespace {
 
 // A file-name form of the configuration's name: a knob spec's ':', ',' and '=' are left out.
 std::string file_tag(const arch::ArchInfo& a) {

@@ -39,6 +39,17 @@ struct ToolContext {
   std::function<void(const std::string& what, bool cached)> finished;
 };
 
+/// A configuration's RTL as the tools read it (sim::tool_rtl(): a manifest configuration reads the
+/// committed package and keeps its cell counts and cache entries): the files to write under a
+/// work folder's rtl/, their paths there in compile order, and every path with its text (part of
+/// each cache key: the generated ROM package makes keys differ where tables differ).
+struct ConfigRtl {
+  std::vector<SourceFile> sources;
+  std::vector<std::string> files;  ///< "rtl/common/brdf_pkg.sv", ...
+  std::string text;
+};
+ConfigRtl config_rtl_for_tools(const arch::ArchInfo& a);
+
 /// OSU 0.18 um figures of one architecture (sim/flow/asic.hpp).
 struct AsicResult {
   std::optional<double> area_um2, critical_ns;

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <filesystem>
 #include <mutex>
 #include <stdexcept>
 
@@ -20,10 +21,10 @@ namespace {
 const char* const kGenericGates = "abc -g AND,NAND,OR,NOR,XOR,XNOR,ANDNOT,ORNOT,MUX";
 
 // The script with OUT for its output stem; paths relative to the checkout.
-std::string script(const tradeoff::ToolContext& ctx, const arch::ArchInfo& a, NetlistKind kind) {
-  if (kind == NetlistKind::kOsu018) return tradeoff::osu_script(ctx, a);
+std::string script(const tradeoff::ConfigRtl& rtl, const arch::ArchInfo& a, NetlistKind kind) {
+  if (kind == NetlistKind::kOsu018) return tradeoff::osu_script(rtl, a);
   std::string s = "read_verilog -sv";
-  for (const auto& f : ctx.rtl_files) s += " " + f;
+  for (const auto& f : rtl.files) s += " " + f;
   return s + "; " + yosys_chparam(a) + "synth -flatten -top " + a.top + "; " + kGenericGates +
          "; opt_clean -purge; tee -q -o OUT.stat stat; write_json OUT.json";
 }
@@ -44,9 +45,9 @@ const Library& osu018() {
 }
 
 Synthesis synthesise(const arch::ArchInfo& a, NetlistKind kind, const std::string& cache_dir) {
-  const tradeoff::ToolContext ctx = tradeoff::tool_context(cache_dir, {}, false, "");
-  const std::string s = script(ctx, a, kind);
-  std::string key = tradeoff::tool_versions() + "\n" + ctx.rtl_text + s;
+  const tradeoff::ConfigRtl rtl = tradeoff::config_rtl_for_tools(a);
+  const std::string s = script(rtl, a, kind);
+  std::string key = tradeoff::tool_versions() + "\n" + rtl.text + s;
   if (kind == NetlistKind::kOsu018) key += util::read_file(tradeoff::kOsu018Lib);
   const std::string stem = cache_dir + "/gates-net/" + a.name + "-" + kind_name(kind) + "-" + util::hash_hex(key);
   const std::string last = stem + (kind == NetlistKind::kOsu018 ? ".v" : ".json");
@@ -56,7 +57,8 @@ Synthesis synthesise(const arch::ArchInfo& a, NetlistKind kind, const std::strin
     util::ensure_dir(cache_dir + "/gates-net");
     const std::string tmp = stem + "." + std::to_string(::getpid());
     util::write_file_atomic(tmp + ".constr", tradeoff::kAsicConstraints);
-    const util::CmdResult r = util::run_cmd("cd " + util::shell_quote(ctx.source_root) + " && yosys -q -p " +
+    write_sources(rtl.sources, tmp + ".rtl/rtl");
+    const util::CmdResult r = util::run_cmd("cd " + util::shell_quote(tmp + ".rtl") + " && yosys -q -p " +
                                             util::shell_quote(tradeoff::with_out(s, tmp)) + " > " +
                                             util::shell_quote(tmp + ".log") + " 2>&1");
     if (r.exit_code() != 0) throw std::runtime_error("yosys failed on " + a.name + ": see " + tmp + ".log");
@@ -65,6 +67,7 @@ Synthesis synthesise(const arch::ArchInfo& a, NetlistKind kind, const std::strin
       if (util::exists(tmp + ext)) util::replace_file(tmp + ext, stem + ext);
     }
     std::remove((tmp + ".constr").c_str());
+    std::filesystem::remove_all(tmp + ".rtl");
     std::remove((tmp + ".log").c_str());
   }
   out.json = util::read_file(stem + ".json");
@@ -91,13 +94,13 @@ std::shared_ptr<const GateEngine> engine_from_json(const std::string& json, cons
   CodegenOptions o;
   o.cos_width = a.cos_width;
   o.count_toggles = count_toggles;
-  e->plugin = load_gate_unit(generate_cpp(e->netlist, o), e->isa, tradeoff::default_cache_dir(), progress);
+  e->plugin = load_gate_unit(generate_cpp(e->netlist, o), e->isa, progress);
   return e;
 }
 
 std::shared_ptr<const GateEngine> gate_engine(const arch::ArchInfo& a, NetlistKind kind, bool count_toggles,
                                               const std::function<void(const std::string&)>& progress) {
-  const std::string dir = tradeoff::default_cache_dir();
+  const std::string dir = util::cache_root();
   if (progress) progress("yosys: the " + kind_name(kind) + " netlist of " + a.name);
   const Synthesis s = synthesise(a, kind, dir);
   return engine_from_json(s.json, a, kind, count_toggles, progress);

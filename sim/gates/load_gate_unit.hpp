@@ -1,7 +1,6 @@
 // The one place the gate engine compiles and loads code: generated C++ (sim/gates/codegen.hpp)
-// built into a shared object with the word width of this CPU, cached by the source text, the
-// runtime headers it includes and the compiler flags, and loaded with dlopen, as `brdfsim
-// mutate` loads its plug-in.
+// built into a shared object with the word width of this CPU, an entry of the model cache like
+// every Verilated model (sim/models/model_cache.hpp), and loaded from there.
 #pragma once
 
 #include <functional>
@@ -23,25 +22,21 @@ struct Isa {
 /// BRDF_GATE_ISA=avx512|avx2|64 in the environment asks for a narrower one.
 Isa best_isa();
 
-/// A loaded plug-in; units made from it must not outlive it.
+/// A loaded plug-in (kept loaded for the process: sim/models/model_cache.hpp, load_symbol()).
 class GatePlugin {
  public:
   explicit GatePlugin(const std::string& so);
-  ~GatePlugin();
-  GatePlugin(const GatePlugin&) = delete;
-  GatePlugin& operator=(const GatePlugin&) = delete;
   std::unique_ptr<GateUnit> make() const;
 
  private:
-  void* handle_;
   GateUnit* (*make_)() = nullptr;
 };
 
-/// `source` compiled for `isa` into cache_dir/gates/<hash>.so (reused when present) and loaded.
-/// `progress` hears when a compilation starts. Throws std::runtime_error when the compiler
-/// fails (its log is named) or the object cannot be loaded.
+/// `source` compiled for `isa` into the model cache (<cache>/models/gates-<hash>/model.so, keyed
+/// by the source, the runtime headers it includes and the compiler flags; reused when present)
+/// and loaded. `progress` hears when a compilation starts. Throws std::runtime_error when the
+/// compiler fails (its log is named) or the object cannot be loaded.
 std::shared_ptr<const GatePlugin> load_gate_unit(const std::string& source, const Isa& isa,
-                                                 const std::string& cache_dir,
                                                  const std::function<void(const std::string&)>& progress);
 
 }  // namespace brdf::sim::gates

@@ -27,6 +27,17 @@ std::vector<SourceFile> config_rtl(const arch::ArchInfo& a) {
   return out;
 }
 
+std::vector<SourceFile> tool_rtl(const arch::ArchInfo& a) {
+  std::vector<const arch::ArchInfo*> tables;
+  for (const arch::ArchInfo& m : arch::all()) tables.push_back(&m);
+  if (arch::find_manifest(a.name) != &a) tables.push_back(&a);
+  std::vector<SourceFile> files = config_rtl(a);
+  for (SourceFile& f : files) {
+    if (f.path == "common/brdf_rom_pkg.sv") f.text = gen::rom_package(tables);
+  }
+  return files;
+}
+
 SourceFile rtl_waivers() { return {"lint/waivers.vlt", util::read_file(rtl_dir() + "/lint/waivers.vlt")}; }
 
 std::vector<std::string> write_sources(const std::vector<SourceFile>& files, const std::string& dir) {

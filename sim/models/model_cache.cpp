@@ -179,49 +179,55 @@ std::string model_cache_dir() { return util::cache_root() + "/models"; }
 
 std::string model_entry(const ModelRecipe& r) { return entry_of(r, key_text(r, toolchain(r.label))); }
 
-std::string model_library(const ModelRecipe& r, unsigned jobs) {
-  const Toolchain& t = toolchain(r.label);
-  const std::string key = key_text(r, t);
-  const std::string entry = entry_of(r, key);
+std::string cached_object(const std::string& entry, const std::string& what,
+                          const std::function<void(const std::string& tmp)>& build) {
   const std::string so = entry + "/model.so";
   if (util::exists(so)) return so;
-  util::ensure_dir(model_cache_dir());
+  util::ensure_dir(fs::path(entry).parent_path().string());
   const FileLock lock(entry + ".lock");
   if (util::exists(so)) return so;  // built by another process while this one waited
-  std::fprintf(stderr, "brdfsim: building the RTL model %s (Verilator and C++, once; cached in %s)\n",
-               r.label.c_str(), entry.c_str());
+  std::fprintf(stderr, "brdfsim: building %s (once; cached in %s)\n", what.c_str(), entry.c_str());
   const auto start = std::chrono::steady_clock::now();
   const std::string tmp = entry + ".tmp" + std::to_string(::getpid());
   fs::remove_all(tmp);
+  util::ensure_dir(tmp);
   try {
-    build_entry(r, t, tmp, key, util::thread_count(jobs));
+    build(tmp);
   } catch (...) {
-    std::fprintf(stderr, "brdfsim: the build of %s failed; its logs stay in %s\n", r.label.c_str(), tmp.c_str());
+    std::fprintf(stderr, "brdfsim: the build of %s failed; its logs stay in %s\n", what.c_str(), tmp.c_str());
     throw;
   }
   fs::remove_all(entry);  // what a deleted model.so left
   fs::rename(tmp, entry);
   const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
-  std::fprintf(stderr, "brdfsim: built %s in %.1f s\n", r.label.c_str(), took.count());
+  std::fprintf(stderr, "brdfsim: built %s in %.1f s\n", what.c_str(), took.count());
   return so;
+}
+
+void* load_symbol(const std::string& so, const std::string& name) {
+  static std::mutex mu;
+  static std::map<std::pair<std::string, std::string>, void*> loaded;  // kept loaded: units outlive callers
+  const std::lock_guard<std::mutex> lock(mu);
+  void*& slot = loaded[{so, name}];
+  if (slot == nullptr) {
+    void* h = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (h == nullptr) throw std::runtime_error("cannot load " + so + ": " + dlerror());
+    slot = dlsym(h, name.c_str());
+    if (slot == nullptr) throw std::runtime_error(so + " has no " + name);
+  }
+  return slot;
+}
+
+std::string model_library(const ModelRecipe& r, unsigned jobs) {
+  const Toolchain& t = toolchain(r.label);
+  const std::string key = key_text(r, t);
+  return cached_object(entry_of(r, key), "the RTL model " + r.label + " (Verilator and C++)",
+                       [&](const std::string& tmp) { build_entry(r, t, tmp, key, util::thread_count(jobs)); });
 }
 
 std::unique_ptr<RtlUnit> load_unit(const std::string& so, int cos_width, int mutsel) {
   using Make = RtlUnit* (*)(int, int);
-  static std::mutex mu;
-  static std::map<std::string, Make> loaded;  // kept loaded: units may outlive any caller
-  Make make = nullptr;
-  {
-    const std::lock_guard<std::mutex> lock(mu);
-    Make& slot = loaded[so];
-    if (slot == nullptr) {
-      void* h = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
-      if (h == nullptr) throw std::runtime_error("cannot load " + so + ": " + dlerror());
-      slot = reinterpret_cast<Make>(dlsym(h, "brdf_make_unit"));
-      if (slot == nullptr) throw std::runtime_error(so + " has no brdf_make_unit");
-    }
-    make = slot;
-  }
+  const auto make = reinterpret_cast<Make>(load_symbol(so, "brdf_make_unit"));
   return std::unique_ptr<RtlUnit>(make(cos_width, mutsel));
 }
 

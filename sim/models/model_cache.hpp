@@ -9,6 +9,7 @@
 // processes asking for the same model build it once and a killed build leaves nothing behind.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,6 +40,16 @@ std::string model_entry(const ModelRecipe& r);
 /// InputError naming what is missing when Verilator, make or the compiler is not installed, and
 /// std::runtime_error naming the log when a build fails.
 std::string model_library(const ModelRecipe& r, unsigned jobs = 0);
+
+/// The shared object ENTRY/model.so of cache entry folder `entry`, made first when missing by
+/// build(tmp) into a temporary folder renamed into place, under the entry's lock (a progress
+/// line names `what`). The one build-once step of every compiled model: Verilated RTL, mutant
+/// netlists, the gate engine's generated C++.
+std::string cached_object(const std::string& entry, const std::string& what,
+                          const std::function<void(const std::string& tmp)>& build);
+
+/// Symbol `name` of shared object `so`, loaded once per process and kept loaded.
+void* load_symbol(const std::string& so, const std::string& name);
 
 /// A reset unit of the model in shared object `so` (loaded once per process, kept loaded), with
 /// input `mutsel` set to `mutsel` when the model has one (a mutant netlist).

@@ -4,10 +4,11 @@
 #include <nlohmann/json.hpp>
 
 #include "model/arch.hpp"
+#include "sim/flow/tradeoff_cache.hpp"
 #include "sim/gates/gate_engine.hpp"
 #include "sim/gates/liberty.hpp"
-#include "sim/flow/tradeoff_cache.hpp"
 #include "sim/sweep.hpp"
+#include "sim/util/fs.hpp"
 
 namespace {
 
@@ -55,7 +56,7 @@ TEST_CASE("liberty functions and flops of the OSU library are read", "[gates]") 
 
 TEST_CASE("the gate engine matches the golden model and catches an altered netlist", "[gates]") {
   const brdf::arch::ArchInfo& a = *brdf::arch::find("paper");
-  const auto s = gates::synthesise(a, gates::NetlistKind::kGeneric, tradeoff::default_cache_dir());
+  const auto s = gates::synthesise(a, gates::NetlistKind::kGeneric, brdf::util::cache_root());
   const auto good = gates::engine_from_json(s.json, a, gates::NetlistKind::kGeneric, false, nullptr);
   const SweepResult r = slice_sweep(*good, a);
   CHECK(r.vectors == 8u * 65536u);
