@@ -110,10 +110,6 @@ SweepResult load(const CheckpointOptions& o, const SweepConfig& cfg) {
       j["result_hash"] != util::hash_hex(j["result"].dump())) {
     throw refuse("is corrupt: its result does not match its hash");
   }
-  if (j.value("model", ojson()) != want["model"]) {
-    throw refuse("was written by another build of the models (brdfsim executable hash " +
-                 shown(j.value("model", ojson())) + ", this one " + shown(want["model"]) + ")");
-  }
   if (j.value("arch", ojson()) != want["arch"]) {
     throw refuse("is of architecture " + shown(j.value("arch", ojson())) + ", this sweep is of '" + o.arch +
                  "'");
@@ -126,6 +122,11 @@ SweepResult load(const CheckpointOptions& o, const SweepConfig& cfg) {
       throw refuse("was written with other options: " + key + " " + show(t) + " there, " + show(value) +
                    " here");
     }
+  }
+  // After the options: the engine decides what the build's identity covers.
+  if (j.value("model", ojson()) != want["model"]) {
+    throw refuse("was written by another build of the models (executable hash and lanes model " +
+                 shown(j.value("model", ojson())) + ", this one " + shown(want["model"]) + ")");
   }
   SweepResult r;
   try {
