@@ -48,6 +48,10 @@ start=$(date +%s%N)
 # and on a busy one, 5 kills leave most of the sweep to do.
 span_ms=$(( ($(date +%s%N) - start) / 5000000 ))
 
+# Seconds from a sweep's start to a signal that finds some n codes done on a busy machine (each
+# thread loads its model first) and leaves most: 0.3 s and a fifth of the uninterrupted run.
+after_start() { awk -v ms="$span_ms" 'BEGIN { print 0.3 + ms / 1000 }'; }
+
 # kill_until OUT N ARGS...: SIGKILL `sweep ARGS --out OUT --resume` at random times until N kills
 # hit a sweep whose checkpoint held some but not all n codes, then let it finish. A sweep that
 # finishes before its N kills is started again from nothing.
@@ -101,9 +105,7 @@ for sig in TERM INT; do
   sigdfl "$b" sweep "${opts[@]}" --checkpoint-every 60 --out t > /dev/null 2> t.err &
   pid=$!
   sweeping "$pid"
-  # Late enough for some n codes on a busy machine (each thread loads its model first), early
-  # enough to leave most: a fifth of the uninterrupted run.
-  sleep "$(awk -v ms="$span_ms" 'BEGIN { print 0.3 + ms / 1000 }')"
+  sleep "$(after_start)"
   kill -"$sig" "$pid"
   wait "$pid"
   rc=$?
@@ -127,7 +129,7 @@ same one/sweep.json t/sweep.json || fail "resumed after SIGINT differs from one 
 sigdfl "$b" sweep "${opts[@]}" --checkpoint-every 60 --out r > /dev/null 2>&1 &
 pid=$!
 sweeping "$pid"
-sleep 0.3
+sleep "$(after_start)"
 kill -TERM "$pid"
 wait "$pid"
 [ -f r/checkpoint.json ] || fail "no checkpoint to refuse"
