@@ -55,9 +55,15 @@ stop_cluster() {
   done
   # Nothing of this cluster left: no Slurm or munge daemon, job step or task sweep (only looked
   # for, by name: this machine runs no other Slurm).
+  # A job step that has just exited may stay a zombie (<defunct>) for a moment, until it is
+  # reaped: look again for up to 5 s before calling anything left.
   local left
-  left=$(for n in slurmctld slurmd slurmstepd munged; do pgrep -a -x "$n"; done
-         pgrep -a -f -- " sweep .*--out $work/")
+  for _ in $(seq 50); do
+    left=$(for n in slurmctld slurmd slurmstepd munged; do pgrep -a -x "$n"; done
+           pgrep -a -f -- " sweep .*--out $work/")
+    [ -z "$left" ] && break
+    sleep 0.1
+  done
   if [ -n "$left" ]; then echo "FAIL: processes of the cluster left: $left"; exit 1; fi
   echo "cluster stopped: munged, slurmctld and slurmd ended, no job step or sweep left"
 }
