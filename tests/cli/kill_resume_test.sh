@@ -2,7 +2,7 @@
 # Why: a sweep killed at any point and resumed, any number of times, must give the bits of one
 # uninterrupted run, and a checkpoint that is not this sweep's must be refused.
 # The paper unit's whole sweep (1,024 n codes, 67,108,864 vectors) on 2 threads, a checkpoint
-# every 0.2 s: SIGKILL at random times until at least KILLS (default 5) kills hit a running
+# every 0.05 s: SIGKILL at random times until at least KILLS (default 5) kills hit a running
 # sweep whose checkpoint grew, then a resume to the end; sweep.json equal but for wall_s,
 # per_n.csv byte for byte. The same with 2 shards, shard 1 killed (SIGKILL) and resumed, merged.
 # SIGTERM and SIGINT: a last checkpoint and exit code 75. Refused with exit code 2, the file
@@ -44,27 +44,31 @@ sweeping() {
 start=$(date +%s%N)
 "$b" sweep "${run[@]}" --out one > /dev/null || fail "uninterrupted sweep"
 [ ! -e one/checkpoint.json ] || fail "a finished sweep left its checkpoint"
-# Kills come 0.25 s to 0.25 s + a fifth of this run's time after each start: on a quiet machine
-# and on a busy one, 5 kills leave most of the sweep to do.
+# A fifth of this run's time: the signals below come that long after a start.
 span_ms=$(( ($(date +%s%N) - start) / 5000000 ))
 
 # Seconds from a sweep's start to a signal that finds some n codes done on a busy machine (each
 # thread loads its model first) and leaves most: 0.3 s and a fifth of the uninterrupted run.
 after_start() { awk -v ms="$span_ms" 'BEGIN { print 0.3 + ms / 1000 }'; }
 
-# kill_until OUT N ARGS...: SIGKILL `sweep ARGS --out OUT --resume` at random times until N kills
-# hit a sweep whose checkpoint held some but not all n codes, then let it finish. A sweep that
+# kill_until OUT N ARGS...: SIGKILL `sweep ARGS --out OUT --resume` until N kills hit a sweep
+# whose checkpoint held more n codes than the last one but not all, then let it finish. Each kill
+# comes at a random point of the 0.05 s after the run's first checkpoint write (a new file: a new
+# inode), so it lands in a running sweep on a quiet machine and on a busy one alike. A sweep that
 # finishes before its N kills is started again from nothing.
+kill_run=("${opts[@]}" --checkpoint-every 0.05)
+inode() { stat -c %i "$1" 2> /dev/null || echo none; }
 kill_until() {
   local out=$1 want=$2; shift 2
-  local kills=0 tries=0 last=0 pid now ms
+  local kills=0 tries=0 last=0 pid now before
   while [ "$kills" -lt "$want" ]; do
     tries=$((tries + 1))
     [ "$tries" -le $((want * 8)) ] || fail "$out: only $kills of $want kills in $tries tries"
-    "$b" sweep "$@" "${run[@]}" --out "$out" --resume > /dev/null 2>> "$out.log" &
+    before=$(inode "$out/checkpoint.json")
+    "$b" sweep "$@" "${kill_run[@]}" --out "$out" --resume > /dev/null 2>> "$out.log" &
     pid=$!
-    ms=$((250 + RANDOM % (span_ms + 1)))
-    sleep "$((ms / 1000)).$(printf %03d $((ms % 1000)))"
+    while kill -0 "$pid" 2> /dev/null && [ "$(inode "$out/checkpoint.json")" = "$before" ]; do sleep 0.005; done
+    sleep "0.0$(printf %02d $((RANDOM % 50)))"
     if ! kill -0 "$pid" 2> /dev/null; then
       wait "$pid" || fail "$out: sweep failed before the kill"
       echo "  $out finished before $want kills: again from the start"
