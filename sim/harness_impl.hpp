@@ -1,7 +1,6 @@
-// BasicHarness<Top>: the RtlUnit of one Verilated class (sim/harness.hpp). Included by
-// sim/rtl_units.cpp, which instantiates it twice per configuration of model/arch_manifest.def
-// (the unit and its lanes model), and by the mutant plug-in `brdfsim mutate` compiles
-// (sim/flow/mutant_plugin.cpp). A top's lane count is read from its port types: brdf_unit's
+// BasicHarness<Top>: the RtlUnit of one Verilated class (sim/harness.hpp). Included only by
+// sim/models/unit_plugin.cpp, which the model cache compiles against each Verilated model (a
+// configuration's unit, its lanes model, a mutant netlist). A top's lane count is read from its port types: brdf_unit's
 // ports are scalars (one lane), brdf_lanes' are unpacked arrays (C arrays of Lanes elements).
 #pragma once
 

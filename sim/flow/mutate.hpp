@@ -1,8 +1,8 @@
 // `brdfsim mutate`: how good is the quick RTL suite? Yosys `mutate -list` picks N mutations of a
 // configuration's flattened brdf_unit (an inverted, constant or control-inverted bit of a cell
 // port); `mutate -ctrl` builds one netlist that holds them all behind the input mutsel, as MCY
-// does, so one Verilator build tests every mutant. The netlist is compiled with
-// sim/flow/mutant_plugin.cpp into a shared object and loaded, and each mutant streams the
+// does, so one Verilator build tests every mutant. The netlist is built into the model cache
+// (sim/models/model_cache.hpp, with its mutsel input) and loaded, and each mutant streams the
 // regression's sets (sim/regression.hpp) against the golden model. A mutant whose every output
 // matches survives; a survivor is equivalent if the exhaustive sweep (and a long back-pressure
 // stream) finds no difference either, and otherwise a test gap.
