@@ -23,8 +23,6 @@
 namespace brdf::sim {
 namespace {
 
-const arch::ArchInfo& known(const std::string& name) { return arch::resolve(name); }
-
 // The model `m` of configuration `a`: brdf_unit with the configuration's parameters, or
 // BRDF_LANES of them behind sim/lanes/brdf_lanes.sv (no tracing: the bulk runs).
 ModelRecipe recipe(const arch::ArchInfo& a, Model m) {
@@ -47,7 +45,7 @@ ModelRecipe recipe(const arch::ArchInfo& a, Model m) {
 std::string rtl_model_library(const std::string& arch_name, Model model, unsigned jobs) {
   static std::mutex mu;
   static std::map<std::pair<std::string, Model>, std::string> built;  // this process's look-ups
-  const arch::ArchInfo& a = known(arch_name);
+  const arch::ArchInfo& a = arch::resolve(arch_name);
   {
     const std::lock_guard<std::mutex> lock(mu);
     if (auto it = built.find({a.name, model}); it != built.end()) return it->second;
@@ -59,12 +57,19 @@ std::string rtl_model_library(const std::string& arch_name, Model model, unsigne
 
 std::string sweep_build_id(const std::string& arch_name, bool rtl) {
   std::string id = util::self_exe_hash();
-  if (rtl) id += " " + std::filesystem::path(model_entry(recipe(known(arch_name), Model::kLanes))).filename().string();
-  return id;
+  if (!rtl) return id;
+  // Once per configuration: a checkpoint asks at every write, and the key reads the RTL.
+  static std::mutex mu;
+  static std::map<std::string, std::string> entries;
+  const arch::ArchInfo& a = arch::resolve(arch_name);
+  const std::lock_guard<std::mutex> lock(mu);
+  std::string& entry = entries[a.name];
+  if (entry.empty()) entry = std::filesystem::path(model_entry(recipe(a, Model::kLanes))).filename().string();
+  return id + " " + entry;
 }
 
 std::unique_ptr<RtlUnit> make_rtl_unit(const std::string& arch_name, Model model) {
-  return load_unit(rtl_model_library(arch_name, model), known(arch_name).cos_width);
+  return load_unit(rtl_model_library(arch_name, model), arch::resolve(arch_name).cos_width);
 }
 
 std::vector<UnitResult> run_in_order(RtlUnit& unit, const std::vector<Vector>& in, StreamStats* stats) {
@@ -93,7 +98,7 @@ std::vector<UnitResult> evaluate(const std::string& arch_name, const std::vector
     if (stats) *stats = {unit->cycles() - before, 0, in.size(), in.size(), 0, 0, unit->lanes()};
     return out;
   }
-  const arch::ArchInfo& a = known(arch_name);
+  const arch::ArchInfo& a = arch::resolve(arch_name);
   for (std::size_t k = 0; k < in.size(); ++k) out[k] = a.eval(in[k].cos_code, in[k].n_code);
   if (stats) *stats = {0, 0, in.size(), in.size(), 0, 0, 1};
   return out;
