@@ -37,13 +37,15 @@ add_executable(test_arch
   sim/flow/test_formal_mutate.cpp
   sim/flow/test_knob_report.cpp
   sim/flow/test_pnr_wrapper.cpp
+  sim/flow/test_templates.cpp
   sim/flow/test_tradeoff_cache.cpp
   sim/models/test_model_cache.cpp
   sim/util/test_hash.cpp
   sim/util/test_parallel.cpp
 )
-target_link_libraries(test_arch PRIVATE brdf_flow brdf_catch_main)
-target_compile_definitions(test_arch PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl")
+target_link_libraries(test_arch PRIVATE brdf_flow brdf_gates brdf_catch_main)
+target_compile_definitions(test_arch PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl"
+                                             BRDF_FLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/sim/flow/data")
 catch_discover_tests(test_arch PROPERTIES LABELS "arch")
 
 # ---- RTL tests: every architecture's Verilated unit against its golden model --------------

@@ -13,6 +13,7 @@ add_library(brdf_flow STATIC
   design_search.cpp
   knob_report.cpp
   pnr_wrapper.cpp
+  template.cpp
   tradeoff.cpp
   tradeoff_cache.cpp
   tradeoff_plots.cpp
@@ -20,5 +21,19 @@ add_library(brdf_flow STATIC
   tradeoff_tools.cpp
 )
 target_link_libraries(brdf_flow PUBLIC brdf_sim)
+
+# The committed flow scripts (templates/) compiled in as strings: a build product, regenerated
+# whenever a template changes, so an installed brdfsim carries the very bytes of the tree.
+file(GLOB flow_templates CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/templates/*)
+set(flow_templates_hpp ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/flow/templates.hpp)
+add_custom_command(
+  OUTPUT ${flow_templates_hpp}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${flow_templates_hpp} "-DTEMPLATES=${flow_templates}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_templates.cmake
+  DEPENDS ${flow_templates} ${CMAKE_CURRENT_SOURCE_DIR}/embed_templates.cmake
+  COMMENT "Embedding sim/flow/templates"
+  VERBATIM)
+target_sources(brdf_flow PRIVATE ${flow_templates_hpp})
+target_include_directories(brdf_flow PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(brdf_flow PRIVATE BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(brdf_flow PRIVATE -Wall -Wextra -Wno-unused-parameter)

@@ -9,41 +9,25 @@
 #include <thread>
 
 #include "sim/flow/tradeoff_cache.hpp"
-#include "sim/flow/yosys_chparam.hpp"
+#include "sim/flow/template.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/util/process.hpp"
 
 namespace brdf::sim::tradeoff {
 namespace {
 
-// OpenSTA 2.0.17: every input but the clock driven by a BUFX2 and every output loaded with
-// 0.01 pF, as ABC was told; ideal clock.
-std::string sta_script(const std::string& netlist, double period_ns = kAsicPeriodNs) {
-  std::ostringstream s;
-  s << "read_liberty " << kOsu018Lib << "\nread_verilog " << netlist << "\nlink_design brdf_unit\n"
-    << "create_clock -name clk -period " << period_ns << " [get_ports clk_i]\n"
-    << "set data_in [delete_from_list [all_inputs] [get_ports clk_i]]\n"
-    << "set_input_delay 0 -clock clk $data_in\nset_output_delay 0 -clock clk [all_outputs]\n"
-    << "set_driving_cell -lib_cell BUFX2 $data_in\nset_load 0.01 [all_outputs]\n";
-  return s.str();
-}
-
 }  // namespace
 
-std::string osu_script(const ConfigRtl& rtl, const arch::ArchInfo& a) {
-  const std::string lib = kOsu018Lib;
-  std::string s = "read_liberty -lib " + lib + "; read_verilog -sv";
-  for (const auto& f : rtl.files) s += " " + f;
-  return s + "; " + yosys_chparam(a) + "synth -flatten -top " + a.top + "; dfflibmap -liberty " + lib +
-         "; abc -liberty " + lib + " -constr OUT.constr -D 4000; opt_clean -purge; tee -q -o OUT.stat stat -liberty " +
-         lib + "; write_json OUT.json; write_verilog -noattr -noexpr -simple-lhs OUT.v";
+std::string osu_script(const std::vector<std::string>& files, const arch::ArchInfo& a, const std::string& out) {
+  Fields f = rtl_fields(files, a);
+  f.insert(f.end(), {{"LIB", kOsu018Lib}, {"OUT", out}});
+  return fill_template("asic_osu018.ys", f);
 }
 
-std::string with_out(std::string script, const std::string& stem) {
-  for (auto p = script.find("OUT"); p != std::string::npos; p = script.find("OUT", p + stem.size())) {
-    script.replace(p, 3, stem);
-  }
-  return script;
+std::string sta_script(const std::string& netlist, double period_ns, const std::string& report) {
+  std::ostringstream period;
+  period << period_ns;
+  return fill_template("sta.tcl", {{"LIB", kOsu018Lib}, {"NETLIST", netlist}, {"PERIOD_NS", period.str()}, {"REPORT", report}});
 }
 
 AsicResult read_asic_log(const std::string& log) {
@@ -76,15 +60,17 @@ AsicResult run_asic(const ToolContext& ctx, const arch::ArchInfo& a) {
   const ConfigRtl rtl = config_rtl_for_tools(a);
   write_sources(rtl.sources, work + "/rtl");
   util::write_file_atomic(work + "/net.constr", kAsicConstraints);
-  const std::string sta = sta_script("net.v") + "report_checks -path_delay max -digits 3\n";
-  util::write_file_atomic(work + "/sta.tcl", sta);
-  const std::string yosys = with_out(osu_script(rtl, a), work + "/net");
-  // The key: the script with its folder left out, the RTL, the library, the STA script, the tools.
-  const std::string key = "asic\n" + osu_script(rtl, a) + "\n" + sta + rtl.text +
+  const std::string sta = sta_script("net.v", kAsicPeriodNs, "report_checks -path_delay max -digits 3");
+  // The key: the script with its output stem as OUT, the RTL, the library, the STA script, the tools.
+  const std::string key = "asic\n" + osu_script(rtl.files, a, "OUT") + "\n" + sta + rtl.text +
                           util::read_file(kOsu018Lib) + util::run_cmd("sta -version 2>&1").out;
+  // Beside the log: the scripts a person reruns in a folder holding rtl/ and net.constr.
+  const std::string log = tool_path(ctx.cache_dir, "asic-" + a.name, key);
+  const std::string ys = script_beside(log, osu_script(rtl.files, a, "net"));
+  const std::string tcl = script_beside(log, sta, ".sta.tcl");
   // In a subshell: run_tool's 2>&1 then catches every step's stderr, not only the last one's.
-  const std::string cmd = "(cd " + util::shell_quote(work) + " && yosys -q -p " + util::shell_quote(yosys) +
-                          " && cat net.stat && sta -no_splash -exit sta.tcl)";
+  const std::string cmd = "(cd " + util::shell_quote(work) + " && yosys -q -s " + util::shell_quote(ys) +
+                          " && cat net.stat && sta -no_splash -exit " + util::shell_quote(tcl) + ")";
   if (ctx.started) ctx.started("asic " + a.name);
   const ToolRun t = run_tool(ctx.cache_dir, "asic-" + a.name, key, cmd);
   std::error_code ec;
@@ -137,8 +123,8 @@ double sta_power_mw(const std::string& netlist_v, double activity, double clock_
   // Every activity is set before the first report_power: OpenSTA 2.0.17 caches power after it.
   const std::string tcl = netlist_v + ".power." + std::to_string(::getpid()) + ".tcl";
   char act[96];
-  std::snprintf(act, sizeof act, "set_power_activity -global -activity %.6f -duty 0.5\nreport_power\n", activity);
-  util::write_file_atomic(tcl, sta_script(netlist_v, 1000.0 / clock_mhz) + act);
+  std::snprintf(act, sizeof act, "set_power_activity -global -activity %.6f -duty 0.5\nreport_power", activity);
+  util::write_file_atomic(tcl, sta_script(netlist_v, 1000.0 / clock_mhz, act));
   const util::CmdResult r = util::run_cmd("sta -no_splash -exit " + util::shell_quote(tcl) + " 2>&1");
   std::remove(tcl.c_str());
   std::smatch m;

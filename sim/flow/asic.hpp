@@ -19,13 +19,16 @@ const char* const kOsu018Lib = "/usr/share/qflow/tech/osu018/osu018_stdcells.lib
 /// The clock OpenSTA times against (ns): a path's delay is this minus the worst slack.
 constexpr double kAsicPeriodNs = 10.0;
 
-/// The Yosys script that maps `a` to the library, relative to the checkout, writing
-/// OUT.constr's constraints first: `stat -liberty` into OUT.stat, the netlist as OUT.json and as
-/// OUT.v (the simple Verilog OpenSTA reads). The caller writes OUT.constr (asic_constraints()).
-std::string osu_script(const ConfigRtl& rtl, const arch::ArchInfo& a);
+/// The Yosys script (sim/flow/templates/asic_osu018.ys) that maps `a` (its RTL `files`) to the
+/// library, reading OUT.constr's constraints (the caller writes kAsicConstraints there): `stat
+/// -liberty` into OUT.stat, the netlist as OUT.json and as OUT.v (the simple Verilog OpenSTA
+/// reads), OUT being `out` (a path without extension).
+std::string osu_script(const std::vector<std::string>& files, const arch::ArchInfo& a, const std::string& out);
 
-/// `script` with its OUT placeholders replaced by `stem` (a path without extension).
-std::string with_out(std::string script, const std::string& stem);
+/// OpenSTA's script (sta.tcl): the library and `netlist`, clk_i at `period_ns`, every input but
+/// the clock driven by a BUFX2 and every output loaded with 0.01 pF, as ABC was told; ideal
+/// clock; then the `report` command lines.
+std::string sta_script(const std::string& netlist, double period_ns, const std::string& report);
 
 /// ABC's constraints: without a driving cell and a load, ABC leaves fan-out unbuffered (a 47.8 ns
 /// path instead of 6.47 on paper).

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/flow/template.hpp"
 #include "sim/models/config_rtl.hpp"
 #include "sim/util/error.hpp"
 #include "sim/util/fs.hpp"
@@ -32,13 +33,10 @@ std::set<std::string> used_modules(const arch::ArchInfo& a, const std::vector<So
   if (util::run_cmd("command -v yosys >/dev/null 2>&1").status != 0) {
     throw InputError("brdfsim emit needs yosys on the PATH (scripts/install-deps.sh installs it)");
   }
-  std::string script = "read_verilog -sv -defer";
-  for (const std::string& p : write_sources(rtl, work + "/src")) script += " " + p;
-  script += "; hierarchy -top " + a.top;
-  for (const auto& [k, v] : a.params) script += " -chparam " + k + " " + std::to_string(v);
   const std::string list = work + "/modules.txt";
-  script += "; tee -q -o " + list + " ls";
-  util::run_or_throw("yosys hierarchy of " + a.name, "yosys -q -p " + util::shell_quote(script), work + "/yosys.log");
+  const std::string script =
+      write_script(work + "/yosys.ys", hierarchy_script(write_sources(rtl, work + "/src"), a, list));
+  util::run_or_throw("yosys hierarchy of " + a.name, "yosys -q -s " + util::shell_quote(script), work + "/yosys.log");
   std::set<std::string> used;
   std::istringstream text(util::read_file(list));
   const std::regex line(R"(^\s+(\$paramod(\$[0-9a-f]+)?\\)?(\w+))");
@@ -107,6 +105,13 @@ class Staging {
 };
 
 }  // namespace
+
+std::string hierarchy_script(const std::vector<std::string>& files, const arch::ArchInfo& a, const std::string& list) {
+  std::string chparams;
+  for (const auto& [k, v] : a.params) chparams += " -chparam " + k + " " + std::to_string(v);
+  return fill_template("emit_hierarchy.ys",
+                       {{"FILES", space_joined(files)}, {"TOP", a.top}, {"CHPARAMS", chparams}, {"LIST", list}});
+}
 
 Result emit_ip(const arch::ArchInfo& a, const std::string& out_dir) {
   check_out_dir(out_dir);

@@ -33,6 +33,9 @@ std::vector<std::string> header_lines(const arch::ArchInfo& a, const std::string
 
 /// The test bench tb_brdf_unit.sv for `a` and `count` vectors in the file `vector_file`.
 std::string bench_text(const arch::ArchInfo& a, std::size_t count, const std::string& vector_file);
+/// The Yosys script (sim/flow/templates/emit_hierarchy.ys) that elaborates `a`'s hierarchy from
+/// `files` and lists its modules into `list`.
+std::string hierarchy_script(const std::vector<std::string>& files, const arch::ArchInfo& a, const std::string& list);
 /// DIR/README.md: the header (`top_text` as for header_lines), the files (`rtl` the RTL's paths,
 /// in compile order), the commands that run the bench, lint and synthesis, the vectors' rule.
 std::string readme_text(const arch::ArchInfo& a, const std::string& top_text, const std::vector<std::string>& rtl,

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "sim/flow/emit.hpp"
+#include "sim/flow/template.hpp"
 
 namespace brdf::sim::emit {
 namespace {
@@ -42,12 +43,6 @@ std::string pad(std::string s, std::size_t w) {
   return s;
 }
 
-// Replaces the template's @KEY@ fields.
-std::string fill(std::string t, const std::vector<std::pair<std::string, std::string>>& kv) {
-  for (const auto& [k, v] : kv) t = std::regex_replace(t, std::regex("@" + k + "@"), v);
-  return t;
-}
-
 }  // namespace
 
 std::vector<std::string> header_lines(const arch::ArchInfo& a, const std::string& top_text) {
@@ -75,10 +70,7 @@ std::vector<std::string> header_lines(const arch::ArchInfo& a, const std::string
 }
 
 std::string bench_text(const arch::ArchInfo& a, std::size_t count, const std::string& vector_file) {
-  static const char* const kBench =
-#include "sim/flow/emit_bench.sv.inc"
-      ;
-  return fill(kBench, {{"ARCH", a.name},
+  return fill_template("tb_brdf_unit.sv", {{"ARCH", a.name},
                        {"FILE", vector_file},
                        {"COSW", std::to_string(a.cos_width)},
                        {"NW", std::to_string(kNWidth)},

@@ -7,9 +7,9 @@
 #include <regex>
 #include <sstream>
 
-#include "model/gen/generated.hpp"
-#include "sim/flow/yosys_chparam.hpp"
-#include "sim/models/config_rtl.hpp"
+#include "sim/flow/template.hpp"
+#include "sim/flow/tradeoff_tools.hpp"
+#include "sim/harness.hpp"
 #include "sim/util/error.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/util/parallel.hpp"
@@ -21,21 +21,11 @@ namespace {
 // The RTL of --rtl-dir (a scratch tree: the planted-bug test), every configuration from it.
 std::vector<std::string> tree_sources(const std::string& rtl_dir) {
   if (rtl_dir.empty()) return {};
-  const std::string root = rtl_dir + "/..";
-  std::vector<std::string> files = gen::rtl_file_list(root);
-  if (files.empty()) throw InputError("--rtl-dir: cannot read '" + rtl_dir + "/brdf.f'");
-  for (auto& f : files) f = root + "/" + f;
-  return files;
-}
-
-// The Yosys script that writes the configuration's SMT-LIB model: the properties in, the
-// arithmetic out, the asynchronous reset as a synchronous one the solver can step.
-std::string yosys_script(const std::vector<std::string>& files, const arch::ArchInfo& a,
-                         const std::string& smt2) {
-  std::string s = "read_verilog -sv -formal";
-  for (const auto& f : files) s += " " + f;
-  s += "; " + yosys_chparam(a) + "prep -top " + a.top + "; flatten; cutpoint t:$mul t:$div; async2sync; ";
-  return s + "dffunmap; write_smt2 -wires " + smt2;
+  try {
+    return rtl_sources(rtl_dir);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--rtl-dir: ") + e.what());
+  }
 }
 
 Check run_check(const std::string& mode, const std::string& smt2, const std::string& dir, int depth,
@@ -65,21 +55,27 @@ ConfigResult prove(const Options& opts, const std::vector<std::string>& tree, co
   res.depth = opts.depth > 0 ? opts.depth : 2 * a.latency_cycles + 4;
   const std::string dir = opts.out + "/" + a.name;
   util::ensure_dir(dir);
-  const std::vector<std::string> files = tree.empty() ? write_sources(tool_rtl(a), dir + "/rtl") : tree;
-  const std::string smt2 = dir + "/model.smt2";
-  const util::CmdResult y = util::run_cmd("yosys -q -p " + util::shell_quote(yosys_script(files, a, smt2)) +
-                                          " > " + util::shell_quote(dir + "/yosys.log") + " 2>&1");
+  const std::vector<std::string> files = tree.empty() ? tradeoff::write_tool_rtl(a, dir) : tree;
+  const std::string script = write_script(dir + "/yosys.ys", yosys_script(files, a, dir + "/model.smt2"));
+  const util::CmdResult y = util::run_cmd("yosys -q -s " + util::shell_quote(script) + " > " +
+                                          util::shell_quote(dir + "/yosys.log") + " 2>&1");
   if (y.exit_code() != 0) {
     res.error = "yosys failed (exit " + std::to_string(y.exit_code()) + "): see " + dir + "/yosys.log";
     return res;
   }
   for (const char* mode : {"bmc", "induction", "cover"}) {
-    res.checks.push_back(run_check(mode, smt2, dir, res.depth, opts.solver));
+    res.checks.push_back(run_check(mode, dir + "/model.smt2", dir, res.depth, opts.solver));
   }
   return res;
 }
 
 }  // namespace
+
+std::string yosys_script(const std::vector<std::string>& files, const arch::ArchInfo& a, const std::string& smt2) {
+  Fields f = rtl_fields(files, a);
+  f.emplace_back("SMT2", smt2);
+  return fill_template("formal.ys", f);
+}
 
 bool ConfigResult::proven() const {
   return error.empty() && checks.size() == 3 &&

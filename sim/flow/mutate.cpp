@@ -10,7 +10,8 @@
 #include <stdexcept>
 
 #include "model/formats.hpp"
-#include "sim/flow/yosys_chparam.hpp"
+#include "sim/flow/template.hpp"
+#include "sim/flow/tradeoff_tools.hpp"
 #include "sim/harness.hpp"
 #include "sim/models/config_rtl.hpp"
 #include "sim/models/model_cache.hpp"
@@ -25,14 +26,6 @@
 namespace brdf::sim::mutate {
 namespace {
 
-// The design as mutate sees it: flattened, word-level cells; the ROMs stay memories. Its RTL is
-// the configuration's (tool_rtl()), written into `dir`.
-std::string yosys_prefix(const arch::ArchInfo& a, const std::string& dir) {
-  std::string s = "read_verilog -sv";
-  for (const auto& f : write_sources(tool_rtl(a), dir + "/rtl")) s += " " + f;
-  return s + "; " + yosys_chparam(a) + "prep -flatten -top " + a.top + "; opt -fast; ";
-}
-
 // OUT/work/mutant_top.v: the netlist behind a simulation-only wrapper that samples every input
 // at the falling edge. The harness drives inputs with the falling edge, so the netlist sees the
 // same values in the same cycle; but none of its logic hangs off a top-level input. Fed straight
@@ -40,30 +33,16 @@ std::string yosys_prefix(const arch::ArchInfo& a, const std::string& dir) {
 // paper and exp2log2 failed the regression, while Icarus and a Verilator test bench with the
 // same netlist as a submodule were right).
 void write_wrapper(const std::string& dir, const arch::ArchInfo& a, int mutsel_width) {
-  const auto bus = [](int w) { return "[" + std::to_string(w - 1) + ":0] "; };
-  std::string v = "// Written by brdfsim mutate (sim/flow/mutate.cpp): see write_wrapper().\n";
-  v += "module brdf_mutant_top(input clk_i, input rst_ni, input in_valid_i, output in_ready_o,\n";
-  v += "  input " + bus(a.cos_width) + "in_cos_i, input " + bus(kNWidth) + "in_n_i, output out_valid_o,\n";
-  v += "  input out_ready_i, output " + bus(kOut.width) + "out_spec_o, output " + bus(kFlagWidth) +
-       "out_flags_o, input " + bus(mutsel_width) + "mutsel);\n";
-  v += "  reg in_valid_q, out_ready_q;\n  reg " + bus(a.cos_width) + "in_cos_q;\n  reg " + bus(kNWidth) +
-       "in_n_q;\n  reg " + bus(mutsel_width) + "mutsel_q;\n";
-  v += "  always @(negedge clk_i) begin\n    in_valid_q <= in_valid_i; out_ready_q <= out_ready_i;\n"
-       "    in_cos_q <= in_cos_i; in_n_q <= in_n_i; mutsel_q <= mutsel;\n  end\n";
-  v += "  brdf_unit u_unit(.clk_i(clk_i), .rst_ni(rst_ni), .in_valid_i(in_valid_q), .in_ready_o(in_ready_o),\n"
-       "    .in_cos_i(in_cos_q), .in_n_i(in_n_q), .out_valid_o(out_valid_o), .out_ready_i(out_ready_q),\n"
-       "    .out_spec_o(out_spec_o), .out_flags_o(out_flags_o), .mutsel(mutsel_q));\nendmodule\n";
-  util::write_file_atomic(dir + "/mutant_top.v", v);
+  util::write_file_atomic(dir + "/mutant_top.v", wrapper_text(a, mutsel_width));
 }
 
-// OUT/work/mutant.v: every mutant of the list behind mutsel (0: none).
+// OUT/work/mutant.v: every mutant of the list behind
+// mutsel (0: none). Each Yosys script is written beside its log (yosys_list.ys, yosys_apply.ys).
 void build_netlist(const Options& o, const std::string& dir, std::vector<Mutant>& list) {
-  const std::string prefix = yosys_prefix(*o.arch, dir);
+  const std::vector<std::string> files = tradeoff::write_tool_rtl(*o.arch, dir);
   const std::string list_file = dir + "/list.ys";
-  util::run_or_throw("yosys mutate -list",
-               "yosys -q -p " + util::shell_quote(prefix + "mutate -list " + std::to_string(o.mutants) +
-                                                 " -seed " + std::to_string(o.seed) + " -o " + list_file),
-               dir + "/yosys_list.log");
+  const std::string ys_list = write_script(dir + "/yosys_list.ys", list_script(files, *o.arch, o.mutants, o.seed, list_file));
+  util::run_or_throw("yosys mutate -list", "yosys -q -s " + util::shell_quote(ys_list), dir + "/yosys_list.log");
   list = parse_list(util::read_file(list_file));
   const int width = static_cast<int>(std::ceil(std::log2(static_cast<double>(list.size()) + 1.0)));
   std::string apply;
@@ -72,10 +51,9 @@ void build_netlist(const Options& o, const std::string& dir, std::vector<Mutant>
   }
   util::write_file_atomic(dir + "/apply.ys", apply);
   write_wrapper(dir, *o.arch, width);
-  util::run_or_throw("yosys mutate -ctrl",
-               "yosys -q -p " + util::shell_quote(prefix + "script " + dir + "/apply.ys; opt_clean; " +
-                                                 "write_verilog -noattr " + dir + "/mutant.v"),
-               dir + "/yosys_apply.log");
+  const std::string ys_apply =
+      write_script(dir + "/yosys_apply.ys", apply_script(files, *o.arch, dir + "/apply.ys", dir + "/mutant.v"));
+  util::run_or_throw("yosys mutate -ctrl", "yosys -q -s " + util::shell_quote(ys_apply), dir + "/yosys_apply.log");
 }
 
 // The netlist's model in the model cache (built once per netlist): a unit of it with any one
@@ -212,6 +190,29 @@ void tally(Report& r, const std::vector<StimulusSet>& sets) {
 }
 
 }  // namespace
+
+std::string list_script(const std::vector<std::string>& files, const arch::ArchInfo& a, int count, std::uint64_t seed,
+                        const std::string& list) {
+  Fields f = rtl_fields(files, a);
+  f.insert(f.end(), {{"COUNT", std::to_string(count)}, {"SEED", std::to_string(seed)}, {"LIST", list}});
+  return fill_template("mutate_list.ys", f);
+}
+
+std::string apply_script(const std::vector<std::string>& files, const arch::ArchInfo& a, const std::string& apply,
+                         const std::string& netlist) {
+  Fields f = rtl_fields(files, a);
+  f.insert(f.end(), {{"APPLY", apply}, {"NETLIST", netlist}});
+  return fill_template("mutate_apply.ys", f);
+}
+
+std::string wrapper_text(const arch::ArchInfo& a, int mutsel_width) {
+  const auto msb = [](int w) { return std::to_string(w - 1); };
+  return fill_template("mutant_top.v", {{"COS_MSB", msb(a.cos_width)},
+                                        {"N_MSB", msb(kNWidth)},
+                                        {"SPEC_MSB", msb(kOut.width)},
+                                        {"FLAGS_MSB", msb(kFlagWidth)},
+                                        {"SEL_MSB", msb(mutsel_width)}});
+}
 
 std::vector<Mutant> parse_list(const std::string& text) {
   static const std::regex opt(R"(-(mode|module|cell|src) (\S+))");

@@ -53,6 +53,19 @@ struct Report {
   std::vector<Mutant> list;
 };
 
+/// The Yosys scripts (sim/flow/templates/mutate_list.ys, mutate_apply.ys) of the design as
+/// mutate sees it (`files` flattened, word-level cells, the ROMs kept as memories): the first
+/// lists `count` mutations (seed `seed`) into `list`; the second applies the `mutate -ctrl` lines
+/// of `apply` and writes the netlist to `netlist`.
+std::string list_script(const std::vector<std::string>& files, const arch::ArchInfo& a, int count, std::uint64_t seed,
+                        const std::string& list);
+std::string apply_script(const std::vector<std::string>& files, const arch::ArchInfo& a, const std::string& apply,
+                         const std::string& netlist);
+
+/// OUT/work/mutant_top.v (mutant_top.v): the mutant netlist's brdf_unit behind a wrapper that
+/// samples every input at the falling edge, with a `mutsel_width`-bit mutant select.
+std::string wrapper_text(const arch::ArchInfo& a, int mutsel_width);
+
 /// The mutations of a `mutate -list` output file; a line that is not one is an error.
 std::vector<Mutant> parse_list(const std::string& text);
 

@@ -1,9 +1,11 @@
 #include "sim/flow/tradeoff_cache.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <cstdlib>
 #include <regex>
 
+#include "sim/flow/template.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/util/hash.hpp"
 #include "sim/util/process.hpp"
@@ -32,6 +34,13 @@ std::string entry_path(const std::string& dir, const std::string& tag, const std
 
 std::string tool_path(const std::string& dir, const std::string& tag, const std::string& key) {
   return dir + "/" + tag + "-" + util::hash_hex(tool_versions() + "\n" + key) + ".log";
+}
+
+std::string script_beside(const std::string& log, const std::string& script, const std::string& ext) {
+  const std::string stem = log.size() > 4 && log.compare(log.size() - 4, 4, ".log") == 0 ? log.substr(0, log.size() - 4) : log;
+  const std::filesystem::path path = std::filesystem::absolute(stem + ext);
+  util::ensure_dir(path.parent_path().string());
+  return write_script(path.string(), script);
 }
 
 ToolRun run_tool(const std::string& dir, const std::string& tag, const std::string& key,

@@ -30,6 +30,10 @@ struct ToolRun {
 /// The cache file of a tool run: DIR/<tag>-<hash of tool_versions() and key>.log.
 std::string tool_path(const std::string& dir, const std::string& tag, const std::string& key);
 
+/// Writes `script` beside the tool log `log` (its ".log" replaced by `ext`) and returns its
+/// absolute path: the file a run's command gives the tool, and the one that reruns it by hand.
+std::string script_beside(const std::string& log, const std::string& script, const std::string& ext = ".ys");
+
 /// Output of `cmd`, from tool_path() when present (unless `refresh`), else run now (stderr
 /// folded into stdout) and stored. `key` must not depend on paths that do not change the
 /// result (see above).

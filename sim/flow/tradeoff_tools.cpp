@@ -12,7 +12,7 @@
 
 #include "sim/flow/tradeoff_cache.hpp"
 #include "sim/models/config_rtl.hpp"
-#include "sim/flow/yosys_chparam.hpp"
+#include "sim/flow/template.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/util/process.hpp"
 
@@ -43,6 +43,22 @@ ConfigRtl config_rtl_for_tools(const arch::ArchInfo& a) {
   return r;
 }
 
+std::vector<std::string> write_tool_rtl(const arch::ArchInfo& a, const std::string& dir) {
+  return write_sources(tool_rtl(a), dir + "/rtl");
+}
+
+std::string generic_synth_script(const std::vector<std::string>& files, const arch::ArchInfo& a) {
+  return fill_template("synth_generic.ys", rtl_fields(files, a));
+}
+
+std::string ice40_script(const std::vector<std::string>& files, const std::string& harness, const std::string& id,
+                         int dsps) {
+  Fields f = {{"FILES", space_joined(files)}, {"HARNESS", harness}, {"JSON", id + ".json"}, {"DONE", std::string(kSynthDone) + " " + id}};
+  if (dsps < 0) return fill_template("synth_ice40.ys", f);
+  f.emplace_back("DSPS", std::to_string(dsps));
+  return fill_template("synth_ice40_dsp.ys", f);
+}
+
 namespace {
 
 // A file-name form of the configuration's name: a knob spec's ':', ',' and '=' are left out.
@@ -69,20 +85,9 @@ long last_number_after(const std::string& text, const std::string& label) {
 // the parse was measured and refused: Yosys's results depend on the order of the names it makes,
 // and a `design -save` before the generic synthesis moved exp2log2-w16-l8-e6-f18 from 5,034 to
 // 5,146 cells, reading the harnesses first to 5,115. Every name is relative to the work folder.
-// A -dsp plan stops after synth_ice40's coarse stage, where every multiplier is an SB_MAC16,
-// prints their count and asserts that it fits: the script ends there when it does not, before
-// the rest of the synthesis and any nextpnr run.
 std::string yosys_script(const ConfigRtl& rtl, const arch::ArchInfo& a, const Plan* plan) {
-  std::string s = "read_verilog -sv";
-  for (const auto& f : rtl.files) s += " " + f;
-  if (plan == nullptr) return s + "; " + yosys_chparam(a) + "synth -flatten -top " + a.top + "; tee -o /dev/stdout stat";
-  const Plan& p = *plan;
-  s += " " + p.w.module + ".sv; ";
-  const std::string done = "; tee -o /dev/stdout log " + std::string(kSynthDone) + " " + p.id();
-  if (!p.dsp) return s + "synth_ice40 -top " + p.w.module + " -json " + p.json() + done;
-  return s + "synth_ice40 -dsp -top " + p.w.module + " -run :map_ram; tee -o /dev/stdout select -count t:SB_MAC16; " +
-         "select -assert-max " + std::to_string(p.dev->dsps) + " t:SB_MAC16; synth_ice40 -dsp -top " + p.w.module +
-         " -run map_ram: -json " + p.json() + done;
+  if (plan == nullptr) return generic_synth_script(rtl.files, a);
+  return ice40_script(rtl.files, plan->w.module, plan->id(), plan->dsp ? plan->dev->dsps : -1);
 }
 
 // The work folder of one architecture: the configuration's own RTL under `rtl/` (its ROM
@@ -184,8 +189,8 @@ Round synth_round(const ToolContext& ctx, const ConfigRtl& rtl, const arch::Arch
   const std::string what = "yosys " + a.name + (p ? " " + p->dev->label : "");
   if (ctx.cache_only && !util::exists(tool_path(ctx.cache_dir, file_tag(a) + "-yosys", r.key))) throw NotCached{};
   if (ctx.started) ctx.started(what);
-  r.run = run_tool(ctx.cache_dir, file_tag(a) + "-yosys", r.key, wd.cd() + "yosys -q -p " + util::shell_quote(script),
-                   refresh);
+  const std::string ys = script_beside(tool_path(ctx.cache_dir, file_tag(a) + "-yosys", r.key), script);
+  r.run = run_tool(ctx.cache_dir, file_tag(a) + "-yosys", r.key, wd.cd() + "yosys -q -s " + util::shell_quote(ys), refresh);
   if (ctx.finished) ctx.finished(what, r.run.cached);
   if (p) r.done = r.run.text.find(std::string(kSynthDone) + " " + p->id() + "\n") != std::string::npos;
   const std::regex over(R"(Assertion failed: selection contains (\d+) elements)");

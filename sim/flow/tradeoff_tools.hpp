@@ -50,6 +50,22 @@ struct ConfigRtl {
 };
 ConfigRtl config_rtl_for_tools(const arch::ArchInfo& a);
 
+/// The RTL every tool flow reads (tool_rtl(a)) written under `dir` as dir/rtl/<path>: those
+/// paths, in compile order (formal and mutate; the trade-off, ASIC and gate runs name them
+/// relative to their work folder, as ConfigRtl::files).
+std::vector<std::string> write_tool_rtl(const arch::ArchInfo& a, const std::string& dir);
+
+/// The generic synthesis (sim/flow/templates/synth_generic.ys): `stat` of `a`'s flattened top.
+std::string generic_synth_script(const std::vector<std::string>& files, const arch::ArchInfo& a);
+
+/// synth_ice40 of the harness module `harness` (read from harness.sv) into ID.json, ending with
+/// the log line "brdfsim-synth-done ID" (synth_ice40.ys). With `dsps` >= 0, synth_ice40 -dsp
+/// (synth_ice40_dsp.ys): it stops after the coarse stage, where every multiplier is an SB_MAC16,
+/// prints their count and asserts that it is at most `dsps`, so the script ends there when they
+/// do not fit, before the rest of the synthesis and any nextpnr run.
+std::string ice40_script(const std::vector<std::string>& files, const std::string& harness, const std::string& id,
+                         int dsps);
+
 /// OSU 0.18 um figures of one architecture (sim/flow/asic.hpp).
 struct AsicResult {
   std::optional<double> area_um2, critical_ns;

@@ -9,27 +9,21 @@
 #include "sim/flow/asic.hpp"
 #include "sim/flow/tradeoff_cache.hpp"
 #include "sim/flow/tradeoff_tools.hpp"
-#include "sim/flow/yosys_chparam.hpp"
+#include "sim/flow/template.hpp"
 #include "sim/gates/codegen.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/util/hash.hpp"
 #include "sim/util/process.hpp"
 
 namespace brdf::sim::gates {
-namespace {
 
-const char* const kGenericGates = "abc -g AND,NAND,OR,NOR,XOR,XNOR,ANDNOT,ORNOT,MUX";
-
-// The script with OUT for its output stem; paths relative to the checkout.
-std::string script(const tradeoff::ConfigRtl& rtl, const arch::ArchInfo& a, NetlistKind kind) {
-  if (kind == NetlistKind::kOsu018) return tradeoff::osu_script(rtl, a);
-  std::string s = "read_verilog -sv";
-  for (const auto& f : rtl.files) s += " " + f;
-  return s + "; " + yosys_chparam(a) + "synth -flatten -top " + a.top + "; " + kGenericGates +
-         "; opt_clean -purge; tee -q -o OUT.stat stat; write_json OUT.json";
+std::string yosys_script(const std::vector<std::string>& files, const arch::ArchInfo& a, NetlistKind kind,
+                         const std::string& out) {
+  if (kind == NetlistKind::kOsu018) return tradeoff::osu_script(files, a, out);
+  Fields f = rtl_fields(files, a);
+  f.emplace_back("OUT", out);
+  return fill_template("gates_generic.ys", f);
 }
-
-}  // namespace
 
 std::string kind_name(NetlistKind k) { return k == NetlistKind::kGeneric ? "generic" : "osu018"; }
 
@@ -46,8 +40,7 @@ const Library& osu018() {
 
 Synthesis synthesise(const arch::ArchInfo& a, NetlistKind kind, const std::string& cache_dir) {
   const tradeoff::ConfigRtl rtl = tradeoff::config_rtl_for_tools(a);
-  const std::string s = script(rtl, a, kind);
-  std::string key = tradeoff::tool_versions() + "\n" + rtl.text + s;
+  std::string key = tradeoff::tool_versions() + "\n" + rtl.text + yosys_script(rtl.files, a, kind, "OUT");
   if (kind == NetlistKind::kOsu018) key += util::read_file(tradeoff::kOsu018Lib);
   const std::string stem = cache_dir + "/gates-net/" + a.name + "-" + kind_name(kind) + "-" + util::hash_hex(key);
   const std::string last = stem + (kind == NetlistKind::kOsu018 ? ".v" : ".json");
@@ -58,12 +51,14 @@ Synthesis synthesise(const arch::ArchInfo& a, NetlistKind kind, const std::strin
     const std::string tmp = stem + "." + std::to_string(::getpid());
     util::write_file_atomic(tmp + ".constr", tradeoff::kAsicConstraints);
     write_sources(rtl.sources, tmp + ".rtl/rtl");
-    const util::CmdResult r = util::run_cmd("cd " + util::shell_quote(tmp + ".rtl") + " && yosys -q -p " +
-                                            util::shell_quote(tradeoff::with_out(s, tmp)) + " > " +
-                                            util::shell_quote(tmp + ".log") + " 2>&1");
+    write_script(tmp + ".ys", yosys_script(rtl.files, a, kind, tmp));
+    const util::CmdResult r = util::run_cmd("cd " + util::shell_quote(tmp + ".rtl") + " && yosys -q -s " +
+                                            util::shell_quote(tmp + ".ys") + " > " + util::shell_quote(tmp + ".log") +
+                                            " 2>&1");
     if (r.exit_code() != 0) throw std::runtime_error("yosys failed on " + a.name + ": see " + tmp + ".log");
-    // The last file renamed last: its presence says the set is complete.
-    for (const char* ext : {".stat", ".json", ".v"}) {
+    // The script stays beside the netlist; the last file renamed last: its presence says the set
+    // is complete.
+    for (const char* ext : {".ys", ".stat", ".json", ".v"}) {
       if (util::exists(tmp + ext)) util::replace_file(tmp + ext, stem + ext);
     }
     std::remove((tmp + ".constr").c_str());

@@ -33,6 +33,12 @@ struct Synthesis {
 /// unchanged. Throws std::runtime_error naming Yosys's log when it fails.
 Synthesis synthesise(const arch::ArchInfo& a, NetlistKind kind, const std::string& cache_dir);
 
+/// synthesise()'s Yosys script (sim/flow/templates/gates_generic.ys, or the ASIC flow's
+/// asic_osu018.ys for kOsu018) of `files` (relative to the folder it runs in), writing OUT.stat
+/// and OUT.json (and OUT.v for kOsu018), OUT being `out`.
+std::string yosys_script(const std::vector<std::string>& files, const arch::ArchInfo& a, NetlistKind kind,
+                         const std::string& out);
+
 struct GateEngine {
   Isa isa;
   NetlistKind kind = NetlistKind::kGeneric;

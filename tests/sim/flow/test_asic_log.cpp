@@ -20,8 +20,3 @@ TEST_CASE("asic log: area, cells and the worst data path, the reset's recovery c
   CHECK(r.note.empty());
   CHECK_FALSE(brdf::sim::tradeoff::read_asic_log("no figures").area_um2);
 }
-
-TEST_CASE("asic: the script's OUT placeholders become the output stem", "[asic]") {
-  CHECK(brdf::sim::tradeoff::with_out("stat OUT.stat; write_json OUT.json", "/c/OUTX") ==
-        "stat /c/OUTX.stat; write_json /c/OUTX.json");
-}

@@ -1,5 +1,4 @@
-// The template of the emitted tb_brdf_unit.sv (sim/flow/emit_text.cpp fills the @KEY@ fields).
-R"sv(// tb_brdf_unit: self-checking test bench of the emitted brdf_unit, configuration @ARCH@.
+// tb_brdf_unit: self-checking test bench of the emitted brdf_unit, configuration @ARCH@.
 // Streams the @COUNT@ vectors of @FILE@ (or +vectors=FILE), one "cos n spec flags" line each,
 // through brdf_unit instantiated without parameters, and compares every result with the line's
 // golden spec and flags in order. The first three quarters go at full rate (in_valid and
@@ -120,4 +119,3 @@ module tb_brdf_unit;
     end
   end
 endmodule
-)sv"
