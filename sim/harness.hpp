@@ -102,8 +102,5 @@ std::vector<UnitResult> evaluate(const std::string& arch, const std::vector<Vect
 
 /// rtl/brdf.f: every RTL source, absolute paths, compile order.
 std::vector<std::string> rtl_sources();
-/// The same of another rtl/ folder (formal's --rtl-dir): RTL/../rtl/<file> for each line of
-/// RTL/brdf.f. Throws InputError naming RTL/brdf.f when it cannot be read.
-std::vector<std::string> rtl_sources(const std::string& rtl);
 
 }  // namespace brdf::sim

@@ -7,7 +7,6 @@
 #include <utility>
 
 #include "model/arch.hpp"
-#include "model/gen/generated.hpp"
 #include "sim/harness.hpp"
 #include "sim/models/config_rtl.hpp"
 #include "sim/models/model_cache.hpp"
@@ -104,14 +103,6 @@ std::vector<UnitResult> evaluate(const std::string& arch_name, const std::vector
   return out;
 }
 
-std::vector<std::string> rtl_sources(const std::string& rtl) {
-  const std::string root = rtl + "/..";
-  std::vector<std::string> files = gen::rtl_file_list(root);
-  if (files.empty()) throw InputError("cannot read " + rtl + "/brdf.f");
-  for (auto& f : files) f = root + "/" + f;
-  return files;
-}
-
-std::vector<std::string> rtl_sources() { return rtl_sources(rtl_dir()); }
+std::vector<std::string> rtl_sources() { return rtl_paths(rtl_dir()); }
 
 }  // namespace brdf::sim

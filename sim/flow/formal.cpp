@@ -9,7 +9,7 @@
 
 #include "sim/flow/template.hpp"
 #include "sim/flow/tradeoff_tools.hpp"
-#include "sim/harness.hpp"
+#include "sim/models/config_rtl.hpp"
 #include "sim/util/error.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/util/parallel.hpp"
@@ -22,7 +22,7 @@ namespace {
 std::vector<std::string> tree_sources(const std::string& rtl_dir) {
   if (rtl_dir.empty()) return {};
   try {
-    return rtl_sources(rtl_dir);
+    return rtl_paths(rtl_dir);
   } catch (const InputError& e) {
     throw InputError(std::string("--rtl-dir: ") + e.what());
   }

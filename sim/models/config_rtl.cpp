@@ -15,6 +15,14 @@ namespace brdf::sim {
 
 std::string rtl_dir() { return std::string(BRDF_SOURCE_DIR) + "/rtl"; }
 
+std::vector<std::string> rtl_paths(const std::string& rtl) {
+  const std::string root = rtl + "/..";
+  std::vector<std::string> files = gen::rtl_file_list(root);
+  if (files.empty()) throw InputError("cannot read the RTL file list " + rtl + "/brdf.f");
+  for (auto& f : files) f = root + "/" + f;
+  return files;
+}
+
 std::vector<SourceFile> config_rtl(const arch::ArchInfo& a) {
   const std::string root = std::string(BRDF_SOURCE_DIR);
   const std::vector<std::string> list = gen::rtl_file_list(root);

@@ -19,6 +19,11 @@ struct SourceFile {
 /// The repository's rtl/ folder (compiled in: BRDF_SOURCE_DIR).
 std::string rtl_dir();
 
+/// The files of `rtl`/brdf.f (this build's rtl_dir(), or another tree: formal's --rtl-dir) as
+/// `rtl`/../rtl/<file>, in compile order. Throws InputError naming that brdf.f when it cannot
+/// be read.
+std::vector<std::string> rtl_paths(const std::string& rtl);
+
 /// rtl/brdf.f's files in compile order, common/brdf_rom_pkg.sv holding `a`'s tables alone.
 /// Throws InputError naming rtl/brdf.f when the tree cannot be read.
 std::vector<SourceFile> config_rtl(const arch::ArchInfo& a);
