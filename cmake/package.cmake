@@ -1,4 +1,4 @@
-# The installable package (issue 17): `cmake --install BUILD --prefix P` puts the golden model
+# The installable package: `cmake --install BUILD --prefix P` puts the golden model
 # library (every architecture of the registry, the formats) in P/lib/libbrdf_model.a, its headers
 # in P/include/brdf/ (#include <brdf/golden.hpp>), a CMake package (find_package(brdfsim),
 # target brdfsim::model) and P/lib/pkgconfig/brdfsim.pc. Plain C++17 and threads: nothing

@@ -1,4 +1,4 @@
-// Two more architectures of the trade-off (issue 5), both on cheb-rom's datapath (brdf_acos,
+// The minimax and segmented architectures of the trade-off, both on cheb-rom's datapath (brdf_acos,
 // then h1 = round(A x + B), f = round(h1 x + C), clamp to [0, 1]; brdf_horner_core in the RTL):
 //
 //   minimax    per-n A, B, C minimising the max abs error against cos^n over all of [0, pi/2],

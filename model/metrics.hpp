@@ -1,4 +1,7 @@
-// Error metrics of paper-model.md section 4, for one n, accumulated over cos codes.
+// The error metrics every report uses, for one n, accumulated over cos codes: against ref = t^n
+// of the exactly decoded input (clamped to [0, 1], model/reference.hpp), the absolute error
+// (maximum, RMS, where), the relative error inside the epicentre psi <= b(n), the display error
+// |round(255 y) - round(255 ref)| and monotonicity (adjacent codes where the output falls).
 //
 // Accumulators merge exactly: counts and maxima trivially, the squared error as a 128-bit
 // fixed-point sum (2^-62 units) so that addition is associative, and monotonicity through the

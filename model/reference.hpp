@@ -5,7 +5,7 @@
 
 namespace brdf {
 
-/// cos value of a code, clamped to [0, 1] as paper-model.md section 4 defines the reference.
+/// cos value of a code, clamped to [0, 1]: the t of the reference t^n every metric compares with.
 double ref_t(std::int32_t cos_code);
 /// The same for a code (or a half-code: a cell edge) of the format Q1.frac, the input of an
 /// architecture with another width; ref_t(c) is ref_t_q(c, kCos.frac) exactly.

@@ -89,7 +89,7 @@ void SweepResult::merge(const SweepResult& o) {
   first_mismatches.insert(first_mismatches.end(), o.first_mismatches.begin(),
                           o.first_mismatches.end());
   std::sort(first_mismatches.begin(), first_mismatches.end(), by_n_then_cos);
-  if (first_mismatches.size() > 10) first_mismatches.resize(10);
+  if (first_mismatches.size() > kKeptMismatches) first_mismatches.resize(kKeptMismatches);
   shards.insert(shards.end(), o.shards.begin(), o.shards.end());
 }
 

@@ -36,6 +36,9 @@ std::vector<std::uint32_t> shard_codes(const std::vector<std::uint32_t>& all, co
 
 struct SweepResult;
 
+/// The mismatches a report keeps (the first, by n then cos code), a sweep's and a merge's alike.
+constexpr std::size_t kKeptMismatches = 10;
+
 struct SweepConfig {
   std::vector<std::uint32_t> n_codes;  ///< n codes to sweep, each 0..1023
   std::int32_t cos_lo = kCosMinCode;   ///< first cos code (inclusive)
@@ -50,7 +53,7 @@ struct SweepConfig {
   /// benchmark that measures what the series saves. Same metrics to about 1e-13 relative.
   bool ref_pow_per_vector = false;
   bool progress = true;                ///< progress lines on stderr
-  std::size_t keep_mismatches = 10;    ///< how many mismatches to keep for the report
+  std::size_t keep_mismatches = kKeptMismatches;  ///< how many mismatches to keep for the report
   Shard shard;                         ///< recorded in the report
   /// The architecture's golden block evaluator and a factory of its RTL (called once inside
   /// each thread); sweep_config() sets both.

@@ -11,8 +11,7 @@
 # lint, Icarus and Yosys tests read, and BRDF_HANDSHAKE_NAMES: the first configuration of each
 # family and input width, whose single-unit models the handshake tests run.
 
-# Chosen by measurement (`brdfsim bench`, README, Benchmark; scripts/bench-lanes builds and
-# benches other counts): with the falling-edge inputs, 4 lanes ran the full sweep in 1.27 s, 8
+# Chosen by measurement (`brdfsim bench`; scripts/bench-lanes builds and benches other counts): with the falling-edge inputs, 4 lanes ran the full sweep in 1.27 s, 8
 # lanes in 2.15 to 2.44 s, no faster than the single-unit model.
 set(BRDF_LANES 4 CACHE STRING "Units in one lanes model")
 

@@ -298,10 +298,7 @@ catch_discover_tests(test_gates PROPERTIES LABELS "gates" TIMEOUT 900)
 # label `fuzz-timed`: 20 s of fuzzing from those seeds (scripts/test leaves it out).
 find_program(BRDF_CLANGXX NAMES clang++ clang++-14)
 if(BRDF_CLANGXX)
-  set(fuzz_targets eval_parse)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/sim/scene/scene_parse.cpp)
-    list(APPEND fuzz_targets scene_parse)
-  endif()
+  set(fuzz_targets eval_parse scene_parse)
   foreach(t ${fuzz_targets})
     add_test(NAME fuzz_${t}_corpus
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${t} ${CMAKE_CURRENT_BINARY_DIR}/fuzz replay)

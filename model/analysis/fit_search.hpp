@@ -1,4 +1,4 @@
-// Offline fits of the minimax and segmented architectures (issue 5), in real arithmetic.
+// Offline fits of the minimax and segmented architectures, in real arithmetic.
 //
 // Slow (seconds for all n): `brdfsim gen` runs them and writes model/mmx_table.inc and
 // model/seg_table.inc, which model/arch_fit.cpp reads, so no program refits at start-up;

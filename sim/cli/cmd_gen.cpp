@@ -14,15 +14,19 @@ namespace {
 namespace fs = std::filesystem;
 
 // Writes the generated files whose path starts with one of `prefixes` (all when empty) into
-// `root`, or, with `into` set, under their file names into that directory.
+// `root`, or, with `into` set, under their file names into that directory, or, with `file` set,
+// the one selected file as `file`.
 int write_generated(const std::string& root, const std::vector<std::string>& prefixes,
-                    const std::string& into, bool fast, unsigned threads, const char* cmd) {
+                    const std::string& into, bool fast, unsigned threads, const char* cmd,
+                    const std::string& file = "") {
   for (const gen::GeneratedFile& g : gen::generated_files()) {
     bool wanted = prefixes.empty();
     for (const auto& p : prefixes) wanted = wanted || g.path.compare(0, p.size(), p) == 0;
     if (!wanted || (fast && g.slow)) continue;
-    const std::string path = into.empty() ? root + "/" + g.path : into + "/" + fs::path(g.path).filename().string();
-    util::ensure_dir(fs::path(path).parent_path().string());
+    std::string path = into.empty() ? root + "/" + g.path : into + "/" + fs::path(g.path).filename().string();
+    if (!file.empty()) path = file;
+    const std::string dir = fs::path(path).parent_path().string();
+    if (!dir.empty()) util::ensure_dir(dir);
     util::check_writable(path);
     if (g.slow) std::cerr << cmd << ": solving " << g.from << "...\n";
     util::write_file_atomic(path, g.text(threads));
@@ -91,11 +95,7 @@ Runner add_gen_btable(CLI::App& app) {
                                  "Solve b(n) for n = 1..1000 and write model/b_table.inc (part of `brdfsim gen`)");
   auto path = std::make_shared<std::string>("model/b_table.inc");
   sub->add_option("--out", *path, "File to write")->capture_default_str();
-  return [path] {
-    const fs::path p(*path);
-    return write_generated(".", {"model/b_table.inc"}, p.parent_path().empty() ? "." : p.parent_path().string(),
-                           false, 0, "gen-btable");
-  };
+  return [path] { return write_generated(".", {"model/b_table.inc"}, "", false, 0, "gen-btable", *path); };
 }
 
 Runner add_gen_fit_tables(CLI::App& app) {

@@ -1,4 +1,4 @@
-// brdfsim tradeoff: the alternative-architecture command (issue 5); the flow it drives (sweeps,
+// brdfsim tradeoff: the alternative-architecture command; the flow it drives (sweeps,
 // Yosys, nextpnr, plots) is in sim/flow/.
 #include <iostream>
 

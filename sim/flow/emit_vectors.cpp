@@ -4,6 +4,7 @@
 #include <random>
 #include <set>
 
+#include "model/fixed.hpp"
 #include "sim/flow/emit.hpp"
 
 namespace brdf::sim::emit {
@@ -33,11 +34,6 @@ std::vector<std::uint32_t> n_set() {
   return out;
 }
 
-std::int32_t sign_extend(std::uint32_t code, int width) {
-  const std::uint32_t sign = 1u << (width - 1);
-  return static_cast<std::int32_t>((code ^ sign)) - static_cast<std::int32_t>(sign);
-}
-
 // The cos codes: all of them for w <= 16; above, one code of each of 2^16 equal strata (at a
 // seeded offset) and the corners: the extremes, 0 and its neighbours, 1.0 and its neighbours.
 std::vector<std::int32_t> cos_codes(int w) {
@@ -48,7 +44,7 @@ std::vector<std::int32_t> cos_codes(int w) {
   std::vector<std::int32_t> out;
   for (std::uint32_t k = 0; k < count; ++k) {
     const std::uint32_t s = (k * kStride) & mask;  // the stratum (the code itself when w <= 16)
-    out.push_back(sign_extend(s * stratum + (stratum > 1 ? rng() % stratum : 0), w));
+    out.push_back(static_cast<std::int32_t>(sign_extend(s * stratum + (stratum > 1 ? rng() % stratum : 0), w)));
   }
   if (w > kFullWidth) {
     const std::int32_t one = 1 << (w - 2), lo = -(1 << (w - 1)), hi = (1 << (w - 1)) - 1;

@@ -1,4 +1,4 @@
-// Place-and-route harnesses for `brdfsim tradeoff` (issue 5): a generated top per architecture
+// Place-and-route harnesses for `brdfsim tradeoff`: a generated top per architecture
 // that puts one flop stage on every port of the unit, so that nextpnr-ice40's Fmax of clk_i is a
 // register-to-register figure of the unit itself (its combinational input conditioning and
 // in_ready_o, combinational from out_ready_i, included) and not a pin-to-register one.

@@ -62,11 +62,11 @@ struct Row {
   /// ideal unit (exact t^n rounded to the output), whose error is the quantisation floor.
   double max_abs_cell = 0, max_abs_cell_ideal = 0;
   int cos_width = 16;  ///< in_cos_i bits (ArchInfo::cos_width)
-  /// The issue's target: max abs <= 1/1024 at every n and code, <= 3 multipliers, one result
+  /// The trade-off's target: max abs <= 1/1024 at every n and code, <= 3 multipliers, one result
   /// per clock, 16-bit input. recommended: the target row with the fewest Yosys cells (table
   /// bits without synthesis); see mark_target().
   bool meets_target = false, recommended = false;
-  /// The faithful target (issue 16): max abs < 2^-15 at every n and code, <= 4 multipliers,
+  /// The faithful target: max abs < 2^-15 at every n and code, <= 4 multipliers,
   /// <= 64 kbit of tables, one result per clock, 16-bit input; recommended_faithful: the
   /// cheapest such row by the same cost as `recommended`.
   bool meets_faithful = false, recommended_faithful = false;
@@ -105,7 +105,7 @@ std::vector<Row> run(const Options& opts);
 std::vector<std::uint32_t> quick_n_codes();
 /// Sets meets_target and recommended on every row (run() calls it).
 void mark_target(std::vector<Row>& rows);
-constexpr double kTargetMaxAbs = 1.0 / 1024;  ///< "visually lossless" of issue 5
+constexpr double kTargetMaxAbs = 1.0 / 1024;  ///< "visually lossless": the trade-off's target
 constexpr int kTargetMults = 3;
 constexpr double kFaithfulMaxAbs = 1.0 / 32768;  ///< one Q1.15 output LSB, strictly below
 constexpr int kFaithfulMults = 4;

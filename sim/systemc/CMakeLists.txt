@@ -1,10 +1,12 @@
-# SystemC shading pipeline around the Verilated brdf_unit (issue 7). See docs/systemc.md.
+# SystemC shading pipeline around the Verilated brdf_unit. See docs/systemc.md.
 # Executables stay in <build>/sim/systemc/ (brdfsim bench looks for brdf_sc_pipeline there).
 #
 # The paper's unit is Verilated a second time, as a SystemC module (PREFIX Vbrdf_unit_sc), by the
-# same brdf_verilate() as every other build (sim/verilate.cmake). The two Verilated libraries
-# each carry their own verilated.cpp (one built for SystemC), so nothing here links brdf_sim or
-# brdf_cli; the eval-format parser is compiled in directly and brdf_util (plain C++) is linked.
+# brdf_verilate() of sim/verilate.cmake, the one Verilated model CMake builds (every other one
+# comes from the model cache). Its library carries a verilated.cpp built for SystemC, so
+# brdf_sc_pipeline links neither brdf_sim nor brdf_cli, which load the cache's models: the
+# eval-format parser is compiled in directly and brdf_util (plain C++) is linked. brdf_harness_bench
+# and the TLM target below use no SystemC-Verilated model and do link them.
 
 add_executable(brdf_sc_pipeline
   sc_main.cpp
@@ -40,9 +42,6 @@ target_link_libraries(brdf_tlm PRIVATE brdf_tlm_target brdf_cli)
 target_compile_options(brdf_tlm PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
 # ---- CTest: each scenario in its own process (SystemC elaborates once per process) ----------
-# The top-level enable_testing() comes after add_subdirectory(sim/systemc); without this call the
-# tests below would not be registered.
-enable_testing()
 set(_sc $<TARGET_FILE:brdf_sc_pipeline>)
 set(_out ${CMAKE_CURRENT_BINARY_DIR}/ctest)
 file(MAKE_DIRECTORY ${_out})

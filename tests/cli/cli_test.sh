@@ -128,7 +128,7 @@ expect_error 2 "unknown architecture 'nope'" $b mutate --arch nope --out m
 expect_error 2 "mutants" $b mutate --mutants 0 --out m
 expect_error 2 "out" $b mutate --arch paper
 [ ! -e m ] && ok || bad "a refused mutate left its --out directory behind"
-# ... and the rest of issue 4's list: non-numeric and out-of-range values, bad shard specs,
+# ... and the rest of the bad inputs: non-numeric and out-of-range values, bad shard specs,
 # unreadable and unwritable paths. None of them may leave the --out directory behind.
 expect_error 2 "Value 0.9" $b coeffs --n 5 --target 0.9
 expect_error 2 "Value abc" $b coeffs --n 5 --target abc

@@ -1,5 +1,5 @@
-// The eq. 3.5 generator and the b(n) search against paper-model.md section 2, and its accuracy
-// at high n against the better-conditioned formulation.
+// The eq. 3.5 generator and the b(n) search against reference values computed independently, and
+// its accuracy at high n against the better-conditioned formulation.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -13,7 +13,8 @@ struct RefRow {
   int n;
   double b, A, B, C;
 };
-// paper-model.md section 2 (double precision, 20,001-point grid), printed to 4 decimals.
+// eq. 3.5 (Romanyuk et al. 2022) in double precision on a 20,001-point grid over [0, b], printed
+// to 4 decimals.
 const RefRow kRef[] = {
     {1, 1.2322, -0.3985, -0.0598, 1.0042},     {2, 0.8175, -0.6559, -0.1338, 1.0063},
     {10, 0.3647, -2.8270, -0.3714, 1.0078},    {31, 0.2074, -8.5439, -0.6744, 1.0080},
@@ -25,7 +26,7 @@ const RefRow kRef[] = {
 constexpr double kTol = 0.5e-4 + 1e-6;
 }  // namespace
 
-TEST_CASE("eq. 3.5 reproduces the reference values of paper-model.md", "[cheb]") {
+TEST_CASE("eq. 3.5 reproduces the independently computed reference values", "[cheb]") {
   for (const auto& r : kRef) {
     INFO("n = " << r.n);
     const BSolve s = solve_b(r.n);
