@@ -49,8 +49,7 @@ int main(int argc, char** argv) {
     const double s = clock.seconds();
     j["stream"] = {{"wall_s", s}, {"cycles", st.cycles}, {"results_per_s", n / s}};
   }
-  {  // RtlUnit::run_full_rate(): the sweep's loop, no allocation per vector. Its JSON key stays
-     // "stream_fast", the loop's name before the one harness; scripts/bench_systemc.sh reads it.
+  {  // RtlUnit::run_full_rate(): the sweep's loop, no allocation per vector.
     const auto unit = brdf::sim::make_rtl_unit("paper");
     std::vector<brdf::UnitResult> out(n);
     const brdf::util::Stopwatch clock;
@@ -59,7 +58,7 @@ int main(int argc, char** argv) {
       if (out[i] != brdf::eval(in[i].cos_code, in[i].n_code)) ++mismatches;
     }
     const double s = clock.seconds();
-    j["stream_fast"] = {{"wall_s", s}, {"cycles", unit->cycles()}, {"results_per_s", n / s}};
+    j["run_full_rate"] = {{"wall_s", s}, {"cycles", unit->cycles()}, {"results_per_s", n / s}};
   }
   j["mismatches"] = mismatches;
   std::cout << j.dump() << "\n";
