@@ -3,10 +3,12 @@
 #pragma once
 
 #include <cstdint>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "sim/harness.hpp"
+#include "sim/models/config_rtl.hpp"
 
 namespace brdf::sim {
 
@@ -18,12 +20,18 @@ struct TraceSignal {
 /// Signals declared in a VCD header (the part before $enddefinitions).
 std::vector<TraceSignal> vcd_signals(const std::string& vcd_header);
 
+/// The paths (without [msb:lsb]) of the `signals` the RTL declares `signed`: each scope of the
+/// trace is taken for the module of `rtl` that declares the most of its signals (an instance's
+/// scope holds its module's ports and locals), so one name may be signed in one module and
+/// unsigned in another. The RTL is the one source: no list of names to keep up to date.
+std::set<std::string> signed_signals(const std::vector<TraceSignal>& signals, const std::vector<SourceFile>& rtl);
+
 /// A .gtkw save file for `dumpfile`: the ports first (inputs, then outputs), then one group per
-/// pipeline stage (signals named sK_* in any module), then the rest; signed decimal for
-/// two's-complement quantities, decimal for unsigned ones, binary for single bits. The zoom
+/// pipeline stage (signals named sK_* in any module), then the rest; signed decimal for the
+/// `signed_paths` (signed_signals()), decimal for other buses, binary for single bits. The zoom
 /// shows the same number of clocks per pixel whatever the trace's clock period `period_ps`.
 std::string gtkw_save_file(const std::string& dumpfile, const std::vector<TraceSignal>& signals,
-                           std::uint64_t period_ps);
+                           const std::set<std::string>& signed_paths, std::uint64_t period_ps);
 
 /// Streams `vectors` through a fresh unit of architecture `arch` with an FST trace into
 /// `fst_path`, one clock lasting `period_ps` of trace time (RtlUnit::open_trace).

@@ -40,12 +40,14 @@ add_executable(test_arch
   sim/flow/test_templates.cpp
   sim/flow/test_tradeoff_cache.cpp
   sim/models/test_model_cache.cpp
+  sim/test_wave.cpp
   sim/util/test_hash.cpp
   sim/util/test_parallel.cpp
 )
 target_link_libraries(test_arch PRIVATE brdf_flow brdf_gates brdf_catch_main)
 target_compile_definitions(test_arch PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl"
-                                             BRDF_FLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/sim/flow/data")
+                                             BRDF_FLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/sim/flow/data"
+                                             BRDF_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/sim/data")
 catch_discover_tests(test_arch PROPERTIES LABELS "arch")
 
 # ---- RTL tests: every architecture's Verilated unit against its golden model --------------

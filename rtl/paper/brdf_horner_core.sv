@@ -73,10 +73,10 @@ module brdf_horner_core #(
   assign n_d = en_i ? {n_q[(AcosStages-1)*NWidth-1:0], n_i} : n_q;
 
   // ---- Stage 3: the parent's coefficient select ----------------------------------------------
-  logic [AWidth-1:0]   s1_a_d, s1_a_q;
-  logic [BWidth-1:0]   s1_b_d, s1_b_q;
-  logic [CWidth-1:0]   s1_c_d, s1_c_q;
-  logic [PsiWidth-1:0] s1_x_d, s1_x_q;
+  logic [AWidth-1:0]   s1_a_d, s1_a_q;  // A, Q.16 signed
+  logic [BWidth-1:0]   s1_b_d, s1_b_q;  // B, Q.16 signed
+  logic [CWidth-1:0]   s1_c_d, s1_c_q;  // C, Q.16 signed
+  logic [PsiWidth-1:0] s1_x_d, s1_x_q;  // x, Q1.17 unsigned
 
   assign sel_n_o   = n_q[AcosStages*NWidth-1 -: NWidth];
   assign sel_psi_o = psi;
