@@ -11,6 +11,7 @@ packages=(
   verilator iverilog yosys nextpnr-ice40 fpga-icestorm z3
   libsystemc-dev catch2 libcli11-dev nlohmann-json3-dev libstb-dev
   gnuplot-nox gtkwave python3 linux-perf
+  xvfb imagemagick  # scripts/wave-picture: GTKWave on a virtual screen, captured
   parallel
   libgmp-dev
   clang libclang-rt-14-dev

@@ -146,7 +146,9 @@ std::map<std::string, std::map<std::string, bool>> declarations(const std::vecto
                                                                     text.begin() + static_cast<long>(end), '\n'));
       for (std::size_t l = first; l <= last && l < raw.size() && l < code.size(); ++l) {
         std::map<std::string, bool> on_line;
-        if (comment_says_signed(raw[l])) declared(code[l], on_line);
+        std::string line = code[l];
+        std::replace(line.begin(), line.end(), ';', ',');
+        if (comment_says_signed(raw[l])) declared(line, on_line);
         for (const auto& [name, is_signed] : on_line) names[name] = true;
       }
       at = end;

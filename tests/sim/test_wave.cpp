@@ -43,7 +43,7 @@ TEST_CASE("gtkw: a Verilator trace of segmented, signed where its RTL says so", 
   const std::string core = "TOP.brdf_unit.gen_horner.u_core";
   for (const std::string& p : std::vector<std::string>{core + ".s2_ax", core + ".s2_bsh", core + ".s2_h1_q", core + ".s3_f",
                               "TOP.brdf_unit.gen_horner.gen_segmented.u_select.diff", "TOP.brdf_unit.in_cos_i",
-                              core + ".sel_a_i", core + ".u_h1.in_i", core + ".u_acos.u_round.in_i"}) {
+                              core + ".sel_a_i", core + ".s1_a_q", core + ".s1_c_q", core + ".u_h1.in_i", core + ".u_acos.u_round.in_i"}) {
     INFO(p);
     CHECK(signed_paths.count(p) == 1);
   }
