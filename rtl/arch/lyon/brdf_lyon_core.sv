@@ -16,27 +16,32 @@ module brdf_lyon_core (
   input  brdf_pkg::n_t               n_i,     /// n, 1..1000
   output brdf_pkg::spec_t            spec_o   /// approximation of t^n, Q1.15 unsigned
 );
-  localparam int Frac = brdf_pkg::LyonFrac;
-  localparam int W    = Frac + 1;  // v, v2, v4 (<= 1.0)
+  localparam int Frac    = brdf_pkg::LyonFrac;
+  localparam int W       = Frac + 1;  // v, v2, v4 (<= 1.0)
+  localparam int TWidth  = brdf_pkg::CosFrac + 1;        // t and u, Q1.14 and Q0.14
+  localparam int NuWidth = brdf_pkg::NWidth + TWidth;    // n*u, unsigned
+  localparam int VWidth  = NuWidth + 2;                  // 1.0 - n*u: a sign bit and 1.0's
+  localparam int OutW    = brdf_pkg::OutWidth;
+  localparam logic [TWidth-1:0] TOne = TWidth'(2 ** brdf_pkg::CosFrac);  // 1.0, Q1.14
 
   // Stage 1
-  logic [14:0]        s1_u;
-  logic [24:0]        s1_nu;  // <= 1000 * 16383 < 2^24
-  logic signed [26:0] s1_v;   // 1.0 - n*u, Q.17
-  logic [W-1:0]       s1_d, s1_q;
-  assign s1_u  = 15'd16384 - t_i;
-  assign s1_nu = 25'(n_i) * 25'(s1_u);
-  assign s1_v  = $signed(27'(1) <<< Frac) - $signed({2'b00, s1_nu});
-  assign s1_d  = !en_i ? s1_q : (s1_v <= 27'sd0 ? '0 : s1_v[W-1:0]);
+  logic [TWidth-1:0]        s1_u;
+  logic [NuWidth-1:0]       s1_nu;  // <= 1000 * 16383 < 2^24
+  logic signed [VWidth-1:0] s1_v;   // 1.0 - n*u, Q.17
+  logic [W-1:0]             s1_d, s1_q;
+  assign s1_u  = TOne - t_i;
+  assign s1_nu = NuWidth'(n_i) * NuWidth'(s1_u);
+  assign s1_v  = $signed(VWidth'(1) <<< Frac) - $signed(VWidth'(s1_nu));
+  assign s1_d  = !en_i ? s1_q : (s1_v <= $signed(VWidth'(0)) ? '0 : s1_v[W-1:0]);
 
   // Stages 2..4: rounded squarings
   logic signed [2*W:0] s2_sq, s3_sq, s4_sq;
   logic signed [W:0]   s2_r, s3_r, s4_r;
   logic [W-1:0]        s2_d, s2_q, s3_d, s3_q;
   logic signed [W:0]   s4_spec;
-  logic [15:0]         s4_d, s4_q;
-  logic [2:0]          unused_msbs;
-  logic [W-16:0]       unused_spec_msbs;
+  logic [OutW-1:0]     s4_d, s4_q;
+  logic [2:0]          unused_msbs;  // one per squaring
+  logic [W-OutW:0]     unused_spec_msbs;
 
   assign s2_sq = $signed({1'b0, s1_q}) * $signed({1'b0, s1_q});
   assign s3_sq = $signed({1'b0, s2_q}) * $signed({1'b0, s2_q});
@@ -44,15 +49,15 @@ module brdf_lyon_core (
   brdf_round #(.InWidth(2 * W + 1), .OutWidth(W + 1), .Shift(Frac)) u_r2 (.in_i(s2_sq), .out_o(s2_r));
   brdf_round #(.InWidth(2 * W + 1), .OutWidth(W + 1), .Shift(Frac)) u_r3 (.in_i(s3_sq), .out_o(s3_r));
   brdf_round #(.InWidth(2 * W + 1), .OutWidth(W + 1), .Shift(Frac)) u_r4 (.in_i(s4_sq), .out_o(s4_r));
-  brdf_round #(.InWidth(W + 1), .OutWidth(W + 1), .Shift(Frac - 15)) u_out (
+  brdf_round #(.InWidth(W + 1), .OutWidth(W + 1), .Shift(Frac - brdf_pkg::OutFrac)) u_out (
     .in_i (s4_r),
     .out_o(s4_spec)
   );
   assign unused_msbs      = {s2_r[W], s3_r[W], s4_r[W]};
-  assign unused_spec_msbs = s4_spec[W:16];
+  assign unused_spec_msbs = s4_spec[W:OutW];
   assign s2_d = en_i ? s2_r[W-1:0] : s2_q;
   assign s3_d = en_i ? s3_r[W-1:0] : s3_q;
-  assign s4_d = en_i ? s4_spec[15:0] : s4_q;
+  assign s4_d = en_i ? s4_spec[OutW-1:0] : s4_q;
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin

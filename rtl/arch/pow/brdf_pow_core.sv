@@ -19,6 +19,7 @@ module brdf_pow_core (
   localparam int Frac   = brdf_pkg::PowFrac;    // Q1.20
   localparam int W      = Frac + 1;  // p, r width
   localparam int Stages = brdf_pkg::PowStages;  // one per bit of n
+  localparam int OutW   = brdf_pkg::OutWidth;
 
   // Stage inputs: index k is what stage k reads (k = 0: the module inputs).
   logic [W-1:0] p_in   [Stages];
@@ -31,7 +32,7 @@ module brdf_pow_core (
   logic [W-1:0] r_d    [Stages];
   brdf_pkg::n_t n_d    [Stages];
 
-  assign p_in[0] = {t_i, 6'd0};
+  assign p_in[0] = {t_i, {(Frac - brdf_pkg::CosFrac){1'b0}}};  // Q1.14 -> Q1.20
   assign r_in[0] = W'(1) << Frac;
   assign n_in[0] = n_i;
 
@@ -77,15 +78,15 @@ module brdf_pow_core (
   logic [W-1:0] unused_p_last;
   brdf_pkg::n_t unused_n_last;
   logic signed [W:0] spec_rnd;  // r_10 rounded to Q1.15
-  logic [W-16:0] unused_spec_msbs;
+  logic [W-OutW:0] unused_spec_msbs;
   assign unused_p_last = p_q[Stages-1];
   assign unused_n_last = n_q[Stages-1];
-  brdf_round #(.InWidth(W + 1), .OutWidth(W + 1), .Shift(Frac - 15)) u_out (
+  brdf_round #(.InWidth(W + 1), .OutWidth(W + 1), .Shift(Frac - brdf_pkg::OutFrac)) u_out (
     .in_i ($signed({1'b0, r_q[Stages-1]})),
     .out_o(spec_rnd)
   );
   // The rounding of the final r happens after the last register: spec_o is combinational from
   // r_q[9] (a rounding adder), not registered again, so the latency stays 10.
-  assign spec_o = spec_rnd[15:0];
-  assign unused_spec_msbs = spec_rnd[W:16];
+  assign spec_o = spec_rnd[OutW-1:0];
+  assign unused_spec_msbs = spec_rnd[W:OutW];
 endmodule
