@@ -210,6 +210,11 @@ add_test(NAME gen_check_fails
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gen/gen_check_test.sh $<TARGET_FILE:brdfsim>
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gen)
 set_tests_properties(gen_check_fails PROPERTIES LABELS "gen")
+# gen-btable --out FILE writes FILE itself (it once wrote b_table.inc into FILE's folder).
+add_test(NAME gen_btable_out
+  COMMAND sh -c "rm -rf \"$1\" && \"$0\" gen-btable --out \"$1/sub/b.inc\" && cmp \"$1/sub/b.inc\" \"$2\" && [ ! -e \"$1/sub/b_table.inc\" ]"
+          $<TARGET_FILE:brdfsim> ${CMAKE_CURRENT_BINARY_DIR}/gen_btable ${PROJECT_SOURCE_DIR}/model/b_table.inc)
+set_tests_properties(gen_btable_out PROPERTIES LABELS "gen")
 add_test(NAME gen_check_full
   COMMAND $<TARGET_FILE:brdfsim> gen --check --root ${PROJECT_SOURCE_DIR})
 set_tests_properties(gen_check_full PROPERTIES LABELS "exhaustive" TIMEOUT 1800)
