@@ -37,13 +37,17 @@ add_executable(test_arch
   sim/flow/test_formal_mutate.cpp
   sim/flow/test_knob_report.cpp
   sim/flow/test_pnr_wrapper.cpp
+  sim/flow/test_templates.cpp
   sim/flow/test_tradeoff_cache.cpp
   sim/models/test_model_cache.cpp
+  sim/test_wave.cpp
   sim/util/test_hash.cpp
   sim/util/test_parallel.cpp
 )
-target_link_libraries(test_arch PRIVATE brdf_flow brdf_catch_main)
-target_compile_definitions(test_arch PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl")
+target_link_libraries(test_arch PRIVATE brdf_flow brdf_gates brdf_catch_main)
+target_compile_definitions(test_arch PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl"
+                                             BRDF_FLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/sim/flow/data"
+                                             BRDF_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/sim/data")
 catch_discover_tests(test_arch PROPERTIES LABELS "arch")
 
 # ---- RTL tests: every architecture's Verilated unit against its golden model --------------
@@ -206,6 +210,11 @@ add_test(NAME gen_check_fails
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gen/gen_check_test.sh $<TARGET_FILE:brdfsim>
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gen)
 set_tests_properties(gen_check_fails PROPERTIES LABELS "gen")
+# gen-btable --out FILE writes FILE itself (it once wrote b_table.inc into FILE's folder).
+add_test(NAME gen_btable_out
+  COMMAND sh -c "rm -rf \"$1\" && \"$0\" gen-btable --out \"$1/sub/b.inc\" && cmp \"$1/sub/b.inc\" \"$2\" && [ ! -e \"$1/sub/b_table.inc\" ]"
+          $<TARGET_FILE:brdfsim> ${CMAKE_CURRENT_BINARY_DIR}/gen_btable ${PROJECT_SOURCE_DIR}/model/b_table.inc)
+set_tests_properties(gen_btable_out PROPERTIES LABELS "gen")
 add_test(NAME gen_check_full
   COMMAND $<TARGET_FILE:brdfsim> gen --check --root ${PROJECT_SOURCE_DIR})
 set_tests_properties(gen_check_full PROPERTIES LABELS "exhaustive" TIMEOUT 1800)
@@ -296,10 +305,7 @@ catch_discover_tests(test_gates PROPERTIES LABELS "gates" TIMEOUT 900)
 # label `fuzz-timed`: 20 s of fuzzing from those seeds (scripts/test leaves it out).
 find_program(BRDF_CLANGXX NAMES clang++ clang++-14)
 if(BRDF_CLANGXX)
-  set(fuzz_targets eval_parse)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/sim/scene/scene_parse.cpp)
-    list(APPEND fuzz_targets scene_parse)
-  endif()
+  set(fuzz_targets eval_parse scene_parse)
   foreach(t ${fuzz_targets})
     add_test(NAME fuzz_${t}_corpus
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${t} ${CMAKE_CURRENT_BINARY_DIR}/fuzz replay)
