@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Installs every Debian package brdfsim needs. Idempotent: it asks apt only for what is missing,
 # so a second run on a set-up machine does nothing and needs no network.
-#   scripts/install-deps.sh [--slurm]
+#   scripts/install-deps.sh [--slurm | --wave-picture]
 # --slurm: also Slurm and munge, for the CTest label `slurm` (tests/slurm/, a one-node cluster
 # started by the test itself; the packages start no daemon).
+# --wave-picture: also Xvfb and ImageMagick, for scripts/wave-picture (GTKWave on a virtual
+# screen, captured).
 set -euo pipefail
 
 packages=(
@@ -11,7 +13,6 @@ packages=(
   verilator iverilog yosys nextpnr-ice40 fpga-icestorm z3
   libsystemc-dev catch2 libcli11-dev nlohmann-json3-dev libstb-dev
   gnuplot-nox gtkwave python3 linux-perf
-  xvfb imagemagick  # scripts/wave-picture: GTKWave on a virtual screen, captured
   parallel
   libgmp-dev
   clang libclang-rt-14-dev
@@ -21,7 +22,8 @@ packages=(
 case "${1:-}" in
   "") ;;
   --slurm) packages+=(slurmctld slurmd slurm-client munge) ;;
-  *) echo "install-deps: unknown option '$1' (known: --slurm)" >&2; exit 2 ;;
+  --wave-picture) packages+=(xvfb imagemagick) ;;
+  *) echo "install-deps: unknown option '$1' (known: --slurm, --wave-picture)" >&2; exit 2 ;;
 esac
 
 missing=()
