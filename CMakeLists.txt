@@ -88,11 +88,17 @@ add_library(brdf_util STATIC
   sim/util/fs.cpp
   sim/util/hash.cpp
   sim/util/process.cpp
+  sim/util/provenance.cpp
 )
 target_include_directories(brdf_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(brdf_util PUBLIC nlohmann_json::nlohmann_json)
 target_compile_options(brdf_util PRIVATE -Wall -Wextra -Wpedantic)
-# The caches' default home (util::cache_root()) without XDG_CACHE_HOME.
-target_compile_definitions(brdf_util PRIVATE BRDF_BUILD_DIR="${PROJECT_BINARY_DIR}")
+# The caches' default home (util::cache_root()) without XDG_CACHE_HOME; the commit every report's
+# provenance names (util::provenance(): git at run time, this configure-time value without it).
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} describe --always --dirty
+                OUTPUT_VARIABLE BRDF_BUILD_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+target_compile_definitions(brdf_util PRIVATE BRDF_BUILD_DIR="${PROJECT_BINARY_DIR}"
+                           BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BRDF_BUILD_COMMIT="${BRDF_BUILD_COMMIT}")
 
 # brdf_models: the model cache and make_rtl_unit(). No Verilator header: each model and its
 # harness (sim/harness_impl.hpp, sim/models/unit_plugin.cpp) are compiled at run time, with this

@@ -19,6 +19,7 @@
 #include "sim/sweep_checkpoint.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/util/process.hpp"
+#include "sim/util/provenance.hpp"
 #include "sim/util/timer.hpp"
 
 namespace brdf::sim {
@@ -264,6 +265,7 @@ nlohmann::ordered_json bench_json(const BenchFigures& f) {
   nlohmann::ordered_json j;
   j["arch"] = f.arch;
   j["machine"] = {{"hardware_threads", f.hardware_threads}};
+  j["provenance"] = util::provenance();
   j["vectors"] = f.vectors;
   j["mismatches"] = f.mismatches;
   j["golden_s"] = f.golden_s;

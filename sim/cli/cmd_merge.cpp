@@ -28,6 +28,7 @@ Runner add_merge(CLI::App& app) {
     sim::SweepResult all;
     bool first = true;
     std::string arch, arch_path;  // the architecture of the first report, and its file
+    nlohmann::json measured;      // the first report's provenance: where the shards ran, not the merge
     for (const std::string& path : o->inputs) {
       const std::string text = util::read_file(path);
       sim::SweepResult r;
@@ -41,6 +42,7 @@ Runner add_merge(CLI::App& app) {
         if (arch_path.empty()) {
           arch = a;
           arch_path = path;
+          if (j.contains("provenance")) measured = j["provenance"];
         } else if (a != arch) {
           throw InputError("cannot merge sweeps of different architectures: '" + arch_path + "' is arch '" +
                            arch + "', '" + path + "' is arch '" + a + "'");
@@ -64,6 +66,7 @@ Runner add_merge(CLI::App& app) {
     }
     auto merged = sim::sweep_to_json(all);
     merged["arch"] = arch;  // as `brdfsim sweep` records it
+    if (!measured.is_null()) merged["provenance"] = measured;
     const std::string out = merged.dump(1) + "\n";
     if (o->json.empty()) {
       std::cout << out;

@@ -19,6 +19,7 @@
 #include "sim/scene/scene_setup.hpp"
 #include "sim/scene/sequence.hpp"
 #include "sim/util/fs.hpp"
+#include "sim/util/provenance.hpp"
 #include "sim/util/timer.hpp"
 
 namespace brdf::cli {
@@ -155,6 +156,7 @@ int run_sequence(const SceneOpts& o, const scene::Scene& s, const scene::RenderO
   run.outputs.push_back(o.out + "/frames.png");
   run.outputs.push_back(o.out + "/metrics.json");
   nlohmann::ordered_json j;
+  j["provenance"] = util::provenance();
   j["scene"] = run.scene_file;
   j["engine"] = run.engine;
   j["arch"] = run.arch;

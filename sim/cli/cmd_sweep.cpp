@@ -5,6 +5,7 @@
 #include "model/arch.hpp"
 #include "sim/cli/command.hpp"
 #include "sim/util/fs.hpp"
+#include "sim/util/provenance.hpp"
 #include "sim/cli/ranges.hpp"
 #include "sim/cli/exit_codes.hpp"
 #include "sim/cli/gate_option.hpp"
@@ -96,6 +97,7 @@ Runner add_sweep(CLI::App& app) {
     if (o->gates.on() && !o->golden_only) r.engine = o->gates.engine_name();
     auto json = sim::sweep_to_json(r);
     json["arch"] = o->arch;  // every report names its architecture: merge refuses to mix them
+  json["provenance"] = util::provenance();
     util::write_file_atomic(json_path, json.dump(1) + "\n");
     util::write_file_atomic(o->out + "/per_n.csv", sim::per_n_csv(r));
     if (o->checkpoint_every > 0) sim::remove_checkpoint(checkpoint);  // the report supersedes it

@@ -4,6 +4,7 @@
 
 #include "sim/flow/design.hpp"
 #include "sim/flow/tradeoff_tools.hpp"
+#include "sim/util/provenance.hpp"
 
 namespace brdf::sim::design {
 namespace {
@@ -43,6 +44,7 @@ std::string num(const std::optional<long>& v) { return v ? tradeoff::with_commas
 
 nlohmann::ordered_json to_json(const Result& r, const Options& o) {
   nlohmann::ordered_json j;
+  j["provenance"] = util::provenance();
   j["target"] = {{"max_abs", o.target.max_abs}, {"strict", o.target.strict}, {"text", o.target.text}};
   j["cos_width"] = o.cos_width;
   j["device"] = o.device;

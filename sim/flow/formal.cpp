@@ -14,6 +14,7 @@
 #include "sim/util/fs.hpp"
 #include "sim/util/parallel.hpp"
 #include "sim/util/process.hpp"
+#include "sim/util/provenance.hpp"
 
 namespace brdf::sim::formal {
 namespace {
@@ -133,6 +134,7 @@ std::vector<ConfigResult> run(const Options& opts, const std::function<void(cons
 
 std::string to_json(const Options& opts, const std::vector<ConfigResult>& results) {
   nlohmann::ordered_json j;
+  j["provenance"] = util::provenance();
   j["solver"] = opts.solver;
   j["abstraction"] = "every $mul and $div output cut to a free value; registers, tables and control kept";
   j["properties"] = {"P1 stable while stalled", "P2 in_ready == !out_valid || out_ready",

@@ -20,6 +20,7 @@
 #include "sim/util/hash.hpp"
 #include "sim/util/parallel.hpp"
 #include "sim/util/process.hpp"
+#include "sim/util/provenance.hpp"
 #include "sim/util/timer.hpp"
 
 namespace brdf::sim::mutate {
@@ -278,6 +279,7 @@ std::string to_json(const Report& r) {
   nlohmann::ordered_json j{{"arch", r.arch},           {"mutants", r.mutants},       {"killed", r.killed},
                            {"survived", r.survived},   {"equivalent", r.equivalent}, {"test_gaps", r.test_gaps},
                            {"score", r.score},         {"classified", r.classified}, {"seed", r.seed}};
+  j["provenance"] = util::provenance();
   j["score_exhaustive"] = r.classified && r.mutants > r.equivalent
                               ? static_cast<double>(r.killed + r.test_gaps) / (r.mutants - r.equivalent)
                               : 1.0;

@@ -24,6 +24,7 @@
 #include "sim/util/fs.hpp"
 #include "sim/util/hash.hpp"
 #include "sim/util/parallel.hpp"
+#include "sim/util/provenance.hpp"
 
 namespace brdf::sim::tradeoff {
 namespace {
@@ -261,9 +262,11 @@ nlohmann::ordered_json opt_json(const std::optional<T>& v) {
 
 nlohmann::ordered_json to_json(const std::vector<Row>& rows, const Options& opts) {
   nlohmann::ordered_json j = nlohmann::ordered_json::array();
+  const nlohmann::ordered_json measured = util::provenance();  // every row: the file is an array
   for (const Row& r : rows) {
     nlohmann::ordered_json e;
     e["arch"] = r.arch;
+    e["provenance"] = measured;
     e["family"] = r.family;
     // config: the knobs of this configuration (exp2log2's), and always a description.
     nlohmann::ordered_json cfg = nlohmann::ordered_json::object();

@@ -11,6 +11,7 @@
 #include "model/formats.hpp"
 #include "model/reference.hpp"
 #include "sim/util/fs.hpp"
+#include "sim/util/provenance.hpp"
 
 namespace brdf::scene {
 
@@ -188,6 +189,7 @@ nlohmann::ordered_json metrics_json(const Scene& s, const Frame& fr, const Scene
                                     const RunInfo& run) {
   const Counts& c = fr.counts;
   nlohmann::ordered_json j;
+  j["provenance"] = util::provenance();
   j["scene"] = run.scene_file;
   j["engine"] = run.engine;
   j["arch"] = run.arch;
