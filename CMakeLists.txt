@@ -129,6 +129,8 @@ add_library(brdf_sim STATIC
   sim/sweep_checkpoint.cpp
   sim/sweep_report.cpp
   sim/wave.cpp
+  sim/report/docs_pages.cpp
+  sim/report/docs_tables.cpp
   sim/report/paper_report.cpp
   sim/report/plot.cpp
 )
@@ -172,6 +174,7 @@ add_executable(brdfsim
   sim/cli/cmd_emit.cpp
   sim/cli/cmd_mutate.cpp
   sim/cli/cmd_energy.cpp
+  sim/cli/cmd_docs.cpp
 )
 target_link_libraries(brdfsim PRIVATE brdf_cli brdf_scene brdf_flow brdf_gates)
 target_compile_options(brdfsim PRIVATE -Wall -Wextra -Wno-unused-parameter)

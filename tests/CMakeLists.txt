@@ -46,6 +46,16 @@ target_link_libraries(test_arch PRIVATE brdf_flow brdf_catch_main)
 target_compile_definitions(test_arch PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl")
 catch_discover_tests(test_arch PROPERTIES LABELS "arch")
 
+# The results pages (sim/report/docs_*): filled from hand-written JSON, and `brdfsim docs --check`
+# on the committed pages, then on a copy with one number edited.
+add_executable(test_report sim/report/test_docs.cpp)
+target_link_libraries(test_report PRIVATE brdf_sim brdf_catch_main)
+catch_discover_tests(test_report PROPERTIES LABELS "report")
+add_test(NAME docs_check
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/report/docs_check_test.sh $<TARGET_FILE:brdfsim>
+          ${PROJECT_SOURCE_DIR}/docs ${CMAKE_CURRENT_BINARY_DIR}/docs_check)
+set_tests_properties(docs_check PROPERTIES LABELS "report;cli")
+
 # ---- RTL tests: every architecture's Verilated unit against its golden model --------------
 add_executable(test_rtl
   rtl/test_lanes.cpp

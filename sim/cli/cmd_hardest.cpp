@@ -13,6 +13,7 @@
 #include "sim/report/plot.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/util/parallel.hpp"
+#include "sim/util/provenance.hpp"
 #include "sim/util/timer.hpp"
 
 namespace brdf::cli {
@@ -38,6 +39,7 @@ struct Totals {
 
 json hardest_json(const std::vector<HardestN>& per_n, int frac) {
   json j;
+  j["provenance"] = util::provenance();
   j["cos_frac"] = frac;
   j["rounding"] = "Q1.15, nearest, ties up";
   j["accuracies_log2"] = {kTableAccLo, kTableAccHi};

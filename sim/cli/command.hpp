@@ -87,5 +87,6 @@ Runner add_emit(CLI::App& app);       // sim/cli/cmd_emit.cpp
 Runner add_energy(CLI::App& app);     // sim/cli/cmd_energy.cpp
 Runner add_gen_arch_rtl(CLI::App& app);
 Runner add_gen_fit_tables(CLI::App& app);
+Runner add_docs(CLI::App& app);       // sim/cli/cmd_docs.cpp
 
 }  // namespace brdf::cli

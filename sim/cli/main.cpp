@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
                                  brdf::cli::add_scene, brdf::cli::add_tradeoff, brdf::cli::add_design,
                                  brdf::cli::add_formal, brdf::cli::add_mutate, brdf::cli::add_models,
                                  brdf::cli::add_emit, brdf::cli::add_energy,
-                                 brdf::cli::add_gen_arch_rtl, brdf::cli::add_gen_fit_tables};
+                                 brdf::cli::add_gen_arch_rtl, brdf::cli::add_gen_fit_tables,
+                                 brdf::cli::add_docs};
   std::vector<std::pair<CLI::App*, brdf::cli::Runner>> runners;
   for (Add add : adds) {
     brdf::cli::Runner r = add(app);

@@ -1,0 +1,350 @@
+#include "sim/report/docs_tables.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <functional>
+#include <map>
+
+#include "sim/util/error.hpp"
+
+namespace brdf::sim::docs {
+namespace {
+
+using Json = nlohmann::json;
+using Row = std::vector<std::string>;
+
+std::string commas(long long v) {
+  std::string s = std::to_string(v < 0 ? -v : v);
+  for (int k = static_cast<int>(s.size()) - 3; k > 0; k -= 3)
+    s.insert(static_cast<std::size_t>(k), ",");
+  return (v < 0 ? "-" : "") + s;
+}
+
+// A markdown table; `align` holds one 'l' or 'r' per column.
+std::string md(const Row& head, const std::string& align, const std::vector<Row>& rows) {
+  auto line = [](const Row& cells) {
+    std::string s = "|";
+    for (const std::string& c : cells) s += " " + c + " |";
+    return s + "\n";
+  };
+  std::string out = line(head) + "|";
+  for (char a : align) out += a == 'r' ? "---:|" : "---|";
+  out += "\n";
+  for (const Row& r : rows) out += line(r);
+  return out;
+}
+
+// Field `key` of `j`, or InputError naming the file and the field.
+const Json& at(const Json& j, const std::string& key, const std::string& file) {
+  if (!j.is_object() || !j.contains(key))
+    throw InputError("data file '" + file + "' has no field '" + key + "'");
+  return j[key];
+}
+
+std::string f(const Json& j, const std::string& key, const std::string& file,
+              const std::string& fmt) {
+  return format_value(at(j, key, file), fmt);
+}
+
+// One row per sweep report of sweep/: the accuracy of every configuration, every input.
+Table accuracy(Data& d) {
+  Table t{d.list("sweep"), ""};
+  std::vector<Row> rows;
+  for (const std::string& file : t.sources) {
+    const Json& j = d.get(file);
+    rows.push_back({f(j, "arch", file, "%s"), f(j, "vectors", file, "commas"),
+                    f(j, "mismatches", file, "commas"), f(j, "max_abs", file, "%.3g"),
+                    f(j, "max_rel_core", file, "pct:2"), f(j, "max_display", file, "%d"),
+                    f(j, "display_share", file, "pct:2"),
+                    f(j, "monotonic_violations", file, "commas"),
+                    f(j, "not_nearest", file, "commas")});
+  }
+  t.markdown = md({"configuration", "vectors", "RTL mismatches", "max abs error",
+                   "max rel. error in core", "max display error (8-bit levels)",
+                   "display codes differing", "monotonicity violations", "results not nearest"},
+                  "lrrrrrrrr", rows);
+  return t;
+}
+
+// hardest.json: the n whose closest non-tie input lies nearest a rounding midpoint, hardest first.
+Table hardest(Data& d) {
+  const std::string file = "hardest.json";
+  std::vector<std::pair<double, Row>> ranked;
+  for (const Json& p : at(d.get(file), "per_n", file)) {
+    const Json& h = at(p, "hardest", file);
+    if (h.empty()) continue;  // every input of this n a tie, or none near a midpoint
+    ranked.push_back(
+        {at(h[0], "lsb", file).get<double>(),
+         {f(p, "n", file, "%d"), f(h[0], "cos_code", file, "%d"), f(h[0], "lsb", file, "%.3g"),
+          f(p, "bits_to_round", file, "%d"), f(p, "ties", file, "commas")}});
+  }
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  if (ranked.size() > 10) ranked.resize(10);
+  std::vector<Row> rows;
+  for (auto& r : ranked) rows.push_back(std::move(r.second));
+  return {{file},
+          md({"n", "hardest cos code", "its distance to a midpoint (LSB)", "bits to round", "ties"},
+             "rrrrr", rows)};
+}
+
+// hardest.json: the inputs a table must hold beside an approximation of each accuracy.
+Table hardest_tables(Data& d) {
+  const std::string file = "hardest.json";
+  const Json& j = d.get(file);
+  const Json& acc = at(j, "accuracies_log2", file);
+  const Json& table = at(j, "table", file);
+  const int lo = acc.at(0).get<int>();
+  std::vector<Row> rows;
+  for (std::size_t k = 0; k < table.size(); ++k) {
+    rows.push_back(
+        {"2^-" + std::to_string(lo + static_cast<int>(k)), format_value(table[k], "commas")});
+  }
+  return {{file},
+          md({"absolute accuracy of the approximation", "inputs the table must hold"}, "rr", rows)};
+}
+
+// The trade-off's rows: accuracy, cost and the primary FPGA's figures.
+Table tradeoff(Data& d) {
+  const std::string file = "tradeoff.json";
+  std::vector<Row> rows;
+  for (const Json& r : d.get(file)) {
+    rows.push_back({f(r, "arch", file, "%s"), f(r, "max_abs", file, "%.3g"),
+                    f(r, "max_rel_core", file, "pct:2"), f(r, "max_display", file, "%d"),
+                    f(r, "latency_cycles", file, "%d"), f(r, "latency_ns", file, "%.0f"),
+                    f(r, "throughput_mps", file, "%.1f"), f(r, "multipliers", file, "%d"),
+                    f(r, "table_bits", file, "commas"), f(r, "yosys_cells", file, "commas"),
+                    f(r, "ice40_lcs", file, "commas"), f(r, "fmax_mhz", file, "%.1f")});
+  }
+  return {{file},
+          md({"configuration", "max abs", "max rel. in core", "max display", "latency (cycles)",
+              "latency ns", "M results/s", "multipliers", "table bits", "Yosys cells", "iCE40 LCs",
+              "Fmax MHz"},
+             "lrrrrrrrrrrr", rows)};
+}
+
+// The trade-off's ASIC columns (OSU 0.18 um), rows that have them.
+Table tradeoff_asic(Data& d) {
+  const std::string file = "tradeoff.json";
+  std::vector<Row> rows;
+  for (const Json& r : d.get(file)) {
+    if (at(r, "asic_area_um2", file).is_null()) continue;
+    rows.push_back({f(r, "arch", file, "%s"),
+                    format_value(r["asic_area_um2"].get<double>() / 1e6, "%.3f"),
+                    f(r, "asic_cells", file, "commas"), f(r, "asic_critical_ns", file, "%.2f"),
+                    f(r, "energy_pj_per_fragment", file, "%.2f")});
+  }
+  return {{file},
+          md({"configuration", "area mm²", "cells", "critical path ns", "energy pJ/fragment"},
+             "lrrrr", rows)};
+}
+
+// `brdfsim design`'s winner and its search.
+Table design(Data& d) {
+  const std::string file = "design.json";
+  const Json& j = d.get(file);
+  const Json& w = at(j, "winner", file);
+  const Json& s = at(j, "search", file);
+  if (w.is_null()) throw InputError("data file '" + file + "' names no winner");
+  const Row row = {f(at(j, "target", file), "text", file, "%s"),
+                   "`" + f(w, "arch", file, "%s") + "`",
+                   f(w, "max_abs_lsb", file, "%.2f"),
+                   f(w, "multipliers", file, "%d"),
+                   f(w, "table_bits", file, "commas"),
+                   f(w, "latency_cycles", file, "%d"),
+                   f(w, "yosys_cells", file, "commas"),
+                   f(s, "candidates", file, "%d"),
+                   f(s, "passed_screen", file, "%d"),
+                   f(s, "golden_sweeps", file, "%d"),
+                   f(s, "wall_s", file, "%.1f")};
+  return {{file},
+          md({"target", "winner", "max abs (LSB)", "multipliers", "table bits", "latency (cycles)",
+              "Yosys cells", "candidates", "passed the screen", "golden sweeps", "search s"},
+             "llrrrrrrrrr", {row})};
+}
+
+// `brdfsim bench`: the figures of one run, those it measured.
+Table bench(Data& d) {
+  const std::string file = "bench.json";
+  const Json& j = d.get(file);
+  const std::vector<std::pair<std::string, std::pair<std::string, std::string>>> lines = {
+      {"golden model only, full sweep (s)", {"golden_s", "%.2f"}},
+      {"co-simulation on the lanes model, full sweep (s)", {"cosim_s", "%.2f"}},
+      {"co-simulation on the single-unit model, full sweep (s)", {"cosim_single_model_s", "%.2f"}},
+      {"co-simulation against golden (ratio)", {"ratio_cosim_golden", "%.2f"}},
+      {"co-simulation, M vectors/s", {"cosim_mvps", "%.1f"}},
+      {"co-simulation, 1 thread, M vectors/s", {"cosim_1thread_mvps", "%.1f"}},
+      {"thread scaling", {"thread_scaling", "%.2f"}},
+      {"Icarus Verilog, M vectors/s", {"icarus_mvps", "%.3f"}},
+      {"co-simulation against Icarus (ratio)", {"ratio_icarus", "%.0f"}},
+      {"SystemC pipeline, M vectors/s", {"systemc_mvps", "%.2f"}},
+      {"co-simulation against SystemC (ratio)", {"ratio_cosim_systemc", "%.1f"}}};
+  std::vector<Row> rows = {{"configuration", f(j, "arch", file, "%s")},
+                           {"vectors", f(j, "vectors", file, "commas")},
+                           {"mismatches", f(j, "mismatches", file, "commas")}};
+  for (const auto& [what, key] : lines) {
+    if (j.contains(key.first)) rows.push_back({what, format_value(j[key.first], key.second)});
+  }
+  return {{file}, md({"measurement", "value"}, "lr", rows)};
+}
+
+// One row per scene run of scene/: the fragments and the image's difference from cos^n.
+Table scene(Data& d) {
+  Table t{d.list("scene"), ""};
+  std::vector<Row> rows;
+  for (const std::string& file : t.sources) {
+    const Json& j = d.get(file);
+    const Json& fr = at(j, "fragments", file);
+    const Json& diff = at(at(j, "difference", file), "hardware_vs_reference", file);
+    const Json& im = at(j, "image", file);
+    rows.push_back({f(j, "arch", file, "%s") + " (" + f(j, "engine", file, "%s") + ")",
+                    f(im, "width", file, "%d") + "x" + f(im, "height", file, "%d"),
+                    f(fr, "total", file, "commas"), f(fr, "sent", file, "commas"),
+                    f(fr, "distinct_inputs", file, "commas"), f(diff, "max_8bit", file, "%d"),
+                    f(diff, "mean_8bit", file, "%.2f"), f(diff, "psnr_db", file, "%.1f"),
+                    f(diff, "share_pixels_differing", file, "pct:1")});
+  }
+  t.markdown =
+      md({"configuration (engine)", "image", "fragments", "sent to the unit", "distinct inputs",
+          "max error (levels)", "mean error (levels)", "PSNR dB", "pixels differing"},
+         "lrrrrrrrr", rows);
+  return t;
+}
+
+std::string check(const Json& c, const std::string& mode, const std::string& file) {
+  const Json& k = at(c, mode, file);
+  return (at(k, "passed", file).get<bool>() ? "passed, " : "FAILED, ") +
+         f(k, "seconds", file, "%.1f") + " s";
+}
+
+// formal.json: every configuration's stream contract.
+Table formal(Data& d) {
+  const std::string file = "formal.json";
+  const Json& j = d.get(file);
+  std::vector<Row> rows;
+  for (const Json& c : at(j, "configs", file)) {
+    rows.push_back({f(c, "arch", file, "%s"), f(c, "latency_cycles", file, "%d"),
+                    f(c, "depth", file, "%d"), check(c, "bmc", file), check(c, "induction", file),
+                    check(c, "cover", file), at(c, "proven", file).get<bool>() ? "yes" : "**no**"});
+  }
+  return {{file},
+          md({"configuration", "latency (cycles)", "depth", "BMC", "induction", "cover", "proven"},
+             "lrrllll", rows)};
+}
+
+// One row per mutation report of mutation/.
+Table mutation(Data& d) {
+  Table t{d.list("mutation"), ""};
+  std::vector<Row> rows;
+  for (const std::string& file : t.sources) {
+    const Json& j = d.get(file);
+    rows.push_back(
+        {f(j, "arch", file, "%s"), f(j, "mutants", file, "%d"), f(j, "killed", file, "%d"),
+         f(j, "survived", file, "%d"), f(j, "equivalent", file, "%d"),
+         f(j, "test_gaps", file, "%d"), f(j, "score", file, "%.4g"),
+         at(j, "classified", file).get<bool>() ? f(j, "score_exhaustive", file, "%.4g") : "-",
+         f(j, "seed", file, "%d")});
+  }
+  t.markdown = md({"configuration", "mutants", "killed by the quick suite", "survived",
+                   "equivalent", "test gaps", "score", "exhaustive score", "seed"},
+                  "lrrrrrrrr", rows);
+  return t;
+}
+
+const std::map<std::string, std::function<Table(Data&)>>& tables() {
+  static const std::map<std::string, std::function<Table(Data&)>> t = {
+      {"accuracy", accuracy},
+      {"hardest", hardest},
+      {"hardest-tables", hardest_tables},
+      {"tradeoff", tradeoff},
+      {"tradeoff-asic", tradeoff_asic},
+      {"design", design},
+      {"bench", bench},
+      {"scene", scene},
+      {"formal", formal},
+      {"mutation", mutation}};
+  return t;
+}
+
+std::string describe(const Json& p) {
+  auto s = [&](const char* k) {
+    return p.contains(k) ? p[k].get<std::string>() : std::string("?");
+  };
+  std::string threads = p.contains("threads") ? ", " + p["threads"].dump() + " threads" : "";
+  return "commit `" + s("commit") + "` on " + s("host") + " (" + s("cpu") + threads + "), " +
+         s("date");
+}
+
+}  // namespace
+
+Table build_table(const std::string& name, Data& data) {
+  const auto& t = tables();
+  const auto it = t.find(name);
+  if (it == t.end()) {
+    std::string known;
+    for (const auto& [n, fn] : t) known += (known.empty() ? "" : ", ") + n;
+    throw InputError("unknown table '" + name + "' (known: " + known + ")");
+  }
+  return it->second(data);
+}
+
+std::string stamp(const std::vector<std::string>& sources, Data& data) {
+  std::vector<std::string> seen;
+  std::string unrecorded;
+  for (const std::string& file : sources) {
+    const Json& j = data.get(file);
+    // tradeoff.json is an array of rows, each carrying the run's provenance.
+    const Json& holder = j.is_array() && !j.empty() ? j[0] : j;
+    if (holder.is_object() && holder.contains("provenance")) {
+      const std::string s = describe(holder["provenance"]);
+      if (std::find(seen.begin(), seen.end(), s) == seen.end()) seen.push_back(s);
+    } else {
+      unrecorded += (unrecorded.empty() ? "" : ", ") + file;
+    }
+  }
+  std::string out;
+  for (const std::string& s : seen) out += (out.empty() ? "" : "; ") + s;
+  if (!out.empty()) out = "Measured at " + out;
+  if (!unrecorded.empty())
+    out +=
+        (out.empty() ? "" : "; ") + std::string("commit and machine not recorded in ") + unrecorded;
+  std::string files;
+  for (const std::string& s : sources) files += (files.empty() ? "" : ", ") + s;
+  return "<sub>" + out + ". Data: " + files + ".</sub>\n";
+}
+
+std::string format_value(const Json& v, const std::string& fmt) {
+  if (v.is_null()) return "-";
+  char buf[128];
+  if (fmt == "commas") {
+    if (!v.is_number_integer())
+      throw InputError("format 'commas' needs an integer, not " + v.dump());
+    return commas(v.get<long long>());
+  }
+  if (fmt.rfind("pct:", 0) == 0) {
+    if (!v.is_number()) throw InputError("format '" + fmt + "' needs a number, not " + v.dump());
+    std::snprintf(buf, sizeof buf, "%.*f %%", std::stoi(fmt.substr(4)), 100 * v.get<double>());
+    return buf;
+  }
+  if (fmt.size() < 2 || fmt[0] != '%' || fmt.find('%', 1) != std::string::npos) {
+    throw InputError("bad format '" + fmt + "': a printf conversion, 'commas' or 'pct:D'");
+  }
+  const char conv = fmt.back();
+  if (conv == 's') {
+    std::snprintf(buf, sizeof buf, fmt.c_str(),
+                  v.is_string() ? v.get<std::string>().c_str() : v.dump().c_str());
+  } else if (conv == 'd') {
+    if (!v.is_number_integer())
+      throw InputError("format '" + fmt + "' needs an integer, not " + v.dump());
+    std::snprintf(buf, sizeof buf, (fmt.substr(0, fmt.size() - 1) + "lld").c_str(),
+                  v.get<long long>());
+  } else if (std::string("fgeFGE").find(conv) != std::string::npos) {
+    if (!v.is_number()) throw InputError("format '" + fmt + "' needs a number, not " + v.dump());
+    std::snprintf(buf, sizeof buf, fmt.c_str(), v.get<double>());
+  } else {
+    throw InputError("bad format '" + fmt + "': a printf conversion, 'commas' or 'pct:D'");
+  }
+  return buf;
+}
+
+}  // namespace brdf::sim::docs
