@@ -6,7 +6,8 @@
 //   {{figure FILE CAPTION}}     on a line of its own: an image of the data folder (must exist);
 //   {{value FILE POINTER FMT}}  anywhere: one number of a JSON file (RFC 6901 pointer), printed
 //                               by FMT: a printf conversion (%.4f, %d, %s, ...), `commas` (an
-//                               integer with thousands separators) or `pct:D` (x100, D decimals).
+//                               integer with thousands separators), `pct:D` (x100, D decimals)
+//                               or `pctg:S` (x100, S significant digits).
 #pragma once
 
 #include <map>

@@ -1,10 +1,12 @@
 #include "sim/report/docs_tables.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <functional>
 #include <map>
 
+#include "model/arch.hpp"
 #include "sim/util/error.hpp"
 
 namespace brdf::sim::docs {
@@ -46,16 +48,34 @@ std::string f(const Json& j, const std::string& key, const std::string& file,
   return format_value(at(j, key, file), fmt);
 }
 
+// The reports of sub-folder `sub` in manifest order of their "arch" ("paper" first); names the
+// manifest does not hold (knob specs) after them, by file name.
+std::vector<std::string> in_manifest_order(Data& d, const std::string& sub) {
+  std::vector<std::string> files = d.list(sub);
+  auto rank = [&](const std::string& file) {
+    const Json& j = d.get(file);
+    const std::string a = j.is_object() && j.contains("arch") ? j["arch"].dump() : "";
+    const auto& all = arch::all();
+    for (std::size_t k = 0; k < all.size(); ++k) {
+      if (a == "\"" + all[k].name + "\"") return k;
+    }
+    return all.size();
+  };
+  std::stable_sort(files.begin(), files.end(),
+                   [&](const std::string& x, const std::string& y) { return rank(x) < rank(y); });
+  return files;
+}
+
 // One row per sweep report of sweep/: the accuracy of every configuration, every input.
 Table accuracy(Data& d) {
-  Table t{d.list("sweep"), ""};
+  Table t{in_manifest_order(d, "sweep"), ""};
   std::vector<Row> rows;
   for (const std::string& file : t.sources) {
     const Json& j = d.get(file);
     rows.push_back({f(j, "arch", file, "%s"), f(j, "vectors", file, "commas"),
                     f(j, "mismatches", file, "commas"), f(j, "max_abs", file, "%.3g"),
-                    f(j, "max_rel_core", file, "pct:2"), f(j, "max_display", file, "%d"),
-                    f(j, "display_share", file, "pct:2"),
+                    f(j, "max_rel_core", file, "pctg:3"), f(j, "max_display", file, "%d"),
+                    f(j, "display_share", file, "pctg:2"),
                     f(j, "monotonic_violations", file, "commas"),
                     f(j, "not_nearest", file, "commas")});
   }
@@ -110,7 +130,7 @@ Table tradeoff(Data& d) {
   std::vector<Row> rows;
   for (const Json& r : d.get(file)) {
     rows.push_back({f(r, "arch", file, "%s"), f(r, "max_abs", file, "%.3g"),
-                    f(r, "max_rel_core", file, "pct:2"), f(r, "max_display", file, "%d"),
+                    f(r, "max_rel_core", file, "pctg:3"), f(r, "max_display", file, "%d"),
                     f(r, "latency_cycles", file, "%d"), f(r, "latency_ns", file, "%.0f"),
                     f(r, "throughput_mps", file, "%.1f"), f(r, "multipliers", file, "%d"),
                     f(r, "table_bits", file, "commas"), f(r, "yosys_cells", file, "commas"),
@@ -234,7 +254,7 @@ Table formal(Data& d) {
 
 // One row per mutation report of mutation/.
 Table mutation(Data& d) {
-  Table t{d.list("mutation"), ""};
+  Table t{in_manifest_order(d, "mutation"), ""};
   std::vector<Row> rows;
   for (const std::string& file : t.sources) {
     const Json& j = d.get(file);
@@ -266,13 +286,19 @@ const std::map<std::string, std::function<Table(Data&)>>& tables() {
   return t;
 }
 
+std::string join(const std::vector<std::string>& items) {
+  std::string s;
+  for (const std::string& x : items) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+// Where a report was measured: its commit and machine (the date apart).
 std::string describe(const Json& p) {
   auto s = [&](const char* k) {
     return p.contains(k) ? p[k].get<std::string>() : std::string("?");
   };
   std::string threads = p.contains("threads") ? ", " + p["threads"].dump() + " threads" : "";
-  return "commit `" + s("commit") + "` on " + s("host") + " (" + s("cpu") + threads + "), " +
-         s("date");
+  return "commit `" + s("commit") + "` on " + s("host") + " (" + s("cpu") + threads + ")";
 }
 
 }  // namespace
@@ -289,27 +315,43 @@ Table build_table(const std::string& name, Data& data) {
 }
 
 std::string stamp(const std::vector<std::string>& sources, Data& data) {
-  std::vector<std::string> seen;
-  std::string unrecorded;
+  struct Run {
+    std::string where, first, last;  // one commit and machine, the dates of its files
+  };
+  std::vector<Run> runs;
+  std::vector<std::string> unrecorded;
   for (const std::string& file : sources) {
     const Json& j = data.get(file);
     // tradeoff.json is an array of rows, each carrying the run's provenance.
     const Json& holder = j.is_array() && !j.empty() ? j[0] : j;
-    if (holder.is_object() && holder.contains("provenance")) {
-      const std::string s = describe(holder["provenance"]);
-      if (std::find(seen.begin(), seen.end(), s) == seen.end()) seen.push_back(s);
+    if (!holder.is_object() || !holder.contains("provenance")) {
+      unrecorded.push_back(file);
+      continue;
+    }
+    const Json& p = holder["provenance"];
+    const std::string where = describe(p);
+    const std::string date = p.value("date", "?");
+    auto it = std::find_if(runs.begin(), runs.end(), [&](const Run& r) { return r.where == where; });
+    if (it == runs.end()) {
+      runs.push_back({where, date, date});
     } else {
-      unrecorded += (unrecorded.empty() ? "" : ", ") + file;
+      it->first = std::min(it->first, date), it->last = std::max(it->last, date);
     }
   }
   std::string out;
-  for (const std::string& s : seen) out += (out.empty() ? "" : "; ") + s;
-  if (!out.empty()) out = "Measured at " + out;
-  if (!unrecorded.empty())
-    out +=
-        (out.empty() ? "" : "; ") + std::string("commit and machine not recorded in ") + unrecorded;
-  std::string files;
-  for (const std::string& s : sources) files += (files.empty() ? "" : ", ") + s;
+  for (const Run& r : runs) {
+    out += (out.empty() ? "Measured at " : "; ") + r.where + ", " + r.first +
+           (r.first == r.last ? "" : " to " + r.last);
+  }
+  if (!unrecorded.empty()) {
+    out += out.empty() ? "Commit and machine not recorded" : "; commit and machine not recorded";
+    out += unrecorded.size() <= 3 ? " in " + join(unrecorded)
+                                  : " in " + std::to_string(unrecorded.size()) + " of " +
+                                        std::to_string(sources.size()) + " files";
+  }
+  const std::string dir = sources[0].substr(0, sources[0].rfind('/') + 1);
+  const std::string files = sources.size() <= 3 ? join(sources)
+                                                : dir + " (" + std::to_string(sources.size()) + " files)";
   return "<sub>" + out + ". Data: " + files + ".</sub>\n";
 }
 
@@ -321,13 +363,19 @@ std::string format_value(const Json& v, const std::string& fmt) {
       throw InputError("format 'commas' needs an integer, not " + v.dump());
     return commas(v.get<long long>());
   }
-  if (fmt.rfind("pct:", 0) == 0) {
+  const bool fixed = fmt.rfind("pct:", 0) == 0;
+  if (fixed || fmt.rfind("pctg:", 0) == 0) {  // a share as a percentage: D decimals, S digits
     if (!v.is_number()) throw InputError("format '" + fmt + "' needs a number, not " + v.dump());
-    std::snprintf(buf, sizeof buf, "%.*f %%", std::stoi(fmt.substr(4)), 100 * v.get<double>());
+    const std::string digits = fmt.substr(fmt.find(':') + 1);
+    if (digits.size() != 1 || !std::isdigit(static_cast<unsigned char>(digits[0]))) {
+      throw InputError("bad format '" + fmt + "': pct:D or pctg:S, D and S one digit");
+    }
+    std::snprintf(buf, sizeof buf, fixed ? "%.*f %%" : "%.*g %%", digits[0] - '0',
+                  100 * v.get<double>());
     return buf;
   }
   if (fmt.size() < 2 || fmt[0] != '%' || fmt.find('%', 1) != std::string::npos) {
-    throw InputError("bad format '" + fmt + "': a printf conversion, 'commas' or 'pct:D'");
+    throw InputError("bad format '" + fmt + "': a printf conversion, 'commas', 'pct:D' or 'pctg:S'");
   }
   const char conv = fmt.back();
   if (conv == 's') {
@@ -342,7 +390,7 @@ std::string format_value(const Json& v, const std::string& fmt) {
     if (!v.is_number()) throw InputError("format '" + fmt + "' needs a number, not " + v.dump());
     std::snprintf(buf, sizeof buf, fmt.c_str(), v.get<double>());
   } else {
-    throw InputError("bad format '" + fmt + "': a printf conversion, 'commas' or 'pct:D'");
+    throw InputError("bad format '" + fmt + "': a printf conversion, 'commas', 'pct:D' or 'pctg:S'");
   }
   return buf;
 }

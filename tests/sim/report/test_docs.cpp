@@ -33,6 +33,11 @@ fs::path fixture() {
           "max_rel_core": 0.00004, "max_display": 1, "display_share": 0.5,
           "monotonic_violations": 12345, "not_nearest": 0})");
   put(d / "data/img/p.png", "not really a PNG");
+  for (const char* date : {"18", "19"}) {
+    put(d / ("data/run/at" + std::string(date) + ".json"),
+        R"({"provenance": {"commit": "abc1234", "host": "box", "cpu": "Some CPU", "threads": 2,
+                           "date": "2026-12-20T)" + std::string(date) + R"(:00:00Z"}})");
+  }
   return d;
 }
 
@@ -58,8 +63,8 @@ const char* kExpected =
     "display error "
     "(8-bit levels) | display codes differing | monotonicity violations | results not nearest |\n"
     "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n"
-    "| alpha | 67,108,864 | 0 | 0.24 | 61.69 % | 61 | 0.83 % | 0 | 887,134 |\n"
-    "| beta | 1,024 | 3 | 2e-05 | 0.00 % | 1 | 50.00 % | 12,345 | 0 |\n"
+    "| alpha | 67,108,864 | 0 | 0.24 | 61.7 % | 61 | 0.83 % | 0 | 887,134 |\n"
+    "| beta | 1,024 | 3 | 2e-05 | 0.004 % | 1 | 50 % | 12,345 | 0 |\n"
     "\n"
     "Worst: 0.2398 at n = 974.\n"
     "![A plot](../data/img/p.png)\n";
@@ -111,12 +116,23 @@ TEST_CASE("docs: bad templates and data are input errors naming the culprit", "[
   CHECK_THROWS_AS(Data((d / "nowhere").string()), brdf::InputError);
 }
 
+TEST_CASE("docs: one machine's files stamped once, with their dates' range", "[docs]") {
+  const fs::path d = fixture();
+  Data data((d / "data").string());
+  CHECK(stamp(data.list("run"), data) ==
+        "<sub>Measured at commit `abc1234` on box (Some CPU, 2 threads), 2026-12-20T18:00:00Z to "
+        "2026-12-20T19:00:00Z. Data: run/at18.json, run/at19.json.</sub>\n");
+}
+
 TEST_CASE("docs: number formats", "[docs]") {
   using nlohmann::json;
   CHECK(format_value(json(1234567), "commas") == "1,234,567");
   CHECK(format_value(json(-1000), "commas") == "-1,000");
   CHECK(format_value(json(999), "commas") == "999");
   CHECK(format_value(json(0.0512), "pct:1") == "5.1 %");
+  CHECK(format_value(json(0.00004), "pctg:2") == "0.004 %");
+  CHECK(format_value(json(0.61693918), "pctg:3") == "61.7 %");
+  CHECK_THROWS_AS(format_value(json(0.5), "pct:x"), brdf::InputError);
   CHECK(format_value(json(8.76e-4), "%.3g") == "0.000876");
   CHECK(format_value(json(42), "%d") == "42");
   CHECK(format_value(json("hx8k"), "%s") == "hx8k");
