@@ -19,7 +19,7 @@ expect_error() {
   ok
 }
 
-for sub in "" sweep eval wave merge info coeffs paper gen gen-rtl borders tradeoff gen-arch-rtl budget hardest formal mutate models; do
+for sub in "" sweep eval wave merge info coeffs paper gen gen-rtl borders tradeoff gen-arch-rtl budget hardest formal mutate models docs; do
   # shellcheck disable=SC2086
   if $b $sub --help > help.txt 2>&1 && grep -qi "usage" help.txt; then ok; else bad "$sub --help"; fi
 done
