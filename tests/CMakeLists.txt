@@ -41,6 +41,7 @@ add_executable(test_arch
   sim/models/test_model_cache.cpp
   sim/util/test_hash.cpp
   sim/util/test_parallel.cpp
+  sim/util/test_provenance.cpp
 )
 target_link_libraries(test_arch PRIVATE brdf_flow brdf_catch_main)
 target_compile_definitions(test_arch PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl")

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <ctime>
+#include <exception>
 #include <fstream>
 #include <string>
 #include <thread>
@@ -13,11 +14,15 @@ namespace brdf::util {
 namespace {
 
 // At run time, not only at configure time: a build reused across commits would stamp the old one.
+// Never throws: a report at the end of a long run must not be lost to a missing shell or git.
 std::string commit() {
-  const CmdResult r =
-      run_cmd("git -C " + shell_quote(BRDF_SOURCE_DIR) + " describe --always --dirty 2>/dev/null");
-  std::string out = r.out.substr(0, r.out.find('\n'));
-  if (r.status == 0 && !out.empty()) return out;
+  try {
+    const CmdResult r = run_cmd("git -C " + shell_quote(BRDF_SOURCE_DIR) +
+                                " describe --always --dirty 2>/dev/null");
+    const std::string out = r.out.substr(0, r.out.find('\n'));
+    if (r.status == 0 && !out.empty()) return out;
+  } catch (const std::exception&) {
+  }
   return std::string(BRDF_BUILD_COMMIT).empty() ? "unknown" : BRDF_BUILD_COMMIT;
 }
 
