@@ -47,6 +47,8 @@ expect_error 2 "knob l (index bits of the log2 (faithful: g) table) of exp2log2 
 expect_error 2 "exp2log2 has no knob 'q'" $b eval --arch exp2log2:q=3 -i v.txt
 expect_error 2 "knob w (input width in bits) of paper must be 16..16, not 17" $b eval --arch paper:w=17 -i v.txt
 expect_error 2 "unknown architecture 'exp3log3:w=16'" $b eval --arch exp3log3:w=16 -i v.txt
+# An empty model cache of its own: a rerun in the same build tree must build the model again.
+export XDG_CACHE_HOME="$work/xdg-cache"
 expect_error 2 "needs Verilator" env PATH=/nonexistent "$b" sweep --arch exp2log2:w=13,l=5,e=5,f=17 --n 1 \
   --quiet --no-plots --out nv
 $b models --arch exp2log2:w=13,l=5,e=5,f=17 --model single > m1.txt 2> m1.err || bad "models builds"
@@ -54,6 +56,7 @@ grep -q "building the RTL model exp2log2:w=13,l=5,e=5,f=17" m1.err && ok || bad 
 $b models --arch exp2log2:w=13,l=5,e=5,f=17 --model single > m2.txt 2> m2.err || bad "models again"
 [ ! -s m2.err ] && cmp -s m1.txt m2.txt && ok || bad "models: the second use built again"
 [ -f "$(awk '{print $3}' m2.txt)" ] && ok || bad "models: no model.so at the printed path"
+unset XDG_CACHE_HOME
 grep -q '^16384 1 32768 0$' g.txt && ok || bad "eval 1.0 -> 32768"
 grep -q '^20000 0 32768 3$' g.txt && ok || bad "eval flags for cos > 1 and n = 0"
 
