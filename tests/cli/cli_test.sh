@@ -4,6 +4,7 @@
 # to one run, and a waveform that reads back. Usage: cli_test.sh BRDFSIM WORK_DIR
 set -uo pipefail
 b=$1 work=$2
+here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 fails=0 passes=0
 ok() { passes=$((passes + 1)); }
@@ -168,13 +169,8 @@ $b sweep $slice --out full > /dev/null || bad "sweep full slice"
 $b sweep $slice --shard 0/2 --out s0 > /dev/null || bad "sweep shard 0"
 $b sweep $slice --shard 1/2 --out s1 > /dev/null || bad "sweep shard 1"
 $b merge s0/sweep.json s1/sweep.json --json merged.json 2> /dev/null || bad "merge"
-python3 - "$work/full/sweep.json" "$work/merged.json" <<'PY' && ok || bad "merged report differs from the single run"
-import json, sys
-a, b = (json.load(open(p)) for p in sys.argv[1:3])
-for k in ("wall_s", "shards", "threads"):
-    a.pop(k, None); b.pop(k, None)
-sys.exit(0 if a == b else 1)
-PY
+python3 "$here/same_report.py" full/sweep.json merged.json wall_s,shards,threads > /dev/null && ok ||
+  bad "merged report differs from the single run"
 head -c 200 s0/sweep.json > trunc.json
 expect_error 2 "trunc.json" $b merge trunc.json s1/sweep.json --json m2.json
 [ ! -e m2.json ] && ok || bad "merge left m2.json behind"
