@@ -44,6 +44,8 @@ add_library(brdf_model STATIC
   model/arch_spec.cpp
   model/e2l.cpp
   model/faithful.cpp
+  model/correct.cpp
+  model/quad.cpp
   model/chebyshev.cpp
   model/coeff_table.cpp
   model/golden.cpp

@@ -1,5 +1,6 @@
 // The registry of architectures: one ArchInfo per line of model/arch_manifest.def, built from
 // its family's description and, for exp2log2, from the knobs.
+#include <algorithm>
 #include <cctype>
 #include <map>
 #include <memory>
@@ -9,6 +10,7 @@
 #include "acos_frontend.hpp"
 #include "arch.hpp"
 #include "arch_fit.hpp"
+#include "correct.hpp"
 #include "faithful.hpp"
 
 namespace brdf::arch {
@@ -99,6 +101,22 @@ ArchInfo fai_info(const E2lConfig& k) {
   return a;
 }
 
+// correct with knobs `k` (model/correct.hpp).
+ArchInfo cor_info(const E2lConfig& k) {
+  const CorDerived& d = cor_derived(k);
+  auto evals = knob_evals(d.cos_frac, [&d](std::int32_t t, int n) { return cor_eval(d, t, n); });
+  const auto inner_w = [](const QuadTable& t) { return std::max(t.c1_w, t.c2_w) + 1; };
+  ArchInfo a{"", table_summary(k, "quadratic g/exp2") + ", " + std::to_string(d.table.size()) + " exceptions", "",
+             "2^-(n (e + x g(x))) within eps, ties and a table: the nearest code at every input", kCorStages, 1,
+             // g: c2 * r, inner * r; x * g; n * l; exp2: c2 * r, inner * r
+             {{d.g.c2_w, d.g.rest, 1}, {inner_w(d.g), d.g.rest, 1}, {d.cos_frac - 1, d.g_w, 1},
+              {kNWidth, d.l_w, 1}, {d.exp.c2_w, d.exp.rest, 1}, {inner_w(d.exp), d.exp.rest, 1}},
+             d.table_bits, evals.first, evals.second};
+  a.family = "correct";
+  a.knobs = knob_list(k);
+  return a;
+}
+
 // The description of family `f` (its configuration's knobs in `k`).
 ArchInfo family_info(Family f, const E2lConfig& k) {
   switch (f) {
@@ -117,6 +135,8 @@ ArchInfo family_info(Family f, const E2lConfig& k) {
       return e2l_info(k);
     case Family::kFaithful:
       return fai_info(k);
+    case Family::kCorrect:
+      return cor_info(k);
     case Family::kCheb:
       return {"", "exact eq. 3.5 A, B, C per n (1000-entry ROM); 448-entry arccos", "",
               "the paper's parabola with per-n Chebyshev coefficients", kChebStages, 1,
@@ -216,7 +236,12 @@ int multiplier_count(const ArchInfo& a) {
   return c;
 }
 
-int family_latency(Family f) { return family_info(f, find("exp2log2")->e2l).latency_cycles; }
+int family_latency(Family f) {
+  for (const ArchInfo& a : all()) {  // the family's first configuration: knobs it accepts
+    if (a.family_id == f) return a.latency_cycles;
+  }
+  throw std::logic_error("arch: no configuration of family " + std::to_string(static_cast<int>(f)));
+}
 
 const char* family_sv_name(Family f) {
   for (const FamilyName& n : kFamilies) {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "arch.hpp"
+#include "correct.hpp"
 #include "faithful.hpp"
 
 namespace brdf::arch {
@@ -25,11 +26,19 @@ struct Range {
   int lo, hi;
 };
 
-bool has_knobs(Family f) { return f == Family::kE2l || f == Family::kFaithful; }
+bool has_knobs(Family f) { return f == Family::kE2l || f == Family::kFaithful || f == Family::kCorrect; }
 
 // The legal values of knob `key` of family `f`, given the knobs checked before it.
 Range knob_range(Family f, char key, const E2lConfig& k) {
   const bool fai = f == Family::kFaithful;
+  if (f == Family::kCorrect) {  // cor_derive's limits
+    switch (key) {
+      case 'w': return {kFaiGuard + 2, 18};
+      case 'f': return {24, 38};
+      case 'l': return {1, k.cos_width - 4};
+      default: return {1, 12};
+    }
+  }
   switch (key) {
     case 'w': return has_knobs(f) ? Range{fai ? kFaiGuard + 2 : 8, 24} : Range{kCos.width, kCos.width};
     case 'f': return {kOut.frac + 1, fai ? 26 : 30};
@@ -140,7 +149,7 @@ std::string spec_help() {
     for (const Knob& kb : kKnobs) {
       const Range r = knob_range(a.family_id, kb.key, {24, 0, 0, 30});
       const std::string hi = kb.key == 'l' ? "w-" + std::to_string(24 - r.hi)
-                             : kb.key == 'e' ? "f-1" : std::to_string(r.hi);
+                             : kb.key == 'e' && a.family_id != Family::kCorrect ? "f-1" : std::to_string(r.hi);
       s += "    " + std::string(1, kb.key) + "  " + kb.what + ": " + std::to_string(r.lo) + ".." + hi + "\n";
     }
   }

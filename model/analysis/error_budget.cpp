@@ -10,6 +10,7 @@
 
 #include "model/acos_frontend.hpp"
 #include "model/core_spec.hpp"
+#include "model/correct.hpp"
 #include "model/faithful.hpp"
 #include "model/golden.hpp"
 #include "model/reference.hpp"
@@ -136,6 +137,44 @@ ErrorBudget fai_budget(const arch::ArchInfo& a, unsigned threads) {
   return out;
 }
 
+// One code of a correct configuration: the measured rows (the value v before the final rounding
+// and the output, against t^n in long double, within 2^-60 relative).
+void cor_code(const arch::CorDerived& d, std::int32_t c, int n, std::vector<StageError>& b) {
+  const arch::CorTrace tr = arch::cor_trace(d, c, n);
+  const long double ref = std::pow(std::ldexp(static_cast<long double>(c), -d.cos_frac), n);
+  if (tr.yi >= arch::kE2lMinExp) {
+    const long double v = std::ldexp(static_cast<long double>(tr.e2), tr.yi - d.cfg.frac);
+    take(b[0], static_cast<double>(std::fabs(v - ref)), n, c);
+  }
+  take(b[1], static_cast<double>(std::fabs(std::ldexp(static_cast<long double>(tr.spec), -kOut.frac) - ref)), n, c);
+}
+
+ErrorBudget cor_budget(const arch::ArchInfo& a, unsigned threads) {
+  const arch::CorDerived& d = arch::cor_derived(a.e2l);
+  const arch::CorBound& bd = d.bound;
+  ErrorBudget out{};
+  const std::string q = std::to_string(a.e2l.frac);
+  out.rows = {{"l_rel", "-log2 t = e + x g, quadratic g: relative error, every t (bound; n = 1)",
+               {bd.l_rel, 1, bd.l_rel_at}},
+              {"l_round", "n l rounded to Q." + q + ": its error in L (bound)", {bd.l_round, 0, 0}},
+              {"exp2", "2^yf by quadratic segments at Q1." + q + ": interpolation + roundings (bound)",
+               {bd.exp_abs, 0, 0}},
+              {"eps", "bound on |v - t^n|, v before the final rounding, every input", {bd.eps, bd.eps_at_n, bd.eps_at_t}},
+              {"before_final", "measured |v - t^n| (v >= 2^-17; below, the output 0 is right)", {}},
+              {"total", "golden model vs t^n (the nearest code is within 2^-16)", {}}};
+  const auto one = static_cast<std::int32_t>(pow2(d.cos_frac));
+  const auto e = over_n(2, threads, [&](int n, std::vector<StageError>& b) {
+    for (std::int32_t c = 1; c <= one; ++c) cor_code(d, c, n, b);
+  });
+  out.rows[4].e = e[0];
+  out.rows[5].e = e[1];
+  out.eps = bd.eps;
+  out.closest_outside = bd.closest_outside;
+  out.closest_is_floor = bd.margin_is_floor;
+  out.exceptions = d.table.size();
+  return out;
+}
+
 }  // namespace
 
 const StageError& ErrorBudget::row(const std::string& name) const {
@@ -151,8 +190,11 @@ ErrorBudget measure_error_budget(const arch::ArchInfo& a, unsigned threads) {
     b = paper_budget(threads);
   } else if (a.family_id == arch::Family::kFaithful) {
     b = fai_budget(a, threads);
+  } else if (a.family_id == arch::Family::kCorrect) {
+    b = cor_budget(a, threads);
   } else {
-    throw std::invalid_argument("no error budget for " + a.name + " (paper and the faithful configurations have one)");
+    throw std::invalid_argument("no error budget for " + a.name +
+                                " (paper, the faithful and the correct configurations have one)");
   }
   b.arch = a.name;
   return b;

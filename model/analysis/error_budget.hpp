@@ -14,7 +14,11 @@
 //   exp approx   the exactly interpolated 2^yf (exact table entries) instead of 2^-L
 //   exp rounding the exp2 table's entries and rounded interpolation
 //   final        the Q1.15 rounding (and the cut to 0 below 2^-17): the golden model
-// then "before final" (everything but the final rounding against t^n, which must stay under
+// correct (Family::kCorrect, model/correct.hpp): the bounds behind eps (l's error measured at
+// every t, the L rounding, the exp2 table's bound), eps itself, and measured against it the
+// value before the final rounding and the golden model; with eps, the exception table's size and
+// the closest input outside it (the margin that makes the table complete).
+// faithful's rows end in "before final" (everything but the final rounding against t^n, which must stay under
 // 2^-16 for the unit to be faithful whatever the final rounding does: sufficient, not necessary)
 // and the total against t^n.
 #pragma once
@@ -43,12 +47,17 @@ struct ErrorBudget {
   std::vector<BudgetRow> rows;  ///< the stages, then the summary rows ("model", "total", ...)
   double psi_max_abs_rad = 0.0;  ///< paper: max |psi_fx - acos(t)| over all codes in (0, 1]
   int psi_at_code = 0;
+  /// correct: the bound eps, the exception table's size, and the closest exact distance to a
+  /// midpoint of a non-tie outside it (a floor when `closest_is_floor`).
+  double eps = 0.0, closest_outside = 0.0;
+  std::size_t exceptions = 0;
+  bool closest_is_floor = false;
   /// The row called `name` (std::out_of_range when there is none).
   const StageError& row(const std::string& name) const;
 };
 
 /// Throws std::invalid_argument for an architecture without a budget (other than the paper's
-/// unit and the faithful configurations).
+/// unit, the faithful and the correct configurations).
 ErrorBudget measure_error_budget(const arch::ArchInfo& a, unsigned threads = 0);
 
 }  // namespace brdf

@@ -10,6 +10,7 @@
 #include "model/arch.hpp"
 #include "model/arch_fit.hpp"
 #include "model/e2l.hpp"
+#include "model/correct.hpp"
 #include "model/faithful.hpp"
 #include "model/gen/sv_text.hpp"
 
@@ -111,6 +112,37 @@ Table bd_tab(int kind, int bits, int frac, const std::vector<std::int64_t>& v, i
   return t;
 }
 
+// A quadratic table (model/quad.hpp) as {c2, c1, c0} rows: correct's g ('G') and exp2 ('X').
+Table quad_tab(int kind, const arch::QuadTable& q) {
+  const std::string b = std::to_string(q.bits), f = std::to_string(q.frac);
+  Table t{"", "", q.bits, {q.c0_w, q.c1_w, q.c2_w}, {}, kind, q.bits, q.frac};
+  if (kind == 'G') {
+    t.id = "TabCorGL" + b + "F" + f;
+    t.what = "correct: g(x) = -log2(1 - x)/x on 2^" + b + " segments of [0, 1/2), Q." + f + ", {c2, c1, c0}";
+  } else {
+    t.id = "TabCorExpE" + b + "F" + f;
+    t.what = "correct: 2^u on 2^" + b + " segments of [0, 1), Q1." + f + ", {c2, c1, c0}";
+  }
+  for (std::size_t i = 0; i < q.c0.size(); ++i) t.rows.push_back({q.c0[i], q.c1[i], q.c2[i]});
+  return t;
+}
+
+// "TabCorExcw16_l8_e8_f36": the exception table of a correct configuration.
+std::string exc_id(const arch::E2lConfig& k) {
+  std::string id = "TabCorExc";
+  for (char ch : arch::cor_tag(k)) id += ch == '-' ? '_' : ch;
+  return id;
+}
+
+// correct's exception table: {up, n, t} rows, sorted by (n, t); one per configuration.
+Table exc_tab(const arch::CorDerived& d) {
+  Table t{exc_id(d.cfg), "correct " + arch::cor_tag(d.cfg) + ": inputs within eps of a midpoint, {up, n, t}",
+          bits_unsigned(std::max<std::int64_t>(1, static_cast<std::int64_t>(d.table.size()) - 1)),
+          {d.cos_frac + 1, kNWidth, 1}, {}};
+  for (const arch::CorException& e : d.table) t.rows.push_back({e.t, e.n, e.up ? 1 : 0});
+  return t;
+}
+
 bool behind_acos(arch::Family f) {
   return f == arch::Family::kPaper || f == arch::Family::kCheb || f == arch::Family::kMinimax ||
          f == arch::Family::kSegmented;
@@ -141,10 +173,13 @@ std::pair<std::vector<Table>, std::vector<std::string>> tables(const std::vector
         [] { return coef_tab("TabMinimax", "minimax: {C, B, A} per n", &arch::mmx_coef); });
   fixed(uses([](arch::Family f) { return f == arch::Family::kSegmented; }), "TabSegmented", [] { return seg_tab(); });
   std::map<std::tuple<int, int, int>, bool> seen;  // (kind, bits, frac)
-  auto add = [&](int kind, int bits, int frac, const std::vector<std::int64_t>& t, int base_w, int diff_w) {
+  auto once = [&](int kind, int bits, int frac, auto make) {
     if (seen[{kind, bits, frac}]) return;
     seen[{kind, bits, frac}] = true;
-    v.push_back(bd_tab(kind, bits, frac, t, base_w, diff_w));
+    v.push_back(make());
+  };
+  auto add = [&](int kind, int bits, int frac, const std::vector<std::int64_t>& t, int base_w, int diff_w) {
+    once(kind, bits, frac, [&] { return bd_tab(kind, bits, frac, t, base_w, diff_w); });
   };
   for (const arch::ArchInfo* a : configs) {
     const arch::Exp2Table* exp = nullptr;
@@ -152,6 +187,11 @@ std::pair<std::vector<Table>, std::vector<std::string>> tables(const std::vector
       const arch::E2lDerived& d = arch::e2l_derived(a->e2l);
       add('l', a->e2l.log_bits, a->e2l.frac, d.log, d.lbase_w, d.ldiff_w);
       exp = &d.exp;
+    } else if (a->family_id == arch::Family::kCorrect) {
+      const arch::CorDerived& d = arch::cor_derived(a->e2l);
+      once('G', d.g.bits, d.g.frac, [&] { return quad_tab('G', d.g); });
+      once('X', d.exp.bits, d.exp.frac, [&] { return quad_tab('X', d.exp); });
+      v.push_back(exc_tab(d));  // one per configuration: configurations are listed once
     } else if (a->family_id == arch::Family::kFaithful) {
       const arch::FaiDerived& d = arch::fai_derived(a->e2l);
       add('g', a->e2l.log_bits, a->e2l.frac, d.g, d.gbase_w, d.gdiff_w);
@@ -179,6 +219,22 @@ void e2l_lookup(std::ostringstream& o, const char* name, const char* bits, int k
     if (t.e2l_kind != kind) continue;
     o << "    if (" << bits << " == " << t.e2l_bits << " && frac == " << t.e2l_frac << ") " << name
       << " = " << t.id << ";\n";
+  }
+  o << "  endfunction\n";
+}
+
+// The exception table of a correct configuration by its four knobs, -1 when there is none.
+void cor_exc_lookup(std::ostringstream& o, const std::vector<const arch::ArchInfo*>& configs,
+                    const std::vector<Table>& ts) {
+  o << "  function automatic int cor_exc_table(input int cos_width, input int log_bits, input int exp_bits,\n"
+       "                                       input int frac);\n    cor_exc_table = -1;\n";
+  for (const arch::ArchInfo* a : configs) {
+    if (a->family_id != arch::Family::kCorrect) continue;
+    const arch::E2lConfig& k = a->e2l;
+    const std::string id = exc_id(k);
+    if (std::none_of(ts.begin(), ts.end(), [&](const Table& t) { return t.id == id; })) continue;
+    o << "    if (cos_width == " << k.cos_width << " && log_bits == " << k.log_bits << " && exp_bits == "
+      << k.exp_bits << " && frac == " << k.frac << ") cor_exc_table = " << id << ";\n";
   }
   o << "  endfunction\n";
 }
@@ -216,6 +272,8 @@ std::string rom_package(const std::vector<const arch::ArchInfo*>& configs) {
   // Base + difference tables (arccos, exp2log2): field 0 is the base, field 1 the difference.
   id_function(o, "base_width", ts, [](const Table& t) { return t.widths[0]; });
   id_function(o, "diff_width", ts, [](const Table& t) { return t.widths.size() > 1 ? t.widths[1] : 0; });
+  // Quadratic tables: field 2 is c2 (base_width and diff_width give c0 and c1).
+  id_function(o, "c2_width", ts, [](const Table& t) { return t.widths.size() > 2 ? t.widths[2] : 0; });
   id_function(o, "row_count", ts, [](const Table& t) { return t.rows.size(); });
   id_function(o, "chunk_words", ts, [](const Table& t) { return chunk_words(t); });
   std::vector<int> base;
@@ -229,6 +287,9 @@ std::string rom_package(const std::vector<const arch::ArchInfo*>& configs) {
   e2l_lookup(o, "e2l_log_table", "log_bits", 'l', ts);
   e2l_lookup(o, "e2l_exp_table", "exp_bits", 'e', ts);
   e2l_lookup(o, "fai_g_table", "log_bits", 'g', ts);
+  e2l_lookup(o, "cor_g_table", "log_bits", 'G', ts);
+  e2l_lookup(o, "cor_exp_table", "exp_bits", 'X', ts);
+  cor_exc_lookup(o, configs, ts);
   o << "\n  function automatic logic [ChunkBits-1:0] chunk(input int chunk_id);\n    case (chunk_id)\n";
   int c = 0;
   for (const Table& t : ts) {

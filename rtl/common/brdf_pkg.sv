@@ -97,6 +97,7 @@ package brdf_pkg;
   localparam int ArchMinimax = 6;
   localparam int ArchSegmented = 7;
   localparam int ArchFaithful = 8;
+  localparam int ArchCorrect = 9;
   // Register stages of each architecture's core: brdf_unit's latency in cycles.
   function automatic int latency_cycles(input int arch);
     case (arch)
@@ -109,6 +110,7 @@ package brdf_pkg;
       ArchMinimax: latency_cycles = 5;
       ArchSegmented: latency_cycles = 5;
       ArchFaithful: latency_cycles = 4;
+      ArchCorrect: latency_cycles = 4;
       default: latency_cycles = 0;
     endcase
   endfunction

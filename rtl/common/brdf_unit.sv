@@ -12,6 +12,7 @@
 //                                  segmented select)
 //   ArchE2l      brdf_e2l_core, knobs CosWidth, LogBits, ExpBits, Frac
 //   ArchFaithful brdf_faithful_core, the same knobs (LogBits: its g table)
+//   ArchCorrect  brdf_correct_core, the same knobs (quadratic g and exp2 tables)
 //   ArchPow      brdf_pow_core     ArchLyon  brdf_lyon_core     ArchSchlick  brdf_schlick_core
 // Bit for bit the architecture's core behind brdf::shell_eval() (model/shell.hpp), which the
 // shell here mirrors: the core sees only t and n,
@@ -36,8 +37,9 @@
 // Formats: in_cos_i Q1.(CosWidth - 2) two's complement (Q1.14 by default: 1.0 = 16384);
 // in_n_i unsigned, legal NMin..NMax; out_spec_o Q1.15 unsigned, 0..32768 (= 1.0); out_flags_o
 // bit 0 n out of range, bit 1 cos above 1.0.
-// Not guaranteed: Arch values brdf_pkg does not define; CosWidth other than 16 except for
-// ArchE2l and ArchFaithful; knobs without a table in brdf_rom_pkg (elaboration fails).
+// An Arch value brdf_pkg does not define stops elaboration ($error). Not guaranteed: CosWidth
+// other than 16 except for ArchE2l, ArchFaithful and ArchCorrect; knobs without a table in
+// brdf_rom_pkg (elaboration fails).
 module brdf_unit #(
   parameter int Arch     = brdf_pkg::ArchPaper,  /// architecture: one of brdf_pkg::Arch*
   parameter int CosWidth = brdf_pkg::CosWidth,   /// in_cos_i bits, Q1.(CosWidth - 2)
@@ -207,6 +209,20 @@ module brdf_unit #(
       .n_i   (n),
       .spec_o(spec)
     );
+  end else if (Arch == brdf_pkg::ArchCorrect) begin : gen_correct
+    brdf_correct_core #(
+      .CosWidth(CosWidth),
+      .LogBits (LogBits),
+      .ExpBits (ExpBits),
+      .Frac    (Frac)
+    ) u_core (
+      .clk_i (clk_i),
+      .rst_ni(rst_ni),
+      .en_i  (en),
+      .t_i   (t),
+      .n_i   (n),
+      .spec_o(spec)
+    );
   end else if (Arch == brdf_pkg::ArchPow) begin : gen_pow
     brdf_pow_core u_core (
       .clk_i(clk_i), .rst_ni(rst_ni), .en_i(en), .t_i(t), .n_i(n), .spec_o(spec)
@@ -215,10 +231,12 @@ module brdf_unit #(
     brdf_lyon_core u_core (
       .clk_i(clk_i), .rst_ni(rst_ni), .en_i(en), .t_i(t), .n_i(n), .spec_o(spec)
     );
-  end else begin : gen_schlick
+  end else if (Arch == brdf_pkg::ArchSchlick) begin : gen_schlick
     brdf_schlick_core u_core (
       .clk_i(clk_i), .rst_ni(rst_ni), .en_i(en), .t_i(t), .n_i(n), .spec_o(spec)
     );
+  end else begin : gen_unknown
+    $error("brdf_unit: unknown Arch %0d (not one of brdf_pkg::Arch*)", Arch);
   end
 
 `ifdef FORMAL
