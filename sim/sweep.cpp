@@ -60,6 +60,12 @@ SweepConfig sweep_config(const arch::ArchInfo& a) {
 
 double core_cos_threshold(int n) { return std::cos(b_table()[static_cast<std::size_t>(n - kNMin)]); }
 
+std::uint64_t SweepResult::not_nearest() const {
+  std::uint64_t c = 0;
+  for (const auto& [n, st] : per_n) c += st.not_nearest;
+  return c;
+}
+
 void SweepResult::merge(const SweepResult& o) {
   if (o.engine != engine) throw std::invalid_argument("cannot merge engine " + o.engine + " into " + engine);
   if (o.cos_frac != cos_frac) {

@@ -86,6 +86,8 @@ struct SweepResult {
   unsigned threads = 1;
   std::vector<std::string> shards;  ///< "k/N" of each shard joined into this result
 
+  /// Legal outputs that are not the correctly rounded code (the sum of the per-n counts).
+  std::uint64_t not_nearest() const;
   /// Joins a result over other n codes (or other cos ranges of the same n). Throws
   /// std::invalid_argument when the two cover the same (n, cos) vectors twice.
   void merge(const SweepResult& o);

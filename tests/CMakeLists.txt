@@ -11,6 +11,7 @@ add_executable(test_model
   model/analysis/test_hard_cases.cpp
   model/analysis/test_hardest.cpp
   model/test_chebyshev.cpp
+  model/test_correct.cpp
   model/test_fixed.cpp
   model/test_golden.cpp
   model/test_metrics.cpp
@@ -25,6 +26,9 @@ set_tests_properties(model_widths_exhaustive PROPERTIES LABELS "exhaustive")
 # The exact reference's fast path against an incremental exact k^n on every legal input.
 add_test(NAME model_nearest_exhaustive COMMAND test_model "[nearest][.exhaustive]")
 set_tests_properties(model_nearest_exhaustive PROPERTIES LABELS "exhaustive")
+# correct's bound eps against its measured error, every input.
+add_test(NAME model_correct_exhaustive COMMAND test_model "[correct][.exhaustive]")
+set_tests_properties(model_correct_exhaustive PROPERTIES LABELS "exhaustive")
 
 # The architectures' golden models (minimax and segmented fits, the shell contract, exp2log2's
 # derived widths), the trade-off's flow (the knob series of its figures, the place-and-route
@@ -48,6 +52,7 @@ catch_discover_tests(test_arch PROPERTIES LABELS "arch")
 
 # ---- RTL tests: every architecture's Verilated unit against its golden model --------------
 add_executable(test_rtl
+  rtl/test_correct.cpp
   rtl/test_lanes.cpp
   rtl/test_stream.cpp
 )
@@ -71,7 +76,11 @@ string(REPLACE ";" "," lanes_configs "${lanes_configs}")
 string(REPLACE ";" "," single_configs "${single_configs}")
 target_compile_definitions(test_rtl PRIVATE BRDF_RTL_CONFIGS="${lanes_configs}"
                                             BRDF_HANDSHAKE_CONFIGS="${single_configs}")
-catch_discover_tests(test_rtl PROPERTIES LABELS "rtl" FIXTURES_REQUIRED rtl_models)
+catch_discover_tests(test_rtl TEST_SPEC "~[.exhaustive]" PROPERTIES LABELS "rtl" FIXTURES_REQUIRED rtl_models)
+# correct: every input through the RTL is the golden model's code and the nearest one; a planted
+# wrong table entry fails the same check.
+add_test(NAME rtl_correct_exhaustive COMMAND test_rtl "[correct][.exhaustive]")
+set_tests_properties(rtl_correct_exhaustive PROPERTIES LABELS "exhaustive" TIMEOUT 1800 FIXTURES_REQUIRED rtl_models)
 
 # The models the tests use, built into the model cache first (once; later runs find them): every
 # configuration's lanes model, and the single-unit model of each family and input width.
@@ -261,8 +270,12 @@ foreach(name ${BRDF_ARCH_NAMES})
   else()
     set(test arch_sweep_exhaustive_${name})
   endif()
+  set(nearest "")  # a correct* configuration must also give the nearest code everywhere
+  if(name MATCHES "^correct")
+    set(nearest --require-nearest)
+  endif()
   add_test(NAME ${test}
-    COMMAND brdfsim sweep --arch ${name} --quiet --no-plots --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_${name})
+    COMMAND brdfsim sweep --arch ${name} --quiet --no-plots ${nearest} --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_${name})
   set_tests_properties(${test} PROPERTIES LABELS "exhaustive" TIMEOUT 1800 FIXTURES_REQUIRED rtl_models)
   # The synthesised netlist swept by the gate engine: synthesis kept the behaviour, every input.
   # A Yosys run and a compilation each (a minute or two): label `exhaustive` for the three

@@ -19,12 +19,12 @@ Runner add_sweep(CLI::App& app) {
       "sweep",
       "Exhaustive co-simulation: every cos code x every n code (67,108,864 vectors by default) "
       "through the Verilated unit, compared with the golden model; error against cos^n per n. "
-      "Exits 1 on any mismatch.");
+      "Exits 1 on any mismatch (and, with --require-nearest, on any output that is not the nearest code).");
   struct Opts {
     std::string n = "all", cos = "all", out = "sweep-out", json, shard = "0/1";
     unsigned threads = 0;
     double checkpoint_every = sim::kCheckpointEveryS;
-    bool golden_only = false, no_plots = false, quiet = false, resume = false;
+    bool golden_only = false, no_plots = false, quiet = false, resume = false, require_nearest = false;
     std::string psi_ns = "1,8,32,128,512,1000";
     std::string arch = "paper";
     GateOption gates;
@@ -43,6 +43,9 @@ Runner add_sweep(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--golden-only", o->golden_only, "Skip the RTL: golden model and metrics only");
   sub->add_flag("--no-plots", o->no_plots, "Do not draw PNG plots");
+  sub->add_flag("--require-nearest", o->require_nearest,
+                "Exit 1 also when a legal output is not the correctly rounded code (not_nearest > 0): "
+                "the check of a correct* architecture");
   sub->add_option("--plot-n", o->psi_ns, "n values for the error-against-psi plot")->capture_default_str();
   sub->add_flag("--quiet", o->quiet, "No progress on stderr");
   add_arch_option(sub, o->arch, "Architecture")->capture_default_str();
@@ -106,6 +109,10 @@ Runner add_sweep(CLI::App& app) {
               << (o->no_plots ? "" : ", " + o->out + "/error_vs_n.png, error_vs_psi.png") << "\n";
     if (r.mismatches != 0) {
       std::cout << "\n" << sim::mismatch_listing(r);
+      return 1;
+    }
+    if (o->require_nearest && r.not_nearest() != 0) {
+      std::cout << "\n" << r.not_nearest() << " outputs are not the nearest code (--require-nearest)\n";
       return 1;
     }
     return 0;
