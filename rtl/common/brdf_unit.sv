@@ -37,7 +37,8 @@
 // Formats: in_cos_i Q1.(CosWidth - 2) two's complement (Q1.14 by default: 1.0 = 16384);
 // in_n_i unsigned, legal NMin..NMax; out_spec_o Q1.15 unsigned, 0..32768 (= 1.0); out_flags_o
 // bit 0 n out of range, bit 1 cos above 1.0.
-// An Arch value brdf_pkg does not define stops elaboration ($error). Not guaranteed: CosWidth
+// An Arch value brdf_pkg does not define is an elaboration $error (Yosys stops; Verilator warns,
+// USERERROR, fatal in the lint; Icarus stops at time 0). Not guaranteed: CosWidth
 // other than 16 except for ArchE2l, ArchFaithful and ArchCorrect; knobs without a table in
 // brdf_rom_pkg (elaboration fails).
 module brdf_unit #(
@@ -236,7 +237,12 @@ module brdf_unit #(
       .clk_i(clk_i), .rst_ni(rst_ni), .en_i(en), .t_i(t), .n_i(n), .spec_o(spec)
     );
   end else begin : gen_unknown
+`ifdef __ICARUS__
+    // Icarus 11 parses no elaboration-time $error: it stops at time 0 instead.
+    initial $fatal(1, "brdf_unit: unknown Arch %0d (not one of brdf_pkg::Arch*)", Arch);
+`else
     $error("brdf_unit: unknown Arch %0d (not one of brdf_pkg::Arch*)", Arch);
+`endif
   end
 
 `ifdef FORMAL
