@@ -11,8 +11,6 @@
 namespace brdf::arch {
 
 namespace {
-int msb_index(std::uint32_t x) { return 31 - __builtin_clz(x); }
-
 const long double kLn2 = 0.693147180559945309417232121458176568L;
 
 // g(x) = -log2(1 - x) / x = sum_k x^k / ((k + 1) ln 2), and its limit 1 / ln 2 at 0.
@@ -62,17 +60,16 @@ void bound_eps(CorDerived& d, const std::vector<long double>& lerr) {
     if (rel > b.l_rel) b.l_rel = rel, b.l_rel_at = t;
   }
   for (std::int32_t t = 1; t <= one; ++t) {
-    const double lam = -std::log2(std::ldexp(static_cast<double>(t), -d.cos_frac));
     const double tt = std::ldexp(static_cast<double>(t), -d.cos_frac);
-    double p = 1;
+    double p = 1;  // t^n, within n 2^-53 relative (covered by the slack)
     for (int n = kNMin; n <= kNMax; ++n) {
       p *= tt;
-      if (p < 0x1p-40) break;  // below every midpoint's neighbourhood the bound shrinks further
+      // Past t^n < 2^-40 the bound is below 2^-40 x (a factor under 2): never the maximum.
+      if (p < 0x1p-40) break;
       const double dl = n * static_cast<double>(lerr[t]) + b.l_round;
       const double e = p * (std::expm1(dl * std::log(2.0)) + std::exp2(dl) * b.exp_abs) * (1 + 0x1p-30);
       if (e > b.eps) b.eps = e, b.eps_at_t = t, b.eps_at_n = n;
     }
-    (void)lam;
   }
 }
 
@@ -158,8 +155,9 @@ const CorDerived& cor_derived(const E2lConfig& c) { return derived_once<CorDeriv
 CorTrace cor_trace(const CorDerived& d, std::int32_t t, int n) {
   const int f = d.cos_frac, q = d.cfg.frac;
   CorTrace r{};
-  r.e = t == 1 ? f : f - 1 - msb_index(static_cast<std::uint32_t>(t - 1));
-  r.x = pow2(f) - (std::int64_t{t} << r.e);
+  const FaiSplit sp = fai_split(t, f);
+  r.e = sp.e;
+  r.x = sp.x;
   r.g = quad_eval(d.g, static_cast<std::size_t>(r.x >> d.g_rest), r.x & (pow2(d.g_rest) - 1));
   r.l = (std::int64_t{r.e} << (q + kFaiGuard)) + round_shift(r.x * r.g, f - kFaiGuard);
   r.big_l = round_shift(r.l * n, kFaiGuard);

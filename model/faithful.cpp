@@ -46,12 +46,18 @@ FaiDerived fai_derive(const E2lConfig& c) {
 
 const FaiDerived& fai_derived(const E2lConfig& c) { return derived_once<FaiDerived, &fai_derive>(c); }
 
+FaiSplit fai_split(std::int32_t t, int f) {
+  // m = t * 2^e in (1/2, 1]: the leading one of t - 1 sits one bit below m's (t = 1: e = F).
+  const int e = t == 1 ? f : f - 1 - msb_index(static_cast<std::uint32_t>(t - 1));
+  return {e, pow2(f) - (std::int64_t{t} << e)};  // 1 - m, exact
+}
+
 FaiTrace fai_trace(const FaiDerived& d, std::int32_t t, int n) {
   const int f = d.cos_frac, q = d.cfg.frac;
   FaiTrace r{};
-  // m = t * 2^e in (1/2, 1]: the leading one of t - 1 sits one bit below m's (t = 1: e = F).
-  r.e = t == 1 ? f : f - 1 - msb_index(static_cast<std::uint32_t>(t - 1));
-  r.x = pow2(f) - (std::int64_t{t} << r.e);  // 1 - m, exact
+  const FaiSplit sp = fai_split(t, f);
+  r.e = sp.e;
+  r.x = sp.x;
   r.gi = static_cast<std::size_t>(r.x >> d.g_rest);
   r.gr = r.x & (pow2(d.g_rest) - 1);
   r.g = lerp(d.g, r.gi, r.gr, d.g_rest);

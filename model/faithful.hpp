@@ -51,6 +51,14 @@ std::string fai_tag(const E2lConfig& c);
 /// Built once per distinct configuration (stable for the program's life).
 const FaiDerived& fai_derived(const E2lConfig& c);
 
+/// t = 2^-e * m, m in (1/2, 1], and x = 1 - m, exact at Q0.F (rtl/common/brdf_normalise.sv):
+/// the front end of faithful and correct. t = 1..2^F.
+struct FaiSplit {
+  int e;
+  std::int64_t x;  ///< 0 .. 2^(F-1) - 1
+};
+FaiSplit fai_split(std::int32_t t, int f);
+
 /// Every intermediate of one evaluation, for the error budget (model/analysis/error_budget.cpp).
 struct FaiTrace {
   int e;              ///< t = 2^-e * m

@@ -7,6 +7,7 @@ common/brdf_rom_pkg.sv
 common/brdf_round.sv
 common/brdf_rom.sv
 common/brdf_lzc.sv
+common/brdf_normalise.sv
 common/brdf_interp.sv
 common/brdf_quad.sv
 common/brdf_exp2.sv

@@ -39,7 +39,6 @@ module brdf_correct_core #(
   localparam int GTable  = brdf_rom_pkg::cor_g_table(LogBits, Frac);
   localparam int ETable  = brdf_rom_pkg::cor_exp_table(ExpBits, Frac);
   localparam int XTable  = brdf_rom_pkg::cor_exc_table(CosWidth, LogBits, ExpBits, Frac);
-  localparam int PWidth  = $clog2(F);                 // leading one of t - 1, 0..F-1
   localparam int EWidth  = $clog2(F + 1);             // e, 0..F
   localparam int XWidth  = F - 1;                     // x < 1/2 at Q0.F
   localparam int GR      = F - 1 - LogBits;           // bits of x below the g index
@@ -51,11 +50,7 @@ module brdf_correct_core #(
   localparam int YWidth  = Q + $clog2(brdf_pkg::NMax * (F + 1) + 1) + 1;
 
   // ---- Stage 1: normalise, g(x), the tie detector and the exception table --------------------
-  logic [F-1:0]          s1_tm1;       // t - 1 < 2^F
-  logic [PWidth-1:0]     s1_p;
   logic [EWidth-1:0]     s1_e;         // t = 2^-e * m
-  logic [F:0]            s1_norm;      // t << e = m at Q0.F, in (2^(F-1), 2^F]
-  logic [F:0]            s1_x_full;    // 2^F - norm
   logic [XWidth-1:0]     s1_x;         // x = 1 - m, Q0.F
   logic [GWidth-1:0]     s1_g;         // Q.Q
   logic [GWidth-1:0]     s1_g_d, s1_g_q;
@@ -64,19 +59,12 @@ module brdf_correct_core #(
   brdf_pkg::n_t          s1_n_d, s1_n_q;
   logic [1:0]            s1_ovr;       // {up, override}: the rounding of a tie or a table entry
   logic [1:0]            s1_ovr_d, s1_ovr_q;
-  logic                  unused_tm1_msb;
-  logic [1:0]            unused_x_msbs;  // 0: x < 1/2
 
-  assign {unused_tm1_msb, s1_tm1} = t_i - (F + 1)'(1);
-  brdf_lzc #(.Width(F), .PosWidth(PWidth)) u_lzc (
-    .in_i (s1_tm1),
-    .pos_o(s1_p)
+  brdf_normalise #(.F(F)) u_norm (
+    .t_i(t_i),
+    .e_o(s1_e),
+    .x_o(s1_x)
   );
-  assign s1_e      = (s1_tm1 == '0) ? EWidth'(F) : EWidth'(F - 1) - EWidth'(s1_p);
-  assign s1_norm   = t_i << s1_e;
-  assign s1_x_full = (F + 1)'(2 ** F) - s1_norm;
-  assign s1_x      = s1_x_full[XWidth-1:0];
-  assign unused_x_msbs = s1_x_full[F:F-1];
 
   brdf_quad #(.Table(GTable), .RestBits(GR), .OutWidth(GWidth)) u_g (
     .addr_i (s1_x[XWidth-1:GR]),
