@@ -69,7 +69,8 @@ AsicResult run_asic(const ToolContext& ctx, const arch::ArchInfo& a) {
   const std::string ys = script_beside(log, osu_script(rtl.files, a, "net"));
   const std::string tcl = script_beside(log, sta, ".sta.tcl");
   // In a subshell: run_tool's 2>&1 then catches every step's stderr, not only the last one's.
-  const std::string cmd = "(cd " + util::shell_quote(work) + " && yosys -q -s " + util::shell_quote(ys) +
+  const std::string cmd = "(cd " + util::shell_quote(work) + " && timeout " + std::to_string(kAsicTimeoutS) +
+                          " yosys -q -s " + util::shell_quote(ys) +
                           " && cat net.stat && sta -no_splash -exit " + util::shell_quote(tcl) + ")";
   if (ctx.started) ctx.started("asic " + a.name);
   const ToolRun t = run_tool(ctx.cache_dir, "asic-" + a.name, key, cmd);
@@ -77,7 +78,9 @@ AsicResult run_asic(const ToolContext& ctx, const arch::ArchInfo& a) {
   std::filesystem::remove_all(work, ec);
   if (ctx.finished) ctx.finished("asic " + a.name, t.cached);
   AsicResult r = t.ok ? read_asic_log(t.text) : AsicResult{};
-  if (!t.ok) r.note = "yosys or OpenSTA failed: see " + t.path;
+  const bool timed_out = t.text.find("command failed (124)") != std::string::npos;  // timeout's status
+  if (!t.ok) r.note = timed_out ? "the OSU mapping did not finish in " + std::to_string(kAsicTimeoutS) + " s"
+                                : "yosys or OpenSTA failed: see " + t.path;
   r.tool_s = t.total_s.value_or(0);
   r.cached = t.cached;
   return r;

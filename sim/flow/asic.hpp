@@ -34,6 +34,11 @@ std::string sta_script(const std::string& netlist, double period_ns, const std::
 /// path instead of 6.47 on paper).
 const char* const kAsicConstraints = "set_driving_cell BUFX2\nset_load 0.01\n";
 
+/// The longest the OSU mapping may run (s). ABC did not finish correct's 23,418 generic cells
+/// in 45 min; such a row gets a note, and the cached failure keeps the next run from waiting
+/// again.
+constexpr int kAsicTimeoutS = 600;
+
 /// Yosys and OpenSTA for `a`, one cached tool run (the trade-off's cache). A failed run gives a
 /// note instead of figures.
 AsicResult run_asic(const ToolContext& ctx, const arch::ArchInfo& a);

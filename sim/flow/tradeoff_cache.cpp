@@ -57,7 +57,7 @@ ToolRun run_tool(const std::string& dir, const std::string& tag, const std::stri
     std::snprintf(times, sizeof times, "%s total_s=%.3f\n", kTime, r.total_s);
     std::string out = r.out;
     if (!out.empty() && out.back() != '\n') out += '\n';
-    const std::string head = r.status == 0 ? "" : kFailed + ("command failed (" + std::to_string(r.status) + "): " + cmd + "\n");
+    const std::string head = r.status == 0 ? "" : kFailed + ("command failed (" + std::to_string(r.exit_code()) + "): " + cmd + "\n");
     text = head + out + times;
     util::write_file_atomic(c.path, text);
   }
