@@ -6,6 +6,7 @@
 
 #include "model/analysis/border_report.hpp"
 #include "sim/cli/command.hpp"
+#include "sim/util/provenance.hpp"
 
 namespace brdf::cli {
 namespace {
@@ -46,6 +47,7 @@ nlohmann::ordered_json borders_json(const std::vector<BorderJump>& bs,
                            {"min_at", {w.min_cos, w.min_n}},
                            {"max_at", {w.max_cos, w.max_n}}});
   }
+  j["provenance"] = util::provenance();
   return j;
 }
 

@@ -7,6 +7,7 @@
 #include "model/analysis/error_budget.hpp"
 #include "model/formats.hpp"
 #include "sim/cli/command.hpp"
+#include "sim/util/provenance.hpp"
 
 namespace brdf::cli {
 
@@ -43,11 +44,13 @@ Runner add_budget(CLI::App& app) {
       }
       if (faithful) j["margin"] = {{"abs", margin}, {"lsb", margin / lsb}};
       if (correct) {
+        j["eps_log2"] = std::log2(b.eps);
         j["exceptions"] = b.exceptions;
         j["closest_outside"] = {{"abs", b.closest_outside}, {"lsb", b.closest_outside / lsb},
                                 {"is_floor", b.closest_is_floor}};
         j["margin"] = {{"abs", b.closest_outside - b.eps}, {"lsb", (b.closest_outside - b.eps) / lsb}};
       }
+      j["provenance"] = util::provenance();
       std::cout << j.dump(2) << "\n";
       return 0;
     }

@@ -1,4 +1,4 @@
-// brdfsim docs: the results pages written from their templates and the commands' JSON
+// brdfsim docs: the measured pages written from their templates and the commands' JSON
 // (sim/report/docs_pages.hpp), or with --check compared with it.
 #include <iostream>
 
@@ -10,8 +10,8 @@ namespace brdf::cli {
 Runner add_docs(CLI::App& app) {
   auto* sub = app.add_subcommand(
       "docs",
-      "Writes every results page (OUT/results*.md) from its template (OUT/templates/results*.md) "
-      "and the JSON reports in --data, each table stamped with the commit and machine its data "
+      "Writes every page of OUT that states measurements (OUT/PAGE.md) from its template "
+      "(OUT/templates/PAGE.md, every .md there but README.md) and the JSON reports in --data, each table stamped with the commit and machine its data "
       "was measured on. With --check, writes nothing and exits 1 when a page disagrees with its "
       "data, naming the page, the table and the first differing line. Exits 2 for a missing "
       "folder, template or JSON file. scripts/refresh-docs-data reruns the commands that write "

@@ -163,11 +163,12 @@ std::vector<Page> render_all(const Options& o) {
   if (!fs::is_directory(tdir))
     throw InputError("templates folder '" + tdir + "' is not a directory");
   std::vector<std::string> names;
+  // Every page of the folder but its README (which describes the folder itself).
   for (const auto& e : fs::directory_iterator(tdir)) {
     const std::string n = e.path().filename().string();
-    if (n.rfind("results", 0) == 0 && e.path().extension() == ".md") names.push_back(n);
+    if (n != "README.md" && e.path().extension() == ".md") names.push_back(n);
   }
-  if (names.empty()) throw InputError("templates folder '" + tdir + "' holds no results*.md");
+  if (names.empty()) throw InputError("templates folder '" + tdir + "' holds no page (*.md)");
   std::sort(names.begin(), names.end());
   Data data(o.data);
   const std::string link = fs::relative(fs::absolute(o.data), fs::absolute(o.out)).generic_string();

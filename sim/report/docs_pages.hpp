@@ -1,5 +1,6 @@
-// `brdfsim docs`: the results pages (docs/results-*.md) written from committed templates
-// (docs/templates/results-*.md) and the JSON reports of the commands (docs/data/). A template is
+// `brdfsim docs`: the pages of docs/ that state measurements (docs/results-*.md and the topic
+// pages that quote them) written from committed templates (docs/templates/*.md but its
+// README.md) and the JSON reports of the commands (docs/data/). A template is
 // markdown with three directives, so that no number in a page is typed by hand:
 //   {{table NAME}}              on a line of its own: a table of docs_tables.cpp, stamped with
 //                               the commit and machine of the JSON it was built from;
@@ -7,7 +8,8 @@
 //   {{value FILE POINTER FMT}}  anywhere: one number of a JSON file (RFC 6901 pointer), printed
 //                               by FMT: a printf conversion (%.4f, %d, %s, ...), `commas` (an
 //                               integer with thousands separators), `pct:D` (x100, D decimals)
-//                               or `pctg:S` (x100, S significant digits).
+//                               `pctg:S` (x100, S significant digits) or `lsb:S` (x2^15:
+//                               output LSBs of Q1.15, S significant digits).
 #pragma once
 
 #include <map>
@@ -60,8 +62,8 @@ struct Options {
   std::string templates;  ///< default: OUT/templates
 };
 
-/// Every page of the templates folder (results*.md), rendered; throws InputError for a missing
-/// folder, no template, or bad data. Nothing is written.
+/// Every page of the templates folder (*.md but README.md), rendered; throws InputError for a
+/// missing folder, no template, or bad data. Nothing is written.
 std::vector<Page> render_all(const Options& o);
 
 /// Writes every page (each atomically, after all of them rendered). Returns the paths written.

@@ -183,6 +183,50 @@ Table design(Data& d) {
              "llrrrrrrrrr", {row})};
 }
 
+// borders.json: the paper's B(n) and its output at each border of the B(n) pieces.
+Table borders(Data& d) {
+  const std::string file = "borders.json";
+  std::vector<Row> rows;
+  for (const Json& b : at(d.get(file), "borders", file)) {
+    const Json& fit = at(b, "b_fit", file);
+    const Json& out = at(b, "out_lsb", file);
+    const std::string rise = f(out, "max_rise", file, "%d");
+    rows.push_back({f(b, "n_lo", file, "%d") + "/" + f(b, "n_hi", file, "%d"),
+                    f(fit, "lo", file, "%.3f") + " → " + f(fit, "hi", file, "%.3f"),
+                    f(fit, "jump", file, "%+.3f"), f(fit, "step_inside", file, "%+.3f"),
+                    f(at(b, "b_exact", file), "jump", file, "%+.4f"), f(fit, "jump_q16", file, "%d"),
+                    rise == "0" ? rise : rise + " (cos " + f(out, "rise_cos_code", file, "%d") + ")",
+                    f(out, "max_fall", file, "%d") + " (" + f(out, "inside_max_fall", file, "%d") +
+                        ")"});
+  }
+  return {{file},
+          md({"border", "B fit n-1 → n", "jump", "the piece's own step", "exact eq. 3.5 jump",
+              "RTL jump (Q.16 LSB)", "output rise (LSB)", "output fall (inside the pieces)"},
+             "llrrrrrr", rows)};
+}
+
+// borders.json: every internal value of the paper's datapath, its range over all inputs
+// against its declared width.
+Table widths(Data& d) {
+  const std::string file = "borders.json";
+  std::vector<Row> rows;
+  for (const Json& w : at(d.get(file), "widths", file)) {
+    const Json& lo_at = at(w, "min_at", file);
+    const Json& hi_at = at(w, "max_at", file);
+    rows.push_back({f(w, "name", file, "%s"), f(w, "declared", file, "%d"),
+                    f(w, "needed", file, "%d"),
+                    f(w, "min", file, "%.4g") + " .. " + f(w, "max", file, "%.4g"),
+                    f(w, "bound", file, "%.4g"),
+                    "(" + format_value(lo_at.at(0), "%d") + ", " + format_value(lo_at.at(1), "%d") +
+                        ") / (" + format_value(hi_at.at(0), "%d") + ", " +
+                        format_value(hi_at.at(1), "%d") + ")"});
+  }
+  return {{file},
+          md({"value", "declared bits", "needed bits", "observed range", "analytic bound",
+              "min / max at (cos, n)"},
+             "lrrlrl", rows)};
+}
+
 // `brdfsim bench`: the figures of one run, those it measured.
 Table bench(Data& d) {
   const std::string file = "bench.json";
@@ -217,7 +261,8 @@ Table scene(Data& d) {
     const Json& fr = at(j, "fragments", file);
     const Json& diff = at(at(j, "difference", file), "hardware_vs_reference", file);
     const Json& im = at(j, "image", file);
-    rows.push_back({f(j, "arch", file, "%s") + " (" + f(j, "engine", file, "%s") + ")",
+    rows.push_back({"`" + f(j, "scene", file, "%s") + "`",
+                    f(j, "arch", file, "%s") + " (" + f(j, "engine", file, "%s") + ")",
                     f(im, "width", file, "%d") + "x" + f(im, "height", file, "%d"),
                     f(fr, "total", file, "commas"), f(fr, "sent", file, "commas"),
                     f(fr, "distinct_inputs", file, "commas"), f(diff, "max_8bit", file, "%d"),
@@ -225,9 +270,10 @@ Table scene(Data& d) {
                     f(diff, "share_pixels_differing", file, "pct:1")});
   }
   t.markdown =
-      md({"configuration (engine)", "image", "fragments", "sent to the unit", "distinct inputs",
-          "max error (levels)", "mean error (levels)", "PSNR dB", "pixels differing"},
-         "lrrrrrrrr", rows);
+      md({"scene", "configuration (engine)", "image", "fragments", "sent to the unit",
+          "distinct inputs", "max error (levels)", "mean error (levels)", "PSNR dB",
+          "pixels differing"},
+         "llrrrrrrrr", rows);
   return t;
 }
 
@@ -274,6 +320,8 @@ Table mutation(Data& d) {
 const std::map<std::string, std::function<Table(Data&)>>& tables() {
   static const std::map<std::string, std::function<Table(Data&)>> t = {
       {"accuracy", accuracy},
+      {"borders", borders},
+      {"widths", widths},
       {"hardest", hardest},
       {"hardest-tables", hardest_tables},
       {"tradeoff", tradeoff},
@@ -363,19 +411,27 @@ std::string format_value(const Json& v, const std::string& fmt) {
       throw InputError("format 'commas' needs an integer, not " + v.dump());
     return commas(v.get<long long>());
   }
-  const bool fixed = fmt.rfind("pct:", 0) == 0;
-  if (fixed || fmt.rfind("pctg:", 0) == 0) {  // a share as a percentage: D decimals, S digits
+  // A scaled number: a share as a percentage (D decimals, S digits) or an error in output LSBs
+  // of Q1.15 (S digits).
+  struct Scaled {
+    const char* prefix;
+    double scale;
+    const char* printf;
+  };
+  static const Scaled kScaled[] = {
+      {"pct:", 100.0, "%.*f %%"}, {"pctg:", 100.0, "%.*g %%"}, {"lsb:", 32768.0, "%.*g"}};
+  for (const Scaled& sc : kScaled) {
+    if (fmt.rfind(sc.prefix, 0) != 0) continue;
     if (!v.is_number()) throw InputError("format '" + fmt + "' needs a number, not " + v.dump());
     const std::string digits = fmt.substr(fmt.find(':') + 1);
     if (digits.size() != 1 || !std::isdigit(static_cast<unsigned char>(digits[0]))) {
-      throw InputError("bad format '" + fmt + "': pct:D or pctg:S, D and S one digit");
+      throw InputError("bad format '" + fmt + "': pct:D, pctg:S or lsb:S, D and S one digit");
     }
-    std::snprintf(buf, sizeof buf, fixed ? "%.*f %%" : "%.*g %%", digits[0] - '0',
-                  100 * v.get<double>());
+    std::snprintf(buf, sizeof buf, sc.printf, digits[0] - '0', sc.scale * v.get<double>());
     return buf;
   }
   if (fmt.size() < 2 || fmt[0] != '%' || fmt.find('%', 1) != std::string::npos) {
-    throw InputError("bad format '" + fmt + "': a printf conversion, 'commas', 'pct:D' or 'pctg:S'");
+    throw InputError("bad format '" + fmt + "': a printf conversion, 'commas', 'pct:D', 'pctg:S' or 'lsb:S'");
   }
   const char conv = fmt.back();
   if (conv == 's') {
@@ -390,7 +446,7 @@ std::string format_value(const Json& v, const std::string& fmt) {
     if (!v.is_number()) throw InputError("format '" + fmt + "' needs a number, not " + v.dump());
     std::snprintf(buf, sizeof buf, fmt.c_str(), v.get<double>());
   } else {
-    throw InputError("bad format '" + fmt + "': a printf conversion, 'commas', 'pct:D' or 'pctg:S'");
+    throw InputError("bad format '" + fmt + "': a printf conversion, 'commas', 'pct:D', 'pctg:S' or 'lsb:S'");
   }
   return buf;
 }

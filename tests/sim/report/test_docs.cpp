@@ -132,7 +132,10 @@ TEST_CASE("docs: number formats", "[docs]") {
   CHECK(format_value(json(0.0512), "pct:1") == "5.1 %");
   CHECK(format_value(json(0.00004), "pctg:2") == "0.004 %");
   CHECK(format_value(json(0.61693918), "pctg:3") == "61.7 %");
+  CHECK(format_value(json(0.23983506459363396), "lsb:4") == "7859");  // 0.2398... x 2^15
+  CHECK(format_value(json(2.004e-5), "lsb:3") == "0.657");
   CHECK_THROWS_AS(format_value(json(0.5), "pct:x"), brdf::InputError);
+  CHECK_THROWS_AS(format_value(json("a"), "lsb:3"), brdf::InputError);
   CHECK(format_value(json(8.76e-4), "%.3g") == "0.000876");
   CHECK(format_value(json(42), "%d") == "42");
   CHECK(format_value(json("hx8k"), "%s") == "hx8k");
