@@ -14,36 +14,29 @@ bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
 
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 cp -r "$docs/templates" "$docs/data" "$work/" && cp "$docs"/*.md "$work/"
+# edited PAGE ROW SED ORIGIN: PAGE with SED applied to line ROW must fail --check (exit 1) with a
+# message naming the page, ORIGIN (its table or value) and the line; the page is restored after.
+edited() {
+  local page=$1 row=$2 expr=$3 origin=$4 rc
+  [ -n "$row" ] || { bad "no line to edit in $page"; return; }
+  cp "$page" "$page.orig"
+  sed -i "${row}${expr}" "$page"
+  "$b" docs --check --data "$work/data" --out "$work" 2> err.txt
+  rc=$?
+  [ "$rc" = 1 ] && grep -q "$(basename "$page"): $origin disagrees with its data at line $row" err.txt ||
+    bad "$page line $row edited: exit $rc, $(cat err.txt)"
+  mv "$page.orig" "$page"
+}
 page=$work/results-accuracy.md
-# The first row of the accuracy table: its vectors column, one digit changed.
-row=$(grep -n '^| [a-z].* | [0-9,]* | [0-9,]* |' "$page" | head -1 | cut -d: -f1)
-[ -n "$row" ] || bad "no accuracy row in $page"
-sed -i "${row}s/| \([0-9]\)/| 9\1/" "$page"
-"$b" docs --check --data "$work/data" --out "$work" 2> err.txt
-rc=$?
-[ "$rc" = 1 ] || bad "an edited table: exit $rc, not 1"
-grep -q "results-accuracy.md: table accuracy disagrees with its data at line $row" err.txt ||
-  bad "the message names neither the page, the table nor line $row: $(cat err.txt)"
-
-# A topic page made from a template: its borders table, then a number of its prose.
-topic=$work/stability.md
-row=$(grep -n '^| 31/32 |' "$topic" | head -1 | cut -d: -f1)
-[ -n "$row" ] || bad "no 31/32 row in $topic"
-cp "$topic" stability.orig
-sed -i "${row}s/| 31\/32 |/| 31\/33 |/" "$topic"
-"$b" docs --check --data "$work/data" --out "$work" 2> err.txt
-rc=$?
-[ "$rc" = 1 ] && grep -q "stability.md: table borders disagrees with its data at line $row" err.txt ||
-  bad "an edited topic table: exit $rc, $(cat err.txt)"
-cp stability.orig "$topic"
+# A results table (the first accuracy row's vectors column), a topic page's table (stability's
+# borders), a number in a topic page's prose (correct-rounding's exact ties).
+edited "$page" "$(grep -n '^| [a-z].* | [0-9,]* | [0-9,]* |' "$page" | head -1 | cut -d: -f1)" \
+  's/| \([0-9]\)/| 9\1/' "table accuracy"
+edited "$work/stability.md" "$(grep -n '^| 31/32 |' "$work/stability.md" | head -1 | cut -d: -f1)" \
+  's/| 31\/32 |/| 31\/33 |/' "table borders"
 prose=$work/correct-rounding.md
-row=$(grep -n ' exact ties\.$' "$prose" | head -1 | cut -d: -f1)
-[ -n "$row" ] || bad "no line of exact ties in $prose"
-sed -i "${row}s/\([0-9]\) exact ties/\19 exact ties/" "$prose"
-"$b" docs --check --data "$work/data" --out "$work" 2> err.txt
-rc=$?
-[ "$rc" = 1 ] && grep -q "correct-rounding.md: value hardest.json /ties disagrees with its data at line $row" err.txt ||
-  bad "an edited number in a topic page's prose: exit $rc, $(cat err.txt)"
+edited "$prose" "$(grep -n ' exact ties\.$' "$prose" | head -1 | cut -d: -f1)" \
+  's/\([0-9]\) exact ties/\19 exact ties/' "value hardest.json /ties"
 
 # Bad input: exit 2, the bad value named, no page touched.
 cp "$page" before.md
@@ -59,6 +52,10 @@ rc=$?
 cmp -s before.md "$page" || bad "a refused run changed $page"
 mv "$work/hardest.json.away" "$work/data/hardest.json"
 
+# Both kinds of page edited again and left so: `brdfsim docs` must rewrite them.
+sed -i 's/ exact ties\./ exact tie./' "$prose"
+sed -i 's/^| paper |/| paper? |/' "$page"
+cmp -s "$page" "$docs/results-accuracy.md" && bad "the accuracy page was not edited"
 "$b" docs --data "$work/data" --out "$work" > /dev/null || bad "docs on the copy"
 "$b" docs --check --data "$work/data" --out "$work" > /dev/null ||
   bad "--check after docs rewrote the page"
