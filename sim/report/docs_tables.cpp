@@ -227,6 +227,30 @@ Table widths(Data& d) {
              "lrrlrl", rows)};
 }
 
+// scene-speed/: the large scenes' render times, the ray casting and lighting stage apart (its
+// wall time on the machine of the stamp, and the CPU time that a shared machine does not inflate).
+Table scene_speed(Data& d) {
+  Table t{d.list("scene-speed"), ""};
+  std::vector<Row> rows;
+  for (const std::string& file : t.sources) {
+    const Json& j = d.get(file);
+    const std::string scene = f(j, "scene", file, "%s");
+    const Json& fr = at(j, "fragments", file);
+    const Json& im = at(j, "image", file);
+    const Json& wall = at(j, "wall_time_s", file);
+    rows.push_back({"`" + scene.substr(scene.find_last_of('/') + 1) + "`",
+                    f(im, "width", file, "%d") + "x" + f(im, "height", file, "%d"),
+                    f(fr, "total", file, "commas"), f(fr, "sent", file, "commas"),
+                    f(wall, "ray_cast_lighting", file, "%.2f"),
+                    f(at(j, "cpu_time_s", file), "ray_cast_lighting", file, "%.2f"),
+                    f(wall, "total", file, "%.1f")});
+  }
+  t.markdown = md({"scene", "image", "fragments", "sent to the unit",
+                   "ray casting + lighting, wall s", "its CPU s (every thread)", "render, wall s"},
+                  "lrrrrrr", rows);
+  return t;
+}
+
 // `brdfsim bench`: the figures of one run, those it measured.
 Table bench(Data& d) {
   const std::string file = "bench.json";
@@ -329,6 +353,7 @@ const std::map<std::string, std::function<Table(Data&)>>& tables() {
       {"design", design},
       {"bench", bench},
       {"scene", scene},
+      {"scene-speed", scene_speed},
       {"formal", formal},
       {"mutation", mutation}};
   return t;
