@@ -12,7 +12,7 @@ packages=(
   build-essential cmake pkg-config ccache zlib1g-dev
   verilator iverilog yosys nextpnr-ice40 fpga-icestorm z3
   libsystemc-dev catch2 libcli11-dev nlohmann-json3-dev libstb-dev
-  gnuplot-nox gtkwave python3 linux-perf
+  gnuplot-nox gtkwave python3 linux-perf time
   parallel
   libgmp-dev
   clang libclang-rt-14-dev
