@@ -57,13 +57,30 @@ void emit(Page& p, const std::string& text, const std::string& origin) {
   p.origin.insert(p.origin.end(), std::count(text.begin(), text.end(), '\n'), origin);
 }
 
+// The field at `pointer` (RFC 6901), where a segment `arch=NAME` picks the element of a list
+// whose "arch" is NAME (a trade-off row by its configuration, not by its place); null if none.
+const nlohmann::json* field(const nlohmann::json& j, const std::string& pointer) {
+  const std::size_t sel = pointer.find("/arch=");
+  if (sel == std::string::npos) {
+    const nlohmann::json::json_pointer ptr(pointer);
+    return j.contains(ptr) ? &j.at(ptr) : nullptr;
+  }
+  const nlohmann::json* list = field(j, pointer.substr(0, sel));
+  if (list == nullptr || !list->is_array()) return nullptr;
+  const std::size_t end = std::min(pointer.find('/', sel + 1), pointer.size());
+  const std::string name = pointer.substr(sel + 6, end - sel - 6);
+  for (const nlohmann::json& e : *list) {
+    if (e.is_object() && e.value("arch", "") == name) return field(e, pointer.substr(end));
+  }
+  return nullptr;
+}
+
 // One {{value FILE POINTER FMT}}.
 std::string value(const std::vector<std::string>& w, Data& data) {
   if (w.size() != 4) throw InputError("{{value}} takes FILE POINTER FORMAT");
-  const nlohmann::json& j = data.get(w[1]);
-  const nlohmann::json::json_pointer ptr(w[2]);
-  if (!j.contains(ptr)) throw InputError("'" + data.dir() + "/" + w[1] + "' has no field " + w[2]);
-  return format_value(j.at(ptr), w[3]);
+  const nlohmann::json* f = field(data.get(w[1]), w[2]);
+  if (f == nullptr) throw InputError("'" + data.dir() + "/" + w[1] + "' has no field " + w[2]);
+  return format_value(*f, w[3]);
 }
 
 // A line with its {{value}} directives replaced; the origin names the first value's field.
@@ -104,11 +121,12 @@ void directive_line(Page& p, const std::vector<std::string>& w, Data& data,
 }  // namespace
 
 Page render(const std::string& name, const std::string& tmpl, Data& data,
-            const std::string& data_link) {
+            const std::string& data_link, const std::string& sources) {
   Page p{name, "", {}};
   emit(p,
-       "<!-- Written by `brdfsim docs` from templates/" + name +
-           " and the JSON of data/: edit those, not this page. -->\n",
+       "<!-- Written by `brdfsim docs` from " +
+           (sources.empty() ? "templates/" + name + " and the JSON of data/" : sources) +
+           ": edit those, not this page. -->\n",
        "header");
   std::istringstream in(tmpl);
   int number = 0;
@@ -155,6 +173,15 @@ std::string templates_dir(const Options& o) {
   return o.templates.empty() ? o.out + "/templates" : o.templates;
 }
 
+// The path of `to` as seen from folder `from`.
+std::string relative_link(const std::string& from, const std::string& to) {
+  return fs::relative(fs::absolute(to), fs::absolute(from)).generic_string();
+}
+
+std::string page_path(const Options& o, const Page& p) {
+  return (fs::path(o.out) / p.name).lexically_normal().generic_string();
+}
+
 }  // namespace
 
 std::vector<Page> render_all(const Options& o) {
@@ -163,25 +190,33 @@ std::vector<Page> render_all(const Options& o) {
   if (!fs::is_directory(tdir))
     throw InputError("templates folder '" + tdir + "' is not a directory");
   std::vector<std::string> names;
-  // Every page of the folder but its README (which describes the folder itself).
+  // Every page of the folder but its README (which describes the folder itself); the front
+  // page is the repository's README, one folder above OUT.
   for (const auto& e : fs::directory_iterator(tdir)) {
     const std::string n = e.path().filename().string();
-    if (n != "README.md" && e.path().extension() == ".md") names.push_back(n);
+    if (n != "README.md" && n != kFrontPage && e.path().extension() == ".md") names.push_back(n);
   }
   if (names.empty()) throw InputError("templates folder '" + tdir + "' holds no page (*.md)");
   std::sort(names.begin(), names.end());
   Data data(o.data);
-  const std::string link = fs::relative(fs::absolute(o.data), fs::absolute(o.out)).generic_string();
   std::vector<Page> pages;
   for (const std::string& n : names)
-    pages.push_back(render(n, util::read_file(tdir + "/" + n), data, link));
+    pages.push_back(render(n, util::read_file(tdir + "/" + n), data, relative_link(o.out, o.data)));
+  const std::string front = tdir + "/" + kFrontPage;
+  if (util::exists(front)) {
+    const std::string top = (fs::path(o.out) / "..").lexically_normal().string();
+    Page p = render(kFrontPage, util::read_file(front), data, relative_link(top, o.data),
+                    relative_link(top, front) + " and the JSON of " + relative_link(top, o.data) + "/");
+    p.name = "../README.md";
+    pages.push_back(std::move(p));
+  }
   return pages;
 }
 
 std::vector<std::string> write_all(const Options& o) {
   std::vector<std::string> written;
   for (const Page& p : render_all(o)) {
-    written.push_back(o.out + "/" + p.name);
+    written.push_back(page_path(o, p));
     util::write_file_atomic(written.back(), p.text);
   }
   return written;
@@ -190,7 +225,7 @@ std::vector<std::string> write_all(const Options& o) {
 std::vector<std::string> check_all(const Options& o) {
   std::vector<std::string> problems;
   for (const Page& p : render_all(o)) {
-    const std::string path = o.out + "/" + p.name;
+    const std::string path = page_path(o, p);
     if (!util::exists(path)) {
       problems.push_back(path + ": missing (run `brdfsim docs` to write it)");
       continue;

@@ -37,16 +37,20 @@ class Data {
 };
 
 /// A page as written: its text and, per line, what wrote it ("table accuracy", "prose", ...).
+/// The template of the repository's README, written one folder above the pages.
+inline constexpr const char* kFrontPage = "front-page.md";
+
 struct Page {
-  std::string name;  ///< the file name, e.g. results-accuracy.md
+  std::string name;  ///< the path from the pages' folder: results-accuracy.md, ../README.md
   std::string text;
   std::vector<std::string> origin;  ///< one entry per line of `text`
 };
 
 /// Expands template `tmpl` (named `name`, for messages); `data_link` is the data folder as the
-/// page links to it (figures). Throws InputError for an unknown directive, table or file.
+/// page links to it (figures); `sources`, what the header names as its sources (default:
+/// templates/NAME and data/). Throws InputError for an unknown directive, table or file.
 Page render(const std::string& name, const std::string& tmpl, Data& data,
-            const std::string& data_link);
+            const std::string& data_link, const std::string& sources = "");
 
 /// The first line where `written` (a page as found on disk) differs from `want`.
 struct Difference {
@@ -62,8 +66,9 @@ struct Options {
   std::string templates;  ///< default: OUT/templates
 };
 
-/// Every page of the templates folder (*.md but README.md), rendered; throws InputError for a
-/// missing folder, no template, or bad data. Nothing is written.
+/// Every page of the templates folder (*.md but README.md), rendered, front-page.md as the
+/// repository's README (OUT/../README.md); throws InputError for a missing folder, no template,
+/// or bad data. Nothing is written.
 std::vector<Page> render_all(const Options& o);
 
 /// Writes every page (each atomically, after all of them rendered). Returns the paths written.

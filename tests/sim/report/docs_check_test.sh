@@ -12,7 +12,11 @@ bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
 "$b" docs --check --data "$docs/data" --out "$docs" ||
   bad "the committed pages disagree with docs/data"
 
-rm -rf "$work" && mkdir -p "$work" && cd "$work"
+# The copy keeps the tree's shape: the pages in docs/, the front page (README.md) above them.
+rm -rf "$work" && mkdir -p "$work/docs" && cd "$work"
+cp "$docs/../README.md" "$work/"
+top=$work
+work=$top/docs
 cp -r "$docs/templates" "$docs/data" "$work/" && cp "$docs"/*.md "$work/"
 # edited PAGE ROW SED ORIGIN: PAGE with SED applied to line ROW must fail --check (exit 1) with a
 # message naming the page, ORIGIN (its table or value) and the line; the page is restored after.
@@ -37,6 +41,8 @@ edited "$work/stability.md" "$(grep -n '^| 31/32 |' "$work/stability.md" | head 
 prose=$work/correct-rounding.md
 edited "$prose" "$(grep -n ' exact ties\.$' "$prose" | head -1 | cut -d: -f1)" \
   's/\([0-9]\) exact ties/\19 exact ties/' "value hardest.json /ties"
+edited "$top/README.md" "$(grep -n 'max abs error [0-9.]*, at n' "$top/README.md" | head -1 | cut -d: -f1)" \
+  's/max abs error 0\./max abs error 1./' "value sweep/paper.json /max_abs"
 
 # Bad input: exit 2, the bad value named, no page touched.
 cp "$page" before.md
@@ -55,12 +61,14 @@ mv "$work/hardest.json.away" "$work/data/hardest.json"
 # Both kinds of page edited again and left so: `brdfsim docs` must rewrite them.
 sed -i 's/ exact ties\./ exact tie./' "$prose"
 sed -i 's/^| paper |/| paper? |/' "$page"
+sed -i 's/^# brdfsim$/# brdfsim?/' "$top/README.md"
 cmp -s "$page" "$docs/results-accuracy.md" && bad "the accuracy page was not edited"
 "$b" docs --data "$work/data" --out "$work" > /dev/null || bad "docs on the copy"
 "$b" docs --check --data "$work/data" --out "$work" > /dev/null ||
   bad "--check after docs rewrote the page"
 cmp -s "$page" "$docs/results-accuracy.md" || bad "the rewritten page differs from the committed"
 cmp -s "$prose" "$docs/correct-rounding.md" || bad "the rewritten topic page differs from the committed"
+cmp -s "$top/README.md" "$docs/../README.md" || bad "the rewritten README differs from the committed"
 
 [ "$fails" = 0 ] && echo "docs check: all passed" || echo "docs check: $fails failed"
 exit $((fails > 0))

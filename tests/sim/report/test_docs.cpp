@@ -3,6 +3,9 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
 
 #include "sim/report/docs_pages.hpp"
 #include "sim/report/docs_tables.hpp"
@@ -143,4 +146,41 @@ TEST_CASE("docs: number formats", "[docs]") {
   CHECK_THROWS_AS(format_value(json(1.5), "%d"), brdf::InputError);
   CHECK_THROWS_AS(format_value(json(1.5), "%n"), brdf::InputError);
   CHECK_THROWS_AS(format_value(json(1), "%d%d"), brdf::InputError);
+}
+
+TEST_CASE("docs: a list element picked by its arch, not by its place", "[docs]") {
+  const fs::path d = fixture();
+  put(d / "data/rows.json", R"([{"arch": "a", "cells": 10}, {"arch": "b", "cells": 20}])");
+  Data data((d / "data").string());
+  CHECK(render("r.md", "{{value rows.json /arch=b/cells %d}}\n", data, ".").text.find("\n20\n") !=
+        std::string::npos);
+  CHECK(render("r.md", "{{value rows.json /1/cells %d}}\n", data, ".").text.find("\n20\n") !=
+        std::string::npos);
+  CHECK_THROWS_WITH(render("r.md", "{{value rows.json /arch=c/cells %d}}\n", data, "."),
+                    Catch::Contains("no field /arch=c/cells"));
+  CHECK_THROWS_WITH(render("r.md", "{{value rows.json /arch=a/area %d}}\n", data, "."),
+                    Catch::Contains("no field /arch=a/area"));
+}
+
+TEST_CASE("docs: front-page.md is the repository's README, one folder above the pages", "[docs]") {
+  const fs::path d = fixture();
+  put(d / "docs/templates/results-x.md", kTemplate);
+  put(d / "docs/templates/front-page.md",
+      "# Top\nWorst {{value sweep/alpha.json /max_abs %.2f}}.\n{{figure img/p.png P}}\n");
+  fs::rename(d / "data", d / "docs/data");
+  Options o{(d / "docs/data").string(), (d / "docs").string(), ""};
+  const std::vector<std::string> written = write_all(o);
+  REQUIRE(written.size() == 2);
+  CHECK(written[1] == (d / "README.md").string());
+  std::ifstream in(d / "README.md");
+  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(readme ==
+        "<!-- Written by `brdfsim docs` from docs/templates/front-page.md and the JSON of "
+        "docs/data/: edit those, not this page. -->\n"
+        "# Top\nWorst 0.24.\n![P](docs/data/img/p.png)\n");
+  CHECK(check_all(o).empty());
+  put(d / "README.md", "# Top\n");
+  const std::vector<std::string> problems = check_all(o);
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0].find("README.md") != std::string::npos);
 }
