@@ -1,12 +1,9 @@
 // --arch values: a manifest name, or "FAMILY:KEY=VALUE,..." resolved to one configuration of the
 // registry (model/arch.hpp, resolve()). The knob keys are the letters of the configuration names
-// (exp2log2-w16-l8-e6-f18): w, l, e, f; their legal ranges are the ones the golden model's
-// derivation (e2l_derive, fai_derive) and the one parameterised RTL accept.
+// (exp2log2-w16-l8-e6-f18): w, l, e, f; their legal ranges are their family's (FamilyTraits::range).
 #include <stdexcept>
 
 #include "arch.hpp"
-#include "correct.hpp"
-#include "faithful.hpp"
 
 namespace brdf::arch {
 namespace {
@@ -22,48 +19,28 @@ const Knob kKnobs[] = {{'w', "input width in bits", &E2lConfig::cos_width},
                        {'l', "index bits of the log2 (faithful: g) table", &E2lConfig::log_bits},
                        {'e', "index bits of the exp2 table", &E2lConfig::exp_bits}};
 
-struct Range {
-  int lo, hi;
-};
-
-bool has_knobs(Family f) { return f == Family::kE2l || f == Family::kFaithful || f == Family::kCorrect; }
-
-// The legal values of knob `key` of family `f`, given the knobs checked before it.
-Range knob_range(Family f, char key, const E2lConfig& k) {
-  const bool fai = f == Family::kFaithful;
-  if (f == Family::kCorrect) {  // cor_derive's limits
-    switch (key) {
-      case 'w': return {kFaiGuard + 2, 18};
-      case 'f': return {24, 38};
-      case 'l': return {1, k.cos_width - 4};
-      default: return {1, 12};
-    }
-  }
-  switch (key) {
-    case 'w': return has_knobs(f) ? Range{fai ? kFaiGuard + 2 : 8, 24} : Range{kCos.width, kCos.width};
-    case 'f': return {kOut.frac + 1, fai ? 26 : 30};
-    case 'l': return {1, k.cos_width - (fai ? 4 : 3)};
-    default: return {1, k.frac - 1};
-  }
-}
-
 // The first manifest line of each family: its default knobs and its name on the command line.
-const ArchInfo* family_default(const std::string& family) {
-  for (const ArchInfo& a : all()) {
-    if (a.family_name() == family) return &a;
+const Config* family_default(const std::string& family) {
+  for (const Config& a : all()) {
+    if (a.family == family) return &a;
   }
   return nullptr;
 }
 
-// "paper, pow-exact, ...": the families (with knobs, or without them).
+// "paper, pow-exact, ...": the families (with table knobs, or without them).
 std::string family_names(bool knobs) {
   std::string s;
-  for (const ArchInfo& a : all()) {
-    if (family_default(a.family_name()) == &a && has_knobs(a.family_id) == knobs) {
-      s += (s.empty() ? "" : ", ") + a.family_name();
-    }
+  for (const Config& a : all()) {
+    if (family_default(a.family) == &a && a.traits->table_knobs == knobs) s += (s.empty() ? "" : ", ") + a.family;
   }
   return s;
+}
+
+const Config* find_manifest(const std::string& name) {
+  for (const Config& a : all()) {
+    if (a.name == name) return &a;
+  }
+  return nullptr;
 }
 
 int parse_value(const std::string& spec, const std::string& item, const std::string& text) {
@@ -73,9 +50,12 @@ int parse_value(const std::string& spec, const std::string& item, const std::str
   return std::stoi(text);
 }
 
-// The knobs `text` ("w=17,l=9") sets on top of `k`, each checked against its range.
-E2lConfig parse_knobs(const std::string& spec, const std::string& family, Family f, const std::string& text,
-                      E2lConfig k) {
+// The knobs `text` ("w=17,l=9") sets on top of the family default `base`, each checked against
+// its range.
+E2lConfig parse_knobs(const std::string& spec, const Config& base, const std::string& text) {
+  const std::string& family = base.family;
+  const FamilyTraits& t = *base.traits;
+  E2lConfig k = base.e2l;
   bool set[4] = {false, false, false, false};
   std::size_t at = 0;
   while (at < text.size()) {
@@ -85,17 +65,17 @@ E2lConfig parse_knobs(const std::string& spec, const std::string& family, Family
     const std::size_t eq = item.find('=');
     int i = 0;
     while (i < 4 && !(eq == 1 && item[0] == kKnobs[i].key)) ++i;
-    if (i == 4 || (!has_knobs(f) && kKnobs[i].key != 'w')) {
+    if (i == 4 || (!t.table_knobs && kKnobs[i].key != 'w')) {
       throw std::invalid_argument("'" + spec + "': " + family + " has no knob '" + item.substr(0, eq) +
-                                  "' (its knobs: " + (has_knobs(f) ? "w, l, e, f" : "w") + ")");
+                                  "' (its knobs: " + (t.table_knobs ? "w, l, e, f" : "w") + ")");
     }
     if (set[i]) throw std::invalid_argument("'" + spec + "': knob " + item.substr(0, 1) + " given twice");
     set[i] = true;
     k.*kKnobs[i].field = parse_value(spec, item.substr(0, 1), item.substr(2));
   }
   for (const Knob& kb : kKnobs) {
-    if (!has_knobs(f) && kb.key != 'w') continue;
-    const Range r = knob_range(f, kb.key, k);
+    if (!t.table_knobs && kb.key != 'w') continue;
+    const KnobRange r = t.range(kb.key, k);
     const int v = k.*kb.field;
     if (v < r.lo || v > r.hi) {
       throw std::invalid_argument("'" + spec + "': knob " + std::string(1, kb.key) + " (" + kb.what + ") of " +
@@ -106,8 +86,8 @@ E2lConfig parse_knobs(const std::string& spec, const std::string& family, Family
   return k;
 }
 
-std::string canonical(const std::string& family, Family f, const E2lConfig& k) {
-  if (!has_knobs(f)) return family + ":w=" + std::to_string(k.cos_width);
+std::string canonical(const std::string& family, const FamilyTraits& t, const E2lConfig& k) {
+  if (!t.table_knobs) return family + ":w=" + std::to_string(k.cos_width);
   return family + ":w=" + std::to_string(k.cos_width) + ",l=" + std::to_string(k.log_bits) +
          ",e=" + std::to_string(k.exp_bits) + ",f=" + std::to_string(k.frac);
 }
@@ -118,24 +98,33 @@ bool same_knobs(const E2lConfig& a, const E2lConfig& b) {
 
 }  // namespace
 
-const ArchInfo& resolve(const std::string& spec) {
-  if (const ArchInfo* a = find_manifest(spec)) return *a;
+std::invalid_argument unknown_architecture(const std::string& spec) {
+  return std::invalid_argument("unknown architecture '" + spec + "' (known: " + names() +
+                               "; or FAMILY:KEY=VALUE,... with a family of " + family_names(true) + ", " +
+                               family_names(false) + ")");
+}
+
+const Config& resolve(const std::string& spec) {
+  if (const Config* a = find_manifest(spec)) return *a;
   const std::size_t colon = spec.find(':');
-  const std::string family = spec.substr(0, colon);
-  const ArchInfo* base = family_default(family);
-  if (base == nullptr || colon == std::string::npos) {
-    throw std::invalid_argument("unknown architecture '" + spec + "' (known: " + names() +
-                                "; or FAMILY:KEY=VALUE,... with a family of " + family_names(true) + ", " + family_names(false) + ")");
-  }
-  const Family f = base->family_id;
-  const E2lConfig k = parse_knobs(spec, family, f, spec.substr(colon + 1), base->e2l);
-  for (const ArchInfo& a : all()) {
-    if (a.family_id == f && same_knobs(a.e2l, k)) return a;
+  const Config* base = family_default(spec.substr(0, colon));
+  if (base == nullptr || colon == std::string::npos) throw unknown_architecture(spec);
+  const E2lConfig k = parse_knobs(spec, *base, spec.substr(colon + 1));
+  for (const Config& a : all()) {
+    if (a.family_id == base->family_id && same_knobs(a.e2l, k)) return a;
   }
   try {
-    return intern_config(canonical(family, f, k), f, k);
+    return intern_config(canonical(base->family, *base->traits, k), base->family_id, k);
   } catch (const std::invalid_argument& e) {  // a limit of the derived datapath
     throw std::invalid_argument("'" + spec + "': " + e.what());
+  }
+}
+
+const Config* find(const std::string& spec) {
+  try {
+    return &resolve(spec);
+  } catch (const std::invalid_argument&) {
+    return nullptr;
   }
 }
 
@@ -143,11 +132,11 @@ std::string spec_help() {
   std::string s =
       "--arch takes a configuration of the manifest by name, or a family with its knobs as\n"
       "FAMILY:KEY=VALUE,... (a knob left out takes the family default), built when first used:\n";
-  for (const ArchInfo& a : all()) {
-    if (family_default(a.family_name()) != &a || !has_knobs(a.family_id)) continue;
-    s += "  " + a.family_name() + ":  default " + canonical(a.family_name(), a.family_id, a.e2l) + "\n";
+  for (const Config& a : all()) {
+    if (family_default(a.family) != &a || !a.traits->table_knobs) continue;
+    s += "  " + a.family + ":  default " + canonical(a.family, *a.traits, a.e2l) + "\n";
     for (const Knob& kb : kKnobs) {
-      const Range r = knob_range(a.family_id, kb.key, {24, 0, 0, 30});
+      const KnobRange r = a.traits->range(kb.key, {24, 0, 0, 30});
       const std::string hi = kb.key == 'l' ? "w-" + std::to_string(24 - r.hi)
                              : kb.key == 'e' && a.family_id != Family::kCorrect ? "f-1" : std::to_string(r.hi);
       s += "    " + std::string(1, kb.key) + "  " + kb.what + ": " + std::to_string(r.lo) + ".." + hi + "\n";

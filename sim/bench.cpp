@@ -25,13 +25,13 @@
 namespace brdf::sim {
 namespace {
 
-// A sweep of configuration `arch` (--arch; the README's is the paper's unit), on its lanes model
+// A sweep of configuration `a` (--arch; the README's is the paper's unit), on its lanes model
 // unless `model` says otherwise, or on the units `make` makes (the gate engine).
 double timed_sweep(bool rtl, unsigned threads, const std::vector<std::uint32_t>& ns, bool pow_per_vector,
-                   SweepResult* keep, const char* arch, Model model = Model::kLanes,
+                   SweepResult* keep, const arch::Config& a, Model model = Model::kLanes,
                    const std::function<std::unique_ptr<RtlUnit>()>& make = nullptr) {
-  SweepConfig cfg = sweep_config(arch::resolve(arch));
-  if (model != Model::kLanes) cfg.make_unit = [arch, model] { return make_rtl_unit(arch, model); };
+  SweepConfig cfg = sweep_config(a);
+  if (model != Model::kLanes) cfg.make_unit = [&a, model] { return make_rtl_unit(a, model); };
   if (make) cfg.make_unit = make;
   cfg.n_codes = ns;
   cfg.rtl = rtl;
@@ -46,13 +46,12 @@ double timed_sweep(bool rtl, unsigned threads, const std::vector<std::uint32_t>&
 // The README's sweep with a checkpoint in `work`: its wall time, its writes and their CPU time.
 void checkpointed_sweep(unsigned threads, const std::vector<std::uint32_t>& ns, const std::string& work,
                         BenchFigures& f) {
-  SweepConfig cfg = sweep_config(*arch::find("paper"));
+  SweepConfig cfg = sweep_config(arch::resolve("paper"));
   cfg.n_codes = ns;
   cfg.threads = threads;
   cfg.progress = false;
   CheckpointOptions o;
   o.path = work + "/checkpoint.json";
-  o.arch = "paper";
   o.every_s = BenchFigures::kCheckpointEveryS;
   o.handle_signals = false;  // Ctrl-C stops the benchmark as usual
   CheckpointCost cost;
@@ -127,14 +126,14 @@ SliceRun systemc_run(const BenchOptions& o) {
 
 std::vector<ArchRun> per_arch_runs(unsigned threads, const std::vector<std::uint32_t>& ns) {
   std::vector<ArchRun> v;
-  for (const arch::ArchInfo& info : arch::all()) {
+  for (const arch::Config& info : arch::all()) {
     const std::string& name = info.name;
     std::cerr << "bench: " << name << ", golden-only and co-simulated exhaustive sweeps...\n";
     ArchRun a;
     a.arch = name;
-    a.golden_s = timed_sweep(false, threads, ns, false, nullptr, name.c_str());
+    a.golden_s = timed_sweep(false, threads, ns, false, nullptr, info);
     SweepResult c;
-    a.cosim_s = timed_sweep(true, threads, ns, false, &c, name.c_str());
+    a.cosim_s = timed_sweep(true, threads, ns, false, &c, info);
     a.vectors = c.vectors;
     a.mismatches = c.mismatches;
     v.push_back(a);
@@ -177,9 +176,10 @@ std::vector<EngineRun> engine_runs(const BenchOptions& o, unsigned threads, cons
   std::vector<EngineRun> v;
   const auto slice = codes(1, 32);
   for (const std::string& name : o.engine_archs) {
-    const GateSource g = o.gates(name);
-    const double golden_full = timed_sweep(false, threads, all, false, nullptr, name.c_str());
-    const double golden_slice = timed_sweep(false, 1, slice, false, nullptr, name.c_str());
+    const arch::Config& a = arch::resolve(name);
+    const GateSource g = o.gates(a);
+    const double golden_full = timed_sweep(false, threads, all, false, nullptr, a);
+    const double golden_slice = timed_sweep(false, 1, slice, false, nullptr, a);
     for (const bool gates : {false, true}) {
       std::cerr << "bench: " << name << " on " << (gates ? "the gate engine" : "Verilator") << "...\n";
       EngineRun r;
@@ -187,12 +187,12 @@ std::vector<EngineRun> engine_runs(const BenchOptions& o, unsigned threads, cons
       r.engine = gates ? "gates" : "verilator";
       r.isa = gates ? g.isa : "";
       const auto make = gates ? g.make : nullptr;
-      r.slice_vectors = double(slice.size()) * double(1u << arch::find(name)->cos_width);
+      r.slice_vectors = double(slice.size()) * double(1u << a.cos_width);
       r.golden_1thread_s = golden_slice;
       r.golden_full_s = golden_full;
-      r.cosim_1thread_s = timed_sweep(true, 1, slice, false, nullptr, name.c_str(), Model::kLanes, make);
+      r.cosim_1thread_s = timed_sweep(true, 1, slice, false, nullptr, a, Model::kLanes, make);
       SweepResult c;
-      r.full_s = timed_sweep(true, threads, all, false, &c, name.c_str(), Model::kLanes, make);
+      r.full_s = timed_sweep(true, threads, all, false, &c, a, Model::kLanes, make);
       r.lanes = c.rtl_lanes;
       r.mismatches = c.mismatches;
       v.push_back(r);
@@ -223,10 +223,10 @@ BenchFigures run_bench(const BenchOptions& opts) {
   f.hardware_threads = std::max(1u, std::thread::hardware_concurrency());
   const unsigned hw = f.hardware_threads;
   const auto all = codes(0, kNCodes - 1);
-  const char* arch = opts.arch.c_str();
+  const arch::Config& arch = arch::resolve(opts.arch);
   f.arch = opts.arch;
-  f.full_vectors = double(all.size()) * double(pow2(arch::resolve(opts.arch).cos_width));
-  std::cerr << "bench: " << arch << ", golden-only sweep, all codes, " << hw << " threads...\n";
+  f.full_vectors = double(all.size()) * double(pow2(arch.cos_width));
+  std::cerr << "bench: " << arch.name << ", golden-only sweep, all codes, " << hw << " threads...\n";
   f.golden_s = timed_sweep(false, hw, all, false, nullptr, arch);
   std::cerr << "bench: co-simulation sweep, all codes, " << hw << " threads...\n";
   SweepResult c;
@@ -242,7 +242,7 @@ BenchFigures run_bench(const BenchOptions& opts) {
   f.cosim_single_s = timed_sweep(true, hw, all, false, nullptr, arch, Model::kSingle);
   // A slice for the single-thread and per-technique figures.
   const auto slice = codes(1, 128);
-  f.slice_vectors = double(slice.size()) * double(pow2(arch::resolve(opts.arch).cos_width));
+  f.slice_vectors = double(slice.size()) * double(pow2(arch.cos_width));
   std::cerr << "bench: slices (128 n codes): one thread, pow per vector...\n";
   f.cosim_1thread_s = timed_sweep(true, 1, slice, false, nullptr, arch);
   f.golden_1thread_s = timed_sweep(false, 1, slice, false, nullptr, arch);

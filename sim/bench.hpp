@@ -33,7 +33,7 @@ struct BenchOptions {
   bool per_arch = false;  ///< every built architecture's exhaustive sweep, golden-only and co-sim
   std::string arch = "paper";  ///< the configuration of the headline sweeps (any --arch value)
   /// Set: both engines on these architectures (EngineRun); unset: no gate engine.
-  std::function<GateSource(const std::string& arch)> gates;
+  std::function<GateSource(const arch::Config& arch)> gates;
   std::vector<std::string> engine_archs = {"paper", "exp2log2-w16-l8-e6-f18"};
 };
 

@@ -16,6 +16,10 @@
 #include "model/golden.hpp"
 #include "sim/vector.hpp"
 
+namespace brdf::arch {
+struct Config;  // model/arch.hpp
+}
+
 namespace brdf::sim {
 
 /// Back-pressure and gap pattern for stream(): each cycle the source withholds valid with
@@ -80,14 +84,13 @@ class RtlUnit {
 /// full-rate bulk runs.
 enum class Model { kSingle, kLanes };
 
-/// The Verilated unit of configuration `arch` (any --arch value: arch::resolve()), reset; its
-/// model is built on first use into the model cache. Throws std::invalid_argument naming the
-/// known architectures for an unknown name, InputError when the toolchain is missing.
-std::unique_ptr<RtlUnit> make_rtl_unit(const std::string& arch, Model model = Model::kSingle);
+/// The Verilated unit of configuration `arch` (arch::resolve()), reset; its model is built on
+/// first use into the model cache. Throws InputError when the toolchain is missing.
+std::unique_ptr<RtlUnit> make_rtl_unit(const arch::Config& arch, Model model = Model::kSingle);
 
 /// The shared object of that model in the cache, built first when missing (`jobs` compiles at
 /// once, 0: one per core).
-std::string rtl_model_library(const std::string& arch, Model model, unsigned jobs = 0);
+std::string rtl_model_library(const arch::Config& arch, Model model, unsigned jobs = 0);
 
 /// The unit's results for `in`, in input order (reset first, full rate, no back-pressure).
 /// Throws std::runtime_error if the RTL loses or reorders a transaction.
@@ -97,7 +100,7 @@ std::vector<UnitResult> run_in_order(RtlUnit& unit, const std::vector<Vector>& i
 /// Results for `in`, in input order, from architecture `arch`'s RTL (a fresh lanes model, full
 /// rate) or, with rtl = false, its golden model; stats gets the lanes model's cycles (0 for the
 /// golden model).
-std::vector<UnitResult> evaluate(const std::string& arch, const std::vector<Vector>& in, bool rtl,
+std::vector<UnitResult> evaluate(const arch::Config& arch, const std::vector<Vector>& in, bool rtl,
                                  StreamStats* stats = nullptr);
 
 /// rtl/brdf.f: every RTL source, absolute paths, compile order.

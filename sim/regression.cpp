@@ -101,7 +101,7 @@ std::vector<Vector> in_format(std::vector<Vector> v, int cos_width) {
   return v;
 }
 
-std::vector<StimulusSet> regression_sets(const arch::ArchInfo& a) {
+std::vector<StimulusSet> regression_sets(const arch::Config& a) {
   auto grid = corner_vectors({0, 1, 2, 3, 7, 8, 9, 31, 32, 63, 64, 255, 256, 511, 512, 999, 1000, 1001, 1023});
   auto with_random = [&](std::size_t count, std::uint64_t seed) {
     auto in = grid;
@@ -123,7 +123,7 @@ std::vector<StimulusSet> regression_sets(const arch::ArchInfo& a) {
   return sets;
 }
 
-std::string first_failure(RtlUnit& unit, const arch::ArchInfo& a, const StimulusSet& set) {
+std::string first_failure(RtlUnit& unit, const arch::Config& a, const StimulusSet& set) {
   try {
     // No reset: a unit that drained the last set starts this one as from reset (its pipe is all
     // bubbles), and the exhaustive sweep, too, streams without one. An extra reset() hid a

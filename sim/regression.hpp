@@ -37,11 +37,11 @@ struct StimulusSet {
 /// cases (cos corners and root codes for every n code, every cos code at the clamped and B(n)
 /// border n codes), the inputs at each intermediate's extreme (the borders of the widths) and
 /// the inputs that closed a mutation test gap.
-std::vector<StimulusSet> regression_sets(const arch::ArchInfo& a);
+std::vector<StimulusSet> regression_sets(const arch::Config& a);
 
 /// Streams `set` through `unit` (reset, or drained by the previous set): "" when every input's
 /// result arrives once, in order, equal to a's golden model; otherwise the first difference,
 /// naming the input.
-std::string first_failure(RtlUnit& unit, const arch::ArchInfo& a, const StimulusSet& set);
+std::string first_failure(RtlUnit& unit, const arch::Config& a, const StimulusSet& set);
 
 }  // namespace brdf::sim

@@ -24,7 +24,7 @@ namespace {
 
 // The model `m` of configuration `a`: brdf_unit with the configuration's parameters, or
 // BRDF_LANES of them behind sim/lanes/brdf_lanes.sv (no tracing: the bulk runs).
-ModelRecipe recipe(const arch::ArchInfo& a, Model m) {
+ModelRecipe recipe(const arch::Config& a, Model m) {
   const bool lanes = m == Model::kLanes;
   ModelRecipe r;
   r.label = a.name + (lanes ? " (lanes)" : "");
@@ -41,10 +41,9 @@ ModelRecipe recipe(const arch::ArchInfo& a, Model m) {
 
 }  // namespace
 
-std::string rtl_model_library(const std::string& arch_name, Model model, unsigned jobs) {
+std::string rtl_model_library(const arch::Config& a, Model model, unsigned jobs) {
   static std::mutex mu;
   static std::map<std::pair<std::string, Model>, std::string> built;  // this process's look-ups
-  const arch::ArchInfo& a = arch::resolve(arch_name);
   {
     const std::lock_guard<std::mutex> lock(mu);
     if (auto it = built.find({a.name, model}); it != built.end()) return it->second;
@@ -54,21 +53,20 @@ std::string rtl_model_library(const std::string& arch_name, Model model, unsigne
   return built[{a.name, model}] = so;
 }
 
-std::string sweep_build_id(const std::string& arch_name, bool rtl) {
+std::string sweep_build_id(const arch::Config& a, bool rtl) {
   std::string id = util::self_exe_hash();
   if (!rtl) return id;
   // Once per configuration: a checkpoint asks at every write, and the key reads the RTL.
   static std::mutex mu;
   static std::map<std::string, std::string> entries;
-  const arch::ArchInfo& a = arch::resolve(arch_name);
   const std::lock_guard<std::mutex> lock(mu);
   std::string& entry = entries[a.name];
   if (entry.empty()) entry = std::filesystem::path(model_entry(recipe(a, Model::kLanes))).filename().string();
   return id + " " + entry;
 }
 
-std::unique_ptr<RtlUnit> make_rtl_unit(const std::string& arch_name, Model model) {
-  return load_unit(rtl_model_library(arch_name, model), arch::resolve(arch_name).cos_width);
+std::unique_ptr<RtlUnit> make_rtl_unit(const arch::Config& a, Model model) {
+  return load_unit(rtl_model_library(a, model), a.cos_width);
 }
 
 std::vector<UnitResult> run_in_order(RtlUnit& unit, const std::vector<Vector>& in, StreamStats* stats) {
@@ -87,17 +85,16 @@ std::vector<UnitResult> run_in_order(RtlUnit& unit, const std::vector<Vector>& i
   return out;
 }
 
-std::vector<UnitResult> evaluate(const std::string& arch_name, const std::vector<Vector>& in, bool rtl,
+std::vector<UnitResult> evaluate(const arch::Config& a, const std::vector<Vector>& in, bool rtl,
                                  StreamStats* stats) {
   std::vector<UnitResult> out(in.size());
   if (rtl) {
-    const auto unit = make_rtl_unit(arch_name, Model::kLanes);
+    const auto unit = make_rtl_unit(a, Model::kLanes);
     const std::uint64_t before = unit->cycles();
     if (!in.empty()) unit->run_full_rate(in.data(), in.size(), out.data());
     if (stats) *stats = {unit->cycles() - before, 0, in.size(), in.size(), 0, 0, unit->lanes()};
     return out;
   }
-  const arch::ArchInfo& a = arch::resolve(arch_name);
   for (std::size_t k = 0; k < in.size(); ++k) out[k] = a.eval(in[k].cos_code, in[k].n_code);
   if (stats) *stats = {0, 0, in.size(), in.size(), 0, 0, 1};
   return out;

@@ -17,6 +17,7 @@
 #include "model/reference.hpp"
 #include "sim/util/error.hpp"
 #include "sim/util/parallel.hpp"
+#include "sim/util/provenance.hpp"
 #include "sim/util/timer.hpp"
 
 namespace brdf::sim {
@@ -47,14 +48,15 @@ std::vector<std::uint32_t> shard_codes(const std::vector<std::uint32_t>& all, co
   return out;
 }
 
-SweepConfig sweep_config(const arch::ArchInfo& a) {
+SweepConfig sweep_config(const arch::Config& a) {
   SweepConfig cfg;
   for (std::uint32_t n = 0; n < kNCodes; ++n) cfg.n_codes.push_back(n);
   cfg.cos_frac = a.cos_width - 2;
   cfg.cos_lo = -static_cast<std::int32_t>(pow2(a.cos_width - 1));
   cfg.cos_hi = static_cast<std::int32_t>(pow2(a.cos_width - 1)) - 1;
+  cfg.arch = &a;  // the registry's entries live as long as the program
   cfg.golden_block = a.eval_block;
-  cfg.make_unit = [name = a.name] { return make_rtl_unit(name, Model::kLanes); };
+  cfg.make_unit = [&a] { return make_rtl_unit(a, Model::kLanes); };
   return cfg;
 }
 
@@ -67,6 +69,7 @@ std::uint64_t SweepResult::not_nearest() const {
 }
 
 void SweepResult::merge(const SweepResult& o) {
+  if (o.arch != arch) throw std::invalid_argument("cannot merge architecture " + o.arch + " into " + arch);
   if (o.engine != engine) throw std::invalid_argument("cannot merge engine " + o.engine + " into " + engine);
   if (o.cos_frac != cos_frac) {
     throw std::invalid_argument("cannot merge cos format Q1." + std::to_string(o.cos_frac) + " into Q1." +
@@ -97,6 +100,7 @@ void SweepResult::merge(const SweepResult& o) {
   std::sort(first_mismatches.begin(), first_mismatches.end(), by_n_then_cos);
   if (first_mismatches.size() > kKeptMismatches) first_mismatches.resize(kKeptMismatches);
   shards.insert(shards.end(), o.shards.begin(), o.shards.end());
+  if (provenance.is_null()) provenance = o.provenance;
 }
 
 namespace {
@@ -122,6 +126,7 @@ struct ThreadResult {
 SweepResult n_code_result(const ThreadResult& one, std::uint32_t n_code, const SweepConfig& cfg,
                           const RtlUnit* unit) {
   SweepResult r;
+  r.arch = cfg.arch->name;
   r.engine = cfg.rtl ? "rtl" : "golden";
   r.vectors = one.vectors;
   r.mismatches = one.mismatches;
@@ -242,7 +247,7 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   for (std::uint32_t n : cfg.n_codes) {
     if (n >= kNCodes) throw std::invalid_argument("bad n code " + std::to_string(n));
   }
-  if (!cfg.golden_block || (cfg.rtl && !cfg.make_unit)) {
+  if (cfg.arch == nullptr || !cfg.golden_block || (cfg.rtl && !cfg.make_unit)) {
     throw std::invalid_argument("sweep: no architecture configured (see sweep_config())");
   }
   const util::Stopwatch start;
@@ -266,6 +271,7 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   std::atomic<bool> failed{false};
   std::mutex mu;
   SweepResult res;
+  res.arch = cfg.arch->name;
   res.engine = cfg.rtl ? "rtl" : "golden";
   std::exception_ptr error;  // the first thread's failure
   auto work = [&] {
@@ -319,6 +325,7 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   res.threads = threads;
   res.shards = {cfg.shard.str()};
   res.wall_s = start.seconds();
+  res.provenance = util::provenance();
   return res;
 }
 

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "model/arch.hpp"
 #include "model/golden.hpp"
 #include "model/metrics.hpp"
@@ -55,8 +57,9 @@ struct SweepConfig {
   bool progress = true;                ///< progress lines on stderr
   std::size_t keep_mismatches = kKeptMismatches;  ///< how many mismatches to keep for the report
   Shard shard;                         ///< recorded in the report
-  /// The architecture's golden block evaluator and a factory of its RTL (called once inside
-  /// each thread); sweep_config() sets both.
+  /// The architecture swept (its name goes into the report), its golden block evaluator and a
+  /// factory of its RTL (called once inside each thread); sweep_config() sets all three.
+  const arch::Config* arch = nullptr;
   arch::BlockEval golden_block;
   std::function<std::unique_ptr<RtlUnit>()> make_unit;
   /// Called on a worker thread with each n code's part of the result as soon as that code is
@@ -66,7 +69,7 @@ struct SweepConfig {
 };
 
 /// A sweep of architecture `a` over its whole input format (every cos code, every n code).
-SweepConfig sweep_config(const arch::ArchInfo& a);
+SweepConfig sweep_config(const arch::Config& a);
 
 struct Mismatch {
   std::int32_t cos_code;
@@ -75,6 +78,10 @@ struct Mismatch {
 };
 
 struct SweepResult {
+  std::string arch = "paper";  ///< the configuration's name: merge refuses to mix two
+  /// Where and when it was measured (util::provenance()): run_sweep() fills it; a merge keeps
+  /// the first part's, where the shards ran; null in a report from before the field.
+  nlohmann::ordered_json provenance;
   std::string engine = "rtl";
   std::uint64_t vectors = 0;
   std::uint64_t mismatches = 0;
@@ -91,8 +98,9 @@ struct SweepResult {
 
   /// Legal outputs that are not the correctly rounded code (the sum of the per-n counts).
   std::uint64_t not_nearest() const;
-  /// Joins a result over other n codes (or other cos ranges of the same n). Throws
-  /// std::invalid_argument when the two cover the same (n, cos) vectors twice.
+  /// Joins a result over other n codes (or other cos ranges of the same n) of the same
+  /// architecture. Throws std::invalid_argument when the two cover the same (n, cos) vectors
+  /// twice or are of different architectures.
   void merge(const SweepResult& o);
 };
 
@@ -106,6 +114,6 @@ SweepResult run_sweep(const SweepConfig& cfg);
 /// models) and, with `rtl`, the key of the configuration's lanes model in the model cache
 /// (computed, not built; defined with the model factory, sim/rtl_units.cpp). The trade-off's
 /// sweep cache and the sweep's checkpoints are keyed by it.
-std::string sweep_build_id(const std::string& arch, bool rtl);
+std::string sweep_build_id(const arch::Config& arch, bool rtl);
 
 }  // namespace brdf::sim

@@ -62,6 +62,7 @@ std::string shown_codes(const ojson& v) {
 // The result of no n code yet, ready to merge the first ones into.
 SweepResult empty_result(const SweepConfig& cfg) {
   SweepResult r;
+  r.arch = cfg.arch->name;
   r.engine = cfg.rtl ? "rtl" : "golden";
   r.cos_lo = cfg.cos_lo;
   r.cos_hi = cfg.cos_hi;
@@ -73,17 +74,17 @@ SweepResult empty_result(const SweepConfig& cfg) {
 // The header of every checkpoint of this sweep: what a resume compares. The build's identity
 // (sweep_build_id: the executable's hash and the lanes model's key) is taken only here, when a
 // checkpoint is written or read: a sweep shorter than its checkpoint interval never reads it.
-ojson header_json(const CheckpointOptions& o, const ojson& options) {
+ojson header_json(const arch::Config& a, const ojson& options) {
   return {{"brdfsim_checkpoint", kFormat},
-          {"arch", o.arch},
-          {"model", sweep_build_id(o.arch, options.value("engine", "") == "rtl")},
+          {"arch", a.name},
+          {"model", sweep_build_id(a, options.value("engine", "") == "rtl")},
           {"options", options}};
 }
 
 // The header, the hash of the result's text and the result, serialised once.
-std::string checkpoint_text(const CheckpointOptions& o, const ojson& options, const SweepResult& r) {
+std::string checkpoint_text(const arch::Config& a, const ojson& options, const SweepResult& r) {
   const std::string result = sweep_to_json(r).dump();
-  ojson head = header_json(o, options);
+  ojson head = header_json(a, options);
   head["result_hash"] = util::hash_hex(result);
   std::string text = head.dump();
   text.pop_back();  // its closing brace: the result goes last
@@ -102,7 +103,7 @@ SweepResult load(const CheckpointOptions& o, const SweepConfig& cfg) {
   } catch (const nlohmann::json::parse_error& e) {
     throw refuse(std::string("is corrupt: not valid JSON (") + e.what() + ")");
   }
-  const ojson want = header_json(o, options_json(cfg));
+  const ojson want = header_json(*cfg.arch, options_json(cfg));
   if (!j.is_object() || !j.contains("brdfsim_checkpoint") || j["brdfsim_checkpoint"] != kFormat) {
     throw refuse("is not a brdfsim sweep checkpoint of format " + std::to_string(kFormat));
   }
@@ -111,7 +112,7 @@ SweepResult load(const CheckpointOptions& o, const SweepConfig& cfg) {
     throw refuse("is corrupt: its result does not match its hash");
   }
   if (j.value("arch", ojson()) != want["arch"]) {
-    throw refuse("is of architecture " + shown(j.value("arch", ojson())) + ", this sweep is of '" + o.arch +
+    throw refuse("is of architecture " + shown(j.value("arch", ojson())) + ", this sweep is of '" + cfg.arch->name +
                  "'");
   }
   const ojson theirs = j.value("options", ojson::object());
@@ -147,8 +148,8 @@ SweepResult load(const CheckpointOptions& o, const SweepConfig& cfg) {
 // part of the sweep done so far, joined from each n code's result as it comes.
 class Writer {
  public:
-  Writer(const CheckpointOptions& o, ojson options, SweepResult done)
-      : o_(o), options_(std::move(options)), done_(std::move(done)), wall_before_(done_.wall_s) {
+  Writer(const CheckpointOptions& o, const arch::Config& a, ojson options, SweepResult done)
+      : o_(o), arch_(a), options_(std::move(options)), done_(std::move(done)), wall_before_(done_.wall_s) {
     // Blocked here, before the sweep's threads exist, so every thread inherits it and only
     // sigtimedwait() in loop() takes them; wake() only ends the loop.
     sigemptyset(&set_);
@@ -230,7 +231,7 @@ class Writer {
     for (const SweepResult& p : queued) done_.merge(p);
     done_.wall_s = wall_before_ + run_.seconds();
     try {
-      util::write_file_atomic(o_.path, checkpoint_text(o_, options_, done_));
+      util::write_file_atomic(o_.path, checkpoint_text(arch_, options_, done_));
     } catch (const std::exception& e) {
       std::fprintf(stderr, "sweep: checkpoint not written: %s\n", e.what());
       return false;
@@ -241,6 +242,7 @@ class Writer {
   }
 
   const CheckpointOptions o_;
+  const arch::Config& arch_;
   const ojson options_;
   std::mutex mu_;
   std::vector<SweepResult> queued_;  // under mu_
@@ -256,6 +258,7 @@ class Writer {
 }  // namespace
 
 SweepResult run_checkpointed(SweepConfig cfg, const CheckpointOptions& o, CheckpointCost* cost) {
+  if (cfg.arch == nullptr) throw std::invalid_argument("sweep: no architecture configured (see sweep_config())");
   const std::size_t total = cfg.n_codes.size();
   const unsigned threads = util::thread_count(cfg.threads, total);
   const bool found = o.resume && util::exists(o.path);
@@ -273,7 +276,7 @@ SweepResult run_checkpointed(SweepConfig cfg, const CheckpointOptions& o, Checkp
               << " n codes done, " << rest_codes.size() << " to go\n";
   }
   SweepResult whole = before;
-  Writer w(o, options_json(cfg), before);
+  Writer w(o, *cfg.arch, options_json(cfg), before);
   cfg.on_n_done = [&w](const SweepResult& piece) { w.record(piece); };
   cfg.n_codes = rest_codes;
   if (!rest_codes.empty()) {

@@ -33,7 +33,6 @@ constexpr double kCheckpointEveryS = 5.0;
 
 struct CheckpointOptions {
   std::string path;                    ///< the checkpoint file (brdfsim: OUT/checkpoint.json)
-  std::string arch;                    ///< the architecture's name, recorded and compared
   double every_s = kCheckpointEveryS;  ///< seconds between writes while the sweep runs
   bool resume = false;                 ///< continue from `path` if it exists (else start from scratch)
   bool handle_signals = true;          ///< SIGINT/SIGTERM write a last checkpoint and exit

@@ -147,6 +147,8 @@ json sweep_to_json(const SweepResult& r) {
   json per = json::array();
   for (const auto& [n, s] : r.per_n) per.push_back(stats_json(n, s, r.cos_frac));
   j["per_n"] = per;
+  j["arch"] = r.arch;  // last, after the statistics, as reports have always had them
+  if (!r.provenance.is_null()) j["provenance"] = r.provenance;
   return j;
 }
 
@@ -154,6 +156,9 @@ SweepResult sweep_from_json(const nlohmann::json& j) {
   if (!j.is_object()) throw std::invalid_argument("sweep report is not a JSON object");
   SweepResult r;
   const char* top = "the report";
+  // Older reports: without "arch" (from before the field was always written) they are the paper's.
+  if (j.contains("arch")) r.arch = field<std::string>(j, "arch", top);
+  if (j.contains("provenance")) r.provenance = nlohmann::ordered_json::parse(j["provenance"].dump());
   r.engine = field<std::string>(j, "engine", top);
   r.vectors = field<std::uint64_t>(j, "vectors", top);
   r.mismatches = field<std::uint64_t>(j, "mismatches", top);

@@ -252,7 +252,7 @@ std::string gtkw_save_file(const std::string& dumpfile, const std::vector<TraceS
   return o.str();
 }
 
-void write_wave(const std::vector<Vector>& vectors, const std::string& fst_path, const std::string& arch,
+void write_wave(const std::vector<Vector>& vectors, const std::string& fst_path, const arch::Config& arch,
                 std::uint64_t period_ps) {
   const auto unit = make_rtl_unit(arch);
   unit->open_trace(fst_path, period_ps);
@@ -274,7 +274,7 @@ std::string path_stem(const std::string& path) {
 }
 
 std::vector<TraceSignal> write_wave_files(const std::vector<Vector>& vectors, const std::string& out,
-                                          bool vcd, const std::string& arch, std::uint64_t period_ps) {
+                                          bool vcd, const arch::Config& arch, std::uint64_t period_ps) {
   const std::string base = path_stem(out);
   const std::string fst = vcd ? base + ".fst.tmp" : out + ".tmp";
   write_wave(vectors, fst, arch, period_ps);
@@ -301,7 +301,7 @@ std::vector<TraceSignal> write_wave_files(const std::vector<Vector>& vectors, co
     util::replace_file(fst, out);
   }
   const std::string dumpname = out.substr(out.rfind('/') + 1);
-  const std::set<std::string> signed_paths = signed_signals(signals, config_rtl(arch::resolve(arch)));
+  const std::set<std::string> signed_paths = signed_signals(signals, config_rtl(arch));
   util::write_file_atomic(base + ".gtkw", gtkw_save_file(dumpname, signals, signed_paths, period_ps));
   return signals;
 }

@@ -35,7 +35,7 @@ std::string gtkw_save_file(const std::string& dumpfile, const std::vector<TraceS
 
 /// Streams `vectors` through a fresh unit of architecture `arch` with an FST trace into
 /// `fst_path`, one clock lasting `period_ps` of trace time (RtlUnit::open_trace).
-void write_wave(const std::vector<Vector>& vectors, const std::string& fst_path, const std::string& arch,
+void write_wave(const std::vector<Vector>& vectors, const std::string& fst_path, const arch::Config& arch,
                 std::uint64_t period_ps);
 
 /// `path` without its extension ("a/b.fst" -> "a/b"; a dot in a directory name is not one).
@@ -47,6 +47,6 @@ std::string path_stem(const std::string& path);
 /// or not at all. Returns the signals of the trace. Throws std::runtime_error when fst2vcd
 /// (gtkwave) is missing or fails, InputError when `out` cannot be written.
 std::vector<TraceSignal> write_wave_files(const std::vector<Vector>& vectors, const std::string& out,
-                                          bool vcd, const std::string& arch, std::uint64_t period_ps);
+                                          bool vcd, const arch::Config& arch, std::uint64_t period_ps);
 
 }  // namespace brdf::sim

@@ -11,6 +11,7 @@ add_executable(test_model
   model/analysis/test_hard_cases.cpp
   model/analysis/test_hardest.cpp
   model/test_chebyshev.cpp
+  model/test_config.cpp
   model/test_correct.cpp
   model/test_fixed.cpp
   model/test_golden.cpp

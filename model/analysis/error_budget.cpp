@@ -117,7 +117,7 @@ void fai_code(const arch::FaiDerived& d, std::int32_t c, int n, std::vector<Stag
   take(b[7], std::fabs(y6 - ref), n, c);
 }
 
-ErrorBudget fai_budget(const arch::ArchInfo& a, unsigned threads) {
+ErrorBudget fai_budget(const arch::Config& a, unsigned threads) {
   const arch::FaiDerived& d = arch::fai_derived(a.e2l);
   ErrorBudget out{};
   out.rows = {{"g_approx", "g(x) by linear interpolation of exact table entries", {}},
@@ -149,7 +149,7 @@ void cor_code(const arch::CorDerived& d, std::int32_t c, int n, std::vector<Stag
   take(b[1], static_cast<double>(std::fabs(std::ldexp(static_cast<long double>(tr.spec), -kOut.frac) - ref)), n, c);
 }
 
-ErrorBudget cor_budget(const arch::ArchInfo& a, unsigned threads) {
+ErrorBudget cor_budget(const arch::Config& a, unsigned threads) {
   const arch::CorDerived& d = arch::cor_derived(a.e2l);
   const arch::CorBound& bd = d.bound;
   ErrorBudget out{};
@@ -184,7 +184,7 @@ const StageError& ErrorBudget::row(const std::string& name) const {
   throw std::out_of_range("error budget of " + arch + ": no row " + name);
 }
 
-ErrorBudget measure_error_budget(const arch::ArchInfo& a, unsigned threads) {
+ErrorBudget measure_error_budget(const arch::Config& a, unsigned threads) {
   ErrorBudget b;
   if (a.family_id == arch::Family::kPaper) {
     b = paper_budget(threads);

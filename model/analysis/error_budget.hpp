@@ -58,6 +58,6 @@ struct ErrorBudget {
 
 /// Throws std::invalid_argument for an architecture without a budget (other than the paper's
 /// unit, the faithful and the correct configurations).
-ErrorBudget measure_error_budget(const arch::ArchInfo& a, unsigned threads = 0);
+ErrorBudget measure_error_budget(const arch::Config& a, unsigned threads = 0);
 
 }  // namespace brdf

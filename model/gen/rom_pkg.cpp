@@ -150,9 +150,9 @@ bool behind_acos(arch::Family f) {
 
 // The tables of `configs`, each once, and the ids of the fixed tables none of them reads (declared
 // all the same: Verilator resolves a package name even in a generate branch not taken).
-std::pair<std::vector<Table>, std::vector<std::string>> tables(const std::vector<const arch::ArchInfo*>& configs) {
+std::pair<std::vector<Table>, std::vector<std::string>> tables(const std::vector<const arch::Config*>& configs) {
   auto uses = [&](bool (*pred)(arch::Family)) {
-    for (const arch::ArchInfo* a : configs) {
+    for (const arch::Config* a : configs) {
       if (pred(a->family_id)) return true;
     }
     return false;
@@ -181,7 +181,7 @@ std::pair<std::vector<Table>, std::vector<std::string>> tables(const std::vector
   auto add = [&](int kind, int bits, int frac, const std::vector<std::int64_t>& t, int base_w, int diff_w) {
     once(kind, bits, frac, [&] { return bd_tab(kind, bits, frac, t, base_w, diff_w); });
   };
-  for (const arch::ArchInfo* a : configs) {
+  for (const arch::Config* a : configs) {
     const arch::Exp2Table* exp = nullptr;
     if (a->family_id == arch::Family::kE2l) {
       const arch::E2lDerived& d = arch::e2l_derived(a->e2l);
@@ -224,11 +224,11 @@ void e2l_lookup(std::ostringstream& o, const char* name, const char* bits, int k
 }
 
 // The exception table of a correct configuration by its four knobs, -1 when there is none.
-void cor_exc_lookup(std::ostringstream& o, const std::vector<const arch::ArchInfo*>& configs,
+void cor_exc_lookup(std::ostringstream& o, const std::vector<const arch::Config*>& configs,
                     const std::vector<Table>& ts) {
   o << "  function automatic int cor_exc_table(input int cos_width, input int log_bits, input int exp_bits,\n"
        "                                       input int frac);\n    cor_exc_table = -1;\n";
-  for (const arch::ArchInfo* a : configs) {
+  for (const arch::Config* a : configs) {
     if (a->family_id != arch::Family::kCorrect) continue;
     const arch::E2lConfig& k = a->e2l;
     const std::string id = exc_id(k);
@@ -242,15 +242,15 @@ void cor_exc_lookup(std::ostringstream& o, const std::vector<const arch::ArchInf
 }  // namespace
 
 std::string rom_package() {
-  std::vector<const arch::ArchInfo*> every;
-  for (const arch::ArchInfo& a : arch::all()) every.push_back(&a);
+  std::vector<const arch::Config*> every;
+  for (const arch::Config& a : arch::all()) every.push_back(&a);
   return rom_package(every);
 }
 
-std::string rom_package(const std::vector<const arch::ArchInfo*>& configs) {
+std::string rom_package(const std::vector<const arch::Config*>& configs) {
   const auto [ts, absent] = tables(configs);
   std::string names;
-  for (const arch::ArchInfo* a : configs) names += (names.empty() ? "" : ", ") + a->name;
+  for (const arch::Config* a : configs) names += (names.empty() ? "" : ", ") + a->name;
   std::ostringstream o;
   o << banner("model/gen/rom_pkg.cpp, from the tables of the golden models")
     << (configs.size() == arch::all().size()

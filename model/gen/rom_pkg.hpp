@@ -12,6 +12,6 @@ namespace brdf::gen {
 /// The text of rtl/common/brdf_rom_pkg.sv: the tables of every configuration of the manifest.
 std::string rom_package();
 /// The same package holding only the tables of `configs` (an on-demand model, emitted IP).
-std::string rom_package(const std::vector<const arch::ArchInfo*>& configs);
+std::string rom_package(const std::vector<const arch::Config*>& configs);
 
 }  // namespace brdf::gen

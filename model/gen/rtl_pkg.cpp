@@ -111,12 +111,12 @@ void table_function(std::ostringstream& o, const std::string& type, const char* 
 void architectures(std::ostringstream& o) {
   o << "\n  // Architectures: brdf_unit's Arch parameter (model/arch_manifest.def).\n";
   for (arch::Family f : arch::families()) {
-    o << "  localparam int Arch" << arch::family_sv_name(f) << " = " << static_cast<int>(f) << ";\n";
+    o << "  localparam int Arch" << arch::traits(f).sv_name << " = " << static_cast<int>(f) << ";\n";
   }
   o << "  // Register stages of each architecture's core: brdf_unit's latency in cycles.\n"
     << "  function automatic int latency_cycles(input int arch);\n    case (arch)\n";
   for (arch::Family f : arch::families()) {
-    o << "      Arch" << arch::family_sv_name(f) << ": latency_cycles = " << arch::family_latency(f) << ";\n";
+    o << "      Arch" << arch::traits(f).sv_name << ": latency_cycles = " << arch::traits(f).latency_cycles << ";\n";
   }
   o << "      default: latency_cycles = 0;\n    endcase\n  endfunction\n";
 }

@@ -51,8 +51,7 @@ Runner add_bench(CLI::App& app) {
       if (std::filesystem::exists(guess)) b.systemc = guess.string();
     }
     if (o->gates) {
-      b.gates = [](const std::string& arch) {
-        const arch::ArchInfo& a = arch_option(arch);
+      b.gates = [](const arch::Config& a) {
         sim::GateSource g;
         g.make = gate_factory({"gates", "generic"}, a, true);
         g.isa = sim::gates::best_isa().name + ", " + std::to_string(sim::gates::best_isa().lanes) + " lanes";

@@ -23,7 +23,7 @@ Runner add_budget(CLI::App& app) {
   sub->add_flag("--json", *json, "Print JSON instead of a table");
   sub->add_option("--arch", *arch_name, "paper, a faithful or a correct configuration")->capture_default_str();
   return [json, arch_name] {
-    const arch::ArchInfo& a = arch_option(*arch_name);
+    const arch::Config& a = arch_option(*arch_name);
     const bool correct = a.family_id == arch::Family::kCorrect;
     if (a.family_id != arch::Family::kPaper && a.family_id != arch::Family::kFaithful && !correct) {
       throw InputError("--arch " + *arch_name +

@@ -19,7 +19,7 @@ Runner add_emit(CLI::App& app) {
   add_arch_option(sub, *arch, "The configuration")->required();
   sub->add_option("--out", *out, "Folder to write (new, empty, or an earlier emit's, which is replaced)")->required();
   return [arch, out] {
-    const arch::ArchInfo& a = arch_option(*arch);
+    const arch::Config& a = arch_option(*arch);
     const sim::emit::Result r = sim::emit::emit_ip(a, *out);
     std::cout << "emit: " << a.name << " into " << r.dir << " (" << r.vectors << " vectors; modules:";
     for (const std::string& m : r.modules) std::cout << " " << m;

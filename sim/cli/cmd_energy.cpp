@@ -15,7 +15,7 @@ namespace {
 
 // The stream a --fragments value names: every code in the sweep's order, uniform random codes,
 // or a file of "cos_code n_code" lines (`brdfsim scene --dump-fragments`).
-std::vector<sim::Vector> fragments(const std::string& f, const arch::ArchInfo& a, std::uint64_t count,
+std::vector<sim::Vector> fragments(const std::string& f, const arch::Config& a, std::uint64_t count,
                                    std::uint64_t seed) {
   std::vector<sim::Vector> v;
   const std::int32_t lo = -static_cast<std::int32_t>(1u << (a.cos_width - 1)), hi = -lo - 1;
@@ -68,7 +68,7 @@ Runner add_energy(CLI::App& app) {
   sub->add_option("--json", o->json, "Also write the figures here as JSON");
   sub->add_flag("--sta-check", o->sta, "Also OpenSTA's report_power at the measured average activity");
   return [o] {
-    const arch::ArchInfo& a = arch_option(o->arch);
+    const arch::Config& a = arch_option(o->arch);
     if (!o->json.empty()) util::check_writable(o->json);
     const std::vector<sim::Vector> in = fragments(o->fragments, a, o->count, o->seed);
     auto say = [](const std::string& m) { std::cerr << "energy: " << m << "\n"; };
@@ -76,7 +76,7 @@ Runner add_energy(CLI::App& app) {
     std::cerr << "energy: " << in.size() << " fragments, " << e->isa.name << " (" << e->isa.lanes << " lanes)\n";
     sim::gates::EnergyOptions eo;
     eo.clock_mhz = o->clock_mhz;
-    const sim::gates::EnergyResult r = sim::gates::estimate_energy(*e, a.name, o->fragments, in, eo);
+    const sim::gates::EnergyResult r = sim::gates::estimate_energy(*e, a, o->fragments, in, eo);
     nlohmann::ordered_json j = sim::gates::energy_json(r, eo);
     std::cout << sim::gates::energy_table({r}, eo);
     if (o->sta) {

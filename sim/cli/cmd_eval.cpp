@@ -35,7 +35,7 @@ Runner add_eval(CLI::App& app) {
   sub->add_option("--output,-o", o->output, "Output file (default: stdout)");
   add_arch_option(sub, o->arch, "Architecture")->capture_default_str();
   return [o] {
-    const arch::ArchInfo* a = &arch_option(o->arch);
+    const arch::Config* a = &arch_option(o->arch);
     if (a->cos_width != kCos.width) {
       // Eval files carry Q1.14 codes; this configuration's port is another width.
       throw InputError("--arch " + o->arch + " takes " + std::to_string(a->cos_width) +
@@ -62,7 +62,7 @@ Runner add_eval(CLI::App& app) {
       const auto unit = make();
       res = sim::run_in_order(*unit, in);
     } else {
-      res = sim::evaluate(o->arch, in, o->engine == "rtl");
+      res = sim::evaluate(*a, in, o->engine == "rtl");
     }
     const std::string out = format_results(in, res);
     if (o->output.empty()) {

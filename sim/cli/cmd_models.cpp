@@ -28,15 +28,15 @@ Runner add_models(CLI::App& app) {
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   return [archs, which, jobs] {
-    std::vector<std::string> names;
+    std::vector<const arch::Config*> configs;
     if (*archs == "all") {
-      for (const arch::ArchInfo& a : arch::all()) names.push_back(a.name);
+      for (const arch::Config& a : arch::all()) configs.push_back(&a);
     } else {
-      for (const std::string& n : arch_list(*archs)) names.push_back(arch_option(n).name);
+      for (const std::string& n : arch_list(*archs)) configs.push_back(&arch_option(n));
     }
-    if (names.empty()) throw InputError("--arch '" + *archs + "' names no configuration");
-    std::vector<std::pair<std::string, sim::Model>> todo;
-    for (const std::string& n : names) {
+    if (configs.empty()) throw InputError("--arch '" + *archs + "' names no configuration");
+    std::vector<std::pair<const arch::Config*, sim::Model>> todo;
+    for (const arch::Config* n : configs) {
       for (const sim::Model m : {sim::Model::kSingle, sim::Model::kLanes}) {
         if (*which == "both" || (*which == "lanes") == (m == sim::Model::kLanes)) todo.emplace_back(n, m);
       }
@@ -44,10 +44,10 @@ Runner add_models(CLI::App& app) {
     std::vector<std::string> paths(todo.size());
     const unsigned each = std::max(1u, util::thread_count(0) / *jobs);
     util::parallel_for(todo.size(), *jobs, [&](std::size_t k) {
-      paths[k] = sim::rtl_model_library(todo[k].first, todo[k].second, each);
+      paths[k] = sim::rtl_model_library(*todo[k].first, todo[k].second, each);
     });
     for (std::size_t k = 0; k < todo.size(); ++k) {
-      std::cout << todo[k].first << (todo[k].second == sim::Model::kLanes ? " lanes  " : " single ") << paths[k] << "\n";
+      std::cout << todo[k].first->name << (todo[k].second == sim::Model::kLanes ? " lanes  " : " single ") << paths[k] << "\n";
     }
     return 0;
   };

@@ -47,7 +47,7 @@ bool parse_pixel(const std::string& s, int* x, int* y) {
 
 std::string arch_list() {
   std::string s;
-  for (const auto& a : scene::available_archs()) s += (s.empty() ? "" : ", ") + a;
+  for (const arch::Config* a : scene::available_archs()) s += (s.empty() ? "" : ", ") + a->name;
   return s;
 }
 
@@ -159,7 +159,7 @@ int run_sequence(const SceneOpts& o, const scene::Scene& s, const scene::RenderO
   j["provenance"] = util::provenance();
   j["scene"] = run.scene_file;
   j["engine"] = run.engine;
-  j["arch"] = run.arch;
+  j["arch"] = run.arch->name;
   j["image"] = {{"width", s.width}, {"height", s.height}};
   j["frames"] = o.frames;
   j["orbit_deg"] = o.orbit;
@@ -184,8 +184,7 @@ int run_frame(const SceneOpts& o, const scene::Scene& s, const scene::RenderOpti
 
   t.restart();
   const std::string hw_label =
-      (o.engine == "rtl" ? "RTL " + arch::find(o.arch)->top : std::string("golden model")) +
-      " (" + o.arch + ")";
+      (o.engine == "rtl" ? "RTL " + ro.arch->top : std::string("golden model")) + " (" + ro.arch->name + ")";
   const std::vector<std::pair<std::string, scene::Image>> files = {
       {"reference.png", im.ref},
       {"hardware.png", im.hw},
@@ -202,7 +201,7 @@ int run_frame(const SceneOpts& o, const scene::Scene& s, const scene::RenderOpti
     t.restart();
     const std::string fst =
         o.out + "/pixel_" + std::to_string(tx) + "_" + std::to_string(ty) + ".fst";
-    const scene::PixelTrace pt = scene::trace_pixel(s, fr, tx, ty, o.arch, fst);
+    const scene::PixelTrace pt = scene::trace_pixel(s, fr, tx, ty, *ro.arch, fst);
     if (pt.transactions == 0) {
       trace_note = "trace: pixel " + o.trace_pixel + " sends nothing to the unit" +
                    (pt.hit ? " (every fragment culled, see metrics.json trace_pixel)"
@@ -228,14 +227,11 @@ int run_frame(const SceneOpts& o, const scene::Scene& s, const scene::RenderOpti
 
 int run_scene(const SceneOpts& o) {
   const util::Stopwatch t_start;
-  if (const arch::ArchInfo* a = arch::find(o.arch); a != nullptr && a->cos_width != kCos.width) {
-    // The renderer quantises cos to Q1.14, the contract of brdf_unit.
-    throw InputError("--arch " + o.arch + " takes " + std::to_string(a->cos_width) +
-                     "-bit cos codes; the scene feeds 16-bit Q1.14 codes");
-  }
-  if (!scene::is_arch(o.arch)) {
-    throw InputError("--arch '" + o.arch + "': unknown architecture (available: " + arch_list() +
-                     ")");
+  const arch::Config& a = arch_option(o.arch);
+  try {
+    scene::check_renders(a);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--arch: ") + e.what());
   }
   int tx = -1, ty = -1;
   const bool trace = !o.trace_pixel.empty();
@@ -260,11 +256,11 @@ int run_scene(const SceneOpts& o) {
   scene::RunInfo run;
   run.scene_file = o.file;
   run.engine = o.engine;
-  run.arch = o.arch;
+  run.arch = &a;
   run.extra_times.emplace_back("parse", t_start.seconds());
   scene::RenderOptions ro;
   ro.engine = o.engine == "rtl" ? scene::Engine::kRtl : scene::Engine::kGolden;
-  ro.arch = o.arch;
+  ro.arch = &a;
   return o.frames > 1 ? run_sequence(o, s, ro, run) : run_frame(o, s, ro, run, tx, ty);
 }
 

@@ -5,7 +5,6 @@
 #include "model/arch.hpp"
 #include "sim/cli/command.hpp"
 #include "sim/util/fs.hpp"
-#include "sim/util/provenance.hpp"
 #include "sim/cli/ranges.hpp"
 #include "sim/cli/exit_codes.hpp"
 #include "sim/cli/gate_option.hpp"
@@ -62,7 +61,7 @@ Runner add_sweep(CLI::App& app) {
   add_gate_options(*sub, o->gates);
   return [o] {
     if (o->resume && o->checkpoint_every == 0) throw InputError("--resume needs --checkpoint-every above 0");
-    const arch::ArchInfo& info = arch_option(o->arch);
+    const arch::Config& info = arch_option(o->arch);
     sim::SweepConfig cfg = sim::sweep_config(info);
     if (o->gates.on() && !o->golden_only) cfg.make_unit = gate_factory(o->gates, info, !o->quiet);
     try {
@@ -94,18 +93,14 @@ Runner add_sweep(CLI::App& app) {
     if (o->checkpoint_every > 0) util::check_writable(checkpoint);
     sim::SweepResult r =
         o->checkpoint_every > 0
-            ? sim::run_checkpointed(cfg, {checkpoint, o->arch, o->checkpoint_every, o->resume, true,
-                                          kExitCheckpointed})
+            ? sim::run_checkpointed(cfg, {checkpoint, o->checkpoint_every, o->resume, true, kExitCheckpointed})
             : sim::run_sweep(cfg);
     if (o->gates.on() && !o->golden_only) r.engine = o->gates.engine_name();
-    auto json = sim::sweep_to_json(r);
-    json["arch"] = o->arch;  // every report names its architecture: merge refuses to mix them
-  json["provenance"] = util::provenance();
-    util::write_file_atomic(json_path, json.dump(1) + "\n");
+    util::write_file_atomic(json_path, sim::sweep_to_json(r).dump(1) + "\n");
     util::write_file_atomic(o->out + "/per_n.csv", sim::per_n_csv(r));
     if (o->checkpoint_every > 0) sim::remove_checkpoint(checkpoint);  // the report supersedes it
     if (!o->no_plots) sim::write_sweep_plots(r, psi_ns, o->out, info.eval);
-    std::cout << "architecture: " << o->arch << "\n";
+    std::cout << "architecture: " << info.name << "\n";
     std::cout << sim::summary_table(r);
     std::cout << "\nreport: " << json_path << ", " << o->out << "/per_n.csv"
               << (o->no_plots ? "" : ", " + o->out + "/error_vs_n.png, error_vs_psi.png") << "\n";

@@ -59,10 +59,9 @@ Runner add_tradeoff(CLI::App& app) {
   sub->add_flag("--no-plots", *no_plots, "Do not draw the PNG plots");
   return [o, archs, devices, no_plots, energy] {
     if (*energy) {
-      o->energy = [](const std::string& name) {
-        const arch::ArchInfo& a = arch_option(name);
+      o->energy = [](const arch::Config& a) {
         const auto e = sim::gates::gate_engine(a, sim::gates::NetlistKind::kOsu018, true, nullptr);
-        return sim::gates::estimate_energy(*e, name, "random", sim::gates::random_fragments(a.cos_width, 1000000, 1), {})
+        return sim::gates::estimate_energy(*e, a, "random", sim::gates::random_fragments(a.cos_width, 1000000, 1), {})
             .total_pj();
       };
     }

@@ -40,7 +40,7 @@ Runner add_wave(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   return [o] {
-    const arch::ArchInfo* a = &arch_option(o->arch);
+    const arch::Config* a = &arch_option(o->arch);
     if (a->cos_width != kCos.width) {
       throw InputError("--arch " + o->arch + " takes " + std::to_string(a->cos_width) +
                        "-bit cos codes; wave reads 16-bit Q1.14 codes");
@@ -58,7 +58,7 @@ Runner add_wave(CLI::App& app) {
     for (std::uint32_t n : ns)
       for (std::int32_t c = lo; c <= hi; ++c) v.push_back({c, n});
     util::check_writable(o->out);
-    const auto signals = sim::write_wave_files(v, o->out, o->vcd, o->arch, period_ps);
+    const auto signals = sim::write_wave_files(v, o->out, o->vcd, *a, period_ps);
     const std::string base = sim::path_stem(o->out);
     std::cout << "wave: " << count << " vectors, " << signals.size() << " signals -> " << o->out
               << " and " << base << ".gtkw (" << period_ps / 1000.0 << " ns a clock)\n  view: gtkwave " << o->out << " " << base << ".gtkw\n";

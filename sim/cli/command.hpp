@@ -16,7 +16,7 @@ using Runner = std::function<int()>;
 
 /// The configuration an --arch value names (arch::resolve()); InputError with its reason: the
 /// unknown name and the known ones, or the bad knob and its legal range.
-inline const arch::ArchInfo& arch_option(const std::string& name) {
+inline const arch::Config& arch_option(const std::string& name) {
   try {
     return arch::resolve(name);
   } catch (const std::invalid_argument& e) {

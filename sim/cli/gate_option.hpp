@@ -33,7 +33,7 @@ inline void add_gate_options(CLI::App& sub, GateOption& g) {
 }
 
 /// Builds (or loads from the cache) the gate engine and reports the word width on stderr.
-inline std::function<std::unique_ptr<sim::RtlUnit>()> gate_factory(const GateOption& g, const arch::ArchInfo& a,
+inline std::function<std::unique_ptr<sim::RtlUnit>()> gate_factory(const GateOption& g, const arch::Config& a,
                                                                   bool progress) {
   sim::gates::NetlistKind kind;
   try {

@@ -18,7 +18,7 @@ namespace {
 
 }  // namespace
 
-std::string osu_script(const std::vector<std::string>& files, const arch::ArchInfo& a, const std::string& out) {
+std::string osu_script(const std::vector<std::string>& files, const arch::Config& a, const std::string& out) {
   Fields f = rtl_fields(files, a);
   f.insert(f.end(), {{"LIB", kOsu018Lib}, {"OUT", out}});
   return fill_template("asic_osu018.ys", f);
@@ -52,7 +52,7 @@ AsicResult read_asic_log(const std::string& log) {
   return r;
 }
 
-AsicResult run_asic(const ToolContext& ctx, const arch::ArchInfo& a) {
+AsicResult run_asic(const ToolContext& ctx, const arch::Config& a) {
   std::ostringstream tid;
   tid << std::this_thread::get_id();
   const std::string work = ctx.cache_dir + "/work/asic-" + a.name + "-" + std::to_string(::getpid()) + "-" + tid.str();

@@ -23,7 +23,7 @@ constexpr double kAsicPeriodNs = 10.0;
 /// library, reading OUT.constr's constraints (the caller writes kAsicConstraints there): `stat
 /// -liberty` into OUT.stat, the netlist as OUT.json and as OUT.v (the simple Verilog OpenSTA
 /// reads), OUT being `out` (a path without extension).
-std::string osu_script(const std::vector<std::string>& files, const arch::ArchInfo& a, const std::string& out);
+std::string osu_script(const std::vector<std::string>& files, const arch::Config& a, const std::string& out);
 
 /// OpenSTA's script (sta.tcl): the library and `netlist`, clk_i at `period_ns`, every input but
 /// the clock driven by a BUFX2 and every output loaded with 0.01 pF, as ABC was told; ideal
@@ -41,7 +41,7 @@ constexpr int kAsicTimeoutS = 600;
 
 /// Yosys and OpenSTA for `a`, one cached tool run (the trade-off's cache). A failed run gives a
 /// note instead of figures.
-AsicResult run_asic(const ToolContext& ctx, const arch::ArchInfo& a);
+AsicResult run_asic(const ToolContext& ctx, const arch::Config& a);
 
 /// The figures of one run's log: Yosys's `stat -liberty` and OpenSTA's `report_checks`.
 AsicResult read_asic_log(const std::string& log);

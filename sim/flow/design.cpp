@@ -32,7 +32,7 @@ constexpr std::size_t kSweepLimit = 60;
 bool device_cost(const Options& o) { return o.device != "generic"; }
 
 // The progress steps of one configuration's tool runs (the names run_tools announces).
-void add_tool_steps(Progress& prog, const arch::ArchInfo& a, const Options& o) {
+void add_tool_steps(Progress& prog, const arch::Config& a, const Options& o) {
   prog.add("yosys " + a.name, kToolWeight);
   if (!device_cost(o)) return;
   const std::string label = pnr::find_device(o.device)->label;
@@ -47,7 +47,7 @@ double max_abs(const SweepResult& s) {
 }
 
 // The golden model alone over `n_codes` (empty: every n code).
-double golden_max_abs(const arch::ArchInfo& a, const std::vector<std::uint32_t>& n_codes, unsigned threads) {
+double golden_max_abs(const arch::Config& a, const std::vector<std::uint32_t>& n_codes, unsigned threads) {
   SweepConfig cfg = sweep_config(a);
   cfg.rtl = false;
   cfg.progress = false;
@@ -93,10 +93,10 @@ std::optional<double> model_cost(const Candidate& c, const Options& o) {
 
 // Configurations of `family` at the width whose tool runs the cache holds: the manifest's, and
 // every knob configuration named by a cache file ("faithful-w16-l5-e7-f17-yosys-<hash>.log").
-std::vector<const arch::ArchInfo*> cached_configs(const Options& o, const std::string& family) {
-  std::set<const arch::ArchInfo*> out;
-  for (const arch::ArchInfo& a : arch::all()) {
-    if (a.family_name() == family && a.cos_width == o.cos_width) out.insert(&a);
+std::vector<const arch::Config*> cached_configs(const Options& o, const std::string& family) {
+  std::set<const arch::Config*> out;
+  for (const arch::Config& a : arch::all()) {
+    if (a.family == family && a.cos_width == o.cos_width) out.insert(&a);
   }
   const std::regex re("(" + family + ")-w(\\d+)-l(\\d+)-e(\\d+)-f(\\d+)-yosys-[0-9a-f]+\\.log");
   std::error_code ec;
@@ -104,7 +104,7 @@ std::vector<const arch::ArchInfo*> cached_configs(const Options& o, const std::s
     std::smatch m;
     const std::string n = e.path().filename().string();
     if (!std::regex_match(n, m, re) || std::stoi(m[2]) != o.cos_width) continue;
-    const arch::ArchInfo* a = arch::find(family + ":w=" + std::string(m[2]) + ",l=" + std::string(m[3]) +
+    const arch::Config* a = arch::find(family + ":w=" + std::string(m[2]) + ",l=" + std::string(m[3]) +
                                          ",e=" + std::string(m[4]) + ",f=" + std::string(m[5]));
     if (a) out.insert(a);
   }
@@ -112,7 +112,7 @@ std::vector<const arch::ArchInfo*> cached_configs(const Options& o, const std::s
 }
 
 // Runs the trade-off's tools on `archs` (jobs at once), each into a candidate.
-std::vector<Candidate> measure(const std::vector<const arch::ArchInfo*>& archs, const Options& o, Progress& prog,
+std::vector<Candidate> measure(const std::vector<const arch::Config*>& archs, const Options& o, Progress& prog,
                                bool cache_only) {
   const tradeoff::ToolContext ctx = tool_context(o, prog, cache_only);
   std::vector<Candidate> out(archs.size());
@@ -126,7 +126,7 @@ std::vector<Candidate> measure(const std::vector<const arch::ArchInfo*>& archs, 
 // The cost model of the knob families in `families` (each with its survivors of the screen):
 // fitted on the cache, topped up with calibration syntheses where a family has fewer than three
 // points.
-CostFit calibrate(const std::map<std::string, std::vector<const arch::ArchInfo*>>& families, const Options& o,
+CostFit calibrate(const std::map<std::string, std::vector<const arch::Config*>>& families, const Options& o,
                   Progress& prog, Result& res) {
   std::vector<CostPoint> points;
   for (const auto& [fam, survivors] : families) {
@@ -136,8 +136,8 @@ CostFit calibrate(const std::map<std::string, std::vector<const arch::ArchInfo*>
       if (const auto v = model_cost(c, o)) points.push_back({c.arch, *v}), ++n;
     }
     if (n >= 3) continue;
-    std::vector<const arch::ArchInfo*> more;
-    for (const arch::ArchInfo* a : calibration_specs(survivors)) {
+    std::vector<const arch::Config*> more;
+    for (const arch::Config* a : calibration_specs(survivors)) {
       const bool known = std::any_of(points.begin(), points.end(), [&](const CostPoint& p) { return p.arch == a; });
       if (!known) more.push_back(a), add_tool_steps(prog, *a, o);
     }
@@ -196,7 +196,7 @@ bool family_can_meet(std::vector<Candidate>& cands, std::vector<std::size_t> idx
   }
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.3g", *cands[idx.front()].max_abs);
-  res.dropped.push_back(cands[idx.front()].arch->family_name() + ": its " +
+  res.dropped.push_back(cands[idx.front()].arch->family + ": its " +
                         std::to_string(std::min(kGateSweeps, idx.size())) +
                         " most accurate on the screen fail the exhaustive sweep (best " + buf + ")");
   return false;
@@ -207,15 +207,15 @@ bool family_can_meet(std::vector<Candidate>& cands, std::vector<std::size_t> idx
 std::vector<std::size_t> cost_order(std::vector<Candidate>& cands, const std::vector<std::size_t>& alive,
                                     const Options& o, Progress& prog, Result& res) {
   std::map<std::string, std::vector<std::size_t>> by_family;
-  std::vector<const arch::ArchInfo*> single;
+  std::vector<const arch::Config*> single;
   for (std::size_t i : alive) {
     if (!knob_family(*cands[i].arch)) {
       single.push_back(cands[i].arch), add_tool_steps(prog, *cands[i].arch, o);
     } else {
-      by_family[cands[i].arch->family_name()].push_back(i);
+      by_family[cands[i].arch->family].push_back(i);
     }
   }
-  std::map<std::string, std::vector<const arch::ArchInfo*>> knob_families;
+  std::map<std::string, std::vector<const arch::Config*>> knob_families;
   for (const auto& [fam, idx] : by_family) {
     if (!family_can_meet(cands, idx, o, prog, res)) continue;
     for (std::size_t i : idx) knob_families[fam].push_back(cands[i].arch);
@@ -232,7 +232,7 @@ std::vector<std::size_t> cost_order(std::vector<Candidate>& cands, const std::ve
       c.screen_abs = keep.screen_abs, c.max_abs = keep.max_abs;
       c.predicted = model_cost(c, o);
     } else {
-      if (knob_families.count(c.arch->family_name())) c.predicted = fit.predict(*c.arch);
+      if (knob_families.count(c.arch->family)) c.predicted = fit.predict(*c.arch);
     }
     if (c.predicted) order.push_back(i);
   }
@@ -245,7 +245,7 @@ std::vector<std::size_t> cost_order(std::vector<Candidate>& cands, const std::ve
 // The finalists' syntheses (those not measured yet), then their order by measured cost: those
 // that fit (and meet --min-fmax) first.
 std::vector<Candidate> rank_finalists(std::vector<Candidate> fin, const Options& o, Progress& prog) {
-  std::vector<const arch::ArchInfo*> todo;
+  std::vector<const arch::Config*> todo;
   for (const Candidate& c : fin) {
     if (!c.measured_cost()) todo.push_back(c.arch), add_tool_steps(prog, *c.arch, o);
   }
@@ -318,7 +318,7 @@ Result run(const Options& options) {
   Progress prog(o.progress, "design");
   Result res;
   std::vector<Candidate> cands;
-  for (const arch::ArchInfo* a : candidates(o.cos_width)) {
+  for (const arch::Config* a : candidates(o.cos_width)) {
     cands.emplace_back();
     cands.back().arch = a;
   }

@@ -48,7 +48,7 @@ struct Options {
 };
 
 struct Candidate {
-  const arch::ArchInfo* arch = nullptr;
+  const arch::Config* arch = nullptr;
   std::optional<double> screen_abs;  ///< max abs on the screen's n codes
   std::optional<double> max_abs;     ///< exhaustive golden sweep
   std::optional<double> predicted;   ///< the cost model's figure (LC or generic cells)
@@ -61,15 +61,15 @@ struct Candidate {
 };
 
 /// exp2log2 and faithful: the families with knobs (l, e, f) besides the input width.
-bool knob_family(const arch::ArchInfo& a);
+bool knob_family(const arch::Config& a);
 
 /// The knob grid of every family that takes a `cos_width`-bit input (exp2log2, faithful), and
 /// every knobless family at 16 bits. Knob values outside a family's legal range are left out.
-std::vector<const arch::ArchInfo*> candidates(int cos_width);
+std::vector<const arch::Config*> candidates(int cos_width);
 
 /// One calibration point: a configuration and its measured cost.
 struct CostPoint {
-  const arch::ArchInfo* arch;
+  const arch::Config* arch;
   double cost;
 };
 
@@ -79,7 +79,7 @@ class CostFit {
  public:
   explicit CostFit(const std::vector<CostPoint>& points);
   /// nullopt: no point of a's family.
-  std::optional<double> predict(const arch::ArchInfo& a) const;
+  std::optional<double> predict(const arch::Config& a) const;
   std::size_t points(const std::string& family) const;
 
  private:
@@ -88,7 +88,7 @@ class CostFit {
 };
 
 /// The model's features of a configuration: {1, table bits, frac}.
-std::vector<double> cost_features(const arch::ArchInfo& a);
+std::vector<double> cost_features(const arch::Config& a);
 
 /// Indices of `order` (candidates in predicted-cost order) to sweep exhaustively: in order,
 /// until `want` of them pass (`passes(i)`, called lazily) or `limit` have been swept.
@@ -112,10 +112,10 @@ std::vector<long> cost_key(const Candidate& c, bool device);
 /// Calibration points of one family when the cache holds fewer than three: its candidates that
 /// passed the screen at the quartiles of (table bits, frac), where the search will look, spread
 /// over the features the fit needs.
-std::vector<const arch::ArchInfo*> calibration_specs(std::vector<const arch::ArchInfo*> survivors);
+std::vector<const arch::Config*> calibration_specs(std::vector<const arch::Config*> survivors);
 
 /// BRDF_CONFIG("name", Family, W, L, E, F): the manifest line that names `a`.
-std::string manifest_line(const arch::ArchInfo& a);
+std::string manifest_line(const arch::Config& a);
 
 struct Result {
   std::vector<Candidate> ranked;  ///< finalists, cheapest first; ranked[0] the winner if any

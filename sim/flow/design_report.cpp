@@ -19,7 +19,7 @@ nlohmann::ordered_json opt(const std::optional<T>& v) {
 nlohmann::ordered_json candidate_json(const Candidate& c) {
   nlohmann::ordered_json j;
   j["arch"] = c.arch->name;
-  j["family"] = c.arch->family_name();
+  j["family"] = c.arch->family;
   j["manifest_line"] = manifest_line(*c.arch);
   j["max_abs"] = opt(c.max_abs);  // exhaustive golden sweep
   j["max_abs_lsb"] = c.max_abs ? nlohmann::ordered_json(*c.max_abs / kLsb) : nlohmann::ordered_json();

@@ -14,14 +14,6 @@ namespace {
 // was measured to lose on one axis: docs/tradeoff.md's knob tables).
 constexpr int kLogLo = 3, kLogHi = 10, kExpLo = 3, kExpHi = 8, kFracLo = 16, kFracHi = 24;
 
-const arch::ArchInfo* try_resolve(const std::string& spec) {
-  try {
-    return &arch::resolve(spec);
-  } catch (const std::invalid_argument&) {
-    return nullptr;  // outside the family's legal range: not a candidate
-  }
-}
-
 std::string spec(const std::string& family, int w, int l, int e, int f) {
   return family + ":w=" + std::to_string(w) + ",l=" + std::to_string(l) + ",e=" + std::to_string(e) +
          ",f=" + std::to_string(f);
@@ -58,14 +50,14 @@ std::vector<double> least_squares(const std::vector<std::vector<double>>& x, con
 
 }  // namespace
 
-bool knob_family(const arch::ArchInfo& a) {
+bool knob_family(const arch::Config& a) {
   return a.family_id == arch::Family::kE2l || a.family_id == arch::Family::kFaithful;
 }
 
-std::vector<const arch::ArchInfo*> candidates(int cos_width) {
-  std::vector<const arch::ArchInfo*> out;
-  for (const arch::ArchInfo& a : arch::all()) {
-    if (&arch::resolve(a.family_name()) != &a) continue;  // one pass per family, at its first line
+std::vector<const arch::Config*> candidates(int cos_width) {
+  std::vector<const arch::Config*> out;
+  for (const arch::Config& a : arch::all()) {
+    if (&arch::resolve(a.family) != &a) continue;  // one pass per family, at its first line
     if (!knob_family(a)) {
       if (a.cos_width == cos_width) out.push_back(&a);
       continue;
@@ -73,7 +65,7 @@ std::vector<const arch::ArchInfo*> candidates(int cos_width) {
     for (int l = kLogLo; l <= kLogHi; ++l) {
       for (int e = kExpLo; e <= kExpHi; ++e) {
         for (int f = kFracLo; f <= kFracHi; ++f) {
-          if (const arch::ArchInfo* c = try_resolve(spec(a.family_name(), cos_width, l, e, f))) out.push_back(c);
+          if (const arch::Config* c = arch::find(spec(a.family, cos_width, l, e, f))) out.push_back(c);
         }
       }
     }
@@ -81,13 +73,13 @@ std::vector<const arch::ArchInfo*> candidates(int cos_width) {
   return out;
 }
 
-std::vector<double> cost_features(const arch::ArchInfo& a) {
+std::vector<double> cost_features(const arch::Config& a) {
   return {1.0, static_cast<double>(a.table_bits), static_cast<double>(a.e2l.frac)};
 }
 
 CostFit::CostFit(const std::vector<CostPoint>& points) {
   std::map<std::string, std::vector<const CostPoint*>> by_family;
-  for (const CostPoint& p : points) by_family[p.arch->family_name()].push_back(&p);
+  for (const CostPoint& p : points) by_family[p.arch->family].push_back(&p);
   for (const auto& [family, ps] : by_family) {
     count_[family] = ps.size();
     for (std::size_t k = std::min<std::size_t>(3, ps.size()); k > 0; --k) {
@@ -107,8 +99,8 @@ CostFit::CostFit(const std::vector<CostPoint>& points) {
   }
 }
 
-std::optional<double> CostFit::predict(const arch::ArchInfo& a) const {
-  const auto it = coef_.find(a.family_name());
+std::optional<double> CostFit::predict(const arch::Config& a) const {
+  const auto it = coef_.find(a.family);
   if (it == coef_.end()) return std::nullopt;
   const std::vector<double> f = cost_features(a);
   double v = 0;
@@ -126,11 +118,11 @@ std::vector<long> cost_key(const Candidate& c, bool device) {
   return {c.lcs.value_or(-1), c.dsps.value_or(0), c.rams.value_or(0)};
 }
 
-std::vector<const arch::ArchInfo*> calibration_specs(std::vector<const arch::ArchInfo*> survivors) {
-  std::sort(survivors.begin(), survivors.end(), [](const arch::ArchInfo* x, const arch::ArchInfo* y) {
+std::vector<const arch::Config*> calibration_specs(std::vector<const arch::Config*> survivors) {
+  std::sort(survivors.begin(), survivors.end(), [](const arch::Config* x, const arch::Config* y) {
     return std::make_pair(x->table_bits, x->e2l.frac) < std::make_pair(y->table_bits, y->e2l.frac);
   });
-  std::vector<const arch::ArchInfo*> out;
+  std::vector<const arch::Config*> out;
   const std::size_t n = survivors.size();
   for (std::size_t q : {n / 4, n / 2, 3 * n / 4}) {
     if (q < n && std::find(out.begin(), out.end(), survivors[q]) == out.end()) out.push_back(survivors[q]);
@@ -138,15 +130,15 @@ std::vector<const arch::ArchInfo*> calibration_specs(std::vector<const arch::Arc
   return out;
 }
 
-std::string manifest_line(const arch::ArchInfo& a) {
+std::string manifest_line(const arch::Config& a) {
   const arch::E2lConfig& k = a.e2l;
   const bool knobs = knob_family(a);
   std::string name = a.name;
   if (knobs && name.find(':') != std::string::npos) {
-    name = a.family_name() + "-w" + std::to_string(k.cos_width) + "-l" + std::to_string(k.log_bits) + "-e" +
+    name = a.family + "-w" + std::to_string(k.cos_width) + "-l" + std::to_string(k.log_bits) + "-e" +
            std::to_string(k.exp_bits) + "-f" + std::to_string(k.frac);
   }
-  return "BRDF_CONFIG(\"" + name + "\", " + arch::family_sv_name(a.family_id) + ", " +
+  return "BRDF_CONFIG(\"" + name + "\", " + arch::traits(a.family_id).sv_name + ", " +
          std::to_string(a.cos_width) + ", " + std::to_string(knobs ? k.log_bits : 0) + ", " +
          std::to_string(knobs ? k.exp_bits : 0) + ", " + std::to_string(knobs ? k.frac : 0) + ")";
 }

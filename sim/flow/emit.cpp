@@ -29,7 +29,7 @@ std::string module_of(const std::string& text) {
 // The modules of brdf_unit's hierarchy elaborated with `a`'s parameters, by Yosys from the
 // sources written under `work`. "$paramod$<hash>\brdf_lzc" and "$paramod\brdf_rom\Table=..."
 // are instances of brdf_lzc and brdf_rom.
-std::set<std::string> used_modules(const arch::ArchInfo& a, const std::vector<SourceFile>& rtl, const std::string& work) {
+std::set<std::string> used_modules(const arch::Config& a, const std::vector<SourceFile>& rtl, const std::string& work) {
   if (util::run_cmd("command -v yosys >/dev/null 2>&1").status != 0) {
     throw InputError("brdfsim emit needs yosys on the PATH (scripts/install-deps.sh installs it)");
   }
@@ -49,11 +49,11 @@ std::set<std::string> used_modules(const arch::ArchInfo& a, const std::vector<So
 }
 
 // brdf_unit.sv with `a`'s parameters as its defaults, behind the emitted header.
-std::string emitted_top(const arch::ArchInfo& a, std::string text) {
+std::string emitted_top(const arch::Config& a, std::string text) {
   for (const auto& [k, v] : a.params) {
     const std::regex re("(parameter int " + k + R"(\s*=\s*)[^,/\n]+?(\s*(,|///|\n)))");
     std::string value = std::to_string(v);
-    if (k == "Arch" && v == static_cast<int>(a.family_id)) value = std::string("brdf_pkg::Arch") + arch::family_sv_name(a.family_id);
+    if (k == "Arch" && v == static_cast<int>(a.family_id)) value = std::string("brdf_pkg::Arch") + arch::traits(a.family_id).sv_name;
     std::smatch m;
     if (!std::regex_search(text, m, re)) throw std::logic_error("brdf_unit.sv: no default to set for parameter " + k);
     text = m.prefix().str() + m[1].str() + value + m[2].str() + m.suffix().str();
@@ -106,14 +106,14 @@ class Staging {
 
 }  // namespace
 
-std::string hierarchy_script(const std::vector<std::string>& files, const arch::ArchInfo& a, const std::string& list) {
+std::string hierarchy_script(const std::vector<std::string>& files, const arch::Config& a, const std::string& list) {
   std::string chparams;
   for (const auto& [k, v] : a.params) chparams += " -chparam " + k + " " + std::to_string(v);
   return fill_template("emit_hierarchy.ys",
                        {{"FILES", space_joined(files)}, {"TOP", a.top}, {"CHPARAMS", chparams}, {"LIST", list}});
 }
 
-Result emit_ip(const arch::ArchInfo& a, const std::string& out_dir) {
+Result emit_ip(const arch::Config& a, const std::string& out_dir) {
   check_out_dir(out_dir);
   Staging st(out_dir);
   const std::vector<SourceFile> rtl = config_rtl(a);

@@ -1,4 +1,4 @@
-// The emitted IP's texts: the header of ports, formats, latency and II (from ArchInfo and
+// The emitted IP's texts: the header of ports, formats, latency and II (from Config and
 // model/formats.hpp), and the self-checking test bench.
 #include <regex>
 #include <stdexcept>
@@ -17,7 +17,7 @@ struct Port {
 
 std::string q(int int_bits, int frac) { return "Q" + std::to_string(int_bits) + "." + std::to_string(frac); }
 
-std::vector<Port> ports(const arch::ArchInfo& a) {
+std::vector<Port> ports(const arch::Config& a) {
   const int cos_frac = a.cos_width - 2;
   const std::string one = std::to_string(1L << cos_frac);
   return {
@@ -45,9 +45,9 @@ std::string pad(std::string s, std::size_t w) {
 
 }  // namespace
 
-std::vector<std::string> header_lines(const arch::ArchInfo& a, const std::string& top_text) {
+std::vector<std::string> header_lines(const arch::Config& a, const std::string& top_text) {
   std::vector<std::string> s = {
-      "brdf_unit, configuration " + a.name + " (family " + a.family_name() + "):",
+      "brdf_unit, configuration " + a.name + " (family " + a.family + "):",
       a.summary + ".",
       "Emitted by `brdfsim emit --arch " + a.name + "`: its parameter defaults are this configuration,",
       "so an instance without parameters is it. Tables: " + std::to_string(a.table_bits) + " ROM bits.",
@@ -69,7 +69,7 @@ std::vector<std::string> header_lines(const arch::ArchInfo& a, const std::string
   return s;
 }
 
-std::string bench_text(const arch::ArchInfo& a, std::size_t count, const std::string& vector_file) {
+std::string bench_text(const arch::Config& a, std::size_t count, const std::string& vector_file) {
   return fill_template("tb_brdf_unit.sv", {{"ARCH", a.name},
                        {"FILE", vector_file},
                        {"COSW", std::to_string(a.cos_width)},
@@ -82,7 +82,7 @@ std::string bench_text(const arch::ArchInfo& a, std::size_t count, const std::st
                        {"STRESS", std::to_string(count - count / 4)}});
 }
 
-std::string readme_text(const arch::ArchInfo& a, const std::string& top_text, const std::vector<std::string>& rtl,
+std::string readme_text(const arch::Config& a, const std::string& top_text, const std::vector<std::string>& rtl,
                         std::size_t vectors) {
   std::string s = "# brdf_unit: " + a.name + "\n\n```\n";
   for (const std::string& l : header_lines(a, top_text)) s += l + "\n";

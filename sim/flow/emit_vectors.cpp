@@ -67,7 +67,7 @@ std::string vector_rule() {
          " (offsets from std::mt19937, seed " + std::to_string(kSeed) + ")";
 }
 
-std::vector<Vector> make_vectors(const arch::ArchInfo& a) {
+std::vector<Vector> make_vectors(const arch::Config& a) {
   const std::vector<std::uint32_t> ns = n_set();
   std::vector<Vector> out;
   for (const std::int32_t c : cos_codes(a.cos_width)) {
@@ -77,7 +77,7 @@ std::vector<Vector> make_vectors(const arch::ArchInfo& a) {
   return out;
 }
 
-std::string vector_file_text(const arch::ArchInfo& a, const std::vector<Vector>& v) {
+std::string vector_file_text(const arch::Config& a, const std::vector<Vector>& v) {
   std::string s = "// brdf_unit vectors of " + a.name + ": " + std::to_string(v.size()) +
                   " lines of four hex fields, `cos n spec flags`: the inputs in_cos_i (" +
                   std::to_string(a.cos_width) + "-bit two's complement) and in_n_i, and the golden\n"

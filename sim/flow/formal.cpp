@@ -49,7 +49,7 @@ Check run_check(const std::string& mode, const std::string& smt2, const std::str
 
 // Proves configuration `a` from `tree` (--rtl-dir's files) or, when empty, from its own RTL
 // (tool_rtl(), written next to its logs).
-ConfigResult prove(const Options& opts, const std::vector<std::string>& tree, const arch::ArchInfo& a) {
+ConfigResult prove(const Options& opts, const std::vector<std::string>& tree, const arch::Config& a) {
   ConfigResult res;
   res.arch = a.name;
   res.latency_cycles = a.latency_cycles;
@@ -72,7 +72,7 @@ ConfigResult prove(const Options& opts, const std::vector<std::string>& tree, co
 
 }  // namespace
 
-std::string yosys_script(const std::vector<std::string>& files, const arch::ArchInfo& a, const std::string& smt2) {
+std::string yosys_script(const std::vector<std::string>& files, const arch::Config& a, const std::string& smt2) {
   Fields f = rtl_fields(files, a);
   f.emplace_back("SMT2", smt2);
   return fill_template("formal.ys", f);

@@ -14,7 +14,7 @@
 namespace brdf::sim::formal {
 
 struct Options {
-  std::vector<const arch::ArchInfo*> archs;  ///< the configurations to prove
+  std::vector<const arch::Config*> archs;  ///< the configurations to prove
   int depth = 0;        ///< BMC and induction steps; 0: 2 * latency + 4 per configuration
   std::string rtl_dir;  ///< the rtl/ folder whose brdf.f is read (default: this build's)
   std::string out;      ///< the models, logs and counterexample traces go here
@@ -49,7 +49,7 @@ std::vector<ConfigResult> run(const Options& opts, const std::function<void(cons
 /// The Yosys script (sim/flow/templates/formal.ys) that writes the SMT-LIB model of `a` from
 /// `files` into `smt2`: the properties in, every $mul and $div output cut to a free value, the
 /// asynchronous reset made synchronous so the solver can step it. Written as OUT/ARCH/yosys.ys.
-std::string yosys_script(const std::vector<std::string>& files, const arch::ArchInfo& a, const std::string& smt2);
+std::string yosys_script(const std::vector<std::string>& files, const arch::Config& a, const std::string& smt2);
 
 /// The parsed verdict of one yosys-smtbmc log (exposed for the tests).
 Check parse_log(const std::string& mode, const std::string& log_text, int exit_code);

@@ -33,7 +33,7 @@ namespace {
 // from the inputs, Verilator 5.006 computes the flattened mutant netlists wrongly (mutant 0 of
 // paper and exp2log2 failed the regression, while Icarus and a Verilator test bench with the
 // same netlist as a submodule were right).
-void write_wrapper(const std::string& dir, const arch::ArchInfo& a, int mutsel_width) {
+void write_wrapper(const std::string& dir, const arch::Config& a, int mutsel_width) {
   util::write_file_atomic(dir + "/mutant_top.v", wrapper_text(a, mutsel_width));
 }
 
@@ -61,7 +61,7 @@ void build_netlist(const Options& o, const std::string& dir, std::vector<Mutant>
 // mutant switched on.
 class Plugin {
  public:
-  Plugin(const std::string& dir, const arch::ArchInfo& a) {
+  Plugin(const std::string& dir, const arch::Config& a) {
     ModelRecipe r;
     r.label = "the mutants of " + a.name;
     r.top = "brdf_mutant_top";
@@ -77,7 +77,7 @@ class Plugin {
 };
 
 // The first set mutant `id` fails, and how ("" / "": it survives them all).
-std::pair<std::string, std::string> first_kill(const Plugin& p, const arch::ArchInfo& a,
+std::pair<std::string, std::string> first_kill(const Plugin& p, const arch::Config& a,
                                                const std::vector<StimulusSet>& sets, int id) {
   const auto unit = p.make(a.cos_width, id);
   for (const StimulusSet& s : sets) {
@@ -192,21 +192,21 @@ void tally(Report& r, const std::vector<StimulusSet>& sets) {
 
 }  // namespace
 
-std::string list_script(const std::vector<std::string>& files, const arch::ArchInfo& a, int count, std::uint64_t seed,
+std::string list_script(const std::vector<std::string>& files, const arch::Config& a, int count, std::uint64_t seed,
                         const std::string& list) {
   Fields f = rtl_fields(files, a);
   f.insert(f.end(), {{"COUNT", std::to_string(count)}, {"SEED", std::to_string(seed)}, {"LIST", list}});
   return fill_template("mutate_list.ys", f);
 }
 
-std::string apply_script(const std::vector<std::string>& files, const arch::ArchInfo& a, const std::string& apply,
+std::string apply_script(const std::vector<std::string>& files, const arch::Config& a, const std::string& apply,
                          const std::string& netlist) {
   Fields f = rtl_fields(files, a);
   f.insert(f.end(), {{"APPLY", apply}, {"NETLIST", netlist}});
   return fill_template("mutate_apply.ys", f);
 }
 
-std::string wrapper_text(const arch::ArchInfo& a, int mutsel_width) {
+std::string wrapper_text(const arch::Config& a, int mutsel_width) {
   const auto msb = [](int w) { return std::to_string(w - 1); };
   return fill_template("mutant_top.v", {{"COS_MSB", msb(a.cos_width)},
                                         {"N_MSB", msb(kNWidth)},

@@ -18,7 +18,7 @@
 namespace brdf::sim::mutate {
 
 struct Options {
-  const arch::ArchInfo* arch = nullptr;
+  const arch::Config* arch = nullptr;
   int mutants = 500;
   std::uint64_t seed = 1;
   std::string out;        ///< mutation.json, mutation.txt; the netlist and its build in OUT/work
@@ -57,14 +57,14 @@ struct Report {
 /// mutate sees it (`files` flattened, word-level cells, the ROMs kept as memories): the first
 /// lists `count` mutations (seed `seed`) into `list`; the second applies the `mutate -ctrl` lines
 /// of `apply` and writes the netlist to `netlist`.
-std::string list_script(const std::vector<std::string>& files, const arch::ArchInfo& a, int count, std::uint64_t seed,
+std::string list_script(const std::vector<std::string>& files, const arch::Config& a, int count, std::uint64_t seed,
                         const std::string& list);
-std::string apply_script(const std::vector<std::string>& files, const arch::ArchInfo& a, const std::string& apply,
+std::string apply_script(const std::vector<std::string>& files, const arch::Config& a, const std::string& apply,
                          const std::string& netlist);
 
 /// OUT/work/mutant_top.v (mutant_top.v): the mutant netlist's brdf_unit behind a wrapper that
 /// samples every input at the falling edge, with a `mutsel_width`-bit mutant select.
-std::string wrapper_text(const arch::ArchInfo& a, int mutsel_width);
+std::string wrapper_text(const arch::Config& a, int mutsel_width);
 
 /// The mutations of a `mutate -list` output file; a line that is not one is an error.
 std::vector<Mutant> parse_list(const std::string& text);

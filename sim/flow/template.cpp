@@ -78,7 +78,7 @@ std::string space_joined(const std::vector<std::string>& files) {
   return list;
 }
 
-Fields rtl_fields(const std::vector<std::string>& files, const arch::ArchInfo& a) {
+Fields rtl_fields(const std::vector<std::string>& files, const arch::Config& a) {
   std::string sets;
   for (const auto& [k, v] : a.params) sets += " -set " + k + " " + std::to_string(v);
   return {{"FILES", space_joined(files)}, {"SETS", sets}, {"TOP", a.top}};

@@ -34,7 +34,7 @@ std::string space_joined(const std::vector<std::string>& files);
 /// The fields every Yosys template that reads a configuration's RTL shares: FILES (the sources,
 /// space-separated, in compile order), SETS (" -set Arch 2 -set CosWidth 16": `a`'s parameters for
 /// chparam) and TOP (its top module).
-Fields rtl_fields(const std::vector<std::string>& files, const arch::ArchInfo& a);
+Fields rtl_fields(const std::vector<std::string>& files, const arch::Config& a);
 
 /// Writes a filled script to `path`, a Yosys one-liner with the newline it lacks, and returns
 /// `path`.

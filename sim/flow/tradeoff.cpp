@@ -32,12 +32,13 @@ namespace {
 // Rough expected seconds of each step on one core, for the ETA only.
 constexpr double kYosysWeight = 40, kPnrWeight = 25, kVectorsPerSecond = 8e6;
 
-void fill_row_info(const arch::ArchInfo& a, Row& r) {
+void fill_row_info(const arch::Config& a, Row& r) {
   r.arch = a.name;
   r.config = a.config;
   r.top = a.top;
-  r.family = a.family_name();
+  r.family = a.family;
   r.knobs = a.knobs;
+  r.params = a.params;
   r.cos_width = a.cos_width;
   r.latency_cycles = a.latency_cycles;
   r.initiation_interval = a.initiation_interval;
@@ -97,7 +98,7 @@ void read_sweep_fields(const nlohmann::json& j, Row& r) {
   for (const auto& [n, e] : j.at("per_n_err").items()) r.per_n_err[std::stoi(n)] = e.get<std::array<double, 3>>();
 }
 
-SweepConfig row_sweep_config(const arch::ArchInfo& a, const Options& opts) {
+SweepConfig row_sweep_config(const arch::Config& a, const Options& opts) {
   SweepConfig cfg = sweep_config(a);
   if (opts.quick) cfg.n_codes = quick_n_codes();
   cfg.threads = opts.threads;
@@ -108,9 +109,9 @@ SweepConfig row_sweep_config(const arch::ArchInfo& a, const Options& opts) {
 
 // The sweep of one row, from the cache when this build has swept the same slice before (the
 // executable holds the golden models, the model cache's key names the Verilated one).
-void sweep_row(const arch::ArchInfo& a, const Options& opts, Progress& prog, Row& r) {
+void sweep_row(const arch::Config& a, const Options& opts, Progress& prog, Row& r) {
   const SweepConfig cfg = row_sweep_config(a, opts);
-  std::string key = "sweep\n" + sweep_build_id(a.name, true) + "\n" + a.name + " cos " + std::to_string(cfg.cos_lo) + ".." +
+  std::string key = "sweep\n" + sweep_build_id(a, true) + "\n" + a.name + " cos " + std::to_string(cfg.cos_lo) + ".." +
                     std::to_string(cfg.cos_hi) + " cell_error n";
   for (std::uint32_t n : cfg.n_codes) key += " " + std::to_string(n);
   const std::string path = entry_path(opts.cache_dir, a.name + "-sweep", key);
@@ -127,7 +128,7 @@ void sweep_row(const arch::ArchInfo& a, const Options& opts, Progress& prog, Row
 }
 
 // The tool runs of every row on opts.jobs threads, announced to the progress line.
-std::vector<ToolResult> run_all_tools(const std::vector<const arch::ArchInfo*>& archs, ToolContext ctx,
+std::vector<ToolResult> run_all_tools(const std::vector<const arch::Config*>& archs, ToolContext ctx,
                                       const Options& opts, Progress& prog) {
   ctx.started = [&prog](const std::string& w) { prog.started(w); };
   ctx.finished = [&prog](const std::string& w, bool c) { prog.finished(w, c); };
@@ -161,16 +162,12 @@ void add_tools(const ToolResult& t, Row& r) {
   }
 }
 
-std::vector<const arch::ArchInfo*> selected(const Options& opts) {
-  std::vector<const arch::ArchInfo*> v;
+std::vector<const arch::Config*> selected(const Options& opts) {
+  std::vector<const arch::Config*> v;
   if (opts.archs.empty()) {
     for (const auto& a : arch::all()) v.push_back(&a);
   }
-  for (const std::string& name : opts.archs) {
-    const arch::ArchInfo* a = arch::find(name);
-    if (a == nullptr) throw std::invalid_argument("unknown architecture '" + name + "' (known: " + arch::names() + ")");
-    v.push_back(a);
-  }
+  for (const std::string& name : opts.archs) v.push_back(&arch::resolve(name));
   return v;
 }
 
@@ -228,7 +225,7 @@ std::vector<Row> run(const Options& options) {
   if (tool_error) std::rethrow_exception(tool_error);
   for (size_t k = 0; k < tools.size(); ++k) add_tools(tools[k], rows[k]);
   if (opts.energy && synth) {
-    for (size_t k = 0; k < archs.size(); ++k) rows[k].energy_pj = opts.energy(archs[k]->name);
+    for (size_t k = 0; k < archs.size(); ++k) rows[k].energy_pj = opts.energy(*archs[k]);
   }
   mark_target(rows);
   return rows;
@@ -275,7 +272,7 @@ nlohmann::ordered_json to_json(const std::vector<Row>& rows, const Options& opts
     e["config"] = cfg;
     e["top"] = r.top;
     nlohmann::ordered_json params = nlohmann::ordered_json::object();  // brdf_unit's, this row's
-    for (const auto& [k, v] : arch::find(r.arch)->params) params[k] = v;
+    for (const auto& [k, v] : r.params) params[k] = v;
     e["params"] = params;
     e["quick"] = opts.quick;
     e["vectors"] = r.vectors;

@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "model/arch.hpp"
+
 namespace brdf::sim::tradeoff {
 
 struct Options {
@@ -36,7 +38,7 @@ struct Options {
   bool progress = true;
   /// pJ per fragment of an architecture's OSU netlist (sim/gates/energy.hpp), given by the
   /// caller (the gate engine is built on this library); unset: no energy column.
-  std::function<double(const std::string& arch)> energy;
+  std::function<double(const arch::Config& arch)> energy;
 };
 
 /// One place and route of the unit inside its harness on one iCE40 device.
@@ -57,11 +59,12 @@ struct PnrResult {
 
 struct Row {
   std::string arch, config, top;
-  std::vector<std::pair<std::string, int>> knobs;  ///< ArchInfo::knobs
+  std::vector<std::pair<std::string, int>> knobs;  ///< Config::knobs
+  std::vector<std::pair<std::string, int>> params;  ///< Config::params: brdf_unit's, in the JSON
   /// Against the continuous cos each code stands for (ErrorStats::add_cell): the unit, and an
   /// ideal unit (exact t^n rounded to the output), whose error is the quantisation floor.
   double max_abs_cell = 0, max_abs_cell_ideal = 0;
-  int cos_width = 16;  ///< in_cos_i bits (ArchInfo::cos_width)
+  int cos_width = 16;  ///< in_cos_i bits (Config::cos_width)
   /// The trade-off's target: max abs <= 1/1024 at every n and code, <= 3 multipliers, one result
   /// per clock, 16-bit input. recommended: the target row with the fewest Yosys cells (table
   /// bits without synthesis); see mark_target().
@@ -85,7 +88,7 @@ struct Row {
   double yosys_s = 0;  ///< wall s of the row's Yosys runs: generic and every device's synth_ice40
   // iCE40 place and route (empty / unset with --skip-pnr): every device, then the primary's.
   std::vector<PnrResult> pnr;
-  std::string family;               ///< ArchInfo::family_name(): one plot colour per family
+  std::string family;               ///< Config::family: one plot colour per family
   std::optional<long> ice40_lcs;    ///< primary device's logic cells
   std::optional<double> fmax_mhz;   ///< primary device's Fmax
   std::optional<double> latency_ns;      ///< latency_cycles * 1000 / fmax_mhz

@@ -33,7 +33,7 @@ struct Plan {
 
 }  // namespace
 
-ConfigRtl config_rtl_for_tools(const arch::ArchInfo& a) {
+ConfigRtl config_rtl_for_tools(const arch::Config& a) {
   ConfigRtl r;
   r.sources = tool_rtl(a);
   for (const SourceFile& f : r.sources) {
@@ -43,11 +43,11 @@ ConfigRtl config_rtl_for_tools(const arch::ArchInfo& a) {
   return r;
 }
 
-std::vector<std::string> write_tool_rtl(const arch::ArchInfo& a, const std::string& dir) {
+std::vector<std::string> write_tool_rtl(const arch::Config& a, const std::string& dir) {
   return write_sources(tool_rtl(a), dir + "/rtl");
 }
 
-std::string generic_synth_script(const std::vector<std::string>& files, const arch::ArchInfo& a) {
+std::string generic_synth_script(const std::vector<std::string>& files, const arch::Config& a) {
   return fill_template("synth_generic.ys", rtl_fields(files, a));
 }
 
@@ -62,7 +62,7 @@ std::string ice40_script(const std::vector<std::string>& files, const std::strin
 namespace {
 
 // A file-name form of the configuration's name: a knob spec's ':', ',' and '=' are left out.
-std::string file_tag(const arch::ArchInfo& a) {
+std::string file_tag(const arch::Config& a) {
   std::string t;
   for (char c : a.name) {
     if (c == ':' || c == ',') t += '-';
@@ -85,7 +85,7 @@ long last_number_after(const std::string& text, const std::string& label) {
 // the parse was measured and refused: Yosys's results depend on the order of the names it makes,
 // and a `design -save` before the generic synthesis moved exp2log2-w16-l8-e6-f18 from 5,034 to
 // 5,146 cells, reading the harnesses first to 5,115. Every name is relative to the work folder.
-std::string yosys_script(const ConfigRtl& rtl, const arch::ArchInfo& a, const Plan* plan) {
+std::string yosys_script(const ConfigRtl& rtl, const arch::Config& a, const Plan* plan) {
   if (plan == nullptr) return generic_synth_script(rtl.files, a);
   return ice40_script(rtl.files, plan->w.module, plan->id(), plan->dsp ? plan->dev->dsps : -1);
 }
@@ -95,7 +95,7 @@ std::string yosys_script(const ConfigRtl& rtl, const arch::ArchInfo& a, const Pl
 // harnesses beside it.
 class WorkDir {
  public:
-  WorkDir(const ToolContext& ctx, const arch::ArchInfo& a, const std::vector<SourceFile>& rtl,
+  WorkDir(const ToolContext& ctx, const arch::Config& a, const std::vector<SourceFile>& rtl,
           const std::vector<Plan>& plans) {
     std::ostringstream tid;
     tid << std::this_thread::get_id();
@@ -181,7 +181,7 @@ struct Round {
   std::optional<long> dsp_needed;  ///< the count that ended a -dsp script
 };
 
-Round synth_round(const ToolContext& ctx, const ConfigRtl& rtl, const arch::ArchInfo& a, const Plan* p,
+Round synth_round(const ToolContext& ctx, const ConfigRtl& rtl, const arch::Config& a, const Plan* p,
                   const WorkDir& wd, bool refresh) {
   Round r;
   const std::string script = yosys_script(rtl, a, p);
@@ -203,7 +203,7 @@ std::string pnr_key(const Round& r, const Plan& p) {
   return "nextpnr\n" + r.key + "\n" + p.id() + " " + p.dev->nextpnr + kPnrArgs;
 }
 
-PnrResult place(const ToolContext& ctx, const arch::ArchInfo& a, const Round& r, const Plan& p, const WorkDir& wd) {
+PnrResult place(const ToolContext& ctx, const arch::Config& a, const Round& r, const Plan& p, const WorkDir& wd) {
   PnrResult res;
   res.device = p.dev->id;
   res.harness = pnr::harness_name(p.w.harness);
@@ -244,7 +244,7 @@ PnrResult unplaced(const Plan& p, bool cached) {
 // when the generic cells already rule the LUT mapping out (cannot_fit). A Yosys run read from
 // the cache is run again (refresh) when its nextpnr result is missing, since only the run makes
 // the netlist.
-PnrResult synth_and_place(const ToolContext& ctx, const ConfigRtl& rtl, const arch::ArchInfo& a, Plan p,
+PnrResult synth_and_place(const ToolContext& ctx, const ConfigRtl& rtl, const arch::Config& a, Plan p,
                           const WorkDir& wd, long generic_cells, bool generic_cached, double& yosys_s) {
   std::string note;
   for (;;) {
@@ -280,7 +280,7 @@ PnrResult synth_and_place(const ToolContext& ctx, const ConfigRtl& rtl, const ar
 }
 
 // The generic synthesis, then every device's plan.
-ToolResult run_plans(const ToolContext& ctx, const ConfigRtl& rtl, const arch::ArchInfo& a,
+ToolResult run_plans(const ToolContext& ctx, const ConfigRtl& rtl, const arch::Config& a,
                      const std::vector<Plan>& plans, const WorkDir& wd) {
   ToolResult out;
   const Round g = synth_round(ctx, rtl, a, nullptr, wd, false);
@@ -344,7 +344,7 @@ ToolContext tool_context(const std::string& cache_dir, const std::vector<std::st
   return c;
 }
 
-ToolResult run_tools(const ToolContext& ctx, const arch::ArchInfo& a) {
+ToolResult run_tools(const ToolContext& ctx, const arch::Config& a) {
   std::vector<Plan> plans;
   for (const pnr::Device* d : ctx.devices) {
     const pnr::Harness h = pnr::harness_for(*d, a.cos_width);

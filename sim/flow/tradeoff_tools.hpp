@@ -48,15 +48,15 @@ struct ConfigRtl {
   std::vector<std::string> files;  ///< "rtl/common/brdf_pkg.sv", ...
   std::string text;
 };
-ConfigRtl config_rtl_for_tools(const arch::ArchInfo& a);
+ConfigRtl config_rtl_for_tools(const arch::Config& a);
 
 /// The RTL every tool flow reads (tool_rtl(a)) written under `dir` as dir/rtl/<path>: those
 /// paths, in compile order (formal and mutate; the trade-off, ASIC and gate runs name them
 /// relative to their work folder, as ConfigRtl::files).
-std::vector<std::string> write_tool_rtl(const arch::ArchInfo& a, const std::string& dir);
+std::vector<std::string> write_tool_rtl(const arch::Config& a, const std::string& dir);
 
 /// The generic synthesis (sim/flow/templates/synth_generic.ys): `stat` of `a`'s flattened top.
-std::string generic_synth_script(const std::vector<std::string>& files, const arch::ArchInfo& a);
+std::string generic_synth_script(const std::vector<std::string>& files, const arch::Config& a);
 
 /// synth_ice40 of the harness module `harness` (read from harness.sv) into ID.json, ending with
 /// the log line "brdfsim-synth-done ID" (synth_ice40.ys). With `dsps` >= 0, synth_ice40 -dsp
@@ -89,7 +89,7 @@ ToolContext tool_context(const std::string& cache_dir, const std::vector<std::st
 
 /// Yosys (and with devices nextpnr) for architecture `a`. Throws std::runtime_error when the
 /// generic synthesis fails; a device that fails or does not fit gets a note instead.
-ToolResult run_tools(const ToolContext& ctx, const arch::ArchInfo& a);
+ToolResult run_tools(const ToolContext& ctx, const arch::Config& a);
 
 /// The nextpnr-ice40 figures of one log (utilisation, Fmax with DSP paths, the failure note).
 /// 12,345: the thousands separators of the tables and notes.

@@ -44,7 +44,7 @@ std::vector<Vector> random_fragments(int cos_width, std::uint64_t count, std::ui
   return v;
 }
 
-EnergyResult estimate_energy(const GateEngine& e, const std::string& arch, const std::string& stream_name,
+EnergyResult estimate_energy(const GateEngine& e, const arch::Config& arch, const std::string& stream_name,
                              const std::vector<Vector>& stream, const EnergyOptions& o) {
   if (e.kind != NetlistKind::kOsu018) throw std::logic_error("energy needs the OSU netlist");
   const Library& lib = osu018();
@@ -52,7 +52,7 @@ EnergyResult estimate_energy(const GateEngine& e, const std::string& arch, const
   const auto unit = e.plugin->make();
   std::vector<std::uint64_t> toggles(n.cell_outputs.size(), 0);
   EnergyResult r;
-  r.arch = arch;
+  r.arch = arch.name;
   r.stream = stream_name;
   r.fragments = stream.size();
   r.voltage = lib.voltage;

@@ -17,7 +17,7 @@
 
 namespace brdf::sim::gates {
 
-std::string yosys_script(const std::vector<std::string>& files, const arch::ArchInfo& a, NetlistKind kind,
+std::string yosys_script(const std::vector<std::string>& files, const arch::Config& a, NetlistKind kind,
                          const std::string& out) {
   if (kind == NetlistKind::kOsu018) return tradeoff::osu_script(files, a, out);
   Fields f = rtl_fields(files, a);
@@ -38,7 +38,7 @@ const Library& osu018() {
   return lib;
 }
 
-Synthesis synthesise(const arch::ArchInfo& a, NetlistKind kind, const std::string& cache_dir) {
+Synthesis synthesise(const arch::Config& a, NetlistKind kind, const std::string& cache_dir) {
   const tradeoff::ConfigRtl rtl = tradeoff::config_rtl_for_tools(a);
   std::string key = tradeoff::tool_versions() + "\n" + rtl.text + yosys_script(rtl.files, a, kind, "OUT");
   if (kind == NetlistKind::kOsu018) key += util::read_file(tradeoff::kOsu018Lib);
@@ -79,7 +79,7 @@ std::function<std::unique_ptr<RtlUnit>()> GateEngine::factory() const {
   return [p] { return std::unique_ptr<RtlUnit>(p->make()); };
 }
 
-std::shared_ptr<const GateEngine> engine_from_json(const std::string& json, const arch::ArchInfo& a,
+std::shared_ptr<const GateEngine> engine_from_json(const std::string& json, const arch::Config& a,
                                                    NetlistKind kind, bool count_toggles,
                                                    const std::function<void(const std::string&)>& progress) {
   auto e = std::make_shared<GateEngine>();
@@ -93,7 +93,7 @@ std::shared_ptr<const GateEngine> engine_from_json(const std::string& json, cons
   return e;
 }
 
-std::shared_ptr<const GateEngine> gate_engine(const arch::ArchInfo& a, NetlistKind kind, bool count_toggles,
+std::shared_ptr<const GateEngine> gate_engine(const arch::Config& a, NetlistKind kind, bool count_toggles,
                                               const std::function<void(const std::string&)>& progress) {
   const std::string dir = util::cache_root();
   if (progress) progress("yosys: the " + kind_name(kind) + " netlist of " + a.name);

@@ -31,12 +31,12 @@ struct Synthesis {
 
 /// The synthesis of `a`, from the cache when the RTL, the script, Yosys and the library are
 /// unchanged. Throws std::runtime_error naming Yosys's log when it fails.
-Synthesis synthesise(const arch::ArchInfo& a, NetlistKind kind, const std::string& cache_dir);
+Synthesis synthesise(const arch::Config& a, NetlistKind kind, const std::string& cache_dir);
 
 /// synthesise()'s Yosys script (sim/flow/templates/gates_generic.ys, or the ASIC flow's
 /// asic_osu018.ys for kOsu018) of `files` (relative to the folder it runs in), writing OUT.stat
 /// and OUT.json (and OUT.v for kOsu018), OUT being `out`.
-std::string yosys_script(const std::vector<std::string>& files, const arch::ArchInfo& a, NetlistKind kind,
+std::string yosys_script(const std::vector<std::string>& files, const arch::Config& a, NetlistKind kind,
                          const std::string& out);
 
 struct GateEngine {
@@ -49,12 +49,12 @@ struct GateEngine {
 };
 
 /// The engine of a netlist given as Yosys JSON (the library is read for the OSU kind).
-std::shared_ptr<const GateEngine> engine_from_json(const std::string& json, const arch::ArchInfo& a,
+std::shared_ptr<const GateEngine> engine_from_json(const std::string& json, const arch::Config& a,
                                                    NetlistKind kind, bool count_toggles,
                                                    const std::function<void(const std::string&)>& progress);
 
 /// synthesise() then engine_from_json(), in the trade-off's cache folder.
-std::shared_ptr<const GateEngine> gate_engine(const arch::ArchInfo& a, NetlistKind kind, bool count_toggles,
+std::shared_ptr<const GateEngine> gate_engine(const arch::Config& a, NetlistKind kind, bool count_toggles,
                                               const std::function<void(const std::string&)>& progress);
 
 /// The OSU library, read once per process.

@@ -23,7 +23,7 @@ std::vector<std::string> rtl_paths(const std::string& rtl) {
   return files;
 }
 
-std::vector<SourceFile> config_rtl(const arch::ArchInfo& a) {
+std::vector<SourceFile> config_rtl(const arch::Config& a) {
   const std::string root = std::string(BRDF_SOURCE_DIR);
   const std::vector<std::string> list = gen::rtl_file_list(root);
   if (list.empty()) throw InputError("cannot read the RTL file list " + rtl_dir() + "/brdf.f");
@@ -35,10 +35,10 @@ std::vector<SourceFile> config_rtl(const arch::ArchInfo& a) {
   return out;
 }
 
-std::vector<SourceFile> tool_rtl(const arch::ArchInfo& a) {
-  std::vector<const arch::ArchInfo*> tables;
-  for (const arch::ArchInfo& m : arch::all()) tables.push_back(&m);
-  if (arch::find_manifest(a.name) != &a) tables.push_back(&a);
+std::vector<SourceFile> tool_rtl(const arch::Config& a) {
+  std::vector<const arch::Config*> tables;
+  for (const arch::Config& m : arch::all()) tables.push_back(&m);
+  if (!a.in_manifest) tables.push_back(&a);
   std::vector<SourceFile> files = config_rtl(a);
   for (SourceFile& f : files) {
     if (f.path == "common/brdf_rom_pkg.sv") f.text = gen::rom_package(tables);

@@ -26,14 +26,14 @@ std::vector<std::string> rtl_paths(const std::string& rtl);
 
 /// rtl/brdf.f's files in compile order, common/brdf_rom_pkg.sv holding `a`'s tables alone.
 /// Throws InputError naming rtl/brdf.f when the tree cannot be read.
-std::vector<SourceFile> config_rtl(const arch::ArchInfo& a);
+std::vector<SourceFile> config_rtl(const arch::Config& a);
 
 /// The RTL the Yosys flows read (trade-off, formal, mutate): config_rtl(a) with
 /// brdf_rom_pkg.sv holding every manifest configuration's tables, and a's when it is off the
 /// manifest. For a manifest configuration that is the committed package byte for byte, so the
 /// netlists stay as they were: ABC's result depends on the package's text (a configuration's own
 /// package moved lyon from 6,518 to 6,605 generic cells).
-std::vector<SourceFile> tool_rtl(const arch::ArchInfo& a);
+std::vector<SourceFile> tool_rtl(const arch::Config& a);
 
 /// rtl/lint/waivers.vlt, the Verilator waivers every build of the RTL reads.
 SourceFile rtl_waivers();

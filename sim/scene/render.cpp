@@ -356,11 +356,10 @@ void merge(Counts& into, const Counts& c) {
 }  // namespace
 
 Frame render(const Scene& s, const RenderOptions& opts) {
-  if (!is_arch(opts.arch)) throw std::invalid_argument("unknown architecture '" + opts.arch + "'");
   util::Stopwatch t0;
   const Tracer tracer(s);
   const double bvh = t0.seconds();
-  ResultCache cache(opts.engine, opts.arch);
+  ResultCache cache(opts.engine, *opts.arch);
   Frame fr = render(s, tracer, opts, cache);
   fr.times.bvh = bvh;
   return fr;

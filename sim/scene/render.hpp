@@ -28,7 +28,7 @@ namespace brdf::scene {
 
 struct RenderOptions {
   Engine engine = Engine::kRtl;
-  std::string arch = "paper";
+  const arch::Config* arch = &arch::all().front();  ///< the paper's unit unless set
   bool cull = true;   ///< false: every fragment is sent (and masked in shading); for tests
   bool dedup = true;  ///< false: one unit transaction per sent fragment; for tests
   int threads = 0;    ///< ray casting and lighting threads; 0: one per core
@@ -96,7 +96,7 @@ struct Frame {
 class Tracer;
 
 /// Renders `scene` (meshes loaded) with a fresh tracer and result cache. Throws
-/// std::invalid_argument for an unknown arch.
+/// std::invalid_argument for an architecture the renderer cannot drive (check_renders).
 Frame render(const Scene& scene, const RenderOptions& opts);
 /// Renders `scene` through `tracer` (built on a scene with the same objects) and `cache` (its
 /// engine and arch are the ones used; opts.engine and opts.arch are not read).

@@ -93,7 +93,7 @@ std::vector<sim::Vector> sent_inputs(const PixelInfo& info, const Frame& fr, std
 
 }  // namespace
 
-PixelTrace trace_pixel(const Scene& scene, const Frame& fr, int x, int y, const std::string& arch,
+PixelTrace trace_pixel(const Scene& scene, const Frame& fr, int x, int y, const arch::Config& arch,
                        const std::string& fst_path) {
   const PixelInfo info = inspect_pixel(scene, x, y);
   const std::uint32_t pix = static_cast<std::uint32_t>(y) * scene.width + x;
@@ -192,7 +192,7 @@ nlohmann::ordered_json metrics_json(const Scene& s, const Frame& fr, const Scene
   j["provenance"] = util::provenance();
   j["scene"] = run.scene_file;
   j["engine"] = run.engine;
-  j["arch"] = run.arch;
+  j["arch"] = run.arch->name;
   j["image"] = {{"width", fr.width}, {"height", fr.height}};
   j["camera"] = camera_json(s.camera, s.camera_source);
   j["lights"] = {{"source", s.light_source}, {"count", s.lights.size()}};
@@ -218,12 +218,11 @@ nlohmann::ordered_json metrics_json(const Scene& s, const Frame& fr, const Scene
   j["ns_clamped"] = {{"below_1", below}, {"above_1000", above}};
   j["n_values_seen"] = n_values(fr);
   j["ignored"] = s.notes;
-  const arch::ArchInfo* unit = arch::find(run.arch);  // its latency, not the paper's
   j["unit"] = {{"transactions", fr.unit.transactions},
                {"cycles", run.engine == "rtl" ? nlohmann::ordered_json(fr.unit.cycles)
                                               : nlohmann::ordered_json()},
                {"lanes", fr.unit.lanes},
-               {"latency_cycles", unit ? unit->latency_cycles : kLatencyCycles}};
+               {"latency_cycles", run.arch->latency_cycles}};  // its latency, not the paper's
   nlohmann::ordered_json d;
   d["hardware_vs_reference"] = diff_json(im.hw_vs_ref);
   d["hardware_vs_reference"]["reference"] = "cos^n(t), t the exact double dot product";
@@ -315,7 +314,7 @@ std::string summary_table(const Scene& s, const Frame& fr, const SceneImages& im
   std::ostringstream o;
   char b[200];
   o << "scene " << run.scene_file << "  " << fr.width << "x" << fr.height << "  engine "
-    << run.engine << "  arch " << run.arch << "\n"
+    << run.engine << "  arch " << run.arch->name << "\n"
     << "camera: " << s.camera_source << "; lights: " << s.light_source << " (" << s.lights.size()
     << ")\n\n";
   auto row = [&](const std::string& name, const std::string& value, const std::string& note = "") {

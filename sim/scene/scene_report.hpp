@@ -37,7 +37,7 @@ nlohmann::ordered_json diff_json(const DiffStats& d);
 struct RunInfo {
   std::string scene_file;
   std::string engine;
-  std::string arch;
+  const arch::Config* arch = nullptr;
   std::vector<std::pair<std::string, double>> extra_times;  ///< stages outside render()
   std::vector<std::string> outputs;
   nlohmann::ordered_json trace;  ///< the --trace-pixel report, or null
@@ -54,7 +54,7 @@ struct PixelTrace {
 /// Traces pixel (x, y) of `fr`, rendered from `scene` through `arch`, into `fst_path` (written
 /// whole or not at all, and only when the pixel sent something to the unit). Throws
 /// std::runtime_error when the re-trace or the traced results disagree with the frame.
-PixelTrace trace_pixel(const Scene& scene, const Frame& fr, int x, int y, const std::string& arch,
+PixelTrace trace_pixel(const Scene& scene, const Frame& fr, int x, int y, const arch::Config& arch,
                        const std::string& fst_path);
 
 /// The camera as reported: where it came from (Scene::camera_source), position, look-at, up, fov.

@@ -14,7 +14,7 @@ std::size_t render_sequence(const Scene& s, const RenderOptions& opts, int frame
   util::Stopwatch t0;
   const Tracer tracer(frame_scene);
   const double bvh = t0.seconds();
-  ResultCache cache(opts.engine, opts.arch);
+  ResultCache cache(opts.engine, *opts.arch);
   const Bounds b = scene_bounds(s);
   const Vec3 centre = b.empty ? s.camera.look_at : b.centre();
   for (int k = 0; k < frames; ++k) {

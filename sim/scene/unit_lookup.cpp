@@ -1,7 +1,6 @@
 #include "sim/scene/unit_lookup.hpp"
 
 #include <stdexcept>
-#include <utility>
 
 #include "model/arch.hpp"
 #include "sim/harness.hpp"
@@ -9,44 +8,37 @@
 
 namespace brdf::scene {
 
-const std::vector<std::string>& available_archs() {
-  // Every architecture of the registry with a 16-bit input (the renderer quantises cos to
-  // Q1.14), "paper" first.
-  static const std::vector<std::string> archs = [] {
-    std::vector<std::string> v;
+const std::vector<const arch::Config*>& available_archs() {
+  static const std::vector<const arch::Config*> archs = [] {
+    std::vector<const arch::Config*> v;
     for (const auto& a : arch::all()) {
-      if (a.cos_width == kCos.width) v.push_back(a.name);
+      if (renders(a)) v.push_back(&a);
     }
     return v;
   }();
   return archs;
 }
 
-bool is_arch(const std::string& name) {
-  const arch::ArchInfo* a = arch::find(name);  // a manifest name or a knob spec
-  return a != nullptr && a->cos_width == kCos.width;
+// The renderer quantises cos to Q1.14, the contract of brdf_unit's default input.
+bool renders(const arch::Config& a) { return a.cos_width == kCos.width; }
+
+void check_renders(const arch::Config& a) {
+  if (!renders(a)) {
+    throw std::invalid_argument("architecture " + a.name + " takes " + std::to_string(a.cos_width) +
+                                "-bit cos codes; the scene feeds 16-bit Q1.14 codes");
+  }
 }
-
-namespace {
-
-void check_arch(const std::string& arch) {
-  if (!is_arch(arch)) throw std::invalid_argument("unknown architecture '" + arch + "'");
-}
-
-}  // namespace
 
 std::vector<UnitResult> run_unit(const std::vector<sim::Vector>& in, Engine engine,
-                                 const std::string& arch, UnitRunStats* stats) {
-  check_arch(arch);
+                                 const arch::Config& arch, UnitRunStats* stats) {
   sim::StreamStats st;
   auto out = sim::evaluate(arch, in, engine == Engine::kRtl, &st);
   if (stats) *stats = {in.size(), st.cycles, st.lanes};
   return out;
 }
 
-ResultCache::ResultCache(Engine engine, std::string arch)
-    : engine_(engine), arch_(std::move(arch)) {
-  check_arch(arch_);
+ResultCache::ResultCache(Engine engine, const arch::Config& arch) : engine_(engine), arch_(arch) {
+  check_renders(arch_);
 }
 
 std::vector<UnitResult> ResultCache::lookup(const std::vector<sim::Vector>& distinct,
@@ -67,9 +59,9 @@ std::vector<UnitResult> ResultCache::lookup(const std::vector<sim::Vector>& dist
   return out;
 }
 
-std::vector<UnitResult> trace_unit(const std::vector<sim::Vector>& in, const std::string& arch,
+std::vector<UnitResult> trace_unit(const std::vector<sim::Vector>& in, const arch::Config& arch,
                                    const std::string& fst_path, UnitRunStats* stats) {
-  check_arch(arch);
+  check_renders(arch);
   const auto unit = sim::make_rtl_unit(arch);
   unit->open_trace(fst_path, util::period_ps(util::kDefaultClockMhz));  // 10 ns a clock
   sim::StreamStats st;

@@ -8,6 +8,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "model/arch.hpp"
 #include "model/formats.hpp"
 #include "model/golden.hpp"
 #include "sim/vector.hpp"
@@ -21,8 +22,11 @@ enum class Engine {
 
 /// Architectures the renderer can send fragments to: every one of the registry (model/arch.hpp)
 /// whose input is brdf_unit's 16-bit Q1.14 cos, "paper" first.
-const std::vector<std::string>& available_archs();
-bool is_arch(const std::string& name);
+const std::vector<const arch::Config*>& available_archs();
+/// Whether the renderer can send fragments to `a`: its input is the 16-bit Q1.14 cos.
+bool renders(const arch::Config& a);
+/// Throws std::invalid_argument naming `a` and its input width unless renders(a).
+void check_renders(const arch::Config& a);
 
 struct UnitRunStats {
   std::uint64_t transactions = 0;  ///< inputs the unit was given (== results delivered)
@@ -30,10 +34,10 @@ struct UnitRunStats {
   int lanes = 1;                   ///< units in lockstep behind `cycles` (the lanes model's)
 };
 
-/// Results for `in`, in input order. Throws std::invalid_argument for an unknown arch and
-/// std::runtime_error if the RTL loses or reorders a transaction.
+/// Results for `in`, in input order. Throws std::runtime_error if the RTL loses or reorders a
+/// transaction.
 std::vector<UnitResult> run_unit(const std::vector<sim::Vector>& in, Engine engine,
-                                 const std::string& arch, UnitRunStats* stats = nullptr);
+                                 const arch::Config& arch, UnitRunStats* stats = nullptr);
 
 /// The key of one unit input, ordered by n then cos code (the order the unit is fed in).
 inline std::uint32_t input_key(std::int32_t cos_code, std::uint32_t n) {
@@ -44,7 +48,8 @@ inline std::uint32_t input_key(std::int32_t cos_code, std::uint32_t n) {
 /// (cos_code, n) is simulated once, the first time a frame asks for it.
 class ResultCache {
  public:
-  ResultCache(Engine engine, std::string arch);
+  /// check_renders(arch) first.
+  ResultCache(Engine engine, const arch::Config& arch);
   /// Results for `distinct` (no input twice), in its order; only the inputs not seen before go
   /// to the unit, in `distinct`'s order. `stats` counts that run; `fresh` how many were new.
   std::vector<UnitResult> lookup(const std::vector<sim::Vector>& distinct, UnitRunStats* stats,
@@ -53,13 +58,13 @@ class ResultCache {
 
  private:
   Engine engine_;
-  std::string arch_;
+  const arch::Config& arch_;
   std::unordered_map<std::uint32_t, UnitResult> known_;
 };
 
 /// Streams `in` through a fresh RTL unit with an FST trace open at `fst_path` (for
 /// --trace-pixel), 10 ns a clock (the default 100 MHz); returns the results in input order.
-std::vector<UnitResult> trace_unit(const std::vector<sim::Vector>& in, const std::string& arch,
+std::vector<UnitResult> trace_unit(const std::vector<sim::Vector>& in, const arch::Config& arch,
                                    const std::string& fst_path, UnitRunStats* stats = nullptr);
 
 }  // namespace brdf::scene

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/arch.hpp"
 #include "model/golden.hpp"
 #include "sim/harness.hpp"
 #include "sim/systemc/random_fragments.hpp"
@@ -39,7 +40,7 @@ int main(int argc, char** argv) {
   std::uint64_t mismatches = 0;
 
   {  // RtlUnit::stream(): the path of `brdfsim eval --engine rtl`, plus the golden check
-    const auto unit = brdf::sim::make_rtl_unit("paper");
+    const auto unit = brdf::sim::make_rtl_unit(brdf::arch::resolve("paper"));
     const brdf::util::Stopwatch clock;
     brdf::sim::StreamStats st;
     const auto out = unit->stream(in, {}, &st);
@@ -50,7 +51,7 @@ int main(int argc, char** argv) {
     j["stream"] = {{"wall_s", s}, {"cycles", st.cycles}, {"results_per_s", n / s}};
   }
   {  // RtlUnit::run_full_rate(): the sweep's loop, no allocation per vector.
-    const auto unit = brdf::sim::make_rtl_unit("paper");
+    const auto unit = brdf::sim::make_rtl_unit(brdf::arch::resolve("paper"));
     std::vector<brdf::UnitResult> out(n);
     const brdf::util::Stopwatch clock;
     unit->run_full_rate(in.data(), n, out.data());

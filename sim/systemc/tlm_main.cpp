@@ -35,17 +35,16 @@ struct Options {
 struct Top : sc_core::sc_module {
   brdf::sc::UnitTarget unit;
   brdf::sc::ShaderCore core;
-  Top(const sc_core::sc_module_name& n, const Options& o, brdf::sc::Fidelity f,
+  Top(const sc_core::sc_module_name& n, const Options& o, const brdf::arch::Config& a, brdf::sc::Fidelity f,
       const sc_core::sc_time& period, const std::vector<brdf::sim::Vector>& frags)
-      : sc_module(n), unit("unit", o.arch, f, period), core("core", frags, o.block) {
+      : sc_module(n), unit("unit", a, f, period), core("core", frags, o.block) {
     core.socket.bind(unit.socket);
   }
 };
 
-// The options' values the parser cannot check: the architecture, the files, the clock.
+// The options' values the parser cannot check besides the architecture: the files, the clock.
 std::vector<brdf::sim::Vector> checked_input(const Options& o) {
   using brdf::InputError;
-  brdf::cli::arch_option(o.arch);  // InputError naming it and the known ones
   brdf::util::period_ps(o.clock_mhz);
   for (const auto* p : {&o.out_results, &o.json}) {
     if (!p->empty()) brdf::util::check_writable(*p);
@@ -61,11 +60,12 @@ int run(const Options& o) {
   using namespace brdf;
   const sc::Fidelity f = o.fidelity == "ca" ? sc::Fidelity::CycleAccurate
                                             : sc::Fidelity::LooselyTimed;
+  const arch::Config& a = cli::arch_option(o.arch);  // InputError naming it and the known ones
   const std::vector<sim::Vector> frags = checked_input(o);
   const std::uint64_t period_ps = util::period_ps(o.clock_mhz);
   sc_core::sc_set_time_resolution(1, sc_core::SC_PS);
   const sc_core::sc_time period(static_cast<double>(period_ps), sc_core::SC_PS);
-  Top top("top", o, f, period, frags);
+  Top top("top", o, a, f, period, frags);
   const util::Stopwatch t_run;
   // CPU time too: on a machine shared with other runs a fairer measure than the wall time.
   const std::clock_t cpu0 = std::clock();

@@ -15,7 +15,7 @@ namespace map = tlm_map;
 // Loosely timed: the golden model, the time from the registry.
 class GoldenEngine final : public BlockEngine {
  public:
-  explicit GoldenEngine(const arch::ArchInfo& a) : a_(a) {}
+  explicit GoldenEngine(const arch::Config& a) : a_(a) {}
   std::uint64_t run(const std::vector<sim::Vector>& in, std::vector<UnitResult>* out) override {
     out->resize(in.size());
     for (std::size_t k = 0; k < in.size(); ++k) (*out)[k] = a_.eval(in[k].cos_code, in[k].n_code);
@@ -23,23 +23,23 @@ class GoldenEngine final : public BlockEngine {
   }
 
  private:
-  const arch::ArchInfo& a_;
+  const arch::Config& a_;
 };
 
 // Cycle-accurate: the Verilated RTL through the one harness; the time is what the RTL took. The
 // unit is made at the first block, so elaborating a target builds no model.
 class RtlEngine final : public BlockEngine {
  public:
-  explicit RtlEngine(const arch::ArchInfo& a) : a_(a) {}
+  explicit RtlEngine(const arch::Config& a) : a_(a) {}
   std::uint64_t run(const std::vector<sim::Vector>& in, std::vector<UnitResult>* out) override {
-    if (!unit_) unit_ = sim::make_rtl_unit(a_.name);
+    if (!unit_) unit_ = sim::make_rtl_unit(a_);
     sim::StreamStats st;
     *out = sim::run_in_order(*unit_, in, &st);
     return st.cycles;
   }
 
  private:
-  const arch::ArchInfo& a_;
+  const arch::Config& a_;
   std::unique_ptr<sim::RtlUnit> unit_;
 };
 
@@ -51,24 +51,20 @@ bool in_window(std::uint64_t addr, std::uint64_t base) {
 
 const char* fidelity_name(Fidelity f) { return f == Fidelity::LooselyTimed ? "lt" : "ca"; }
 
-std::unique_ptr<BlockEngine> make_block_engine(Fidelity f, const arch::ArchInfo& a) {
+std::unique_ptr<BlockEngine> make_block_engine(Fidelity f, const arch::Config& a) {
   if (f == Fidelity::LooselyTimed) return std::make_unique<GoldenEngine>(a);
   return std::make_unique<RtlEngine>(a);
 }
 
-std::uint64_t block_cycles(const arch::ArchInfo& a, std::uint64_t count) {
+std::uint64_t block_cycles(const arch::Config& a, std::uint64_t count) {
   const auto ii = static_cast<std::uint64_t>(a.initiation_interval);
   return 1 + (count - 1) * ii + static_cast<std::uint64_t>(a.latency_cycles);
 }
 
-UnitTarget::UnitTarget(const sc_core::sc_module_name& name, const std::string& arch,
+UnitTarget::UnitTarget(const sc_core::sc_module_name& name, const arch::Config& arch,
                        Fidelity fidelity, const sc_core::sc_time& period)
-    : sc_module(name), arch_(arch::find(arch)), fidelity_(fidelity), period_(period) {
-  if (arch_ == nullptr) {
-    throw std::invalid_argument("unknown architecture '" + arch + "' (known: " + arch::names() +
-                                ")");
-  }
-  engine_ = make_block_engine(fidelity, *arch_);
+    : sc_module(name), arch_(arch), fidelity_(fidelity), period_(period) {
+  engine_ = make_block_engine(fidelity, arch_);
   socket.register_b_transport(this, &UnitTarget::b_transport);
 }
 
@@ -106,8 +102,8 @@ tlm_response_status UnitTarget::read_register(tlm::tlm_generic_payload& p) const
   std::uint32_t v = 0;
   switch (p.get_address()) {
     case map::kId: v = map::kIdValue; break;
-    case map::kLatency: v = static_cast<std::uint32_t>(arch_->latency_cycles); break;
-    case map::kIi: v = static_cast<std::uint32_t>(arch_->initiation_interval); break;
+    case map::kLatency: v = static_cast<std::uint32_t>(arch_.latency_cycles); break;
+    case map::kIi: v = static_cast<std::uint32_t>(arch_.initiation_interval); break;
     case map::kMaxBlockReg: v = map::kMaxBlock; break;
     case map::kCount: v = static_cast<std::uint32_t>(results_.size()); break;
     default: return tlm::TLM_ADDRESS_ERROR_RESPONSE;
@@ -118,7 +114,7 @@ tlm_response_status UnitTarget::read_register(tlm::tlm_generic_payload& p) const
 
 tlm_response_status UnitTarget::write_block(tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
   const std::uint64_t count = p.get_data_length() / map::kFragmentBytes;
-  const std::int32_t cos_hi = static_cast<std::int32_t>(pow2(arch_->cos_width - 1)) - 1;
+  const std::int32_t cos_hi = static_cast<std::int32_t>(pow2(arch_.cos_width - 1)) - 1;
   block_.resize(count);
   for (std::uint64_t k = 0; k < count; ++k) {
     const sim::Vector v = map::get_fragment(p.get_data_ptr() + k * map::kFragmentBytes);

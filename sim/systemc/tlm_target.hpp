@@ -2,7 +2,7 @@
 // a tlm_utils::simple_target_socket, with the register and stream map of tlm_map.hpp. One
 // socket, two fidelities of the same architecture (a name of brdf::arch::all()):
 //
-// - loosely timed: the golden model (ArchInfo::eval) computes a block; the target adds the block's
+// - loosely timed: the golden model (Config::eval) computes a block; the target adds the block's
 //   time, block_cycles() clocks at the configured period, to the transport's delay argument and
 //   returns at once (temporal decoupling: the initiator decides when to synchronise).
 // - cycle-accurate: the architecture's Verilated RTL, clocked cycle by cycle by the one C++
@@ -43,23 +43,22 @@ class BlockEngine {
 
 /// The engine of fidelity `f` for architecture `a`. Throws std::logic_error for the
 /// cycle-accurate fidelity of an architecture this build has no Verilated model of.
-std::unique_ptr<BlockEngine> make_block_engine(Fidelity f, const arch::ArchInfo& a);
+std::unique_ptr<BlockEngine> make_block_engine(Fidelity f, const arch::Config& a);
 
 /// Cycles of `count` fragments (count >= 1) streamed into an idle unit with the sink always
 /// ready, by the architecture's registry entry: the first is accepted in cycle 1, one more every
 /// initiation interval, and the last result leaves latency cycles after the last accept.
-std::uint64_t block_cycles(const arch::ArchInfo& a, std::uint64_t count);
+std::uint64_t block_cycles(const arch::Config& a, std::uint64_t count);
 
 class UnitTarget : public sc_core::sc_module {
  public:
   tlm_utils::simple_target_socket<UnitTarget> socket{"socket"};
 
-  /// Throws std::invalid_argument for an unknown architecture.
-  UnitTarget(const sc_core::sc_module_name& name, const std::string& arch, Fidelity fidelity,
+  UnitTarget(const sc_core::sc_module_name& name, const arch::Config& arch, Fidelity fidelity,
              const sc_core::sc_time& period);
 
   Fidelity fidelity() const { return fidelity_; }
-  const arch::ArchInfo& arch() const { return *arch_; }
+  const arch::Config& arch() const { return arch_; }
   std::uint64_t blocks() const { return blocks_; }
   std::uint64_t fragments() const { return fragments_; }
   /// Clock cycles of every block so far.
@@ -72,7 +71,7 @@ class UnitTarget : public sc_core::sc_module {
   tlm::tlm_response_status write_block(tlm::tlm_generic_payload& p, sc_core::sc_time& delay);
   tlm::tlm_response_status read_results(tlm::tlm_generic_payload& p) const;
 
-  const arch::ArchInfo* arch_;
+  const arch::Config& arch_;
   Fidelity fidelity_;
   sc_core::sc_time period_;
   std::unique_ptr<BlockEngine> engine_;

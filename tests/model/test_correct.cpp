@@ -67,7 +67,7 @@ TEST_CASE("correct: a configuration the datapath cannot hold is refused with its
 }
 
 TEST_CASE("correct: the measured error before the final rounding stays within eps", "[correct][.exhaustive]") {
-  const arch::ArchInfo& a = arch::resolve("correct");
+  const arch::Config& a = arch::resolve("correct");
   const ErrorBudget b = measure_error_budget(a);
   CHECK(b.row("before_final").max_abs <= b.eps);
   CHECK(b.row("total").max_abs <= 0x1p-16);

@@ -17,10 +17,10 @@ namespace brdf::testvec {
 
 /// The configurations whose lanes models the RTL tests run: BRDF_RTL_CONFIGS (the sanitizer
 /// build's few), or every one of the manifest.
-inline std::vector<const arch::ArchInfo*> test_archs() {
-  std::vector<const arch::ArchInfo*> v;
+inline std::vector<const arch::Config*> test_archs() {
+  std::vector<const arch::Config*> v;
   const std::string chosen = "," + std::string(BRDF_RTL_CONFIGS) + ",";
-  for (const arch::ArchInfo& a : arch::all()) {
+  for (const arch::Config& a : arch::all()) {
     if (chosen == ",," || chosen.find("," + a.name + ",") != std::string::npos) v.push_back(&a);
   }
   return v;
@@ -30,16 +30,16 @@ inline std::vector<const arch::ArchInfo*> test_archs() {
 /// of each family and input width (BRDF_HANDSHAKE_CONFIGS, from sim/verilate.cmake). The shell is
 /// one RTL for all; what differs between configurations of one family and width is the
 /// arithmetic, which the lanes tests and the exhaustive sweeps cover.
-inline std::vector<const arch::ArchInfo*> handshake_archs() {
-  std::vector<const arch::ArchInfo*> v;
+inline std::vector<const arch::Config*> handshake_archs() {
+  std::vector<const arch::Config*> v;
   const std::string chosen = "," + std::string(BRDF_HANDSHAKE_CONFIGS) + ",";
-  for (const arch::ArchInfo* a : test_archs()) {
+  for (const arch::Config* a : test_archs()) {
     if (chosen.find("," + a->name + ",") != std::string::npos) v.push_back(a);
   }
   return v;
 }
 
-inline void check_delivery(const arch::ArchInfo& a, const std::vector<sim::Vector>& in,
+inline void check_delivery(const arch::Config& a, const std::vector<sim::Vector>& in,
                            const std::vector<sim::Delivered>& out, std::uint64_t dropped) {
   REQUIRE(out.size() + dropped == in.size());
   for (std::size_t k = 0; k < out.size(); ++k) {

@@ -30,7 +30,7 @@ TEST_CASE("correct: every input, RTL against golden, is the nearest code", "[cor
 }
 
 TEST_CASE("correct: a planted wrong table entry fails the exhaustive check", "[correct][.exhaustive]") {
-  const arch::ArchInfo& a = arch::resolve("correct");
+  const arch::Config& a = arch::resolve("correct");
   arch::CorDerived planted = arch::cor_derived(a.e2l);
   REQUIRE(!planted.table.empty());
   arch::CorException& e = planted.table.front();

@@ -13,7 +13,7 @@ using namespace brdf;
 
 namespace {
 
-std::vector<sim::Vector> random_legal(const arch::ArchInfo& a, std::size_t count, std::uint64_t seed) {
+std::vector<sim::Vector> random_legal(const arch::Config& a, std::size_t count, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   const std::int32_t hi = (std::int32_t{1} << (a.cos_width - 1)) - 1;
   std::uniform_int_distribution<std::int32_t> cos(-hi - 1, hi);
@@ -26,17 +26,17 @@ std::vector<sim::Vector> random_legal(const arch::ArchInfo& a, std::size_t count
 }  // namespace
 
 TEST_CASE("every architecture's lanes model equals its golden model at every group boundary", "[rtl]") {
-  for (const arch::ArchInfo* ap : testvec::test_archs()) {
-    const arch::ArchInfo& a = *ap;
-    const int lanes = sim::make_rtl_unit(a.name, sim::Model::kLanes)->lanes();
+  for (const arch::Config* ap : testvec::test_archs()) {
+    const arch::Config& a = *ap;
+    const int lanes = sim::make_rtl_unit(a, sim::Model::kLanes)->lanes();
     REQUIRE(lanes > 1);  // a one-lane "lanes model" would test nothing here
     const auto l = static_cast<std::size_t>(lanes);
     for (std::size_t count : {std::size_t{1}, l - 1, l, l + 1, 5 * l + 3, std::size_t{4001}}) {
       INFO("arch " << a.name << ", " << count << " inputs, " << lanes << " lanes");
       const auto in = random_legal(a, count, 11 + count);
       sim::StreamStats st;
-      const auto got = sim::evaluate(a.name, in, true, &st);
-      const auto want = sim::evaluate(a.name, in, false);
+      const auto got = sim::evaluate(a, in, true, &st);
+      const auto want = sim::evaluate(a, in, false);
       REQUIRE(got.size() == count);
       std::size_t diff = 0;
       for (std::size_t k = 0; k < count; ++k) diff += got[k] != want[k];
@@ -48,12 +48,12 @@ TEST_CASE("every architecture's lanes model equals its golden model at every gro
 }
 
 TEST_CASE("the lanes model: full rate and no tracing; the single model has both", "[rtl]") {
-  const auto lanes = sim::make_rtl_unit("paper", sim::Model::kLanes);
+  const auto lanes = sim::make_rtl_unit(arch::resolve("paper"), sim::Model::kLanes);
   CHECK_THROWS_WITH(lanes->open_trace("x.fst", 10000), Catch::Contains("no tracing"));
   const std::vector<sim::Vector> in(100, sim::Vector{8000, 20});
   sim::StreamOpts stall;
   stall.stall = 0.5;
   CHECK_THROWS_WITH(lanes->stream(in, stall), Catch::Contains("full rate only"));
-  CHECK(sim::make_rtl_unit("paper")->lanes() == 1);
-  CHECK(sim::make_rtl_unit("paper")->stream(in, stall).size() == in.size());
+  CHECK(sim::make_rtl_unit(arch::resolve("paper"))->lanes() == 1);
+  CHECK(sim::make_rtl_unit(arch::resolve("paper"))->stream(in, stall).size() == in.size());
 }

@@ -36,7 +36,7 @@ fi
 $b scene sc/small.json --out o3 --engine golden --trace-pixel 0,53 > run3.txt || bad "golden run"
 grep -q "sends nothing to the unit" run3.txt || bad "culled trace pixel not explained"
 
-expect_error 2 "available: paper, " $b scene sc/small.json --out o2 --arch fast
+expect_error 2 "unknown architecture 'fast' (known: paper, " $b scene sc/small.json --out o2 --arch fast
 # Every architecture's RTL can be traced (one harness for all).
 $b scene sc/small.json --out o5 --arch exp2log2 --engine rtl --trace-pixel 58,26 > run5.txt || bad "exp2log2 trace run"
 [ -s o5/pixel_58_26.fst ] || bad "exp2log2 trace: no FST written"

@@ -192,8 +192,8 @@ TEST_CASE("the RTL image equals the golden image bit for bit", "[scene][rtl]") {
 TEST_CASE("every architecture renders the same image through its RTL and its golden model",
           "[scene][rtl][arch]") {
   const Scene s = bundled("default", 96, 54);
-  for (const std::string& arch : available_archs()) {
-    INFO(arch);
+  for (const arch::Config* arch : available_archs()) {
+    INFO(arch->name);
     RenderOptions rtl, gold = golden();
     rtl.engine = Engine::kRtl;
     rtl.arch = gold.arch = arch;
@@ -206,7 +206,7 @@ TEST_CASE("every architecture renders the same image through its RTL and its gol
   // The loop above covers every architecture eval takes: all with brdf_unit's 16-bit input.
   for (const auto& a : arch::all()) {
     INFO(a.name);
-    CHECK(is_arch(a.name) == (a.cos_width == kCos.width));
+    CHECK(renders(a) == (a.cos_width == kCos.width));
   }
 }
 

@@ -10,7 +10,7 @@
 using namespace brdf;
 
 TEST_CASE("faithful budget: total = the golden model's worst error, rows chain, under 2^-15", "[model][budget]") {
-  const arch::ArchInfo& a = *arch::find("faithful");
+  const arch::Config& a = *arch::find("faithful");
   const ErrorBudget b = measure_error_budget(a, 2);
   const arch::FaiDerived& d = arch::fai_derived(a.e2l);
   const auto one = static_cast<std::int32_t>(pow2(d.cos_frac));

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
     for (const auto& a : brdf::arch::all()) std::cout << a.name << " " << a.cos_width << "\n";
     return 0;
   }
-  const brdf::arch::ArchInfo* a = arg.empty() ? nullptr : brdf::arch::find(arg);
+  const brdf::arch::Config* a = arg.empty() ? nullptr : brdf::arch::find(arg);
   if (!arg.empty() && a == nullptr) {
     std::cerr << "brdf_consumer: unknown architecture '" << arg << "'\n";
     return 2;

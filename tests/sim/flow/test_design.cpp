@@ -13,7 +13,7 @@ using sim::design::Candidate;
 
 namespace {
 
-std::set<std::string> names(const std::vector<const arch::ArchInfo*>& v) {
+std::set<std::string> names(const std::vector<const arch::Config*>& v) {
   std::set<std::string> s;
   for (const auto* a : v) s.insert(a->name);
   return s;
@@ -38,7 +38,7 @@ TEST_CASE("design's candidates: every family at its width, manifest knobs among 
 }
 
 TEST_CASE("design's cost fit recovers a linear cost and drops features with few points", "[arch][design]") {
-  auto cost = [](const arch::ArchInfo& a) { return 300.0 + 0.05 * double(a.table_bits) + 40.0 * a.e2l.frac; };
+  auto cost = [](const arch::Config& a) { return 300.0 + 0.05 * double(a.table_bits) + 40.0 * a.e2l.frac; };
   std::vector<sim::design::CostPoint> pts;
   for (const char* s : {"faithful", "faithful-w16-l6-e7-f16", "faithful-w16-l6-e6-f20", "faithful:w=16,l=8,e=7,f=18"}) {
     const auto& a = arch::resolve(s);

@@ -13,7 +13,7 @@ TEST_CASE("the knob figures find one series per exp2log2 knob in the registry", 
   for (const auto& a : arch::all()) {
     sim::tradeoff::Row r;
     r.arch = a.name;
-    r.family = a.family_name();
+    r.family = a.family;
     r.knobs = a.knobs;
     rows.push_back(r);
   }

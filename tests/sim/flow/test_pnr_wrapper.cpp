@@ -18,7 +18,7 @@ TEST_CASE("the place-and-route harnesses pass Verilator lint and Icarus around t
   std::string files;
   for (const auto& f : sim::rtl_sources()) files += f + " ";
   for (const std::string name : {"exp2log2", "exp2log2-w18-l8-e6-f22"}) {
-    const arch::ArchInfo& a = *arch::find(name);
+    const arch::Config& a = *arch::find(name);
     for (const auto h : {sim::pnr::Harness::kRegistered, sim::pnr::Harness::kShift}) {
       const sim::pnr::Wrapper w = sim::pnr::make_wrapper({a.rtl_name, a.top, a.params, a.cos_width}, h);
       const std::string sv = dir + "/" + w.module + ".sv";

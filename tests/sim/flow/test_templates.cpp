@@ -66,7 +66,7 @@ TEST_CASE("templates: formal's Yosys script as before, on and off the manifest",
 TEST_CASE("templates: mutate's scripts and wrapper as before", "[templates]") {
   for (const std::string& name : kArchs) {
     INFO(name);
-    const arch::ArchInfo& a = arch::resolve(name);
+    const arch::Config& a = arch::resolve(name);
     const std::string dir = "/tmp/f28cap/mut-" + name + "/work";
     const std::string list = old_script("mutate-list-" + name + ".ys");
     CHECK(sim::mutate::list_script(files_of(list), a, 12, 1, dir + "/list.ys") == list);
@@ -80,7 +80,7 @@ TEST_CASE("templates: mutate's scripts and wrapper as before", "[templates]") {
 TEST_CASE("templates: the trade-off's Yosys scripts and harnesses as before", "[templates]") {
   for (const std::string& name : kArchs) {
     INFO(name);
-    const arch::ArchInfo& a = arch::resolve(name);
+    const arch::Config& a = arch::resolve(name);
     const std::string generic = old_script("synth-generic-" + name + ".ys");
     CHECK(sim::tradeoff::generic_synth_script(files_of(generic), a) == generic);
     const std::string reg = a.rtl_name + "_pnr_reg", shift = a.rtl_name + "_pnr_shift";
@@ -99,7 +99,7 @@ TEST_CASE("templates: the trade-off's Yosys scripts and harnesses as before", "[
 TEST_CASE("templates: the ASIC and gate-engine scripts as before", "[templates]") {
   for (const std::string& name : kArchs) {
     INFO(name);
-    const arch::ArchInfo& a = arch::resolve(name);
+    const arch::Config& a = arch::resolve(name);
     const std::string asic = old_script("asic-" + name + ".ys");
     CHECK(sim::tradeoff::osu_script(files_of(asic), a, first_match(asic, R"(-constr (\S+)\.constr)")) == asic);
     const std::string gates = old_script("gates-generic-" + name + ".ys");
@@ -111,7 +111,7 @@ TEST_CASE("templates: the ASIC and gate-engine scripts as before", "[templates]"
 TEST_CASE("templates: emit's hierarchy script and test bench as before", "[templates]") {
   for (const std::string& name : kArchs) {
     INFO(name);
-    const arch::ArchInfo& a = arch::resolve(name);
+    const arch::Config& a = arch::resolve(name);
     const std::string hier = old_script("emit-hierarchy-" + name + ".ys");
     CHECK(sim::emit::hierarchy_script(files_of(hier), a, first_match(hier, R"(tee -q -o (\S+) ls)")) == hier);
     // brdfsim emit's 65,536 vectors.

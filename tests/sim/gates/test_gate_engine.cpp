@@ -14,7 +14,7 @@ namespace {
 
 using namespace brdf::sim;
 
-SweepResult slice_sweep(const gates::GateEngine& e, const brdf::arch::ArchInfo& a) {
+SweepResult slice_sweep(const gates::GateEngine& e, const brdf::arch::Config& a) {
   SweepConfig cfg = sweep_config(a);
   cfg.n_codes = {0, 1, 2, 7, 100, 999, 1000, 1023};
   cfg.progress = false;
@@ -55,7 +55,7 @@ TEST_CASE("liberty functions and flops of the OSU library are read", "[gates]") 
 }
 
 TEST_CASE("the gate engine matches the golden model and catches an altered netlist", "[gates]") {
-  const brdf::arch::ArchInfo& a = *brdf::arch::find("paper");
+  const brdf::arch::Config& a = *brdf::arch::find("paper");
   const auto s = gates::synthesise(a, gates::NetlistKind::kGeneric, brdf::util::cache_root());
   const auto good = gates::engine_from_json(s.json, a, gates::NetlistKind::kGeneric, false, nullptr);
   const SweepResult r = slice_sweep(*good, a);

@@ -44,7 +44,7 @@ struct Bench : sc_core::sc_module {
         const std::string name = a + "_" + sc::fidelity_name(f);
         Endpoint e;
         e.target = std::make_unique<sc::UnitTarget>(
-            (name + "_t").c_str(), a, f, sc_core::sc_time(kPeriodNs, sc_core::SC_NS));
+            (name + "_t").c_str(), arch::resolve(a), f, sc_core::sc_time(kPeriodNs, sc_core::SC_NS));
         e.socket = std::make_unique<Socket>((name + "_s").c_str());
         e.socket->bind(e.target->socket);
         ends.push_back(std::move(e));
