@@ -125,17 +125,12 @@ struct ThreadResult {
 // shard, so that joining the parts does not repeat the run's.
 SweepResult n_code_result(const ThreadResult& one, std::uint32_t n_code, const SweepConfig& cfg,
                           const RtlUnit* unit) {
-  SweepResult r;
-  r.arch = cfg.arch->name;
-  r.engine = cfg.rtl ? "rtl" : "golden";
+  SweepResult r = empty_result(cfg);
   r.vectors = one.vectors;
   r.mismatches = one.mismatches;
   r.first_mismatches = one.first;
   r.per_n = one.per_n;
   r.n_codes = {n_code};
-  r.cos_lo = cfg.cos_lo;
-  r.cos_hi = cfg.cos_hi;
-  r.cos_frac = cfg.cos_frac;
   r.rtl_cycles = one.cycles;
   r.rtl_lanes = unit != nullptr ? unit->lanes() : 0;
   return r;
@@ -237,6 +232,16 @@ void show_progress(const std::atomic<std::size_t>& done, std::size_t total, std:
 
 }  // namespace
 
+SweepResult empty_result(const SweepConfig& cfg) {
+  SweepResult r;
+  r.arch = cfg.arch->name;
+  r.engine = cfg.rtl ? "rtl" : "golden";
+  r.cos_lo = cfg.cos_lo;
+  r.cos_hi = cfg.cos_hi;
+  r.cos_frac = cfg.cos_frac;
+  return r;
+}
+
 SweepResult run_sweep(const SweepConfig& cfg) {
   const auto cos_min = -static_cast<std::int32_t>(pow2(cfg.cos_frac + 1));
   if (cfg.cos_frac < 1 || cfg.cos_frac > 24 || cfg.cos_lo > cfg.cos_hi || cfg.cos_lo < cos_min ||
@@ -270,9 +275,7 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   std::atomic<std::size_t> done{0};
   std::atomic<bool> failed{false};
   std::mutex mu;
-  SweepResult res;
-  res.arch = cfg.arch->name;
-  res.engine = cfg.rtl ? "rtl" : "golden";
+  SweepResult res = empty_result(cfg);
   std::exception_ptr error;  // the first thread's failure
   auto work = [&] {
     try {
@@ -319,9 +322,6 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   std::sort(res.first_mismatches.begin(), res.first_mismatches.end(), by_n_then_cos);
   if (res.first_mismatches.size() > cfg.keep_mismatches) res.first_mismatches.resize(cfg.keep_mismatches);
   res.n_codes = sorted_codes;
-  res.cos_lo = cfg.cos_lo;
-  res.cos_hi = cfg.cos_hi;
-  res.cos_frac = cfg.cos_frac;
   res.threads = threads;
   res.shards = {cfg.shard.str()};
   res.wall_s = start.seconds();

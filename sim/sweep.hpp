@@ -110,6 +110,10 @@ double core_cos_threshold(int n);
 
 SweepResult run_sweep(const SweepConfig& cfg);
 
+/// A result of sweep `cfg` over no vectors yet: its architecture, engine and cos range, what
+/// every part of the sweep starts from.
+SweepResult empty_result(const SweepConfig& cfg);
+
 /// What decides a sweep's results besides its options: this executable's bytes (the golden
 /// models) and, with `rtl`, the key of the configuration's lanes model in the model cache
 /// (computed, not built; defined with the model factory, sim/rtl_units.cpp). The trade-off's

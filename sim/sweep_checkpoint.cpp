@@ -59,18 +59,6 @@ std::string shown_codes(const ojson& v) {
   return "'" + (s.size() <= 60 ? s : s.substr(0, 57) + "...") + "'";
 }
 
-// The result of no n code yet, ready to merge the first ones into.
-SweepResult empty_result(const SweepConfig& cfg) {
-  SweepResult r;
-  r.arch = cfg.arch->name;
-  r.engine = cfg.rtl ? "rtl" : "golden";
-  r.cos_lo = cfg.cos_lo;
-  r.cos_hi = cfg.cos_hi;
-  r.cos_frac = cfg.cos_frac;
-  r.threads = 0;
-  return r;
-}
-
 // The header of every checkpoint of this sweep: what a resume compares. The build's identity
 // (sweep_build_id: the executable's hash and the lanes model's key) is taken only here, when a
 // checkpoint is written or read: a sweep shorter than its checkpoint interval never reads it.
@@ -266,7 +254,8 @@ SweepResult run_checkpointed(SweepConfig cfg, const CheckpointOptions& o, Checkp
     std::cerr << "sweep: no checkpoint '" << o.path << "' yet: starting from the first n code\n";
   if (!o.resume && util::exists(o.path))
     std::cerr << "sweep: replacing the checkpoint '" << o.path << "' (--resume continues one)\n";
-  const SweepResult before = found ? load(o, cfg) : empty_result(cfg);
+  SweepResult before = found ? load(o, cfg) : empty_result(cfg);
+  if (!found) before.threads = 0;  // no thread has run any of it
   std::vector<std::uint32_t> rest_codes;
   for (std::uint32_t n : cfg.n_codes) {
     if (!std::binary_search(before.n_codes.begin(), before.n_codes.end(), n)) rest_codes.push_back(n);
