@@ -57,7 +57,7 @@ bool knob_family(const arch::Config& a) {
 std::vector<const arch::Config*> candidates(int cos_width) {
   std::vector<const arch::Config*> out;
   for (const arch::Config& a : arch::all()) {
-    if (&arch::resolve(a.family) != &a) continue;  // one pass per family, at its first line
+    if (a.name != a.family) continue;  // one pass per family, at its first line (its name)
     if (!knob_family(a)) {
       if (a.cos_width == cos_width) out.push_back(&a);
       continue;
