@@ -75,28 +75,23 @@ std::string table_summary(const E2lConfig& k, const std::string& tables) {
 // ---- the knob ranges: what the derivations (e2l_derive, fai_derive, cor_derive) and the one
 // parameterised RTL accept
 KnobRange fixed_range(char, const E2lConfig&) { return {kCos.width, kCos.width}; }
-KnobRange e2l_range(char key, const E2lConfig& k) {
+
+// The limits of a family with table knobs: l up to w - l_below_w, e up to e_hi (0: f - 1).
+struct TableLimits {
+  KnobRange w, f;
+  int l_below_w, e_hi;
+};
+constexpr TableLimits kE2lLimits{{8, 24}, {kOut.frac + 1, 30}, 3, 0};
+constexpr TableLimits kFaiLimits{{kFaiGuard + 2, 24}, {kOut.frac + 1, 26}, 4, 0};
+constexpr TableLimits kCorLimits{{kFaiGuard + 2, 18}, {24, 38}, 4, 12};
+
+template <const TableLimits& L>
+KnobRange table_range(char key, const E2lConfig& k) {
   switch (key) {
-    case 'w': return {8, 24};
-    case 'f': return {kOut.frac + 1, 30};
-    case 'l': return {1, k.cos_width - 3};
-    default: return {1, k.frac - 1};
-  }
-}
-KnobRange fai_range(char key, const E2lConfig& k) {
-  switch (key) {
-    case 'w': return {kFaiGuard + 2, 24};
-    case 'f': return {kOut.frac + 1, 26};
-    case 'l': return {1, k.cos_width - 4};
-    default: return {1, k.frac - 1};
-  }
-}
-KnobRange cor_range(char key, const E2lConfig& k) {
-  switch (key) {
-    case 'w': return {kFaiGuard + 2, 18};
-    case 'f': return {24, 38};
-    case 'l': return {1, k.cos_width - 4};
-    default: return {1, 12};
+    case 'w': return L.w;
+    case 'f': return L.f;
+    case 'l': return {1, k.cos_width - L.l_below_w};
+    default: return {1, L.e_hi != 0 ? L.e_hi : k.frac - 1};
   }
 }
 
@@ -175,7 +170,7 @@ constexpr FamilyTraits kTraits[] = {
     {Family::kPow, "Pow", "t^n by repeated squaring, one stage per bit of n", kPowStages, false, pow_cost,
      fixed_golden<pow_core>, fixed_range},
     {Family::kE2l, "E2l", "exp2(n log2 t), GPU special-function style", kE2lStages, true, e2l_cost, e2l_golden,
-     e2l_range},
+     table_range<kE2lLimits>},
     {Family::kLyon, "Lyon", "Lyon 1993: (1 - (n/8)(1 - t))^8", kLyonStages, false, lyon_cost,
      fixed_golden<lyon_core>, fixed_range},
     {Family::kCheb, "Cheb", "the paper's parabola with per-n Chebyshev coefficients", kChebStages, false, cheb_cost,
@@ -187,10 +182,10 @@ constexpr FamilyTraits kTraits[] = {
     {Family::kSegmented, "Segmented", "the paper's parabola with a fitted C1 quadratic tail", kChebStages, false,
      seg_cost, fixed_golden<seg_core>, fixed_range},
     {Family::kFaithful, "Faithful", "2^-(n (e + x g(x))), log2 at relative precision: within 1 LSB at every n",
-     kFaiStages, true, fai_cost, fai_golden, fai_range},
+     kFaiStages, true, fai_cost, fai_golden, table_range<kFaiLimits>},
     {Family::kCorrect, "Correct",
      "2^-(n (e + x g(x))) within eps, ties and a table: the nearest code at every input", kCorStages, true,
-     cor_cost, cor_golden, cor_range},
+     cor_cost, cor_golden, table_range<kCorLimits>},
 };
 
 // The manifest's families and kTraits agree entry for entry: a family added to one only fails here.
