@@ -17,6 +17,7 @@
 #include "model/reference.hpp"
 #include "sim/util/error.hpp"
 #include "sim/util/parallel.hpp"
+#include "sim/util/provenance.hpp"
 #include "sim/util/timer.hpp"
 
 namespace brdf::sim {
@@ -47,14 +48,15 @@ std::vector<std::uint32_t> shard_codes(const std::vector<std::uint32_t>& all, co
   return out;
 }
 
-SweepConfig sweep_config(const arch::ArchInfo& a) {
+SweepConfig sweep_config(const arch::Config& a) {
   SweepConfig cfg;
   for (std::uint32_t n = 0; n < kNCodes; ++n) cfg.n_codes.push_back(n);
   cfg.cos_frac = a.cos_width - 2;
   cfg.cos_lo = -static_cast<std::int32_t>(pow2(a.cos_width - 1));
   cfg.cos_hi = static_cast<std::int32_t>(pow2(a.cos_width - 1)) - 1;
+  cfg.arch = &a;  // the registry's entries live as long as the program
   cfg.golden_block = a.eval_block;
-  cfg.make_unit = [name = a.name] { return make_rtl_unit(name, Model::kLanes); };
+  cfg.make_unit = [&a] { return make_rtl_unit(a, Model::kLanes); };
   return cfg;
 }
 
@@ -67,6 +69,7 @@ std::uint64_t SweepResult::not_nearest() const {
 }
 
 void SweepResult::merge(const SweepResult& o) {
+  if (o.arch != arch) throw std::invalid_argument("cannot merge architecture " + o.arch + " into " + arch);
   if (o.engine != engine) throw std::invalid_argument("cannot merge engine " + o.engine + " into " + engine);
   if (o.cos_frac != cos_frac) {
     throw std::invalid_argument("cannot merge cos format Q1." + std::to_string(o.cos_frac) + " into Q1." +
@@ -97,6 +100,7 @@ void SweepResult::merge(const SweepResult& o) {
   std::sort(first_mismatches.begin(), first_mismatches.end(), by_n_then_cos);
   if (first_mismatches.size() > kKeptMismatches) first_mismatches.resize(kKeptMismatches);
   shards.insert(shards.end(), o.shards.begin(), o.shards.end());
+  if (provenance.is_null()) provenance = o.provenance;
 }
 
 namespace {
@@ -121,16 +125,12 @@ struct ThreadResult {
 // shard, so that joining the parts does not repeat the run's.
 SweepResult n_code_result(const ThreadResult& one, std::uint32_t n_code, const SweepConfig& cfg,
                           const RtlUnit* unit) {
-  SweepResult r;
-  r.engine = cfg.rtl ? "rtl" : "golden";
+  SweepResult r = empty_result(cfg);
   r.vectors = one.vectors;
   r.mismatches = one.mismatches;
   r.first_mismatches = one.first;
   r.per_n = one.per_n;
   r.n_codes = {n_code};
-  r.cos_lo = cfg.cos_lo;
-  r.cos_hi = cfg.cos_hi;
-  r.cos_frac = cfg.cos_frac;
   r.rtl_cycles = one.cycles;
   r.rtl_lanes = unit != nullptr ? unit->lanes() : 0;
   return r;
@@ -232,6 +232,16 @@ void show_progress(const std::atomic<std::size_t>& done, std::size_t total, std:
 
 }  // namespace
 
+SweepResult empty_result(const SweepConfig& cfg) {
+  SweepResult r;
+  r.arch = cfg.arch->name;
+  r.engine = cfg.rtl ? "rtl" : "golden";
+  r.cos_lo = cfg.cos_lo;
+  r.cos_hi = cfg.cos_hi;
+  r.cos_frac = cfg.cos_frac;
+  return r;
+}
+
 SweepResult run_sweep(const SweepConfig& cfg) {
   const auto cos_min = -static_cast<std::int32_t>(pow2(cfg.cos_frac + 1));
   if (cfg.cos_frac < 1 || cfg.cos_frac > 24 || cfg.cos_lo > cfg.cos_hi || cfg.cos_lo < cos_min ||
@@ -242,7 +252,7 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   for (std::uint32_t n : cfg.n_codes) {
     if (n >= kNCodes) throw std::invalid_argument("bad n code " + std::to_string(n));
   }
-  if (!cfg.golden_block || (cfg.rtl && !cfg.make_unit)) {
+  if (cfg.arch == nullptr || !cfg.golden_block || (cfg.rtl && !cfg.make_unit)) {
     throw std::invalid_argument("sweep: no architecture configured (see sweep_config())");
   }
   const util::Stopwatch start;
@@ -265,8 +275,7 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   std::atomic<std::size_t> done{0};
   std::atomic<bool> failed{false};
   std::mutex mu;
-  SweepResult res;
-  res.engine = cfg.rtl ? "rtl" : "golden";
+  SweepResult res = empty_result(cfg);
   std::exception_ptr error;  // the first thread's failure
   auto work = [&] {
     try {
@@ -313,12 +322,10 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   std::sort(res.first_mismatches.begin(), res.first_mismatches.end(), by_n_then_cos);
   if (res.first_mismatches.size() > cfg.keep_mismatches) res.first_mismatches.resize(cfg.keep_mismatches);
   res.n_codes = sorted_codes;
-  res.cos_lo = cfg.cos_lo;
-  res.cos_hi = cfg.cos_hi;
-  res.cos_frac = cfg.cos_frac;
   res.threads = threads;
   res.shards = {cfg.shard.str()};
   res.wall_s = start.seconds();
+  res.provenance = util::provenance();
   return res;
 }
 
