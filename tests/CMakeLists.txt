@@ -4,12 +4,14 @@ include(Catch)
 add_library(brdf_catch_main STATIC catch_main.cpp)
 target_link_libraries(brdf_catch_main PUBLIC Catch2::Catch2)
 
-# ---- model tests: no Verilator ------------------------------------------------------------
+# ---- model/ tests: no Verilator; label `model` (`ctest -L model`) is every one of them --------
 add_executable(test_model
   model/analysis/test_border_report.cpp
   model/analysis/test_error_budget.cpp
   model/analysis/test_hard_cases.cpp
   model/analysis/test_hardest.cpp
+  model/test_arch_fit.cpp
+  model/test_arch_model.cpp
   model/test_chebyshev.cpp
   model/test_correct.cpp
   model/test_fixed.cpp
@@ -30,12 +32,18 @@ set_tests_properties(model_nearest_exhaustive PROPERTIES LABELS "exhaustive")
 add_test(NAME model_correct_exhaustive COMMAND test_model "[correct][.exhaustive]")
 set_tests_properties(model_correct_exhaustive PROPERTIES LABELS "exhaustive")
 
-# The architectures' golden models (minimax and segmented fits, the shell contract, exp2log2's
-# derived widths), the trade-off's flow (the knob series of its figures, the place-and-route
-# harnesses, the shared cache) and the thread pool the flows share.
-add_executable(test_arch
-  model/test_arch_fit.cpp
-  model/test_arch_model.cpp
+# ---- sim/ tests: one binary and one label per folder of sim/ (sim/*.cpp: test_sim) ---------
+# sim/: the waveform's .gtkw.
+add_executable(test_sim
+  sim/test_wave.cpp
+)
+target_link_libraries(test_sim PRIVATE brdf_sim brdf_catch_main)
+target_compile_definitions(test_sim PRIVATE BRDF_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/sim/data")
+catch_discover_tests(test_sim PROPERTIES LABELS "sim")
+
+# sim/flow/: the trade-off's and design's flow (knob series, place-and-route harnesses, the tool
+# cache, the templates, the logs of formal, mutate and the ASIC step).
+add_executable(test_flow
   sim/flow/test_asic_log.cpp
   sim/flow/test_design.cpp
   sim/flow/test_formal_mutate.cpp
@@ -43,17 +51,25 @@ add_executable(test_arch
   sim/flow/test_pnr_wrapper.cpp
   sim/flow/test_templates.cpp
   sim/flow/test_tradeoff_cache.cpp
-  sim/models/test_model_cache.cpp
-  sim/test_wave.cpp
+)
+target_link_libraries(test_flow PRIVATE brdf_flow brdf_gates brdf_catch_main)
+target_compile_definitions(test_flow PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl"
+                                             BRDF_FLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/sim/flow/data")
+catch_discover_tests(test_flow PROPERTIES LABELS "flow")
+
+# sim/models/: the model cache's keys and a configuration's RTL.
+add_executable(test_models sim/models/test_model_cache.cpp)
+target_link_libraries(test_models PRIVATE brdf_models brdf_catch_main)
+catch_discover_tests(test_models PROPERTIES LABELS "models")
+
+# sim/util/: hashes, the thread pool, provenance.
+add_executable(test_util
   sim/util/test_hash.cpp
   sim/util/test_parallel.cpp
   sim/util/test_provenance.cpp
 )
-target_link_libraries(test_arch PRIVATE brdf_flow brdf_gates brdf_catch_main)
-target_compile_definitions(test_arch PRIVATE BRDF_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl"
-                                             BRDF_FLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/sim/flow/data"
-                                             BRDF_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/sim/data")
-catch_discover_tests(test_arch PROPERTIES LABELS "arch")
+target_link_libraries(test_util PRIVATE brdf_util Threads::Threads brdf_catch_main)
+catch_discover_tests(test_util PROPERTIES LABELS "util")
 
 # The results pages (sim/report/docs_*): filled from hand-written JSON, and `brdfsim docs --check`
 # on the committed pages, then on a copy with one number edited.
