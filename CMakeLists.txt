@@ -129,6 +129,7 @@ add_library(brdf_sim STATIC
   sim/regression.cpp
   sim/sweep.cpp
   sim/sweep_checkpoint.cpp
+  sim/sweep_merge.cpp
   sim/sweep_report.cpp
   sim/wave.cpp
   sim/report/docs_pages.cpp

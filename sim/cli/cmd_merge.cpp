@@ -4,6 +4,7 @@
 
 #include "sim/cli/command.hpp"
 #include "sim/util/fs.hpp"
+#include "sim/sweep_merge.hpp"
 #include "sim/sweep_report.hpp"
 
 namespace brdf::cli {
@@ -25,48 +26,11 @@ Runner add_merge(CLI::App& app) {
   return [o] {
     if (!o->json.empty()) util::check_writable(o->json);
     if (!o->csv.empty()) util::check_writable(o->csv);
-    sim::SweepResult all;
-    bool first = true;
-    std::string arch, arch_path;  // the architecture of the first report, and its file
-    nlohmann::json measured;      // the first report's provenance: where the shards ran, not the merge
-    for (const std::string& path : o->inputs) {
-      const std::string text = util::read_file(path);
-      sim::SweepResult r;
-      try {
-        const nlohmann::json j = nlohmann::json::parse(text);
-        std::string a = "paper";
-        if (j.is_object() && j.contains("arch")) {
-          if (!j["arch"].is_string()) throw std::invalid_argument("field 'arch' is not a string");
-          a = j["arch"].get<std::string>();
-        }
-        if (arch_path.empty()) {
-          arch = a;
-          arch_path = path;
-          if (j.contains("provenance")) measured = j["provenance"];
-        } else if (a != arch) {
-          throw InputError("cannot merge sweeps of different architectures: '" + arch_path + "' is arch '" +
-                           arch + "', '" + path + "' is arch '" + a + "'");
-        }
-        r = sim::sweep_from_json(j);
-      } catch (const nlohmann::json::parse_error& e) {
-        throw InputError("'" + path + "' is not valid JSON (truncated?): " + e.what());
-      } catch (const std::invalid_argument& e) {
-        throw InputError("'" + path + "': " + e.what());
-      }
-      try {
-        if (first) {
-          all = r;
-          first = false;
-        } else {
-          all.merge(r);
-        }
-      } catch (const std::invalid_argument& e) {
-        throw InputError("cannot merge '" + path + "': " + e.what());
-      }
-    }
-    auto merged = sim::sweep_to_json(all);
-    merged["arch"] = arch;  // as `brdfsim sweep` records it
-    if (!measured.is_null()) merged["provenance"] = measured;
+    std::vector<sim::ShardReport> shards;
+    for (const std::string& path : o->inputs) shards.push_back({path, util::read_file(path)});
+    const sim::MergedSweep m = sim::merge_shard_reports(shards);
+    const sim::SweepResult& all = m.result;
+    const auto merged = m.to_json();
     const std::string out = merged.dump(1) + "\n";
     if (o->json.empty()) {
       std::cout << out;
