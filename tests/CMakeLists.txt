@@ -33,9 +33,10 @@ add_test(NAME model_correct_exhaustive COMMAND test_model "[correct][.exhaustive
 set_tests_properties(model_correct_exhaustive PROPERTIES LABELS "exhaustive")
 
 # ---- sim/ tests: one binary and one label per folder of sim/ (sim/*.cpp: test_sim) ---------
-# sim/: the shard merge and the waveform's .gtkw.
+# sim/: the sweep's reports (JSON, per-n CSV, the shard merge) and the waveform's .gtkw.
 add_executable(test_sim
   sim/test_sweep_merge.cpp
+  sim/test_sweep_report.cpp
   sim/test_wave.cpp
 )
 target_link_libraries(test_sim PRIVATE brdf_sim brdf_catch_main)

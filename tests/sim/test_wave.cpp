@@ -84,3 +84,27 @@ TEST_CASE("gtkw: each core's signed signals, one name signed in one core and not
       "TOP.brdf_unit.gen_faithful.u_core.s3_q",     "TOP.brdf_unit.gen_lyon.u_core.s1_v"};
   CHECK(s == want);
 }
+
+TEST_CASE("gtkw: the whole save file of a small trace, groups in data-flow order", "[wave]") {
+  // Given out of order, with signals the groups leave out (a _d copy, an unused flop, a wire).
+  const std::string core = "TOP.brdf_unit.gen_horner.u_core";
+  const std::vector<sim::TraceSignal> signals = {
+      {"TOP.brdf_unit.out_spec_o[15:0]", 16}, {core + ".s2_ax[42:0]", 43},     {core + ".valid_q", 1},
+      {"TOP.brdf_unit.clk_i", 1},             {core + ".s1_x_d[13:0]", 14},    {core + ".unused_q", 1},
+      {core + ".s1_x_q[13:0]", 14},           {core + ".tmp[3:0]", 4},         {"TOP.brdf_unit.in_cos_i[15:0]", 16},
+      {"TOP.brdf_unit.u_acos.s1_diff_q[14:0]", 15}, {"TOP.brdf_unit.out_flags_o[1:0]", 2}};
+  const std::set<std::string> signed_paths = {"TOP.brdf_unit.in_cos_i", core + ".s2_ax"};
+  // 10 ns a clock: zoom -log2(1.6 * 10000) = -13.965784.
+  const std::string want =
+      "[dumpfile] \"u.fst\"\n[timestart] 0\n[size] 1600 900\n[pos] -1 -1\n*-13.965784 0 -1\n"
+      "[sst_width] 260\n[signals_width] 360\n[sst_expanded] 1\n[sst_vpaned_height] 250\n"
+      "@200\n-Inputs\n@28\nTOP.brdf_unit.clk_i\n@420\nTOP.brdf_unit.in_cos_i[15:0]\n"
+      "@200\n-u_acos stage 1\n@24\nTOP.brdf_unit.u_acos.s1_diff_q[14:0]\n"
+      "@200\n-u_core stage 1\n@24\n" + core + ".s1_x_q[13:0]\n"
+      "@200\n-u_core stage 2\n@420\n" + core + ".s2_ax[42:0]\n"
+      "@200\n-Pipeline control\n@28\n" + core + ".valid_q\n"
+      "@200\n-Outputs\n@24\nTOP.brdf_unit.out_spec_o[15:0]\n@28\nTOP.brdf_unit.out_flags_o[1:0]\n";
+  CHECK(sim::gtkw_save_file("u.fst", signals, signed_paths, 10000) == want);
+  // 10 ps a clock: 2^-4 ps a pixel, GTKWave's zoom -4.
+  CHECK(sim::gtkw_save_file("u.fst", signals, signed_paths, 10).find("\n*-4.000000 0 -1\n") != std::string::npos);
+}
