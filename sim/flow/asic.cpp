@@ -77,9 +77,9 @@ AsicResult run_asic(const ToolContext& ctx, const arch::ArchInfo& a) {
   std::error_code ec;
   std::filesystem::remove_all(work, ec);
   if (ctx.finished) ctx.finished("asic " + a.name, t.cached);
-  AsicResult r = t.ok ? read_asic_log(t.text) : AsicResult{};
-  const bool timed_out = t.text.find("command failed (124)") != std::string::npos;  // timeout's status
-  if (!t.ok) r.note = timed_out ? "the OSU mapping did not finish in " + std::to_string(kAsicTimeoutS) + " s"
+  AsicResult r = t.ok() ? read_asic_log(t.text) : AsicResult{};
+  const bool timed_out = t.exit_code == kTimedOut;
+  if (!t.ok()) r.note = timed_out ? "the OSU mapping did not finish in " + std::to_string(kAsicTimeoutS) + " s"
                                 : "yosys or OpenSTA failed: see " + t.path;
   r.tool_s = t.total_s.value_or(0);
   r.cached = t.cached;

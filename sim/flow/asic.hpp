@@ -38,6 +38,8 @@ const char* const kAsicConstraints = "set_driving_cell BUFX2\nset_load 0.01\n";
 /// in 45 min; such a row gets a note, and the cached failure keeps the next run from waiting
 /// again.
 constexpr int kAsicTimeoutS = 600;
+/// timeout(1)'s exit code when the command ran out of time: the ASIC step's "did not finish".
+constexpr int kTimedOut = 124;
 
 /// Yosys and OpenSTA for `a`, one cached tool run (the trade-off's cache). A failed run gives a
 /// note instead of figures.

@@ -14,7 +14,20 @@ namespace brdf::sim::tradeoff {
 namespace {
 
 const char* const kFailed = "FAILED\n";
+const char* const kFailedCode = "command failed (";  // the next line of a failed run: its exit code
 const char* const kTime = "brdfsim-time:";
+
+// The exit code a cache entry records: 0 unless it starts with kFailed, then the code on the
+// line after it (-1 where that line does not hold one).
+int recorded_exit_code(const std::string& text) {
+  const std::size_t failed = std::char_traits<char>::length(kFailed), at = failed + std::char_traits<char>::length(kFailedCode);
+  if (text.compare(0, failed, kFailed) != 0) return 0;
+  if (text.compare(failed, at - failed, kFailedCode) != 0) return -1;
+  const std::size_t close = text.find(')', at);
+  const std::string code = text.substr(at, close == std::string::npos ? 0 : close - at);
+  if (code.empty() || code.find_first_not_of("-0123456789") != std::string::npos) return -1;
+  return std::stoi(code);
+}
 
 std::string first_line(const std::string& cmd) {
   const std::string out = util::run_cmd(cmd + " 2>&1").out;
@@ -57,11 +70,11 @@ ToolRun run_tool(const std::string& dir, const std::string& tag, const std::stri
     std::snprintf(times, sizeof times, "%s total_s=%.3f\n", kTime, r.total_s);
     std::string out = r.out;
     if (!out.empty() && out.back() != '\n') out += '\n';
-    const std::string head = r.status == 0 ? "" : kFailed + ("command failed (" + std::to_string(r.exit_code()) + "): " + cmd + "\n");
+    const std::string head = r.status == 0 ? "" : kFailed + (kFailedCode + std::to_string(r.exit_code()) + "): " + cmd + "\n");
     text = head + out + times;
     util::write_file_atomic(c.path, text);
   }
-  c.ok = text.compare(0, std::char_traits<char>::length(kFailed), kFailed) != 0;
+  c.exit_code = recorded_exit_code(text);
   const std::regex tre(std::string(kTime) + R"( total_s=([0-9.]+))");
   std::smatch m;
   if (std::regex_search(text, m, tre)) c.total_s = std::stod(m[1]);

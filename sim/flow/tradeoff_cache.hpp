@@ -20,8 +20,9 @@ namespace brdf::sim::tradeoff {
 const std::string& tool_versions();
 
 struct ToolRun {
-  std::string text;  ///< the command's output (stdout and stderr)
-  bool ok = true;    ///< exit code 0
+  std::string text;    ///< the command's output (stdout and stderr)
+  int exit_code = 0;   ///< the command's exit code (-1: killed by a signal), cached with its output
+  bool ok() const { return exit_code == 0; }
   bool cached = false;
   std::optional<double> total_s;  ///< wall s of the run that filled the cache
   std::string path;               ///< the cache file

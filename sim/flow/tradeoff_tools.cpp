@@ -220,7 +220,7 @@ PnrResult place(const ToolContext& ctx, const arch::ArchInfo& a, const Round& r,
   if (ctx.finished) ctx.finished(what, t.cached);
   res.cached = t.cached;
   res.pnr_s = t.total_s;
-  read_pnr_log(t.text, t.ok, *p.dev, t.path, res);
+  read_pnr_log(t.text, t.ok(), *p.dev, t.path, res);
   return res;
 }
 
@@ -285,7 +285,7 @@ ToolResult run_plans(const ToolContext& ctx, const ConfigRtl& rtl, const arch::A
   ToolResult out;
   const Round g = synth_round(ctx, rtl, a, nullptr, wd, false);
   const long cells = last_number_after(g.run.text, "Number of cells:");
-  if (!g.run.ok || cells < 0) throw std::runtime_error("Yosys synthesis of " + a.name + " failed: " + g.run.path);
+  if (!g.run.ok() || cells < 0) throw std::runtime_error("Yosys synthesis of " + a.name + " failed: " + g.run.path);
   out.yosys_cells = cells;
   out.cached = g.run.cached;
   if (g.run.total_s) out.yosys_s += *g.run.total_s;
