@@ -19,6 +19,14 @@ std::string param_list(const std::vector<std::pair<std::string, int>>& params) {
   return s + ") ";
 }
 
+// A template filled to stand on lines of its own inside another: without its final newline,
+// which the @FIELD@'s line gives.
+std::string fragment(const std::string& name, const Fields& fields) {
+  std::string text = fill_template(name, fields);
+  if (!text.empty() && text.back() == '\n') text.pop_back();
+  return text;
+}
+
 }  // namespace
 
 const char* harness_name(Harness h) { return h == Harness::kRegistered ? "registered" : "shift"; }
@@ -67,17 +75,28 @@ Wrapper make_wrapper(const Unit& u, Harness h) {
   w.module = u.tag + (h == Harness::kRegistered ? "_pnr_reg" : "_pnr_shift");
   // The buses: in = {in_valid, out_ready, cos, n}, out = {in_ready, out_valid, spec, flags}.
   const auto msb = [](int w) { return std::to_string(w - 1); };
+  // Both forms share the buses (pnr_buses.sv) and the register stage around the unit
+  // (pnr_stage.sv); each form (pnr_reg.sv, pnr_shift.sv) adds its ports and their wiring.
+  const Fields buses = {{"IN_BITS", std::to_string(kCtrlIn + cos_width + kNWidth)},
+                        {"OUT_BITS", std::to_string(kCtrlOut + kOut.width + kFlagWidth)},
+                        {"SPEC_MSB", msb(kOut.width)},
+                        {"FLAGS_MSB", msb(kFlagWidth)}};
+  const Fields stage = {{"TOP", u.top},
+                        {"PARAMS", param_list(u.params)},
+                        {"COS_HI", std::to_string(kNWidth + cos_width - 1)},
+                        {"COS_LO", std::to_string(kNWidth)},
+                        {"N_MSB", msb(kNWidth)}};
   Fields f = {{"MODULE", w.module},
               {"TOP", u.top},
-              {"PARAMS", param_list(u.params)},
-              {"IN_BITS", std::to_string(kCtrlIn + cos_width + kNWidth)},
-              {"OUT_BITS", std::to_string(kCtrlOut + kOut.width + kFlagWidth)},
-              {"N_MSB", msb(kNWidth)},
-              {"SPEC_MSB", msb(kOut.width)},
-              {"FLAGS_MSB", msb(kFlagWidth)},
-              {"COS_HI", std::to_string(kNWidth + cos_width - 1)},
-              {"COS_LO", std::to_string(kNWidth)}};
-  if (h == Harness::kRegistered) f.insert(f.end(), {{"COS_MSB", msb(cos_width)}, {"COS_FRAC", std::to_string(cos_width - 2)}});
+              {"BUSES", fragment("pnr_buses.sv", buses)},
+              {"STAGE", fragment("pnr_stage.sv", stage)}};
+  if (h == Harness::kRegistered) {
+    f.insert(f.end(), {{"COS_MSB", msb(cos_width)},
+                       {"COS_FRAC", std::to_string(cos_width - 2)},
+                       {"N_MSB", msb(kNWidth)},
+                       {"SPEC_MSB", msb(kOut.width)},
+                       {"FLAGS_MSB", msb(kFlagWidth)}});
+  }
   w.text = fill_template(h == Harness::kRegistered ? "pnr_reg.sv" : "pnr_shift.sv", f);
   return w;
 }

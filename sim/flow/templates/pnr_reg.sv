@@ -18,41 +18,9 @@ module @MODULE@ (
   output logic [@SPEC_MSB@:0] out_spec_o,   /// Q1.15
   output logic [@FLAGS_MSB@:0]  out_flags_o   /// n clamped, cos saturated
 );
-  localparam int InBits  = @IN_BITS@;  // in_valid, out_ready, cos, n
-  localparam int OutBits = @OUT_BITS@;  // in_ready, out_valid, spec, flags
-
-  logic [InBits-1:0]  in_d, in_q;
-  logic [OutBits-1:0] out_d, out_q;
-  logic [OutBits-1:0] unit_out;
-  logic               u_in_ready, u_out_valid;
-  logic [@SPEC_MSB@:0]        u_spec;
-  logic [@FLAGS_MSB@:0]         u_flags;
-
-  assign unit_out = {u_in_ready, u_out_valid, u_spec, u_flags};
+@BUSES@
   assign in_d  = {in_valid_i, out_ready_i, in_cos_i, in_n_i};
   assign out_d = unit_out;
   assign {in_ready_o, out_valid_o, out_spec_o, out_flags_o} = out_q;
 
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      in_q  <= '0;
-      out_q <= '0;
-    end else begin
-      in_q  <= in_d;
-      out_q <= out_d;
-    end
-  end
-
-  @TOP@ @PARAMS@u_unit (
-    .clk_i      (clk_i),
-    .rst_ni     (rst_ni),
-    .in_valid_i (in_q[InBits-1]),
-    .in_ready_o (u_in_ready),
-    .in_cos_i   (in_q[@COS_HI@:@COS_LO@]),
-    .in_n_i     (in_q[@N_MSB@:0]),
-    .out_valid_o(u_out_valid),
-    .out_ready_i(in_q[InBits-2]),
-    .out_spec_o (u_spec),
-    .out_flags_o(u_flags)
-  );
-endmodule
+@STAGE@

@@ -14,41 +14,9 @@ module @MODULE@ (
   input  logic load_i,  /// 1: out_q takes the unit's outputs; 0: out_q shifts
   output logic sout_o   /// serial output, out_q's MSB
 );
-  localparam int InBits  = @IN_BITS@;  // in_valid, out_ready, cos, n
-  localparam int OutBits = @OUT_BITS@;  // in_ready, out_valid, spec, flags
-
-  logic [InBits-1:0]  in_d, in_q;
-  logic [OutBits-1:0] out_d, out_q;
-  logic [OutBits-1:0] unit_out;
-  logic               u_in_ready, u_out_valid;
-  logic [@SPEC_MSB@:0]        u_spec;
-  logic [@FLAGS_MSB@:0]         u_flags;
-
-  assign unit_out = {u_in_ready, u_out_valid, u_spec, u_flags};
+@BUSES@
   assign in_d   = {in_q[InBits-2:0], sin_i};
   assign out_d  = load_i ? unit_out : {out_q[OutBits-2:0], 1'b0};
   assign sout_o = out_q[OutBits-1];
 
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      in_q  <= '0;
-      out_q <= '0;
-    end else begin
-      in_q  <= in_d;
-      out_q <= out_d;
-    end
-  end
-
-  @TOP@ @PARAMS@u_unit (
-    .clk_i      (clk_i),
-    .rst_ni     (rst_ni),
-    .in_valid_i (in_q[InBits-1]),
-    .in_ready_o (u_in_ready),
-    .in_cos_i   (in_q[@COS_HI@:@COS_LO@]),
-    .in_n_i     (in_q[@N_MSB@:0]),
-    .out_valid_o(u_out_valid),
-    .out_ready_i(in_q[InBits-2]),
-    .out_spec_o (u_spec),
-    .out_flags_o(u_flags)
-  );
-endmodule
+@STAGE@
