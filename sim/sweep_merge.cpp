@@ -37,8 +37,8 @@ MergedSweep merge_shard_reports(const std::vector<ShardReport>& shards) {
         m.arch = a;
         if (j.contains("provenance")) m.provenance = j["provenance"];
       } else if (a != m.arch) {
-        throw InputError("cannot merge sweeps of different architectures: '" + first_path + "' is arch '" +
-                         m.arch + "', '" + s.path + "' is arch '" + a + "'");
+        throw InputError("cannot merge sweeps of different architectures: '" + first_path +
+                         "' is arch '" + m.arch + "', '" + s.path + "' is arch '" + a + "'");
       }
       r = sweep_from_json(j);
     } catch (const nlohmann::json::parse_error& e) {

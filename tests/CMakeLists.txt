@@ -40,7 +40,8 @@ add_executable(test_sim
   sim/test_wave.cpp
 )
 target_link_libraries(test_sim PRIVATE brdf_sim brdf_catch_main)
-target_compile_definitions(test_sim PRIVATE BRDF_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/sim/data")
+target_compile_definitions(test_sim PRIVATE
+                           BRDF_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/sim/data")
 catch_discover_tests(test_sim PROPERTIES LABELS "sim")
 
 # sim/flow/: the trade-off's and design's flow (knob series, place-and-route harnesses, the tool

@@ -79,8 +79,10 @@ AsicResult run_asic(const ToolContext& ctx, const arch::ArchInfo& a) {
   if (ctx.finished) ctx.finished("asic " + a.name, t.cached);
   AsicResult r = t.ok() ? read_asic_log(t.text) : AsicResult{};
   const bool timed_out = t.exit_code == kTimedOut;
-  if (!t.ok()) r.note = timed_out ? "the OSU mapping did not finish in " + std::to_string(kAsicTimeoutS) + " s"
-                                : "yosys or OpenSTA failed: see " + t.path;
+  if (!t.ok()) {
+    r.note = timed_out ? "the OSU mapping did not finish in " + std::to_string(kAsicTimeoutS) + " s"
+                       : "yosys or OpenSTA failed: see " + t.path;
+  }
   r.tool_s = t.total_s.value_or(0);
   r.cached = t.cached;
   return r;

@@ -20,7 +20,8 @@ const char* const kTime = "brdfsim-time:";
 // The exit code a cache entry records: 0 unless it starts with kFailed, then the code on the
 // line after it (-1 where that line does not hold one).
 int recorded_exit_code(const std::string& text) {
-  const std::size_t failed = std::char_traits<char>::length(kFailed), at = failed + std::char_traits<char>::length(kFailedCode);
+  const std::size_t failed = std::char_traits<char>::length(kFailed);
+  const std::size_t at = failed + std::char_traits<char>::length(kFailedCode);
   if (text.compare(0, failed, kFailed) != 0) return 0;
   if (text.compare(failed, at - failed, kFailedCode) != 0) return -1;
   const std::size_t close = text.find(')', at);
@@ -70,7 +71,8 @@ ToolRun run_tool(const std::string& dir, const std::string& tag, const std::stri
     std::snprintf(times, sizeof times, "%s total_s=%.3f\n", kTime, r.total_s);
     std::string out = r.out;
     if (!out.empty() && out.back() != '\n') out += '\n';
-    const std::string head = r.status == 0 ? "" : kFailed + (kFailedCode + std::to_string(r.exit_code()) + "): " + cmd + "\n");
+    const std::string code = std::to_string(r.exit_code());
+    const std::string head = r.status == 0 ? "" : kFailed + (kFailedCode + code + "): " + cmd + "\n");
     text = head + out + times;
     util::write_file_atomic(c.path, text);
   }

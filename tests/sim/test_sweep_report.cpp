@@ -1,7 +1,6 @@
 // The sweep report's writers (sim/sweep_report.cpp): the JSON a merge and a checkpoint read back,
 // and the per-n CSV. Each expected field and line is worked out by hand from the result built here.
 #include <catch2/catch.hpp>
-
 #include <string>
 
 #include "sim/sweep_report.hpp"
@@ -48,16 +47,19 @@ TEST_CASE("sweep JSON: the writer's fields, as worked out by hand", "[report][js
   CHECK(j["max_abs"] == 0.0625);
   CHECK(j["max_abs_at"]["n"] == 1);
   CHECK(j["max_abs_at"]["psi"].get<double>() == Approx(1.0471975511965976));  // acos(1/2)
-  CHECK(j["first_mismatches"][0]["wave"] == "brdfsim wave --n 1 --cos 8188:8194 --out mismatch_n1_cos8191.fst");
+  CHECK(j["first_mismatches"][0]["wave"] ==
+        "brdfsim wave --n 1 --cos 8188:8194 --out mismatch_n1_cos8191.fst");
   CHECK(j["per_n"][1]["sum_sq_fx"] == "36893488147419103232");  // 2^65
   CHECK(j["per_n"][0]["rms"] == 0.0625);
   // rms over both n: sqrt((2^56 + 2^65) 2^-62 / 6) = sqrt((1/64 + 8) / 6)
   CHECK(j["rms"].get<double>() == Approx(1.1558276).epsilon(1e-7));
 }
 
-TEST_CASE("sweep JSON: what the writer writes the reader reads back, field for field", "[report][json]") {
+TEST_CASE("sweep JSON: what the writer writes the reader reads back, field for field",
+          "[report][json]") {
   const SweepResult r = hand_result();
-  const SweepResult back = brdf::sim::sweep_from_json(nlohmann::json::parse(brdf::sim::sweep_to_json(r).dump()));
+  const SweepResult back =
+      brdf::sim::sweep_from_json(nlohmann::json::parse(brdf::sim::sweep_to_json(r).dump()));
   CHECK(back.engine == r.engine);
   CHECK(back.vectors == 6);
   CHECK(back.mismatches == 1);
@@ -87,7 +89,8 @@ TEST_CASE("sweep JSON: the reader names a missing or malformed field", "[report]
   CHECK_THROWS_WITH(brdf::sim::sweep_from_json(without), "missing field 'count' in a per_n entry");
   auto bad = j;
   bad["per_n"][1]["sum_sq_fx"] = "12x";
-  CHECK_THROWS_WITH(brdf::sim::sweep_from_json(bad), "malformed field 'sum_sq_fx' in a per_n entry");
+  CHECK_THROWS_WITH(brdf::sim::sweep_from_json(bad),
+                    "malformed field 'sum_sq_fx' in a per_n entry");
   auto twice = j;
   twice["per_n"][1]["n"] = 1;
   CHECK_THROWS_WITH(brdf::sim::sweep_from_json(twice), "bad or repeated n 1 in per_n");

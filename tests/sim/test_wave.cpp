@@ -88,11 +88,17 @@ TEST_CASE("gtkw: each core's signed signals, one name signed in one core and not
 TEST_CASE("gtkw: the whole save file of a small trace, groups in data-flow order", "[wave]") {
   // Given out of order, with signals the groups leave out (a _d copy, an unused flop, a wire).
   const std::string core = "TOP.brdf_unit.gen_horner.u_core";
-  const std::vector<sim::TraceSignal> signals = {
-      {"TOP.brdf_unit.out_spec_o[15:0]", 16}, {core + ".s2_ax[42:0]", 43},     {core + ".valid_q", 1},
-      {"TOP.brdf_unit.clk_i", 1},             {core + ".s1_x_d[13:0]", 14},    {core + ".unused_q", 1},
-      {core + ".s1_x_q[13:0]", 14},           {core + ".tmp[3:0]", 4},         {"TOP.brdf_unit.in_cos_i[15:0]", 16},
-      {"TOP.brdf_unit.u_acos.s1_diff_q[14:0]", 15}, {"TOP.brdf_unit.out_flags_o[1:0]", 2}};
+  const std::vector<sim::TraceSignal> signals = {{"TOP.brdf_unit.out_spec_o[15:0]", 16},
+                                                 {core + ".s2_ax[42:0]", 43},
+                                                 {core + ".valid_q", 1},
+                                                 {"TOP.brdf_unit.clk_i", 1},
+                                                 {core + ".s1_x_d[13:0]", 14},
+                                                 {core + ".unused_q", 1},
+                                                 {core + ".s1_x_q[13:0]", 14},
+                                                 {core + ".tmp[3:0]", 4},
+                                                 {"TOP.brdf_unit.in_cos_i[15:0]", 16},
+                                                 {"TOP.brdf_unit.u_acos.s1_diff_q[14:0]", 15},
+                                                 {"TOP.brdf_unit.out_flags_o[1:0]", 2}};
   const std::set<std::string> signed_paths = {"TOP.brdf_unit.in_cos_i", core + ".s2_ax"};
   // 10 ns a clock: zoom -log2(1.6 * 10000) = -13.965784.
   const std::string want =
@@ -106,5 +112,6 @@ TEST_CASE("gtkw: the whole save file of a small trace, groups in data-flow order
       "@200\n-Outputs\n@24\nTOP.brdf_unit.out_spec_o[15:0]\n@28\nTOP.brdf_unit.out_flags_o[1:0]\n";
   CHECK(sim::gtkw_save_file("u.fst", signals, signed_paths, 10000) == want);
   // 10 ps a clock: 2^-4 ps a pixel, GTKWave's zoom -4.
-  CHECK(sim::gtkw_save_file("u.fst", signals, signed_paths, 10).find("\n*-4.000000 0 -1\n") != std::string::npos);
+  const std::string fast = sim::gtkw_save_file("u.fst", signals, signed_paths, 10);
+  CHECK(fast.find("\n*-4.000000 0 -1\n") != std::string::npos);
 }

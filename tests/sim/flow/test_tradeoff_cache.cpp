@@ -77,7 +77,8 @@ TEST_CASE("a tool run's exit code is its own, not a number in its output", "[flo
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("the tool key holds the tool versions and the cache follows XDG_CACHE_HOME", "[flow][cache]") {
+TEST_CASE("the tool key holds the tool versions and the cache follows XDG_CACHE_HOME",
+          "[flow][cache]") {
   CHECK(tool_versions().find("Yosys") != std::string::npos);
   CHECK(tool_versions().find("nextpnr-ice40") != std::string::npos);
   const char* old = std::getenv("XDG_CACHE_HOME");
