@@ -182,6 +182,12 @@ add_executable(brdfsim
 target_link_libraries(brdfsim PRIVATE brdf_cli brdf_scene brdf_flow brdf_gates)
 target_compile_options(brdfsim PRIVATE -Wall -Wextra -Wno-unused-parameter)
 set_target_properties(brdfsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# brdfsim's own files are its commands: options and dispatch, no hot loop (the sweep's code is in
+# the libraries, at -O3). Each includes header-only CLI11 and nlohmann/json, whose inline code
+# took most of its compile time, once per file: as two unity files at -O1 they cost 30 CPU s
+# instead of 239 (ccache off, GCC 12). Editing one command recompiles its half.
+set_target_properties(brdfsim PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 11)
+target_compile_options(brdfsim PRIVATE -O1)
 # bench finds the Icarus test bench and the SystemC executable through these.
 target_compile_definitions(brdfsim PRIVATE BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                            BRDF_BINARY_DIR="${PROJECT_BINARY_DIR}")
