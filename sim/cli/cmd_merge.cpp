@@ -4,6 +4,7 @@
 
 #include "sim/cli/command.hpp"
 #include "sim/util/fs.hpp"
+#include "sim/sweep_merge.hpp"
 #include "sim/sweep_report.hpp"
 
 namespace brdf::cli {
@@ -25,34 +26,10 @@ Runner add_merge(CLI::App& app) {
   return [o] {
     if (!o->json.empty()) util::check_writable(o->json);
     if (!o->csv.empty()) util::check_writable(o->csv);
-    sim::SweepResult all;
-    std::string first_path;
-    for (const std::string& path : o->inputs) {
-      const std::string text = util::read_file(path);
-      sim::SweepResult r;
-      try {
-        r = sim::sweep_from_json(nlohmann::json::parse(text));
-      } catch (const nlohmann::json::parse_error& e) {
-        throw InputError("'" + path + "' is not valid JSON (truncated?): " + e.what());
-      } catch (const std::invalid_argument& e) {
-        throw InputError("'" + path + "': " + e.what());
-      }
-      if (first_path.empty()) {
-        all = r;
-        first_path = path;
-        continue;
-      }
-      if (r.arch != all.arch) {  // merge() refuses it too; this names both files
-        throw InputError("cannot merge sweeps of different architectures: '" + first_path + "' is arch '" +
-                         all.arch + "', '" + path + "' is arch '" + r.arch + "'");
-      }
-      try {
-        all.merge(r);
-      } catch (const std::invalid_argument& e) {
-        throw InputError("cannot merge '" + path + "': " + e.what());
-      }
-    }
-    const auto merged = sim::sweep_to_json(all);  // the first part's arch and provenance
+    std::vector<sim::ShardReport> shards;
+    for (const std::string& path : o->inputs) shards.push_back({path, util::read_file(path)});
+    const sim::SweepResult all = sim::merge_shard_reports(shards);
+    const auto merged = sim::sweep_to_json(all);
     const std::string out = merged.dump(1) + "\n";
     if (o->json.empty()) {
       std::cout << out;
