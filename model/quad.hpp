@@ -1,5 +1,5 @@
 // A function by per-segment quadratics, the one quadratic interpolator of the golden models
-// (rtl/common/brdf_quad.sv bit for bit): correct's g(x) and its exp2.
+// (rtl/common/brdf_interp.sv on a {c2, c1, c0} table, bit for bit): correct's g(x) and its exp2.
 //
 // Segment i of 2^bits covers [lo + i h, lo + (i + 1) h); r = 0..2^rest - 1 is the position in it,
 // u = r / 2^rest. With c0, c1, c2 >= 0 at Q.frac (the fitted f on the segment is

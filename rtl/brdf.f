@@ -9,13 +9,13 @@ common/brdf_rom.sv
 common/brdf_lzc.sv
 common/brdf_normalise.sv
 common/brdf_interp.sv
-common/brdf_quad.sv
 common/brdf_exp2.sv
 paper/brdf_acos.sv
 paper/brdf_paper_coef.sv
 paper/brdf_horner_core.sv
 arch/seg/brdf_seg_select.sv
 arch/e2l/brdf_e2l_core.sv
+arch/faithful/brdf_fai_pipe.sv
 arch/faithful/brdf_faithful_core.sv
 arch/correct/brdf_correct_core.sv
 arch/pow/brdf_pow_core.sv

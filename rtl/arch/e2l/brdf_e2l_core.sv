@@ -6,7 +6,7 @@
 //            L = e + logT[f[F-1:LR]] + round(dlog * f[LR-1:0] / 2^LR)   -> L Q.Q signed, <= 0
 //   stage 2: y = n * L                                                   -> y Q.Q signed, <= 0
 //   stage 3: spec = 2^y rounded to Q1.15 by the exp2 back end brdf_exp2 (shared with
-//            brdf_faithful_core)
+//            brdf_fai_pipe)
 // where LR = F - LogBits. The tables are brdf_rom_pkg's (one per distinct
 // (LogBits, Frac) and (ExpBits, Frac)), and every width below follows from the four knobs and the
 // tables' field widths, the way model/e2l.cpp derives them (E2lDerived).
@@ -76,8 +76,14 @@ module brdf_e2l_core #(
 
   // ---- Stage 3: exp2 (the shared back end) -------------------------------------------------
   brdf_pkg::spec_t s3_spec, s3_d, s3_q;
-  brdf_exp2 #(.ExpBits(ExpBits), .Frac(Frac), .YWidth(YWidth)) u_exp2 (
+  brdf_exp2 #(
+    .Table (brdf_rom_pkg::e2l_exp_table(ExpBits, Frac)),
+    .Frac  (Frac),
+    .YWidth(YWidth)
+  ) u_exp2 (
     .y_i   (s2_q),
+    .ovr_i (1'b0),  // every output rounded to nearest
+    .up_i  (1'b0),
     .spec_o(s3_spec)
   );
   assign s3_d = en_i ? s3_spec : s3_q;
