@@ -13,19 +13,22 @@ namespace {
 
 struct Args {
   double max_abs = 0, max_lsb = 0, min_fmax = 0;
-  bool faithful = false;
+  bool faithful = false, correct = false;
   CLI::Option *abs_opt = nullptr, *lsb_opt = nullptr, *fmax_opt = nullptr;
 };
 
 // The one target the options name; InputError naming the bad value otherwise.
 sim::design::Target target(const Args& a) {
-  const int given = (a.abs_opt->count() > 0) + (a.lsb_opt->count() > 0) + a.faithful;
-  if (given != 1) throw InputError("design: give exactly one of --max-abs, --max-lsb and --faithful");
+  const int given = (a.abs_opt->count() > 0) + (a.lsb_opt->count() > 0) + a.faithful + a.correct;
+  if (given != 1) throw InputError("design: give exactly one of --max-abs, --max-lsb, --faithful and --correct");
   char buf[96];
   sim::design::Target t;
   if (a.faithful) {
     t.max_abs = 1.0 / 32768, t.strict = true;
     t.text = "faithful (max abs < 2^-15, one output LSB)";
+  } else if (a.correct) {
+    t.max_abs = 1.0 / 32768, t.strict = true, t.nearest = true;  // nearest implies half an LSB
+    t.text = "correctly rounded (the nearest code at every input, ties up)";
   } else if (a.abs_opt->count()) {
     if (!(a.max_abs > 0) || !std::isfinite(a.max_abs)) {
       throw InputError("--max-abs " + a.abs_opt->as<std::string>() + ": needs a positive number");
@@ -77,6 +80,8 @@ Runner add_design(CLI::App& app) {
   a->abs_opt = sub->add_option("--max-abs", a->max_abs, "Target: max abs error against cos^n at every input");
   a->lsb_opt = sub->add_option("--max-lsb", a->max_lsb, "Target: max abs error in output LSBs (2^-15)");
   sub->add_flag("--faithful", a->faithful, "Target: within one output LSB (< 2^-15) at every input");
+  sub->add_flag("--correct", a->correct,
+                "Target: correctly rounded, the nearest code at every input (sweep.json's not_nearest = 0)");
   sub->add_option("--cos-width", o->cos_width, "Input width in bits")->capture_default_str();
   sub->add_option("--device", o->device,
                   "Cost: hx8k or up5k (logic cells, then DSPs, then block RAMs, after place and route), or "

@@ -40,20 +40,21 @@ void add_tool_steps(Progress& prog, const arch::ArchInfo& a, const Options& o) {
   prog.add("nextpnr-ice40 " + a.name + " " + label, kToolWeight);
 }
 
-double max_abs(const SweepResult& s) {
-  double m = 0;
-  for (const auto& [n, st] : s.per_n) m = std::max(m, st.max_abs);
-  return m;
+Accuracy accuracy(const SweepResult& s) {
+  Accuracy a;
+  for (const auto& [n, st] : s.per_n) a.max_abs = std::max(a.max_abs, st.max_abs);
+  a.not_nearest = s.not_nearest();
+  return a;
 }
 
 // The golden model alone over `n_codes` (empty: every n code).
-double golden_max_abs(const arch::ArchInfo& a, const std::vector<std::uint32_t>& n_codes, unsigned threads) {
+Accuracy golden_accuracy(const arch::ArchInfo& a, const std::vector<std::uint32_t>& n_codes, unsigned threads) {
   SweepConfig cfg = sweep_config(a);
   cfg.rtl = false;
   cfg.progress = false;
   cfg.threads = threads;
   if (!n_codes.empty()) cfg.n_codes = n_codes;
-  return max_abs(run_sweep(cfg));
+  return accuracy(run_sweep(cfg));
 }
 
 tradeoff::ToolContext tool_context(const Options& o, Progress& prog, bool cache_only) {
@@ -163,7 +164,7 @@ void screen(std::vector<Candidate>& cands, Progress& prog) {
   for (std::size_t lo = 0, s = 0; lo < cands.size(); lo += kScreenStep, ++s) {
     prog.started(steps[s]);
     for (std::size_t k = lo; k < std::min(cands.size(), lo + kScreenStep); ++k) {
-      cands[k].screen_abs = golden_max_abs(*cands[k].arch, slice, 0);
+      cands[k].screen = golden_accuracy(*cands[k].arch, slice, 0);
     }
     prog.finished(steps[s], false);
   }
@@ -171,15 +172,15 @@ void screen(std::vector<Candidate>& cands, Progress& prog) {
 
 // The exhaustive golden sweep of candidate c (once), as a progress step.
 bool passes(Candidate& c, const Options& o, Progress& prog, Result& res) {
-  if (!c.max_abs) {
+  if (!c.swept) {
     const std::string what = "golden sweep " + c.arch->name;
     prog.add(what, kSweepWeight);
     prog.started(what);
-    c.max_abs = golden_max_abs(*c.arch, {}, 0);
+    c.swept = golden_accuracy(*c.arch, {}, 0);
     prog.finished(what, false);
     ++res.swept;
   }
-  return o.target.met(*c.max_abs);
+  return o.target.met(*c.swept);
 }
 
 // A knob family is worth calibrating only when one of its kGateSweeps most accurate survivors
@@ -189,13 +190,13 @@ bool family_can_meet(std::vector<Candidate>& cands, std::vector<std::size_t> idx
                      Result& res) {
   constexpr std::size_t kGateSweeps = 3;
   std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
-    return *cands[a].screen_abs < *cands[b].screen_abs;
+    return cands[a].screen->max_abs < cands[b].screen->max_abs;
   });
   for (std::size_t k = 0; k < std::min(kGateSweeps, idx.size()); ++k) {
     if (passes(cands[idx[k]], o, prog, res)) return true;
   }
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3g", *cands[idx.front()].max_abs);
+  std::snprintf(buf, sizeof buf, "%.3g", cands[idx.front()].swept->max_abs);
   res.dropped.push_back(cands[idx.front()].arch->family_name() + ": its " +
                         std::to_string(std::min(kGateSweeps, idx.size())) +
                         " most accurate on the screen fail the exhaustive sweep (best " + buf + ")");
@@ -229,7 +230,7 @@ std::vector<std::size_t> cost_order(std::vector<Candidate>& cands, const std::ve
     if (m != measured.end()) {
       const Candidate keep = c;
       c = *m;
-      c.screen_abs = keep.screen_abs, c.max_abs = keep.max_abs;
+      c.screen = keep.screen, c.swept = keep.swept;
       c.predicted = model_cost(c, o);
     } else {
       if (knob_families.count(c.arch->family_name())) c.predicted = fit.predict(*c.arch);
@@ -255,7 +256,7 @@ std::vector<Candidate> rank_finalists(std::vector<Candidate> fin, const Options&
       if (x.arch != c.arch) continue;
       const Candidate keep = c;
       c = x;
-      c.screen_abs = keep.screen_abs, c.max_abs = keep.max_abs, c.predicted = keep.predicted;
+      c.screen = keep.screen, c.swept = keep.swept, c.predicted = keep.predicted;
     }
   }
   const bool dev = device_cost(o);
@@ -290,12 +291,12 @@ std::optional<std::size_t> pick_winner(std::vector<Candidate>& ranked, Progress&
 std::string why_none(const std::vector<Candidate>& cands, const Result& res, const Options& o) {
   const Candidate* best = nullptr;
   for (const Candidate& c : cands) {
-    if (c.screen_abs && (!best || *c.screen_abs < *best->screen_abs)) best = &c;
+    if (c.screen && (!best || c.screen->max_abs < best->screen->max_abs)) best = &c;
   }
   char buf[160];
   if (res.screen_passed == 0) {
     std::snprintf(buf, sizeof buf, "the most accurate, %s, has max abs %.3g on the screen's n codes alone",
-                  best ? best->arch->name.c_str() : "-", best ? *best->screen_abs : 0.0);
+                  best ? best->arch->name.c_str() : "-", best ? best->screen->max_abs : 0.0);
     return "no configuration of " + std::to_string(res.screened) + " at " + std::to_string(o.cos_width) +
            " bits meets " + o.target.text + ": " + buf;
   }
@@ -326,7 +327,7 @@ Result run(const Options& options) {
   screen(cands, prog);
   std::vector<std::size_t> alive;
   for (std::size_t i = 0; i < cands.size(); ++i) {
-    if (o.target.met(*cands[i].screen_abs)) alive.push_back(i);
+    if (o.target.met(*cands[i].screen)) alive.push_back(i);
   }
   res.screen_passed = alive.size();
   const std::vector<std::size_t> order = cost_order(cands, alive, o, prog, res);

@@ -28,11 +28,21 @@
 
 namespace brdf::sim::design {
 
+/// What the golden model measured of a candidate over some n codes.
+struct Accuracy {
+  double max_abs = 0;             ///< against cos^n of the input code
+  std::uint64_t not_nearest = 0;  ///< outputs that are not the correctly rounded code
+};
+
 struct Target {
-  double max_abs = 0;   ///< the bound on the max abs error against cos^n of the input code
-  bool strict = false;  ///< faithful: max abs < bound (within one output LSB at every input)
-  std::string text;     ///< "max abs <= 1.22e-04 (4 LSB)" for the report
-  bool met(double e) const { return strict ? e < max_abs : e <= max_abs; }
+  double max_abs = 0;    ///< the bound on the max abs error against cos^n of the input code
+  bool strict = false;   ///< faithful: max abs < bound (within one output LSB at every input)
+  bool nearest = false;  ///< correct: every output the correctly rounded code (not_nearest = 0)
+  std::string text;      ///< "max abs <= 1.22e-04 (4 LSB)" for the report
+  bool met(const Accuracy& a) const {
+    if (nearest && a.not_nearest != 0) return false;
+    return strict ? a.max_abs < max_abs : a.max_abs <= max_abs;
+  }
 };
 
 struct Options {
@@ -49,8 +59,8 @@ struct Options {
 
 struct Candidate {
   const arch::ArchInfo* arch = nullptr;
-  std::optional<double> screen_abs;  ///< max abs on the screen's n codes
-  std::optional<double> max_abs;     ///< exhaustive golden sweep
+  std::optional<Accuracy> screen;  ///< on the screen's n codes: each figure a lower bound
+  std::optional<Accuracy> swept;   ///< exhaustive golden sweep
   std::optional<double> predicted;   ///< the cost model's figure (LC or generic cells)
   // Measured by synthesis (and place and route on a device).
   std::optional<long> cells, lcs, dsps, rams;

@@ -21,8 +21,10 @@ nlohmann::ordered_json candidate_json(const Candidate& c) {
   j["arch"] = c.arch->name;
   j["family"] = c.arch->family_name();
   j["manifest_line"] = manifest_line(*c.arch);
-  j["max_abs"] = opt(c.max_abs);  // exhaustive golden sweep
-  j["max_abs_lsb"] = c.max_abs ? nlohmann::ordered_json(*c.max_abs / kLsb) : nlohmann::ordered_json();
+  const nlohmann::ordered_json none;  // exhaustive golden sweep:
+  j["max_abs"] = c.swept ? nlohmann::ordered_json(c.swept->max_abs) : none;
+  j["max_abs_lsb"] = c.swept ? nlohmann::ordered_json(c.swept->max_abs / kLsb) : none;
+  j["not_nearest"] = c.swept ? nlohmann::ordered_json(c.swept->not_nearest) : none;
   j["multipliers"] = arch::multiplier_count(*c.arch);
   j["table_bits"] = c.arch->table_bits;
   j["latency_cycles"] = c.arch->latency_cycles;
@@ -45,7 +47,8 @@ std::string num(const std::optional<long>& v) { return v ? tradeoff::with_commas
 nlohmann::ordered_json to_json(const Result& r, const Options& o) {
   nlohmann::ordered_json j;
   j["provenance"] = util::provenance();
-  j["target"] = {{"max_abs", o.target.max_abs}, {"strict", o.target.strict}, {"text", o.target.text}};
+  j["target"] = {{"max_abs", o.target.max_abs}, {"strict", o.target.strict},
+                 {"nearest", o.target.nearest}, {"text", o.target.text}};
   j["cos_width"] = o.cos_width;
   j["device"] = o.device;
   j["min_fmax_mhz"] = opt(o.min_fmax);
@@ -74,7 +77,8 @@ std::string to_table(const Result& r, const Options& o) {
   for (std::size_t k = 0; k < r.ranked.size(); ++k) {
     const Candidate& c = r.ranked[k];
     std::snprintf(buf, sizeof buf, "| %s | %s | %.3g | %.2f | %.0f | %s |", r.winner && k == *r.winner ? "**winner**" : "",
-                  c.arch->name.c_str(), c.max_abs.value_or(0), c.max_abs.value_or(0) / kLsb, c.predicted.value_or(0),
+                  c.arch->name.c_str(), c.swept.value_or(Accuracy{}).max_abs, c.swept.value_or(Accuracy{}).max_abs / kLsb,
+                  c.predicted.value_or(0),
                   num(c.cells).c_str());
     s << buf;
     if (dev) {

@@ -99,8 +99,17 @@ TEST_CASE("design's manifest line is the manifest's own for a manifest configura
 TEST_CASE("design's faithful target is strict, the others inclusive", "[arch][design]") {
   sim::design::Target t;
   t.max_abs = 1.0 / 32768;
-  REQUIRE(t.met(1.0 / 32768));
+  REQUIRE(t.met({1.0 / 32768, 0}));
   t.strict = true;
-  REQUIRE_FALSE(t.met(1.0 / 32768));
-  REQUIRE(t.met(0.99 / 32768));
+  REQUIRE_FALSE(t.met({1.0 / 32768, 0}));
+  REQUIRE(t.met({0.99 / 32768, 0}));
+}
+
+TEST_CASE("design's correct target refuses any output that is not the nearest code", "[arch][design]") {
+  sim::design::Target t;
+  t.max_abs = 1.0 / 32768, t.strict = true;
+  REQUIRE(t.met({0.6 / 32768, 3}));
+  t.nearest = true;
+  REQUIRE_FALSE(t.met({0.6 / 32768, 3}));
+  REQUIRE(t.met({0.5 / 32768, 0}));
 }
