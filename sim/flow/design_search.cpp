@@ -140,7 +140,7 @@ std::vector<const arch::ArchInfo*> calibration_specs(std::vector<const arch::Arc
 
 std::string manifest_line(const arch::ArchInfo& a) {
   const arch::E2lConfig& k = a.e2l;
-  const bool knobs = knob_family(a);
+  const bool knobs = k.frac != 0;  // l, e, f: exp2log2, faithful, correct (0 for the others, as in the manifest)
   std::string name = a.name;
   if (knobs && name.find(':') != std::string::npos) {
     name = a.family_name() + "-w" + std::to_string(k.cos_width) + "-l" + std::to_string(k.log_bits) + "-e" +

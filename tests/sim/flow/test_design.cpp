@@ -88,12 +88,14 @@ TEST_CASE("design's manifest line is the manifest's own for a manifest configura
   std::stringstream def;
   def << in.rdbuf();
   REQUIRE(!def.str().empty());
-  for (const char* m : {"faithful-w16-l6-e7-f16", "exp2log2-w18-l8-e6-f22", "pow-exact", "faithful"}) {
+  for (const char* m : {"faithful-w16-l6-e7-f16", "exp2log2-w18-l8-e6-f22", "pow-exact", "faithful", "correct"}) {
     INFO(m);
     REQUIRE(def.str().find(sim::design::manifest_line(arch::resolve(m))) != std::string::npos);
   }
   const auto& off = arch::resolve("exp2log2:w=17,l=9,e=6,f=19");
   REQUIRE(sim::design::manifest_line(off) == "BRDF_CONFIG(\"exp2log2-w17-l9-e6-f19\", E2l, 17, 9, 6, 19)");
+  REQUIRE(sim::design::manifest_line(arch::resolve("correct:w=18")) ==
+          "BRDF_CONFIG(\"correct-w18-l8-e8-f36\", Correct, 18, 8, 8, 36)");
 }
 
 TEST_CASE("design's faithful target is strict, the others inclusive", "[arch][design]") {
