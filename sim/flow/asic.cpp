@@ -20,7 +20,7 @@ namespace {
 
 std::string osu_script(const std::vector<std::string>& files, const arch::ArchInfo& a, const std::string& out) {
   Fields f = rtl_fields(files, a);
-  f.insert(f.end(), {{"LIB", kOsu018Lib}, {"OUT", out}});
+  f.insert(f.end(), {{"LIB", kOsu018Lib}, {"OUT", out}, {"ABC", abc_script_option(a, true)}});
   return fill_template("asic_osu018.ys", f);
 }
 

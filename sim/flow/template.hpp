@@ -36,6 +36,13 @@ std::string space_joined(const std::vector<std::string>& files);
 /// chparam) and TOP (its top module).
 Fields rtl_fields(const std::vector<std::string>& files, const arch::ArchInfo& a);
 
+/// The ABC field of the mapping templates (asic_osu018.ys with `sized`, gates_generic.ys): empty
+/// (Yosys's default ABC script) but for correct, whose SAT sweeping (&fraig -x, at most 10^6
+/// conflicts at a node) ran for hours on its six wide multipliers. " -script +..." then is Yosys's
+/// default script of that mapping with &fraig bounded at 10^3 conflicts, as &dch's own default:
+/// a pair it cannot prove in time is left unmerged, so the netlist stays equivalent.
+std::string abc_script_option(const arch::ArchInfo& a, bool sized);
+
 /// Writes a filled script to `path`, a Yosys one-liner with the newline it lacks, and returns
 /// `path`.
 std::string write_script(const std::string& path, const std::string& text);

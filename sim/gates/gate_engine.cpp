@@ -21,7 +21,7 @@ std::string yosys_script(const std::vector<std::string>& files, const arch::Arch
                          const std::string& out) {
   if (kind == NetlistKind::kOsu018) return tradeoff::osu_script(files, a, out);
   Fields f = rtl_fields(files, a);
-  f.emplace_back("OUT", out);
+  f.insert(f.end(), {{"OUT", out}, {"ABC", abc_script_option(a, false)}});
   return fill_template("gates_generic.ys", f);
 }
 
