@@ -62,8 +62,8 @@ std::vector<Vector> width_extremes() {
 // of `brdfsim mutate`), each with the mutant it kills.
 std::vector<Vector> mutation_witnesses() {
   return {
-      // exp2log2-w16-l8-e6-f18, 500 mutants, seed 1, mutant 12 (cnot1 on brdf_exp2's rounding
-      // constant `half`): 5 of 67,108,864 inputs differ, this one first (0x7 for 0x6).
+      // exp2log2-w16-l8-e6-f18, 500 mutants, seed 1, mutant 12 (cnot1 on the rounding constant
+      // `half` that brdf_exp2 then added): 5 of 67,108,864 inputs differ, this one first (0x7 for 0x6).
       {6985, 10},
   };
 }

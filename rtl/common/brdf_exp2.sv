@@ -5,8 +5,9 @@
 // (model/correct.cpp). With Q = Frac and ER = Frac - (the table's address bits):
 //   y = yi + yf (yi = floor y); y < 2^E2lMinExp -> 0; else
 //   e2   = the table's interpolation at yf (brdf_interp)             (Q1.Q, 1..2)
-//   spec = (e2 + a) / 2^sh, sh = Q - 15 - yi, a = 2^(sh-1) (round to nearest, ties up), or
-//          up_i * 2^sh when ovr_i (floor, plus the rounding a caller knows better)  -> Q1.15
+//   spec = floor(e2 / 2^sh) + r, sh = Q - 15 - yi >= 1, r = bit sh-1 of e2 (round to nearest,
+//          ties up: the same as (e2 + 2^(sh-1)) >> sh), or up_i when ovr_i (the rounding a
+//          caller knows better)                                            -> Q1.15
 // Latency: combinational (0 cycles): the caller registers spec_o.
 // Multipliers: those of brdf_interp (one for a linear table, two for a quadratic one).
 // Formats: y_i Q.Frac signed, <= 0; spec_o Q1.15 unsigned.
@@ -29,7 +30,6 @@ module brdf_exp2 #(
   localparam int YiWidth   = YWidth - Q;    // floor(y)
   localparam int SWidth    = $clog2(Q + 3); // output shift Q - 15 - yi, 0..Q + 2
   localparam int E2Width   = Q + 2;         // 2^yf, Q1.Q
-  localparam int SumWidth  = Q + 3;
   localparam int MinExpMag = -brdf_pkg::E2lMinExp;
   localparam logic signed [YWidth-1:0] MinY = -($signed(YWidth'(MinExpMag)) <<< Q);  // E2lMinExp * 2^Q
 
@@ -37,8 +37,9 @@ module brdf_exp2 #(
   logic [YiWidth-1:0]           yi;     // floor(y), E2lMinExp..0 when !under
   logic [SWidth-1:0]            shift;  // Q - 15 - yi
   logic [E2Width-1:0]           e2;     // Q1.Q, 1.0 .. 2.0
-  logic [SumWidth-1:0]          half, add, sum, spec_full;
-  logic [SumWidth-OutWidth-1:0] unused_spec_msbs;
+  logic [E2Width-1:0]           floor_e2, sum;  // sum < 2^(E2Width - 1): no carry out
+  logic                         round_bit;
+  logic [E2Width-OutWidth-1:0]  unused_spec_msbs;
   logic [YiWidth-SWidth-1:0]    unused_yi_msbs;
 
   assign under          = y_i < MinY;
@@ -50,10 +51,9 @@ module brdf_exp2 #(
     .rest_i (y_i[ER-1:0]),
     .value_o(e2)
   );
-  assign half             = SumWidth'(1) << (shift - SWidth'(1));
-  assign add              = ovr_i ? (SumWidth'(up_i) << shift) : half;
-  assign sum              = SumWidth'(e2) + add;
-  assign spec_full        = sum >> shift;
-  assign unused_spec_msbs = spec_full[SumWidth-1:OutWidth];
-  assign spec_o = under ? '0 : spec_full[OutWidth-1:0];
+  assign floor_e2         = e2 >> shift;
+  assign round_bit        = ovr_i ? up_i : e2[shift - SWidth'(1)];
+  assign sum              = floor_e2 + E2Width'(round_bit);
+  assign unused_spec_msbs = sum[E2Width-1:OutWidth];
+  assign spec_o = under ? '0 : sum[OutWidth-1:0];
 endmodule

@@ -86,7 +86,8 @@ Fields rtl_fields(const std::vector<std::string>& files, const arch::ArchInfo& a
 
 std::string abc_script_option(const arch::ArchInfo& a, bool sized) {
   if (a.family_id != arch::Family::kCorrect) return "";
-  const std::string map = "+strash;&get,-n;&fraig,-x,-C,1000;&put;scorr;dc2;dretime;strash;&get,-n;&dch,-f;&nf,{D};&put";
+  const std::string map =
+      "+strash;&get,-n;&fraig,-x,-C,1000;&put;scorr;dc2;dretime;strash;&get,-n;&dch,-f;&nf,{D};&put";
   return " -script " + map + (sized ? ";buffer;upsize,{D};dnsize,{D};stime,-p" : "");
 }
 

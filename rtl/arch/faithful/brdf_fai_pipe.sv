@@ -79,7 +79,7 @@ module brdf_fai_pipe #(
   assign s1_n_d   = en_i ? n_i : s1_n_q;
   assign s1_ovr_d = en_i ? ovr_i : s1_ovr_q;
 
-  // ---- Stage 2: l = e + x g = -log2 t ------------------------------------------------------------
+  // ---- Stage 2: l = e + x g = -log2 t -----------------------------------------------------------
   logic [XgWidth-1:0]      s2_xg;   // Q.(F + Q)
   logic signed [XgrW-1:0]  s2_xgr;  // Q.(Q + G), >= 0
   logic [LWidth-1:0]       s2_l;
@@ -99,7 +99,7 @@ module brdf_fai_pipe #(
   assign s2_n_d   = en_i ? s1_n_q : s2_n_q;
   assign s2_ovr_d = en_i ? s1_ovr_q : s2_ovr_q;
 
-  // ---- Stage 3: y = -round(n l) -------------------------------------------------------------------
+  // ---- Stage 3: y = -round(n l) -----------------------------------------------------------------
   logic [NlWidth-1:0]       s3_nl;  // Q.(Q + G)
   logic signed [YWidth-1:0] s3_big_l;
   logic signed [YWidth-1:0] s3_d, s3_q;
@@ -113,7 +113,7 @@ module brdf_fai_pipe #(
   assign s3_d     = en_i ? -s3_big_l : s3_q;
   assign s3_ovr_d = en_i ? s2_ovr_q : s3_ovr_q;
 
-  // ---- Stage 4: exp2 (the shared back end), its rounding overridden where ovr says -----------
+  // ---- Stage 4: exp2 (the shared back end), its rounding overridden where ovr says ---------
   brdf_pkg::spec_t s4_spec, s4_d, s4_q;
   brdf_exp2 #(.Table(ETable), .Frac(Frac), .YWidth(YWidth)) u_exp2 (
     .y_i   (s3_q),
