@@ -64,7 +64,8 @@ std::int64_t acos_psi_code(std::uint32_t u_code) {
   if (u_code == 0) return 0;
   const AcosSteps st = acos_steps(u_code);
   const AcosEntry& en = acos_table()[st.index];
-  const std::int64_t ext = (en.base << kAcosFracBits) + en.diff * static_cast<std::int64_t>(st.frac);
+  const std::int64_t ext =
+      (en.base << kAcosFracBits) + en.diff * static_cast<std::int64_t>(st.frac);
   return round_shift(ext, kAcosFracBits + kAcosGuard);
 }
 

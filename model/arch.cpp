@@ -45,10 +45,12 @@ const ChebCoef& cheb_coef(int n) {
     const auto& b = b_table();
     for (int k = kNMin; k <= kNMax; ++k) {
       const Quadratic q = cheb_eq35(k, b[static_cast<std::size_t>(k - kNMin)]);
-      const ChebCoef c{quantise(q.A, kCoefFrac), quantise(q.B, kCoefFrac), quantise(q.C, kCoefFrac)};
+      const ChebCoef c{quantise(q.A, kCoefFrac), quantise(q.B, kCoefFrac),
+                       quantise(q.C, kCoefFrac)};
       auto fits = [](std::int64_t v, int w) { return v >= -pow2(w - 1) && v < pow2(w - 1); };
       if (!fits(c.a, kChebAWidth) || !fits(c.b, kChebBWidth) || !fits(c.c, kChebCWidth)) {
-        throw std::logic_error("cheb-rom: coefficient of n = " + std::to_string(k) + " overflows its field");
+        throw std::logic_error("cheb-rom: coefficient of n = " + std::to_string(k) +
+                               " overflows its field");
       }
       t.push_back(c);
     }

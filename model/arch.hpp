@@ -43,8 +43,8 @@ struct Mult {
 
 /// Golden output of every cos code cos_lo .. cos_lo + count - 1 for one n code. One call per
 /// block: the sweep pays no indirect call per vector.
-using BlockEval =
-    std::function<void(std::uint32_t n_code, std::int32_t cos_lo, std::uint64_t count, UnitResult* out)>;
+using BlockEval = std::function<void(std::uint32_t n_code, std::int32_t cos_lo, std::uint64_t count,
+                                     UnitResult* out)>;
 using VectorEval = std::function<UnitResult(std::int32_t cos_code, std::uint32_t n_code)>;
 
 /// A datapath's cost at given knobs: its one-line description, multipliers and ROM bits.
@@ -84,25 +84,26 @@ struct FamilyTraits {
 /// reference from there on: its names, its parameters and what its family's traits give at them.
 struct Config {
   // ---- names
-  std::string name;    ///< the configuration: a manifest line, or the canonical "FAMILY:KEY=VALUE,..."
+  std::string
+      name;  ///< the configuration: a manifest line, or the canonical "FAMILY:KEY=VALUE,..."
   std::string family;  ///< its family's CLI name: the family's first manifest line ("pow-exact")
   Family family_id = Family::kPaper;  ///< brdf_unit's Arch parameter
   const FamilyTraits* traits = nullptr;
-  bool in_manifest = false;  ///< a line of model/arch_manifest.def (else made from knobs)
+  bool in_manifest = false;       ///< a line of model/arch_manifest.def (else made from knobs)
   std::string top = "brdf_unit";  ///< RTL top module, with `params`
   /// Name of the configuration's RTL build: "brdf_unit" for the paper's unit, otherwise
   /// "brdf_unit_" + the CLI name in snake case (the Verilated class is "V" + this).
   std::string rtl_name;
   // ---- parameters
-  E2lConfig e2l{};   ///< w, l, e, f (l, e, f are 0 in a family without table knobs)
+  E2lConfig e2l{};             ///< w, l, e, f (l, e, f are 0 in a family without table knobs)
   int cos_width = kCos.width;  ///< in_cos_i bits, Q1.(cos_width - 2)
-  std::vector<std::pair<std::string, int>> knobs;   ///< e.g. {"log_bits", 8}; empty: no knobs
+  std::vector<std::pair<std::string, int>> knobs;  ///< e.g. {"log_bits", 8}; empty: no knobs
   /// brdf_unit's parameters for this configuration (Verilator -G, Yosys chparam, Icarus -P).
   std::vector<std::pair<std::string, int>> params;
   // ---- what the family's traits give at these parameters
-  std::string summary;      ///< one line
-  std::string config;       ///< the knobs of this configuration, e.g. "64-entry tables"
-  int latency_cycles = 0;   ///< accept in cycle c, result in c + latency (out_ready high)
+  std::string summary;          ///< one line
+  std::string config;           ///< the knobs of this configuration, e.g. "64-entry tables"
+  int latency_cycles = 0;       ///< accept in cycle c, result in c + latency (out_ready high)
   int initiation_interval = 1;  ///< cycles between accepted inputs at full rate
   std::vector<Mult> mults;
   std::int64_t table_bits = 0;  ///< ROM bits
@@ -139,8 +140,8 @@ const FamilyTraits& traits(Family f);
 std::vector<Family> families();
 
 // ---- The shell: model/shell.hpp (namespace brdf, shared with brdf::eval) ---------------------
-using brdf::Conditioned;
 using brdf::condition;
+using brdf::Conditioned;
 using brdf::shell_block;
 using brdf::shell_eval;
 
@@ -165,7 +166,7 @@ struct ChebCoef {
 /// ROM fields, signed: cheb-rom runs the paper's Horner datapath, so A, B, C keep its widths.
 constexpr int kChebAWidth = spec::kAWidth, kChebBWidth = spec::kBWidth, kChebCWidth = spec::kCWidth;
 constexpr int kChebStages = kAcosStages + 3;  ///< brdf_acos, then ROM / h1 / f as the paper's
-const ChebCoef& cheb_coef(int n);  ///< n = 1..1000
+const ChebCoef& cheb_coef(int n);             ///< n = 1..1000
 std::uint32_t cheb_core(std::int32_t t, int n);
 
 // ---- schlick: t / (n - n t + t) = t / (t + n u), one divider ------------------------------------

@@ -41,7 +41,6 @@ void check_widths(const char* arch, int n, std::int64_t a, std::int64_t b, std::
 
 bool fits_signed(std::int64_t v, int w) { return v >= -pow2(w - 1) && v < pow2(w - 1); }
 
-
 }  // namespace
 
 SegShape seg_shape(const Quadratic& q, double psi1) {

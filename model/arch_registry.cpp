@@ -34,19 +34,22 @@ const ManifestLine kManifest[] = {
 // formats (model/formats.hpp, model/core_spec.hpp: the widths brdf_pkg is generated from).
 constexpr int kPsiOperand = kPsi.width + 1;  // x = psi, unsigned, as a signed operand
 Mult acos_mult() { return {acos_diff_width(), kAcosFracBits, 1}; }  // diff * frac in brdf_acos
-constexpr Mult kAPsi{spec::kAWidth, kPsiOperand, 1};    // A * x
-constexpr Mult kH1Psi{spec::kH1Width, kPsiOperand, 1};  // h1 * x
+constexpr Mult kAPsi{spec::kAWidth, kPsiOperand, 1};                // A * x
+constexpr Mult kH1Psi{spec::kH1Width, kPsiOperand, 1};              // h1 * x
 
 // The arccos front end's ROM (448 x (base + diff)) of every architecture behind brdf_acos.
-std::int64_t acos_rom_bits() { return std::int64_t{kAcosEntries} * (acos_base_width() + acos_diff_width()); }
-constexpr std::int64_t kCoefRomBits = std::int64_t{kNMax} * (kChebAWidth + kChebBWidth + kChebCWidth);
+std::int64_t acos_rom_bits() {
+  return std::int64_t{kAcosEntries} * (acos_base_width() + acos_diff_width());
+}
+constexpr std::int64_t kCoefRomBits =
+    std::int64_t{kNMax} * (kChebAWidth + kChebBWidth + kChebCWidth);
 
 // The shell around the core `core(t, n)` of a configuration with its own input width.
 template <typename Core>
 Golden knob_golden(int cos_frac, Core core) {
   const auto one = static_cast<std::int32_t>(pow2(cos_frac));
-  const BlockEval block = [core, one](std::uint32_t n_code, std::int32_t cos_lo, std::uint64_t count,
-                                      UnitResult* out) {
+  const BlockEval block = [core, one](std::uint32_t n_code, std::int32_t cos_lo,
+                                      std::uint64_t count, UnitResult* out) {
     for (std::uint64_t i = 0; i < count; ++i) {
       const Conditioned c = condition(cos_lo + static_cast<std::int32_t>(i), n_code, one);
       out[i] = {c.zero ? 0u : core(c.t, c.n), c.flags};
@@ -68,8 +71,9 @@ Golden fixed_golden(const E2lConfig&) {
 
 // "input 16 bits, 256/64-entry log2/exp2 tables, Q.18": a table-driven configuration's summary.
 std::string table_summary(const E2lConfig& k, const std::string& tables) {
-  return "input " + std::to_string(k.cos_width) + " bits, " + std::to_string(1 << k.log_bits) + "/" +
-         std::to_string(1 << k.exp_bits) + "-entry " + tables + " tables, Q." + std::to_string(k.frac);
+  return "input " + std::to_string(k.cos_width) + " bits, " + std::to_string(1 << k.log_bits) +
+         "/" + std::to_string(1 << k.exp_bits) + "-entry " + tables + " tables, Q." +
+         std::to_string(k.frac);
 }
 
 // ---- the knob ranges: what the derivations (e2l_derive, fai_derive, cor_derive) and the one
@@ -88,10 +92,14 @@ constexpr TableLimits kCorLimits{{kFaiGuard + 2, 18}, {24, 38}, 4, 12};
 template <const TableLimits& L>
 KnobRange table_range(char key, const E2lConfig& k) {
   switch (key) {
-    case 'w': return L.w;
-    case 'f': return L.f;
-    case 'l': return {1, k.cos_width - L.l_below_w};
-    default: return {1, L.e_hi != 0 ? L.e_hi : k.frac - 1};
+    case 'w':
+      return L.w;
+    case 'f':
+      return L.f;
+    case 'l':
+      return {1, k.cos_width - L.l_below_w};
+    default:
+      return {1, L.e_hi != 0 ? L.e_hi : k.frac - 1};
   }
 }
 
@@ -103,11 +111,13 @@ Cost paper_cost(const E2lConfig&) {
           acos_rom_bits() + std::int64_t{kBIntervals} * 2 * spec::kBWidth};
 }
 Cost pow_cost(const E2lConfig&) {
-  return {"Q1.20 intermediates, LSB-first square and multiply", {{kPowFrac + 1, kPowFrac + 1, 2 * kPowStages - 1}},
+  return {"Q1.20 intermediates, LSB-first square and multiply",
+          {{kPowFrac + 1, kPowFrac + 1, 2 * kPowStages - 1}},
           0};
 }
 Cost cheb_cost(const E2lConfig&) {
-  return {"exact eq. 3.5 A, B, C per n (1000-entry ROM); 448-entry arccos", {acos_mult(), kAPsi, kH1Psi},
+  return {"exact eq. 3.5 A, B, C per n (1000-entry ROM); 448-entry arccos",
+          {acos_mult(), kAPsi, kH1Psi},
           acos_rom_bits() + kCoefRomBits};
 }
 Cost schlick_cost(const E2lConfig&) {
@@ -120,10 +130,12 @@ Cost lyon_cost(const E2lConfig&) {
 // vertex rule adds an adder, the tail reuses both Horner multipliers.
 Cost mmx_cost(const E2lConfig&) {
   return {"per-n A, B, C of least max error on [0, pi/2], vertex rule; 448-entry arccos",
-          {acos_mult(), kAPsi, kH1Psi}, acos_rom_bits() + kCoefRomBits};
+          {acos_mult(), kAPsi, kH1Psi},
+          acos_rom_bits() + kCoefRomBits};
 }
 Cost seg_cost(const E2lConfig&) {
-  return {"paper parabola to psi1(n), C1 tail K (psi_e - psi)^2; 448-entry arccos", {acos_mult(), kAPsi, kH1Psi},
+  return {"paper parabola to psi1(n), C1 tail K (psi_e - psi)^2; 448-entry arccos",
+          {acos_mult(), kAPsi, kH1Psi},
           acos_rom_bits() + std::int64_t{kNMax} * kSegEntryBits};
 }
 Cost e2l_cost(const E2lConfig& k) {
@@ -136,17 +148,25 @@ Cost fai_cost(const E2lConfig& k) {
   const FaiDerived& d = fai_derived(k);
   // g interpolation, x * g, n * l, exp2 interpolation
   return {table_summary(k, "g/exp2"),
-          {{d.gdiff_w, d.g_rest, 1}, {d.cos_frac - 1, d.g_w, 1}, {kNWidth, d.l_w, 1}, {d.exp.diff_w, d.exp.rest, 1}},
+          {{d.gdiff_w, d.g_rest, 1},
+           {d.cos_frac - 1, d.g_w, 1},
+           {kNWidth, d.l_w, 1},
+           {d.exp.diff_w, d.exp.rest, 1}},
           d.table_bits};
 }
 Cost cor_cost(const E2lConfig& k) {
   const CorDerived& d = cor_derived(k);
   const auto inner_w = [](const QuadTable& t) { return std::max(t.c1_w, t.c2_w) + 1; };
   // g: c2 * r, inner * r; x * g; n * l; exp2: c2 * r, inner * r
-  return {table_summary(k, "quadratic g/exp2") + ", " + std::to_string(d.table.size()) + " exceptions",
-          {{d.g.c2_w, d.g.rest, 1}, {inner_w(d.g), d.g.rest, 1}, {d.cos_frac - 1, d.g_w, 1},
-           {kNWidth, d.l_w, 1}, {d.exp.c2_w, d.exp.rest, 1}, {inner_w(d.exp), d.exp.rest, 1}},
-          d.table_bits};
+  return {
+      table_summary(k, "quadratic g/exp2") + ", " + std::to_string(d.table.size()) + " exceptions",
+      {{d.g.c2_w, d.g.rest, 1},
+       {inner_w(d.g), d.g.rest, 1},
+       {d.cos_frac - 1, d.g_w, 1},
+       {kNWidth, d.l_w, 1},
+       {d.exp.c2_w, d.exp.rest, 1},
+       {inner_w(d.exp), d.exp.rest, 1}},
+      d.table_bits};
 }
 
 // ---- the golden cores of the families with knobs, at their own input width
@@ -165,27 +185,28 @@ Golden cor_golden(const E2lConfig& k) {
 }
 
 constexpr FamilyTraits kTraits[] = {
-    {Family::kPaper, "Paper", "the paper's parabola in psi behind an interpolated arccos", kLatencyCycles, false,
-     paper_cost, paper_golden, fixed_range},
-    {Family::kPow, "Pow", "t^n by repeated squaring, one stage per bit of n", kPowStages, false, pow_cost,
-     fixed_golden<pow_core>, fixed_range},
-    {Family::kE2l, "E2l", "exp2(n log2 t), GPU special-function style", kE2lStages, true, e2l_cost, e2l_golden,
-     table_range<kE2lLimits>},
+    {Family::kPaper, "Paper", "the paper's parabola in psi behind an interpolated arccos",
+     kLatencyCycles, false, paper_cost, paper_golden, fixed_range},
+    {Family::kPow, "Pow", "t^n by repeated squaring, one stage per bit of n", kPowStages, false,
+     pow_cost, fixed_golden<pow_core>, fixed_range},
+    {Family::kE2l, "E2l", "exp2(n log2 t), GPU special-function style", kE2lStages, true, e2l_cost,
+     e2l_golden, table_range<kE2lLimits>},
     {Family::kLyon, "Lyon", "Lyon 1993: (1 - (n/8)(1 - t))^8", kLyonStages, false, lyon_cost,
      fixed_golden<lyon_core>, fixed_range},
-    {Family::kCheb, "Cheb", "the paper's parabola with per-n Chebyshev coefficients", kChebStages, false, cheb_cost,
-     fixed_golden<cheb_core>, fixed_range},
-    {Family::kSchlick, "Schlick", "Schlick 1994: t / (n - n t + t)", kSchlickStages, false, schlick_cost,
-     fixed_golden<schlick_core>, fixed_range},
-    {Family::kMinimax, "Minimax", "per-n minimax parabola, 0 past its vertex", kChebStages, false, mmx_cost,
-     fixed_golden<mmx_core>, fixed_range},
-    {Family::kSegmented, "Segmented", "the paper's parabola with a fitted C1 quadratic tail", kChebStages, false,
-     seg_cost, fixed_golden<seg_core>, fixed_range},
-    {Family::kFaithful, "Faithful", "2^-(n (e + x g(x))), log2 at relative precision: within 1 LSB at every n",
-     kFaiStages, true, fai_cost, fai_golden, table_range<kFaiLimits>},
+    {Family::kCheb, "Cheb", "the paper's parabola with per-n Chebyshev coefficients", kChebStages,
+     false, cheb_cost, fixed_golden<cheb_core>, fixed_range},
+    {Family::kSchlick, "Schlick", "Schlick 1994: t / (n - n t + t)", kSchlickStages, false,
+     schlick_cost, fixed_golden<schlick_core>, fixed_range},
+    {Family::kMinimax, "Minimax", "per-n minimax parabola, 0 past its vertex", kChebStages, false,
+     mmx_cost, fixed_golden<mmx_core>, fixed_range},
+    {Family::kSegmented, "Segmented", "the paper's parabola with a fitted C1 quadratic tail",
+     kChebStages, false, seg_cost, fixed_golden<seg_core>, fixed_range},
+    {Family::kFaithful, "Faithful",
+     "2^-(n (e + x g(x))), log2 at relative precision: within 1 LSB at every n", kFaiStages, true,
+     fai_cost, fai_golden, table_range<kFaiLimits>},
     {Family::kCorrect, "Correct",
-     "2^-(n (e + x g(x))) within eps, ties and a table: the nearest code at every input", kCorStages, true,
-     cor_cost, cor_golden, table_range<kCorLimits>},
+     "2^-(n (e + x g(x))) within eps, ties and a table: the nearest code at every input",
+     kCorStages, true, cor_cost, cor_golden, table_range<kCorLimits>},
 };
 
 // The manifest's families and kTraits agree entry for entry: a family added to one only fails here.
@@ -203,7 +224,8 @@ constexpr bool traits_match_manifest() {
   }
   return true;
 }
-static_assert(traits_match_manifest(), "kTraits needs one entry per BRDF_FAMILY, in the manifest's order");
+static_assert(traits_match_manifest(),
+              "kTraits needs one entry per BRDF_FAMILY, in the manifest's order");
 
 std::string snake(const std::string& s) {
   std::string out;
@@ -219,7 +241,8 @@ const char* family_cli_name(Family f) {
   throw std::logic_error("arch: no configuration of family " + std::to_string(static_cast<int>(f)));
 }
 
-Config make_config(const std::string& name, Family family, const E2lConfig& knobs, bool in_manifest) {
+Config make_config(const std::string& name, Family family, const E2lConfig& knobs,
+                   bool in_manifest) {
   const FamilyTraits& t = traits(family);
   Config a;
   a.name = name;
@@ -233,9 +256,13 @@ Config make_config(const std::string& name, Family family, const E2lConfig& knob
   // brdf_unit's parameters: Arch and CosWidth always, the table knobs when the family has them.
   a.params = {{"Arch", static_cast<int>(family)}, {"CosWidth", knobs.cos_width}};
   if (t.table_knobs) {
-    a.knobs = {{"cos_width", knobs.cos_width}, {"log_bits", knobs.log_bits}, {"exp_bits", knobs.exp_bits},
+    a.knobs = {{"cos_width", knobs.cos_width},
+               {"log_bits", knobs.log_bits},
+               {"exp_bits", knobs.exp_bits},
                {"frac", knobs.frac}};
-    a.params.insert(a.params.end(), {{"LogBits", knobs.log_bits}, {"ExpBits", knobs.exp_bits}, {"Frac", knobs.frac}});
+    a.params.insert(
+        a.params.end(),
+        {{"LogBits", knobs.log_bits}, {"ExpBits", knobs.exp_bits}, {"Frac", knobs.frac}});
   }
   a.summary = t.summary;
   a.latency_cycles = t.latency_cycles;
@@ -254,7 +281,8 @@ Config make_config(const std::string& name, Family family, const E2lConfig& knob
 const std::vector<Config>& all() {
   static const std::vector<Config> v = [] {
     std::vector<Config> out;
-    for (const ManifestLine& m : kManifest) out.push_back(make_config(m.name, m.family, m.knobs, true));
+    for (const ManifestLine& m : kManifest)
+      out.push_back(make_config(m.name, m.family, m.knobs, true));
     return out;
   }();
   return v;

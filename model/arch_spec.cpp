@@ -1,6 +1,7 @@
 // --arch values: a manifest name, or "FAMILY:KEY=VALUE,..." resolved to one configuration of the
 // registry (model/arch.hpp, resolve()). The knob keys are the letters of the configuration names
-// (exp2log2-w16-l8-e6-f18): w, l, e, f; their legal ranges are their family's (FamilyTraits::range).
+// (exp2log2-w16-l8-e6-f18): w, l, e, f; their legal ranges are their family's
+// (FamilyTraits::range).
 #include <stdexcept>
 
 #include "arch.hpp"
@@ -31,7 +32,8 @@ const Config* family_default(const std::string& family) {
 std::string family_names(bool knobs) {
   std::string s;
   for (const Config& a : all()) {
-    if (family_default(a.family) == &a && a.traits->table_knobs == knobs) s += (s.empty() ? "" : ", ") + a.family;
+    if (family_default(a.family) == &a && a.traits->table_knobs == knobs)
+      s += (s.empty() ? "" : ", ") + a.family;
   }
   return s;
 }
@@ -44,7 +46,8 @@ const Config* find_manifest(const std::string& name) {
 }
 
 int parse_value(const std::string& spec, const std::string& item, const std::string& text) {
-  if (text.empty() || text.size() > 6 || text.find_first_not_of("0123456789") != std::string::npos) {
+  if (text.empty() || text.size() > 6 ||
+      text.find_first_not_of("0123456789") != std::string::npos) {
     throw std::invalid_argument("'" + spec + "': knob " + item + " needs a whole number");
   }
   return std::stoi(text);
@@ -66,10 +69,12 @@ E2lConfig parse_knobs(const std::string& spec, const Config& base, const std::st
     int i = 0;
     while (i < 4 && !(eq == 1 && item[0] == kKnobs[i].key)) ++i;
     if (i == 4 || (!t.table_knobs && kKnobs[i].key != 'w')) {
-      throw std::invalid_argument("'" + spec + "': " + family + " has no knob '" + item.substr(0, eq) +
+      throw std::invalid_argument("'" + spec + "': " + family + " has no knob '" +
+                                  item.substr(0, eq) +
                                   "' (its knobs: " + (t.table_knobs ? "w, l, e, f" : "w") + ")");
     }
-    if (set[i]) throw std::invalid_argument("'" + spec + "': knob " + item.substr(0, 1) + " given twice");
+    if (set[i])
+      throw std::invalid_argument("'" + spec + "': knob " + item.substr(0, 1) + " given twice");
     set[i] = true;
     k.*kKnobs[i].field = parse_value(spec, item.substr(0, 1), item.substr(2));
   }
@@ -78,9 +83,9 @@ E2lConfig parse_knobs(const std::string& spec, const Config& base, const std::st
     const KnobRange r = t.range(kb.key, k);
     const int v = k.*kb.field;
     if (v < r.lo || v > r.hi) {
-      throw std::invalid_argument("'" + spec + "': knob " + std::string(1, kb.key) + " (" + kb.what + ") of " +
-                                  family + " must be " + std::to_string(r.lo) + ".." + std::to_string(r.hi) +
-                                  ", not " + std::to_string(v));
+      throw std::invalid_argument("'" + spec + "': knob " + std::string(1, kb.key) + " (" +
+                                  kb.what + ") of " + family + " must be " + std::to_string(r.lo) +
+                                  ".." + std::to_string(r.hi) + ", not " + std::to_string(v));
     }
   }
   return k;
@@ -93,15 +98,16 @@ std::string canonical(const std::string& family, const FamilyTraits& t, const E2
 }
 
 bool same_knobs(const E2lConfig& a, const E2lConfig& b) {
-  return a.cos_width == b.cos_width && a.log_bits == b.log_bits && a.exp_bits == b.exp_bits && a.frac == b.frac;
+  return a.cos_width == b.cos_width && a.log_bits == b.log_bits && a.exp_bits == b.exp_bits &&
+         a.frac == b.frac;
 }
 
 }  // namespace
 
 std::invalid_argument unknown_architecture(const std::string& spec) {
   return std::invalid_argument("unknown architecture '" + spec + "' (known: " + names() +
-                               "; or FAMILY:KEY=VALUE,... with a family of " + family_names(true) + ", " +
-                               family_names(false) + ")");
+                               "; or FAMILY:KEY=VALUE,... with a family of " + family_names(true) +
+                               ", " + family_names(false) + ")");
 }
 
 const Config& resolve(const std::string& spec) {
@@ -138,12 +144,17 @@ std::string spec_help() {
     for (const Knob& kb : kKnobs) {
       const KnobRange r = a.traits->range(kb.key, {24, 0, 0, 30});
       const std::string hi = kb.key == 'l' ? "w-" + std::to_string(24 - r.hi)
-                             : kb.key == 'e' && a.family_id != Family::kCorrect ? "f-1" : std::to_string(r.hi);
-      s += "    " + std::string(1, kb.key) + "  " + kb.what + ": " + std::to_string(r.lo) + ".." + hi + "\n";
+                             : kb.key == 'e' && a.family_id != Family::kCorrect
+                                 ? "f-1"
+                                 : std::to_string(r.hi);
+      s += "    " + std::string(1, kb.key) + "  " + kb.what + ": " + std::to_string(r.lo) + ".." +
+           hi + "\n";
     }
   }
-  return s + "  e.g. exp2log2:w=17,l=9,e=6,f=19  faithful:w=24,l=7,e=7,f=22\n"
-             "  the other families (" + family_names(false) + ") take only w=16.\n";
+  return s +
+         "  e.g. exp2log2:w=17,l=9,e=6,f=19  faithful:w=24,l=7,e=7,f=22\n"
+         "  the other families (" +
+         family_names(false) + ") take only w=16.\n";
 }
 
 }  // namespace brdf::arch

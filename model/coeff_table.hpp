@@ -12,8 +12,8 @@ namespace brdf {
 struct CoeffRow {
   int n;
   double b;
-  Quadratic cheb;   ///< eq. 3.5 (as written) on [0, b]
-  Quadratic paper;  ///< the paper's fitted A(n), B(n), C = 1
+  Quadratic cheb;        ///< eq. 3.5 (as written) on [0, b]
+  Quadratic paper;       ///< the paper's fitted A(n), B(n), C = 1
   double cheb_max_rel;   ///< max relative error of `cheb` against cos^n on [0, b]
   double paper_max_rel;  ///< same for `paper`
   int evaluations;       ///< error evaluations the b(n) search needed

@@ -18,7 +18,8 @@ long double g_exact(long double x) { return x == 0 ? 1 / kLn2 : -std::log1p(-x) 
 // g''' from the series: every coefficient is positive, so on [a, b] it is largest at b.
 long double g_d3(long double, long double b) {
   long double s = 0, p = 1;  // p = b^(k - 3)
-  for (int k = 3; k < 400; ++k, p *= b) s += static_cast<long double>(k) * (k - 1) * (k - 2) * p / (k + 1);
+  for (int k = 3; k < 400; ++k, p *= b)
+    s += static_cast<long double>(k) * (k - 1) * (k - 2) * p / (k + 1);
   return s / kLn2;
 }
 long double exp2_d3(long double, long double b) { return kLn2 * kLn2 * kLn2 * std::exp2(b); }
@@ -32,7 +33,8 @@ void tie_rule(CorDerived& d) {
 
 bool is_tie(const CorDerived& d, std::int32_t t, int n) {
   for (std::size_t i = 0; i < d.tie_n.size(); ++i) {
-    if (n == d.tie_n[i]) return (t & ((std::int32_t{2} << d.tie_a[i]) - 1)) == (std::int32_t{1} << d.tie_a[i]);
+    if (n == d.tie_n[i])
+      return (t & ((std::int32_t{2} << d.tie_a[i]) - 1)) == (std::int32_t{1} << d.tie_a[i]);
   }
   return false;
 }
@@ -67,7 +69,8 @@ void bound_eps(CorDerived& d, const std::vector<long double>& lerr) {
       // Past t^n < 2^-40 the bound is below 2^-40 x (a factor under 2): never the maximum.
       if (p < 0x1p-40) break;
       const double dl = n * static_cast<double>(lerr[t]) + b.l_round;
-      const double e = p * (std::expm1(dl * std::log(2.0)) + std::exp2(dl) * b.exp_abs) * (1 + 0x1p-30);
+      const double e =
+          p * (std::expm1(dl * std::log(2.0)) + std::exp2(dl) * b.exp_abs) * (1 + 0x1p-30);
       if (e > b.eps) b.eps = e, b.eps_at_t = t, b.eps_at_n = n;
     }
   }
@@ -93,7 +96,8 @@ void exceptions(CorDerived& d) {
       const MidpointDistance m = midpoint_distance(k, n, f);
       const auto t32 = static_cast<std::int32_t>(k);
       if (m.tie != is_tie(d, t32, n)) {
-        throw std::logic_error("correct: tie rule wrong at t=" + std::to_string(k) + " n=" + std::to_string(n));
+        throw std::logic_error("correct: tie rule wrong at t=" + std::to_string(k) +
+                               " n=" + std::to_string(n));
       }
       if (m.tie) continue;
       if (m.lsb <= eps_lsb * (1 + 0x1p-20)) {
@@ -104,10 +108,12 @@ void exceptions(CorDerived& d) {
       }
     }
   }
-  std::sort(d.table.begin(), d.table.end(),
-            [](const CorException& a, const CorException& b) { return a.n != b.n ? a.n < b.n : a.t < b.t; });
+  std::sort(d.table.begin(), d.table.end(), [](const CorException& a, const CorException& b) {
+    return a.n != b.n ? a.n < b.n : a.t < b.t;
+  });
   d.bound.margin_is_floor = closest > look;
-  d.bound.closest_outside = (d.bound.margin_is_floor ? look - nearest_bound_lsb(1, kNMax) : closest) / 32768.0;
+  d.bound.closest_outside =
+      (d.bound.margin_is_floor ? look - nearest_bound_lsb(1, kNMax) : closest) / 32768.0;
 }
 
 }  // namespace
@@ -128,9 +134,10 @@ CorDerived cor_derive(const E2lConfig& c) {
   if (c.exp_bits < 1 || c.exp_bits > 12) throw bad("exp index bits must be 1..12");
   d.g_rest = f - 1 - c.log_bits;
   const std::string what = "correct configuration " + cor_tag(c);
-  d.g = quad_fit(g_exact, g_d3, 0, std::ldexp(1.0L, -(c.log_bits + 1)), c.log_bits, d.g_rest, q, what);
-  d.exp = quad_fit([](long double u) { return std::exp2(u); }, exp2_d3, 0, std::ldexp(1.0L, -c.exp_bits),
-                   c.exp_bits, q - c.exp_bits, q, what);
+  d.g = quad_fit(g_exact, g_d3, 0, std::ldexp(1.0L, -(c.log_bits + 1)), c.log_bits, d.g_rest, q,
+                 what);
+  d.exp = quad_fit([](long double u) { return std::exp2(u); }, exp2_d3, 0,
+                   std::ldexp(1.0L, -c.exp_bits), c.exp_bits, q - c.exp_bits, q, what);
   d.g_w = d.g.c0_w + 1;  // c0 + the interpolated rest
   d.l_w = bits_unsigned(std::int64_t{f + 1} << (q + kFaiGuard));
   d.y_w = bits_signed(std::int64_t{kNMax} * (f + 1) * pow2(q));
@@ -143,14 +150,18 @@ CorDerived cor_derive(const E2lConfig& c) {
   d.bound.exp_abs = std::ldexp(d.exp.bound, -q);
   d.bound.l_round = std::ldexp(1.0, -(q + 1));
   bound_eps(d, l_errors(d));
-  if (d.bound.eps >= 0x1p-17) throw bad("the approximation is not accurate enough for an exception table");
+  if (d.bound.eps >= 0x1p-17)
+    throw bad("the approximation is not accurate enough for an exception table");
   exceptions(d);
   d.key_bits = (f + 1) + kNWidth + 1;
-  d.table_bits = d.g.table_bits() + d.exp.table_bits() + static_cast<std::int64_t>(d.table.size()) * d.key_bits;
+  d.table_bits = d.g.table_bits() + d.exp.table_bits() +
+                 static_cast<std::int64_t>(d.table.size()) * d.key_bits;
   return d;
 }
 
-const CorDerived& cor_derived(const E2lConfig& c) { return derived_once<CorDerived, &cor_derive>(c); }
+const CorDerived& cor_derived(const E2lConfig& c) {
+  return derived_once<CorDerived, &cor_derive>(c);
+}
 
 CorTrace cor_trace(const CorDerived& d, std::int32_t t, int n) {
   const int f = d.cos_frac, q = d.cfg.frac;
@@ -168,16 +179,19 @@ CorTrace cor_trace(const CorDerived& d, std::int32_t t, int n) {
   r.e2 = quad_eval(d.exp, static_cast<std::size_t>(yf >> d.exp.rest), yf & (pow2(d.exp.rest) - 1));
   const int shift = q - kOut.frac - r.yi;
   r.tie = is_tie(d, t, n);
-  const auto at = std::lower_bound(d.table.begin(), d.table.end(), std::make_pair(n, t),
-                                   [](const CorException& e, const std::pair<int, std::int32_t>& k) {
-                                     return e.n != k.first ? e.n < k.first : e.t < k.second;
-                                   });
+  const auto at =
+      std::lower_bound(d.table.begin(), d.table.end(), std::make_pair(n, t),
+                       [](const CorException& e, const std::pair<int, std::int32_t>& k) {
+                         return e.n != k.first ? e.n < k.first : e.t < k.second;
+                       });
   r.hit = at != d.table.end() && at->n == n && at->t == t;
   const auto up = r.tie ? 1 : r.hit ? (at->up ? 1 : 0) : (r.e2 >> (shift - 1)) & 1;
   r.spec = static_cast<std::uint32_t>((r.e2 >> shift) + up);
   return r;
 }
 
-std::uint32_t cor_eval(const CorDerived& d, std::int32_t t, int n) { return cor_trace(d, t, n).spec; }
+std::uint32_t cor_eval(const CorDerived& d, std::int32_t t, int n) {
+  return cor_trace(d, t, n).spec;
+}
 
 }  // namespace brdf::arch

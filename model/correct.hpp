@@ -34,17 +34,17 @@ constexpr int kCorStages = 4;
 struct CorException {
   std::int32_t t;  ///< Q1.F
   int n;
-  bool up;         ///< t^n lies above the midpoint: the code is floor + 1
-  double lsb;      ///< its exact distance from the midpoint, output LSB
+  bool up;     ///< t^n lies above the midpoint: the code is floor + 1
+  double lsb;  ///< its exact distance from the midpoint, output LSB
 };
 
 /// The error budget of a configuration (absolute, before the final rounding), every term a bound.
 struct CorBound {
-  double l_rel = 0;     ///< max over t of |l - (-log2 t)| / -log2 t
-  int l_rel_at = 0;     ///< that t
-  double exp_abs = 0;   ///< |2^yf interpolated - 2^yf|, from the table's bound
-  double l_round = 0;   ///< n l rounded to Q.Q: 2^-(Q+1) in L
-  double eps = 0;       ///< max over (t, n) of the bound on |v - t^n|
+  double l_rel = 0;    ///< max over t of |l - (-log2 t)| / -log2 t
+  int l_rel_at = 0;    ///< that t
+  double exp_abs = 0;  ///< |2^yf interpolated - 2^yf|, from the table's bound
+  double l_round = 0;  ///< n l rounded to Q.Q: 2^-(Q+1) in L
+  double eps = 0;      ///< max over (t, n) of the bound on |v - t^n|
   int eps_at_t = 0, eps_at_n = 0;
   /// The closest exact distance to a midpoint among the non-ties outside the table (absolute):
   /// greater than eps; `margin_is_floor`: no such input was within 4 eps, this is 4 eps minus
@@ -55,17 +55,17 @@ struct CorBound {
 
 struct CorDerived {
   E2lConfig cfg;
-  int cos_frac;      ///< F
-  int g_rest;        ///< bits of x below the g index: F - 1 - log_bits
-  QuadTable g;       ///< g over [0, 1/2), Q.Q
-  QuadTable exp;     ///< 2^yf over [0, 1), Q1.Q
+  int cos_frac;       ///< F
+  int g_rest;         ///< bits of x below the g index: F - 1 - log_bits
+  QuadTable g;        ///< g over [0, 1/2), Q.Q
+  QuadTable exp;      ///< 2^yf over [0, 1), Q1.Q
   int g_w, l_w, y_w;  ///< interpolated g (unsigned), l at Q.(Q + G) (unsigned), y = -L (signed)
-  std::vector<int> tie_n;   ///< the n with exact ties, ...
-  std::vector<int> tie_a;   ///< ... at t = 2^a x odd
+  std::vector<int> tie_n;           ///< the n with exact ties, ...
+  std::vector<int> tie_a;           ///< ... at t = 2^a x odd
   std::vector<CorException> table;  ///< sorted by (n, t)
   int key_bits;                     ///< bits of one entry: t (F + 1), n, the rounding bit
   CorBound bound;
-  std::int64_t table_bits;          ///< g, exp2 and the exception table
+  std::int64_t table_bits;  ///< g, exp2 and the exception table
 };
 
 /// Throws std::invalid_argument (naming the configuration) for one the datapath cannot hold.
@@ -78,9 +78,9 @@ const CorDerived& cor_derived(const E2lConfig& c);
 struct CorTrace {
   int e;
   std::int64_t x, g, l, big_l;
-  std::int64_t e2;       ///< 2^yf interpolated, Q1.Q
-  int yi;                ///< floor(-L), or below kE2lMinExp: the output is 0
-  bool tie, hit;         ///< a tie; a table entry
+  std::int64_t e2;  ///< 2^yf interpolated, Q1.Q
+  int yi;           ///< floor(-L), or below kE2lMinExp: the output is 0
+  bool tie, hit;    ///< a tie; a table entry
   std::uint32_t spec;
 };
 /// Core: t = the saturated cos, Q1.F, 1..2^F; n = 1..1000.

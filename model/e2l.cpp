@@ -37,15 +37,18 @@ E2lDerived e2l_derive(const E2lConfig& c) {
   d.l_w = bits_signed(std::int64_t{d.cos_frac} * pow2(c.frac));
   d.y_w = bits_signed(std::int64_t{kNMax} * d.cos_frac * pow2(c.frac));
   d.shift_w = bits_unsigned(c.frac + 2);
-  d.table_bits = std::int64_t{ln} * (d.lbase_w + d.ldiff_w) + (std::int64_t{1} << c.exp_bits) * (d.exp.base_w + d.exp.diff_w);
+  d.table_bits = std::int64_t{ln} * (d.lbase_w + d.ldiff_w) +
+                 (std::int64_t{1} << c.exp_bits) * (d.exp.base_w + d.exp.diff_w);
   if (d.y_w > 62) throw bad("n * log2 t needs more than 62 bits");
   return d;
 }
 
 Exp2Table exp2_table(int bits, int frac, const std::string& what) {
-  if (bits < 1 || bits >= frac) throw std::invalid_argument(what + ": exp index bits must be 1..frac-1");
+  if (bits < 1 || bits >= frac)
+    throw std::invalid_argument(what + ": exp index bits must be 1..frac-1");
   Exp2Table t{bits, frac, frac - bits, 0, 0, {}};
-  for (int i = 0; i <= (1 << bits); ++i) t.v.push_back(quantise(std::exp2(std::ldexp(i, -bits)), frac));
+  for (int i = 0; i <= (1 << bits); ++i)
+    t.v.push_back(quantise(std::exp2(std::ldexp(i, -bits)), frac));
   t.base_w = bits_unsigned(max_of(t.v, false));
   t.diff_w = bits_unsigned(max_of(t.v, true));
   return t;
@@ -70,7 +73,9 @@ std::string e2l_tag(const E2lConfig& c) {
          std::to_string(c.exp_bits) + "-f" + std::to_string(c.frac);
 }
 
-const E2lDerived& e2l_derived(const E2lConfig& c) { return derived_once<E2lDerived, &e2l_derive>(c); }
+const E2lDerived& e2l_derived(const E2lConfig& c) {
+  return derived_once<E2lDerived, &e2l_derive>(c);
+}
 
 // Stage 1: t = 2^e (1 + f), f Q0.F; log2 t = e + log[idx] + round(dlog * rest / 2^log_rest)
 // Stage 2: y = n * log2 t (Q.frac, <= 0)
@@ -78,7 +83,7 @@ const E2lDerived& e2l_derived(const E2lConfig& c) { return derived_once<E2lDeriv
 std::uint32_t e2l_eval(const E2lDerived& d, std::int32_t t, int n) {
   const int q = d.cfg.frac;
   const int p = msb_index(static_cast<std::uint32_t>(t));  // 0..F
-  const int e = p - d.cos_frac;                           // -F..0
+  const int e = p - d.cos_frac;                            // -F..0
   const std::int64_t f = (std::int64_t{t} << (d.cos_frac - p)) & (pow2(d.cos_frac) - 1);
   const auto li = static_cast<std::size_t>(f >> d.log_rest);
   const std::int64_t lr = f & (pow2(d.log_rest) - 1);

@@ -36,7 +36,8 @@ constexpr int kE2lStages = 3;
 
 /// T[i] + round((T[i + 1] - T[i]) r / 2^rest): linear interpolation in a base + difference
 /// table, r = 0..2^rest - 1 (rtl/common/brdf_interp.sv bit for bit).
-inline std::int64_t lerp(const std::vector<std::int64_t>& t, std::size_t i, std::int64_t r, int rest) {
+inline std::int64_t lerp(const std::vector<std::int64_t>& t, std::size_t i, std::int64_t r,
+                         int rest) {
   return t[i] + round_shift((t[i + 1] - t[i]) * r, rest);
 }
 
@@ -44,11 +45,11 @@ inline std::int64_t lerp(const std::vector<std::int64_t>& t, std::size_t i, std:
 /// y <= 0 at Q.frac, by a base + difference table of 2^(i / 2^bits), i = 0..2^bits, at Q.frac
 /// with linear interpolation, shifted and rounded to Q1.15.
 struct Exp2Table {
-  int bits;         ///< index bits: 2^bits segments over [0, 1)
-  int frac;         ///< fraction bits of y and of the entries
-  int rest;         ///< bits of y's fraction below the index: frac - bits
-  int base_w, diff_w;              ///< table fields, unsigned
-  std::vector<std::int64_t> v;     ///< entries 0..2^bits (the last closes the last segment)
+  int bits;                     ///< index bits: 2^bits segments over [0, 1)
+  int frac;                     ///< fraction bits of y and of the entries
+  int rest;                     ///< bits of y's fraction below the index: frac - bits
+  int base_w, diff_w;           ///< table fields, unsigned
+  std::vector<std::int64_t> v;  ///< entries 0..2^bits (the last closes the last segment)
 };
 /// Throws std::invalid_argument (naming `what`) when bits is not 1..frac-1.
 Exp2Table exp2_table(int bits, int frac, const std::string& what);
@@ -61,13 +62,13 @@ std::uint32_t exp2_out(const Exp2Table& t, std::int64_t y);
 /// Every width and constant of one configuration, derived once.
 struct E2lDerived {
   E2lConfig cfg;
-  int cos_frac;     ///< F = cos_width - 2
-  int p_bits;       ///< leading-one position 0..F
-  int log_rest;     ///< mantissa bits below the log index: F - log_bits
-  int lbase_w, ldiff_w;  ///< log table fields, unsigned
-  int l_w;          ///< log2 t, signed, -F..0
-  int y_w;          ///< n * log2 t, signed
-  int shift_w;      ///< output shift frac - 15 - yi, 0..frac + 2
+  int cos_frac;                   ///< F = cos_width - 2
+  int p_bits;                     ///< leading-one position 0..F
+  int log_rest;                   ///< mantissa bits below the log index: F - log_bits
+  int lbase_w, ldiff_w;           ///< log table fields, unsigned
+  int l_w;                        ///< log2 t, signed, -F..0
+  int y_w;                        ///< n * log2 t, signed
+  int shift_w;                    ///< output shift frac - 15 - yi, 0..frac + 2
   std::vector<std::int64_t> log;  ///< entries 0..2^bits (the last closes the last segment)
   Exp2Table exp;                  ///< the exp2 back end (exp_bits, frac)
   std::int64_t table_bits;

@@ -29,9 +29,11 @@ FaiDerived fai_derive(const E2lConfig& c) {
   if (c.log_bits < 1 || c.log_bits > d.cos_frac - 2) throw bad("g index bits must be 1..F-2");
   d.g_rest = d.cos_frac - 1 - c.log_bits;
   const int gn = 1 << c.log_bits;
-  for (int i = 0; i <= gn; ++i) d.g.push_back(quantise(g_exact(std::ldexp(i, -(c.log_bits + 1))), c.frac));
+  for (int i = 0; i <= gn; ++i)
+    d.g.push_back(quantise(g_exact(std::ldexp(i, -(c.log_bits + 1))), c.frac));
   std::int64_t gmax = 0, dmax = 0;
-  for (int i = 0; i < gn; ++i) gmax = std::max(gmax, d.g[i]), dmax = std::max(dmax, d.g[i + 1] - d.g[i]);
+  for (int i = 0; i < gn; ++i)
+    gmax = std::max(gmax, d.g[i]), dmax = std::max(dmax, d.g[i + 1] - d.g[i]);
   d.gbase_w = bits_unsigned(gmax);
   d.gdiff_w = bits_unsigned(dmax);
   d.exp = exp2_table(c.exp_bits, c.frac, "faithful configuration " + fai_tag(c));
@@ -39,12 +41,15 @@ FaiDerived fai_derive(const E2lConfig& c) {
   // l <= F + x g < F + 1; L = n l <= NMax (F + 1).
   d.l_w = bits_unsigned(std::int64_t{d.cos_frac + 1} << (c.frac + kFaiGuard));
   d.y_w = bits_signed(std::int64_t{kNMax} * (d.cos_frac + 1) * pow2(c.frac));
-  d.table_bits = std::int64_t{gn} * (d.gbase_w + d.gdiff_w) + (std::int64_t{1} << c.exp_bits) * (d.exp.base_w + d.exp.diff_w);
+  d.table_bits = std::int64_t{gn} * (d.gbase_w + d.gdiff_w) +
+                 (std::int64_t{1} << c.exp_bits) * (d.exp.base_w + d.exp.diff_w);
   if (kNWidth + d.l_w > 62) throw bad("n * l needs more than 62 bits");
   return d;
 }
 
-const FaiDerived& fai_derived(const E2lConfig& c) { return derived_once<FaiDerived, &fai_derive>(c); }
+const FaiDerived& fai_derived(const E2lConfig& c) {
+  return derived_once<FaiDerived, &fai_derive>(c);
+}
 
 FaiSplit fai_split(std::int32_t t, int f) {
   // m = t * 2^e in (1/2, 1]: the leading one of t - 1 sits one bit below m's (t = 1: e = F).
@@ -67,6 +72,8 @@ FaiTrace fai_trace(const FaiDerived& d, std::int32_t t, int n) {
   return r;
 }
 
-std::uint32_t fai_eval(const FaiDerived& d, std::int32_t t, int n) { return fai_trace(d, t, n).spec; }
+std::uint32_t fai_eval(const FaiDerived& d, std::int32_t t, int n) {
+  return fai_trace(d, t, n).spec;
+}
 
 }  // namespace brdf::arch

@@ -33,14 +33,14 @@ constexpr int kFaiGuard = kNWidth;
 /// log_bits the g table's index bits), derived once; brdf_rom_pkg is generated from it.
 struct FaiDerived {
   E2lConfig cfg;
-  int cos_frac;                   ///< F
-  int g_rest;                     ///< bits of x below the g index: F - 1 - log_bits
-  int gbase_w, gdiff_w;           ///< g table fields, unsigned
-  std::vector<std::int64_t> g;    ///< g(i / 2^(S+1)) at Q.Q, i = 0..2^S
-  Exp2Table exp;                  ///< the exp2 back end (exp_bits, frac)
-  int g_w;                        ///< interpolated g, unsigned
-  int l_w;                        ///< l = -log2 t at Q.(Q + guard), unsigned
-  int y_w;                        ///< y = -L at Q.Q, signed
+  int cos_frac;                 ///< F
+  int g_rest;                   ///< bits of x below the g index: F - 1 - log_bits
+  int gbase_w, gdiff_w;         ///< g table fields, unsigned
+  std::vector<std::int64_t> g;  ///< g(i / 2^(S+1)) at Q.Q, i = 0..2^S
+  Exp2Table exp;                ///< the exp2 back end (exp_bits, frac)
+  int g_w;                      ///< interpolated g, unsigned
+  int l_w;                      ///< l = -log2 t at Q.(Q + guard), unsigned
+  int y_w;                      ///< y = -L at Q.Q, signed
   std::int64_t table_bits;
 };
 
@@ -61,14 +61,14 @@ FaiSplit fai_split(std::int32_t t, int f);
 
 /// Every intermediate of one evaluation, for the error budget (model/analysis/error_budget.cpp).
 struct FaiTrace {
-  int e;              ///< t = 2^-e * m
-  std::int64_t x;     ///< 1 - m, Q0.F, 0 .. 2^(F-1) - 1
-  std::size_t gi;     ///< g segment
-  std::int64_t gr;    ///< x's bits below the index
-  std::int64_t g;     ///< interpolated g, Q.Q
-  std::int64_t l;     ///< e + round(x g), Q.(Q + guard)
-  std::int64_t big_l; ///< round(n l), Q.Q
-  std::uint32_t spec; ///< Q1.15
+  int e;               ///< t = 2^-e * m
+  std::int64_t x;      ///< 1 - m, Q0.F, 0 .. 2^(F-1) - 1
+  std::size_t gi;      ///< g segment
+  std::int64_t gr;     ///< x's bits below the index
+  std::int64_t g;      ///< interpolated g, Q.Q
+  std::int64_t l;      ///< e + round(x g), Q.(Q + guard)
+  std::int64_t big_l;  ///< round(n l), Q.Q
+  std::uint32_t spec;  ///< Q1.15
 };
 /// Core: t = the saturated cos, Q1.F, 1..2^F; n = 1..1000.
 FaiTrace fai_trace(const FaiDerived& d, std::int32_t t, int n);

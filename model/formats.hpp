@@ -39,8 +39,8 @@ constexpr int kNMax = 1000;
 /// Output: Q1.15 unsigned, so that 1.0 (32768) is exact; the unit never exceeds it.
 constexpr FixedFormat kOut{16, 15, false};
 constexpr int kFlagWidth = 2;
-constexpr unsigned kFlagNRange = 1u << 0;  ///< n was 0 or above 1000 and was clamped
-constexpr unsigned kFlagCosHigh = 1u << 1; ///< cos code above 1.0, saturated to 1.0
+constexpr unsigned kFlagNRange = 1u << 0;   ///< n was 0 or above 1000 and was clamped
+constexpr unsigned kFlagCosHigh = 1u << 1;  ///< cos code above 1.0, saturated to 1.0
 
 constexpr std::int32_t kCosOne = static_cast<std::int32_t>(pow2(kCos.frac));
 constexpr std::int32_t kCosMinCode = -static_cast<std::int32_t>(pow2(kCos.width - 1));
@@ -52,12 +52,12 @@ constexpr std::uint32_t kNCodes = 1u << kNWidth;
 // u = 1 - cos in Q0.CosFrac, 0 <= u < 1 for 0 < cos <= 1. psi = acos(1 - u) is interpolated
 // linearly on segments that halve with each octave of u (a leading-zero count picks the octave),
 // which follows acos's sqrt-like singularity at u = 0 with a constant relative error.
-constexpr int kUWidth = kCos.frac;       ///< u code width (Q0.14)
-constexpr int kAcosSegBits = 5;          ///< 32 segments per octave of u
-constexpr int kAcosOctaves = kUWidth;    ///< octaves 0..13 (leading one at bit e)
+constexpr int kUWidth = kCos.frac;                         ///< u code width (Q0.14)
+constexpr int kAcosSegBits = 5;                            ///< 32 segments per octave of u
+constexpr int kAcosOctaves = kUWidth;                      ///< octaves 0..13 (leading one at bit e)
 constexpr int kAcosFracBits = kUWidth - 1 - kAcosSegBits;  ///< interpolation fraction bits
 constexpr int kAcosEntries = kAcosOctaves << kAcosSegBits;
-constexpr int kAcosGuard = 3;            ///< extra table bits below the psi LSB
+constexpr int kAcosGuard = 3;  ///< extra table bits below the psi LSB
 /// psi: Q1.17 unsigned (0 <= psi <= pi/2). 17 fraction bits keep psi's rounding below
 /// 1e-4 of output error at n = 1000, where |df/dpsi| reaches about 24 (error budget, README).
 constexpr FixedFormat kPsi{18, 17, false};

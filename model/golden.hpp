@@ -17,12 +17,12 @@ namespace brdf {
 /// Every intermediate of one evaluation, named as in the RTL (for waveforms, width checks and
 /// the error budget).
 struct UnitTrace {
-  int n;               ///< clamped n
-  bool cos_nonpos;     ///< cos <= 0: the output is forced to 0
-  std::uint32_t u;     ///< 1 - saturated cos, Q0.14
-  std::int64_t psi;    ///< Q1.17
-  int interval;        ///< B(n) interval
-  std::int64_t a, b;   ///< Q.16
+  int n;              ///< clamped n
+  bool cos_nonpos;    ///< cos <= 0: the output is forced to 0
+  std::uint32_t u;    ///< 1 - saturated cos, Q0.14
+  std::int64_t psi;   ///< Q1.17
+  int interval;       ///< B(n) interval
+  std::int64_t a, b;  ///< Q.16
   std::int64_t s1, h1, s2, f;
   UnitResult out;
 };

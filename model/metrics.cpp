@@ -54,13 +54,12 @@ double ErrorStats::rms() const {
 
 bool ErrorStats::operator==(const ErrorStats& o) const {
   return count == o.count && max_abs == o.max_abs && max_abs_code == o.max_abs_code &&
-         sum_sq_fx == o.sum_sq_fx && core_count == o.core_count &&
-         max_rel_core == o.max_rel_core && max_rel_code == o.max_rel_code &&
-         max_display == o.max_display && display_differ == o.display_differ &&
-         monotonic_violations == o.monotonic_violations && not_nearest == o.not_nearest &&
-         first_code == o.first_code &&
-         last_code == o.last_code && first_out == o.first_out && last_out == o.last_out &&
-         max_abs_cell == o.max_abs_cell && max_abs_cell_ideal == o.max_abs_cell_ideal;
+         sum_sq_fx == o.sum_sq_fx && core_count == o.core_count && max_rel_core == o.max_rel_core &&
+         max_rel_code == o.max_rel_code && max_display == o.max_display &&
+         display_differ == o.display_differ && monotonic_violations == o.monotonic_violations &&
+         not_nearest == o.not_nearest && first_code == o.first_code && last_code == o.last_code &&
+         first_out == o.first_out && last_out == o.last_out && max_abs_cell == o.max_abs_cell &&
+         max_abs_cell_ideal == o.max_abs_cell_ideal;
 }
 
 std::string u128_to_string(u128 v) {

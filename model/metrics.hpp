@@ -26,23 +26,27 @@ struct ErrorStats {
   double max_abs = 0.0;
   std::int32_t max_abs_code = 0;
   double max_abs_ref = 0.0;
-  u128 sum_sq_fx = 0;  ///< sum of err^2 in units of 2^-kSqFrac
-  std::uint64_t core_count = 0;     ///< codes with psi <= b(n), where relative error is defined
+  u128 sum_sq_fx = 0;            ///< sum of err^2 in units of 2^-kSqFrac
+  std::uint64_t core_count = 0;  ///< codes with psi <= b(n), where relative error is defined
   double max_rel_core = 0.0;
   std::int32_t max_rel_code = 0;
-  std::uint32_t max_display = 0;        ///< max |round(255 y) - round(255 ref)|
-  std::uint64_t display_differ = 0;     ///< codes where that difference is non-zero
+  std::uint32_t max_display = 0;           ///< max |round(255 y) - round(255 ref)|
+  std::uint64_t display_differ = 0;        ///< codes where that difference is non-zero
   std::uint64_t monotonic_violations = 0;  ///< adjacent codes where output falls as cos rises
   /// Codes whose output is not the correctly rounded t^n (model/nearest.hpp: Q1.15, ties up).
   std::uint64_t not_nearest = 0;
-  void add_nearest(std::uint32_t out_code, std::uint32_t nearest) { not_nearest += out_code != nearest; }
+  void add_nearest(std::uint32_t out_code, std::uint32_t nearest) {
+    not_nearest += out_code != nearest;
+  }
   /// Against the continuous input: max over the code's cell [c - 1/2, c + 1/2] LSB of
   /// |y - cos^n|, for the unit (cell) and for an ideal unit that rounds the exact t^n of the
   /// code to the output format (cell_ideal: the floor that input and output quantisation set).
   /// Filled by add_cell() only when the sweep asks for it (SweepConfig::cell_error).
   double max_abs_cell = 0.0, max_abs_cell_ideal = 0.0;
   void add_cell(double y, double ideal, double lo_pow, double hi_pow) {
-    auto far = [](double v, double a, double b) { return std::max(std::fabs(v - a), std::fabs(v - b)); };
+    auto far = [](double v, double a, double b) {
+      return std::max(std::fabs(v - a), std::fabs(v - b));
+    };
     max_abs_cell = std::max(max_abs_cell, far(y, lo_pow, hi_pow));
     max_abs_cell_ideal = std::max(max_abs_cell_ideal, far(ideal, lo_pow, hi_pow));
   }
@@ -96,7 +100,6 @@ struct ErrorStats {
   double display_share() const { return count ? double(display_differ) / double(count) : 0.0; }
   bool operator==(const ErrorStats& o) const;
 };
-
 
 /// 128-bit counter as decimal text (JSON cannot hold it as a number) and back.
 std::string u128_to_string(u128 v);

@@ -24,8 +24,8 @@ struct Mpz {
 
 void check(std::int64_t k, int n, int frac) {
   if (frac < 1 || frac > 24 || n < 1 || k > (std::int64_t{1} << 30)) {
-    throw std::invalid_argument("nearest: bad input k=" + std::to_string(k) + " n=" +
-                                std::to_string(n) + " frac=" + std::to_string(frac));
+    throw std::invalid_argument("nearest: bad input k=" + std::to_string(k) +
+                                " n=" + std::to_string(n) + " frac=" + std::to_string(frac));
   }
 }
 

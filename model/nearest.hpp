@@ -40,8 +40,8 @@ std::uint64_t nearest_exact_calls();
 
 /// Where t^n lies against the rounding midpoints, exactly.
 struct MidpointDistance {
-  bool tie = false;   ///< exactly on a midpoint
-  double lsb = 0.5;   ///< distance to the nearest midpoint in output LSB (2^-15), rounded
+  bool tie = false;  ///< exactly on a midpoint
+  double lsb = 0.5;  ///< distance to the nearest midpoint in output LSB (2^-15), rounded
   /// The smallest p such that every approximation within 2^-p (absolute) of t^n rounds to the
   /// same code: floor(-log2(distance)) + 1 with the distance in absolute units; ties: kNever.
   int bits_to_round = 0;
@@ -62,7 +62,7 @@ inline std::uint32_t nearest_code(std::int64_t k, int n, int frac, double p) {
   if (k >= (std::int64_t{1} << frac)) return 32768;
   const double y = p * kOut;  // exact: a power-of-two scale of a normal number
   const double fl = static_cast<double>(static_cast<std::int64_t>(y));
-  const double f = y - fl;                        // exact
+  const double f = y - fl;  // exact
   const double bound = nearest_bound_lsb(p, n);
   const double to_mid = f > 0.5 ? f - 0.5 : 0.5 - f;  // exact (Sterbenz), distance to the midpoint
   if (to_mid > bound) return static_cast<std::uint32_t>(fl) + (f > 0.5 ? 1u : 0u);

@@ -29,7 +29,8 @@ QuadTable quad_fit(const std::function<long double(long double)>& f,
     const long double p2 = (d12 - d01) / (u[2] - u[0]);
     const long double p1 = d01 - p2 * (u[0] + u[1]);
     const long double p0 = y[0] - u[0] * (p1 + p2 * u[0]);
-    if (p0 < 0 || p1 < 0 || p2 < 0) throw std::invalid_argument(what + ": a quadratic coefficient is negative");
+    if (p0 < 0 || p1 < 0 || p2 < 0)
+      throw std::invalid_argument(what + ": a quadratic coefficient is negative");
     t.c0.push_back(std::llround(p0 * scale));
     t.c1.push_back(std::llround(p1 * scale));
     t.c2.push_back(std::llround(p2 * scale));

@@ -19,9 +19,9 @@
 namespace brdf::arch {
 
 struct QuadTable {
-  int bits = 0;   ///< index bits: 2^bits segments
-  int rest = 0;   ///< bits of the position inside a segment
-  int frac = 0;   ///< fraction bits of the coefficients and of the value
+  int bits = 0;                          ///< index bits: 2^bits segments
+  int rest = 0;                          ///< bits of the position inside a segment
+  int frac = 0;                          ///< fraction bits of the coefficients and of the value
   std::vector<std::int64_t> c0, c1, c2;  ///< per segment, unsigned
   int c0_w = 0, c1_w = 0, c2_w = 0;      ///< their widths
   /// Bound on |value - f| over every position, in units of 2^-frac: the interpolation bound

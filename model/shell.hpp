@@ -22,9 +22,9 @@ struct UnitResult {
 
 /// Clamps an n code to the legal range, as the unit does.
 constexpr int clamp_n(std::uint32_t n_code) {
-  return n_code < static_cast<std::uint32_t>(kNMin) ? kNMin
+  return n_code < static_cast<std::uint32_t>(kNMin)   ? kNMin
          : n_code > static_cast<std::uint32_t>(kNMax) ? kNMax
-                                                       : static_cast<int>(n_code);
+                                                      : static_cast<int>(n_code);
 }
 
 struct Conditioned {

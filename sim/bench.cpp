@@ -27,8 +27,9 @@ namespace {
 
 // A sweep of configuration `a` (--arch; the README's is the paper's unit), on its lanes model
 // unless `model` says otherwise, or on the units `make` makes (the gate engine).
-double timed_sweep(bool rtl, unsigned threads, const std::vector<std::uint32_t>& ns, bool pow_per_vector,
-                   SweepResult* keep, const arch::Config& a, Model model = Model::kLanes,
+double timed_sweep(bool rtl, unsigned threads, const std::vector<std::uint32_t>& ns,
+                   bool pow_per_vector, SweepResult* keep, const arch::Config& a,
+                   Model model = Model::kLanes,
                    const std::function<std::unique_ptr<RtlUnit>()>& make = nullptr) {
   SweepConfig cfg = sweep_config(a);
   if (model != Model::kLanes) cfg.make_unit = [&a, model] { return make_rtl_unit(a, model); };
@@ -44,8 +45,8 @@ double timed_sweep(bool rtl, unsigned threads, const std::vector<std::uint32_t>&
 }
 
 // The README's sweep with a checkpoint in `work`: its wall time, its writes and their CPU time.
-void checkpointed_sweep(unsigned threads, const std::vector<std::uint32_t>& ns, const std::string& work,
-                        BenchFigures& f) {
+void checkpointed_sweep(unsigned threads, const std::vector<std::uint32_t>& ns,
+                        const std::string& work, BenchFigures& f) {
   SweepConfig cfg = sweep_config(arch::resolve("paper"));
   cfg.n_codes = ns;
   cfg.threads = threads;
@@ -85,14 +86,14 @@ double icarus_seconds(const BenchOptions& o, const std::string& work) {
   hex.close();
   std::string files;
   for (const std::string& f : rtl_sources()) files += util::shell_quote(f) + " ";
-  const util::CmdResult compile =
-      util::run_cmd("iverilog -g2012 -o " + util::shell_quote(work + "/tb.vvp") + " -s brdf_unit_tb " + files +
-                    util::shell_quote(o.source_dir + "/tests/rtl/brdf_unit_tb.sv"));
+  const util::CmdResult compile = util::run_cmd(
+      "iverilog -g2012 -o " + util::shell_quote(work + "/tb.vvp") + " -s brdf_unit_tb " + files +
+      util::shell_quote(o.source_dir + "/tests/rtl/brdf_unit_tb.sv"));
   std::cout << compile.out;  // what iverilog prints, as if it shared our stdout
   if (compile.status != 0) return -1;
-  const util::CmdResult run = util::run_cmd(
-      "vvp -n " + work + "/tb.vvp +vectors=" + work + "/vectors.hex +count=" +
-      std::to_string(o.icarus_vectors) + " +out=" + work + "/out.txt > /dev/null");
+  const util::CmdResult run =
+      util::run_cmd("vvp -n " + work + "/tb.vvp +vectors=" + work + "/vectors.hex +count=" +
+                    std::to_string(o.icarus_vectors) + " +out=" + work + "/out.txt > /dev/null");
   return run.status == 0 ? run.total_s : -1;
 }
 
@@ -111,9 +112,9 @@ SliceRun icarus_run(const BenchOptions& o) {
 
 SliceRun systemc_run(const BenchOptions& o) {
   std::cerr << "bench: SystemC pipeline, " << o.systemc_vectors << " transactions...\n";
-  const util::CmdResult c = util::run_cmd(
-      "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1 " + o.systemc + " --transactions " +
-      std::to_string(o.systemc_vectors) + " --stall 0 --gap 0 > /dev/null");
+  const util::CmdResult c =
+      util::run_cmd("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1 " + o.systemc + " --transactions " +
+                    std::to_string(o.systemc_vectors) + " --stall 0 --gap 0 > /dev/null");
   SliceRun r;
   if (c.status == 0) {
     r.vectors = o.systemc_vectors;
@@ -151,14 +152,16 @@ double reference_seconds(int cos_width, bool nearest, std::uint64_t& checksum) {
   for (std::int64_t c = -pow2(cos_width - 1); c < pow2(cos_width - 1); ++c) {
     PowSeries s(ref_t_q(static_cast<double>(c), frac));
     for (int n = kNMin; n <= kNMax; ++n, s.next()) {
-      checksum += nearest ? nearest_code(c, n, frac, s.value()) : static_cast<std::uint64_t>(s.value() * 32768.0);
+      checksum += nearest ? nearest_code(c, n, frac, s.value())
+                          : static_cast<std::uint64_t>(s.value() * 32768.0);
     }
   }
   return sw.seconds();
 }
 
 ReferenceRun reference_run(int cos_width) {
-  std::cerr << "bench: exact reference, one thread, every " << cos_width << "-bit cos code x n 1..1000...\n";
+  std::cerr << "bench: exact reference, one thread, every " << cos_width
+            << "-bit cos code x n 1..1000...\n";
   ReferenceRun r;
   r.cos_width = cos_width;
   std::uint64_t sum = 0;
@@ -172,7 +175,8 @@ ReferenceRun reference_run(int cos_width) {
 }
 
 // Each architecture on both engines: a one-thread slice (RTL side per vector) and the full sweep.
-std::vector<EngineRun> engine_runs(const BenchOptions& o, unsigned threads, const std::vector<std::uint32_t>& all) {
+std::vector<EngineRun> engine_runs(const BenchOptions& o, unsigned threads,
+                                   const std::vector<std::uint32_t>& all) {
   std::vector<EngineRun> v;
   const auto slice = codes(1, 32);
   for (const std::string& name : o.engine_archs) {
@@ -181,7 +185,8 @@ std::vector<EngineRun> engine_runs(const BenchOptions& o, unsigned threads, cons
     const double golden_full = timed_sweep(false, threads, all, false, nullptr, a);
     const double golden_slice = timed_sweep(false, 1, slice, false, nullptr, a);
     for (const bool gates : {false, true}) {
-      std::cerr << "bench: " << name << " on " << (gates ? "the gate engine" : "Verilator") << "...\n";
+      std::cerr << "bench: " << name << " on " << (gates ? "the gate engine" : "Verilator")
+                << "...\n";
       EngineRun r;
       r.arch = name;
       r.engine = gates ? "gates" : "verilator";
@@ -226,7 +231,8 @@ BenchFigures run_bench(const BenchOptions& opts) {
   const arch::Config& arch = arch::resolve(opts.arch);
   f.arch = opts.arch;
   f.full_vectors = double(all.size()) * double(pow2(arch.cos_width));
-  std::cerr << "bench: " << arch.name << ", golden-only sweep, all codes, " << hw << " threads...\n";
+  std::cerr << "bench: " << arch.name << ", golden-only sweep, all codes, " << hw
+            << " threads...\n";
   f.golden_s = timed_sweep(false, hw, all, false, nullptr, arch);
   std::cerr << "bench: co-simulation sweep, all codes, " << hw << " threads...\n";
   SweepResult c;
@@ -234,8 +240,8 @@ BenchFigures run_bench(const BenchOptions& opts) {
   f.vectors = c.vectors;
   f.mismatches = c.mismatches;
   f.lanes = c.rtl_lanes;
-  std::cerr << "bench: co-simulation sweep, all codes, a checkpoint every " << BenchFigures::kCheckpointEveryS
-            << " s...\n";
+  std::cerr << "bench: co-simulation sweep, all codes, a checkpoint every "
+            << BenchFigures::kCheckpointEveryS << " s...\n";
   util::ensure_dir(opts.work);
   checkpointed_sweep(hw, all, opts.work, f);
   std::cerr << "bench: co-simulation sweep on the single-unit model, all codes...\n";
@@ -280,14 +286,15 @@ nlohmann::ordered_json bench_json(const BenchFigures& f) {
   j["series_speedup"] = f.golden_1thread_pow_s / f.golden_1thread_s;
   const double golden_per_vector_s = f.golden_1thread_s / f.slice_vectors;
   for (const ReferenceRun& r : f.reference) {
-    j["reference"].push_back({{"cos_width", r.cos_width},
-                              {"vectors", r.vectors},
-                              {"series_s", r.series_s},
-                              {"series_and_nearest_s", r.nearest_s},
-                              {"ns_per_vector", r.ns_per_vector()},
-                              {"gmp_calls", r.gmp_calls},
-                              // its time on one thread against the golden sweep's, per vector
-                              {"share_of_golden_1thread", r.ns_per_vector() * 1e-9 / golden_per_vector_s}});
+    j["reference"].push_back(
+        {{"cos_width", r.cos_width},
+         {"vectors", r.vectors},
+         {"series_s", r.series_s},
+         {"series_and_nearest_s", r.nearest_s},
+         {"ns_per_vector", r.ns_per_vector()},
+         {"gmp_calls", r.gmp_calls},
+         // its time on one thread against the golden sweep's, per vector
+         {"share_of_golden_1thread", r.ns_per_vector() * 1e-9 / golden_per_vector_s}});
   }
   const double icarus_mvps = f.icarus_mvps();
   if (ok(f.icarus)) {
@@ -321,17 +328,25 @@ nlohmann::ordered_json bench_json(const BenchFigures& f) {
   nlohmann::ordered_json per = nlohmann::ordered_json::array();
   bool all_2x = !f.per_arch.empty();
   for (const ArchRun& a : f.per_arch) {
-    per.push_back({{"arch", a.arch}, {"vectors", a.vectors}, {"mismatches", a.mismatches},
-                   {"golden_s", a.golden_s}, {"cosim_s", a.cosim_s},
+    per.push_back({{"arch", a.arch},
+                   {"vectors", a.vectors},
+                   {"mismatches", a.mismatches},
+                   {"golden_s", a.golden_s},
+                   {"cosim_s", a.cosim_s},
                    {"ratio_cosim_golden", a.cosim_s / a.golden_s}});
     all_2x = all_2x && a.cosim_s <= 2.0 * a.golden_s;
   }
   if (!f.per_arch.empty()) j["per_arch"] = per;
   nlohmann::ordered_json eng = nlohmann::ordered_json::array();
   for (const EngineRun& e : f.engines) {
-    eng.push_back({{"arch", e.arch}, {"engine", e.engine}, {"isa", e.isa}, {"lanes", e.lanes},
-                   {"rtl_ns_per_vector_1thread", e.rtl_ns_per_vector()}, {"full_sweep_s", e.full_s},
-                   {"golden_full_sweep_s", e.golden_full_s}, {"ratio_cosim_golden", e.full_s / e.golden_full_s},
+    eng.push_back({{"arch", e.arch},
+                   {"engine", e.engine},
+                   {"isa", e.isa},
+                   {"lanes", e.lanes},
+                   {"rtl_ns_per_vector_1thread", e.rtl_ns_per_vector()},
+                   {"full_sweep_s", e.full_s},
+                   {"golden_full_sweep_s", e.golden_full_s},
+                   {"ratio_cosim_golden", e.full_s / e.golden_full_s},
                    {"mismatches", e.mismatches}});
   }
   if (!f.engines.empty()) j["engines"] = eng;
@@ -380,26 +395,33 @@ std::string bench_table(const BenchFigures& f) {
     }
   }
   if (!f.engines.empty()) {
-    t += format("\n%-24s %-10s %6s %12s %10s %8s %11s\n", "engine comparison", "engine", "lanes", "RTL ns/vec",
-                "full s", "/golden", "mismatches");
+    t += format("\n%-24s %-10s %6s %12s %10s %8s %11s\n", "engine comparison", "engine", "lanes",
+                "RTL ns/vec", "full s", "/golden", "mismatches");
     for (const EngineRun& e : f.engines) {
-      t += format("%-24s %-10s %6d %12.2f %10.2f %7.2fx %11llu\n", e.arch.c_str(), e.engine.c_str(), e.lanes,
-                  e.rtl_ns_per_vector(), e.full_s, e.full_s / e.golden_full_s,
+      t += format("%-24s %-10s %6d %12.2f %10.2f %7.2fx %11llu\n", e.arch.c_str(), e.engine.c_str(),
+                  e.lanes, e.rtl_ns_per_vector(), e.full_s, e.full_s / e.golden_full_s,
                   static_cast<unsigned long long>(e.mismatches));
     }
-    t += format("RTL ns/vec: one thread, co-simulated slice (n 1..32) minus golden-only slice (transposes and "
-                "comparison included); gate engine: %s\n", f.engines.back().isa.c_str());
+    t += format(
+        "RTL ns/vec: one thread, co-simulated slice (n 1..32) minus golden-only slice (transposes "
+        "and "
+        "comparison included); gate engine: %s\n",
+        f.engines.back().isa.c_str());
   }
-  t += format("\nco-simulation with %d units a Verilated model (lanes): %.2fx the single-unit model\n",
-              f.lanes, f.cosim_single_s / f.cosim_s);
-  t += format("co-simulation / golden-only: %.2fx (targets <= 3x, <= 1.6x)\n", f.cosim_s / f.golden_s);
+  t += format(
+      "\nco-simulation with %d units a Verilated model (lanes): %.2fx the single-unit model\n",
+      f.lanes, f.cosim_single_s / f.cosim_s);
+  t += format("co-simulation / golden-only: %.2fx (targets <= 3x, <= 1.6x)\n",
+              f.cosim_s / f.golden_s);
   t += format("full sweep: %.2f s (targets <= 2 s, <= 1.4 s), %llu mismatches\n", f.cosim_s,
               static_cast<unsigned long long>(f.mismatches));
   t += format("thread scaling: %.2f (target >= 1.9)\n", f.thread_scaling());
-  t += format("checkpoint every %.0f s: %u writes of %.1f ms CPU each: %.2f %% of the sweep (target <= 2 %%; "
-              "wall %+.1f %% over the plain sweep, noise included)\n",
-              BenchFigures::kCheckpointEveryS, f.checkpoint_writes, 1e3 * f.checkpoint_write_each_s(),
-              100.0 * f.checkpoint_share(), 100.0 * (f.checkpointed_s / f.cosim_s - 1.0));
+  t += format(
+      "checkpoint every %.0f s: %u writes of %.1f ms CPU each: %.2f %% of the sweep (target <= 2 "
+      "%%; "
+      "wall %+.1f %% over the plain sweep, noise included)\n",
+      BenchFigures::kCheckpointEveryS, f.checkpoint_writes, 1e3 * f.checkpoint_write_each_s(),
+      100.0 * f.checkpoint_share(), 100.0 * (f.checkpointed_s / f.cosim_s - 1.0));
   if (icarus_mvps > 0) {
     t += format("Verilator / Icarus: %.0fx (target >= 100x)\n", f.cosim_mvps() / icarus_mvps);
   }
@@ -409,10 +431,11 @@ std::string bench_table(const BenchFigures& f) {
   t += format("PowSeries instead of pow per vector: %.2fx faster golden sweep\n",
               f.golden_1thread_pow_s / f.golden_1thread_s);
   for (const ReferenceRun& r : f.reference) {
-    t += format("exact reference (nearest code), %d-bit cos: %.2f ns per vector on one thread, %llu of "
-                "%.0f inputs to GMP; %.0f %% of the golden sweep's time per vector\n",
-                r.cos_width, r.ns_per_vector(), static_cast<unsigned long long>(r.gmp_calls), r.vectors,
-                100.0 * r.ns_per_vector() * 1e-9 / (f.golden_1thread_s / f.slice_vectors));
+    t += format(
+        "exact reference (nearest code), %d-bit cos: %.2f ns per vector on one thread, %llu of "
+        "%.0f inputs to GMP; %.0f %% of the golden sweep's time per vector\n",
+        r.cos_width, r.ns_per_vector(), static_cast<unsigned long long>(r.gmp_calls), r.vectors,
+        100.0 * r.ns_per_vector() * 1e-9 / (f.golden_1thread_s / f.slice_vectors));
   }
   return t;
 }

@@ -47,7 +47,9 @@ struct EngineRun {
   double slice_vectors = 0, cosim_1thread_s = 0, golden_1thread_s = 0;
   double full_s = 0, golden_full_s = 0;
   std::uint64_t mismatches = 0;
-  double rtl_ns_per_vector() const { return (cosim_1thread_s - golden_1thread_s) / slice_vectors * 1e9; }
+  double rtl_ns_per_vector() const {
+    return (cosim_1thread_s - golden_1thread_s) / slice_vectors * 1e9;
+  }
 };
 
 /// A timed run of an external simulator on a slice; `error` set when it failed.
@@ -78,7 +80,7 @@ struct BenchFigures {
   std::string arch;  ///< the configuration of the headline sweeps
   unsigned hardware_threads = 1;
   int lanes = 1;  ///< units in one Verilated model in the co-simulation (BRDF_LANES)
-  std::uint64_t vectors = 0, mismatches = 0;  ///< of the full co-simulation sweep
+  std::uint64_t vectors = 0, mismatches = 0;   ///< of the full co-simulation sweep
   double full_vectors = 0, slice_vectors = 0;  ///< all codes x every cos code; the 128-n slice
   double golden_s = 0, cosim_s = 0;            ///< full sweeps, every thread
   double cosim_single_s = 0;                   ///< the full co-simulation on the one-unit model
@@ -89,10 +91,10 @@ struct BenchFigures {
   double checkpoint_write_s = 0;  ///< CPU time of the writes (CheckpointCost::write_cpu_s)
   std::optional<SliceRun> icarus, systemc;  ///< unset: not run
   std::vector<ArchRun> per_arch;            ///< empty unless BenchOptions::per_arch
-  std::vector<ReferenceRun> reference;  ///< the unit's 16-bit input, and 18 bits
+  std::vector<ReferenceRun> reference;      ///< the unit's 16-bit input, and 18 bits
 
   static constexpr double kCheckpointEveryS = 1.0;  ///< 5x as often as brdfsim sweep's default
-  std::vector<EngineRun> engines;           ///< empty unless BenchOptions::gates
+  std::vector<EngineRun> engines;                   ///< empty unless BenchOptions::gates
 
   double golden_mvps() const { return full_vectors / golden_s / 1e6; }
   /// The checkpoint's work as a share of the sweep it was part of.
@@ -103,7 +105,9 @@ struct BenchFigures {
   }
   double cosim_mvps() const { return full_vectors / cosim_s / 1e6; }
   /// Co-simulation rate on every thread over the rate on one.
-  double thread_scaling() const { return (full_vectors / cosim_s) / (slice_vectors / cosim_1thread_s); }
+  double thread_scaling() const {
+    return (full_vectors / cosim_s) / (slice_vectors / cosim_1thread_s);
+  }
   /// 0 when Icarus did not run or failed.
   double icarus_mvps() const;
 };

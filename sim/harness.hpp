@@ -35,7 +35,7 @@ struct StreamOpts {
 
 struct StreamStats {
   std::uint64_t cycles = 0;
-  std::uint64_t stall_cycles = 0;   ///< cycles with a result waiting and out_ready_i low
+  std::uint64_t stall_cycles = 0;  ///< cycles with a result waiting and out_ready_i low
   std::uint64_t accepted = 0;
   std::uint64_t delivered = 0;
   std::uint64_t dropped_by_reset = 0;

@@ -1,7 +1,8 @@
 // BasicHarness<Top>: the RtlUnit of one Verilated class (sim/harness.hpp). Included only by
 // sim/models/unit_plugin.cpp, which the model cache compiles against each Verilated model (a
-// configuration's unit, its lanes model, a mutant netlist). A top's lane count is read from its port types: brdf_unit's
-// ports are scalars (one lane), brdf_lanes' are unpacked arrays (C arrays of Lanes elements).
+// configuration's unit, its lanes model, a mutant netlist). A top's lane count is read from its
+// port types: brdf_unit's ports are scalars (one lane), brdf_lanes' are unpacked arrays (C arrays
+// of Lanes elements).
 #pragma once
 
 #include <algorithm>
@@ -40,14 +41,16 @@ auto& lane(P& port, int k) {
 template <class Top, class = void>
 struct HasOutReady : std::false_type {};
 template <class Top>
-struct HasOutReady<Top, std::void_t<decltype(std::declval<Top&>().out_ready_i)>> : std::true_type {};
+struct HasOutReady<Top, std::void_t<decltype(std::declval<Top&>().out_ready_i)>> : std::true_type {
+};
 
 /// Whether Top was Verilated with FST tracing (the lanes models are not).
 template <class Top, class = void>
 struct HasFstTrace : std::false_type {};
 template <class Top>
-struct HasFstTrace<Top, std::void_t<decltype(std::declval<Top&>().trace(
-                            static_cast<VerilatedFstC*>(nullptr), 0))>> : std::true_type {};
+struct HasFstTrace<
+    Top, std::void_t<decltype(std::declval<Top&>().trace(static_cast<VerilatedFstC*>(nullptr), 0))>>
+    : std::true_type {};
 
 template <class Top>
 class BasicHarness final : public RtlUnit {
@@ -131,7 +134,9 @@ void BasicHarness<Top>::open_trace(const std::string& path, std::uint64_t period
     }
   } else {
     static_cast<void>(period_ps);
-    throw std::logic_error("trace '" + path + "': the lanes model has no tracing (make_rtl_unit's Model::kSingle has)");
+    throw std::logic_error(
+        "trace '" + path +
+        "': the lanes model has no tracing (make_rtl_unit's Model::kSingle has)");
   }
 }
 
@@ -195,8 +200,8 @@ void BasicHarness<Top>::rising_edge() {
 }
 
 template <class Top>
-std::vector<Delivered> BasicHarness<Top>::stream(const std::vector<Vector>& in, const StreamOpts& opts,
-                                                StreamStats* stats) {
+std::vector<Delivered> BasicHarness<Top>::stream(const std::vector<Vector>& in,
+                                                 const StreamOpts& opts, StreamStats* stats) {
   std::mt19937_64 rng(opts.seed);
   std::uniform_real_distribution<double> coin(0.0, 1.0);
   std::vector<Delivered> res;

@@ -15,12 +15,13 @@ namespace {
 
 std::string show(const Vector& v, const UnitResult& rtl, const UnitResult& want) {
   std::ostringstream s;
-  s << "cos " << v.cos_code << " n " << v.n_code << ": rtl 0x" << std::hex << rtl.spec << "/" << rtl.flags
-    << " golden 0x" << want.spec << "/" << want.flags;
+  s << "cos " << v.cos_code << " n " << v.n_code << ": rtl 0x" << std::hex << rtl.spec << "/"
+    << rtl.flags << " golden 0x" << want.spec << "/" << want.flags;
   return s.str();
 }
 
-StimulusSet streamed(std::string name, std::vector<Vector> in, double gap, double stall, std::uint64_t seed) {
+StimulusSet streamed(std::string name, std::vector<Vector> in, double gap, double stall,
+                     std::uint64_t seed) {
   StimulusSet s{std::move(name), std::move(in), {}, false};
   s.opts.gap = gap;
   s.opts.stall = stall;
@@ -63,7 +64,8 @@ std::vector<Vector> width_extremes() {
 std::vector<Vector> mutation_witnesses() {
   return {
       // exp2log2-w16-l8-e6-f18, 500 mutants, seed 1, mutant 12 (cnot1 on the rounding constant
-      // `half` that brdf_exp2 then added): 5 of 67,108,864 inputs differ, this one first (0x7 for 0x6).
+      // `half` that brdf_exp2 then added): 5 of 67,108,864 inputs differ, this one first (0x7 for
+      // 0x6).
       {6985, 10},
   };
 }
@@ -71,8 +73,9 @@ std::vector<Vector> mutation_witnesses() {
 }  // namespace
 
 std::vector<Vector> corner_vectors(std::initializer_list<std::uint32_t> n_corners) {
-  const std::int32_t cos_corners[] = {kCosMinCode, -kCosOne, -1, 0, 1, 2, 100, 8192,
-                                      kCosOne - 2, kCosOne - 1, kCosOne, kCosOne + 1, kCosMaxCode};
+  const std::int32_t cos_corners[] = {
+      kCosMinCode, -kCosOne,    -1,          0,       1,           2,          100,
+      8192,        kCosOne - 2, kCosOne - 1, kCosOne, kCosOne + 1, kCosMaxCode};
   std::vector<Vector> v;
   for (auto c : cos_corners)
     for (auto n : n_corners) v.push_back({c, n});
@@ -93,7 +96,8 @@ std::vector<Vector> random_vectors(std::size_t count, std::uint64_t seed) {
 std::vector<Vector> in_format(std::vector<Vector> v, int cos_width) {
   if (cos_width == kCos.width) return v;
   const int k = cos_width - kCos.width;
-  for (Vector& x : v) x.cos_code = k < 0 ? x.cos_code >> -k : x.cos_code * (1 << k) + (x.cos_code & ((1 << k) - 1));
+  for (Vector& x : v)
+    x.cos_code = k < 0 ? x.cos_code >> -k : x.cos_code * (1 << k) + (x.cos_code & ((1 << k) - 1));
   const auto one = static_cast<std::int32_t>(pow2(cos_width - 2));
   for (std::int32_t c : {-2 * one, -1, 0, 1, 2, one - 1, one, one + 1, 2 * one - 1}) {
     for (std::uint32_t n : {0u, 1u, 2u, 255u, 1000u, 1023u}) v.push_back({c, n});
@@ -102,7 +106,8 @@ std::vector<Vector> in_format(std::vector<Vector> v, int cos_width) {
 }
 
 std::vector<StimulusSet> regression_sets(const arch::Config& a) {
-  auto grid = corner_vectors({0, 1, 2, 3, 7, 8, 9, 31, 32, 63, 64, 255, 256, 511, 512, 999, 1000, 1001, 1023});
+  auto grid = corner_vectors(
+      {0, 1, 2, 3, 7, 8, 9, 31, 32, 63, 64, 255, 256, 511, 512, 999, 1000, 1001, 1023});
   auto with_random = [&](std::size_t count, std::uint64_t seed) {
     auto in = grid;
     const auto rnd = random_vectors(count, seed);
@@ -110,15 +115,22 @@ std::vector<StimulusSet> regression_sets(const arch::Config& a) {
     return in_format(std::move(in), a.cos_width);
   };
   std::vector<StimulusSet> sets;
-  sets.push_back(streamed("corners + random, full rate", with_random(20000, 20261212), 0.0, 0.0, 1));
+  sets.push_back(
+      streamed("corners + random, full rate", with_random(20000, 20261212), 0.0, 0.0, 1));
   sets.push_back(streamed("gaps + back-pressure 0.3", with_random(5000, 14), 0.25, 0.3, 14));
   sets.push_back(streamed("gaps + back-pressure 0.9", with_random(5000, 20), 0.25, 0.9, 20));
-  sets.push_back(streamed("long stalls", in_format(random_vectors(300, 99), a.cos_width), 0.0, 0.995, 99));
-  sets.push_back(streamed("cos corners and root codes, every n", in_format(corner_and_root_codes(), a.cos_width),
-                          0.15, 0.3, 4));
-  sets.push_back(streamed("intermediate extremes", in_format(width_extremes(), a.cos_width), 0.0, 0.0, 1));
-  sets.push_back(streamed("mutation witnesses", in_format(mutation_witnesses(), a.cos_width), 0.0, 0.0, 1));
-  StimulusSet all_cos{"every cos code at the hard n codes", in_format(every_cos_at_hard_n(), a.cos_width), {}, true};
+  sets.push_back(
+      streamed("long stalls", in_format(random_vectors(300, 99), a.cos_width), 0.0, 0.995, 99));
+  sets.push_back(streamed("cos corners and root codes, every n",
+                          in_format(corner_and_root_codes(), a.cos_width), 0.15, 0.3, 4));
+  sets.push_back(
+      streamed("intermediate extremes", in_format(width_extremes(), a.cos_width), 0.0, 0.0, 1));
+  sets.push_back(
+      streamed("mutation witnesses", in_format(mutation_witnesses(), a.cos_width), 0.0, 0.0, 1));
+  StimulusSet all_cos{"every cos code at the hard n codes",
+                      in_format(every_cos_at_hard_n(), a.cos_width),
+                      {},
+                      true};
   sets.push_back(std::move(all_cos));
   return sets;
 }
@@ -139,12 +151,14 @@ std::string first_failure(RtlUnit& unit, const arch::Config& a, const StimulusSe
     }
     const std::vector<Delivered> out = unit.stream(set.in, set.opts);
     for (std::size_t k = 0; k < out.size(); ++k) {
-      if (out[k].index != k) return "transfer " + std::to_string(k) + " lost, duplicated or reordered";
+      if (out[k].index != k)
+        return "transfer " + std::to_string(k) + " lost, duplicated or reordered";
       const Vector& v = set.in[k];
       const UnitResult want = a.eval(v.cos_code, v.n_code);
       if (out[k].result != want) return show(v, out[k].result, want);
     }
-    if (out.size() != set.in.size()) return std::to_string(set.in.size() - out.size()) + " transfers lost";
+    if (out.size() != set.in.size())
+      return std::to_string(set.in.size() - out.size()) + " transfers lost";
     return "";
   } catch (const std::runtime_error& e) {
     return e.what();  // the unit stopped answering, or answered with nothing in flight

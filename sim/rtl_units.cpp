@@ -32,7 +32,9 @@ ModelRecipe recipe(const arch::Config& a, Model m) {
   r.prefix = "V" + a.rtl_name + (lanes ? "_lanes" : "");
   r.sources = {rtl_waivers()};  // first: the waivers apply to the files after them
   for (SourceFile& f : config_rtl(a)) r.sources.push_back(std::move(f));
-  if (lanes) r.sources.push_back({"lanes/brdf_lanes.sv", util::read_file(rtl_dir() + "/../sim/lanes/brdf_lanes.sv")});
+  if (lanes)
+    r.sources.push_back(
+        {"lanes/brdf_lanes.sv", util::read_file(rtl_dir() + "/../sim/lanes/brdf_lanes.sv")});
   for (const auto& [k, v] : a.params) r.args.push_back("-G" + k + "=" + std::to_string(v));
   if (lanes) r.args.push_back("-GLanes=" + std::to_string(BRDF_LANES));
   r.trace = !lanes;
@@ -48,7 +50,8 @@ std::string rtl_model_library(const arch::Config& a, Model model, unsigned jobs)
     const std::lock_guard<std::mutex> lock(mu);
     if (auto it = built.find({a.name, model}); it != built.end()) return it->second;
   }
-  const std::string so = model_library(recipe(a, model), jobs);  // the cache's own lock serialises builds
+  const std::string so =
+      model_library(recipe(a, model), jobs);  // the cache's own lock serialises builds
   const std::lock_guard<std::mutex> lock(mu);
   return built[{a.name, model}] = so;
 }
@@ -61,7 +64,8 @@ std::string sweep_build_id(const arch::Config& a, bool rtl) {
   static std::map<std::string, std::string> entries;
   const std::lock_guard<std::mutex> lock(mu);
   std::string& entry = entries[a.name];
-  if (entry.empty()) entry = std::filesystem::path(model_entry(recipe(a, Model::kLanes))).filename().string();
+  if (entry.empty())
+    entry = std::filesystem::path(model_entry(recipe(a, Model::kLanes))).filename().string();
   return id + " " + entry;
 }
 
@@ -69,7 +73,8 @@ std::unique_ptr<RtlUnit> make_rtl_unit(const arch::Config& a, Model model) {
   return load_unit(rtl_model_library(a, model), a.cos_width);
 }
 
-std::vector<UnitResult> run_in_order(RtlUnit& unit, const std::vector<Vector>& in, StreamStats* stats) {
+std::vector<UnitResult> run_in_order(RtlUnit& unit, const std::vector<Vector>& in,
+                                     StreamStats* stats) {
   StreamStats st;
   const auto got = unit.stream(in, {}, &st);
   if (got.size() != in.size()) {

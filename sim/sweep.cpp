@@ -60,7 +60,9 @@ SweepConfig sweep_config(const arch::Config& a) {
   return cfg;
 }
 
-double core_cos_threshold(int n) { return std::cos(b_table()[static_cast<std::size_t>(n - kNMin)]); }
+double core_cos_threshold(int n) {
+  return std::cos(b_table()[static_cast<std::size_t>(n - kNMin)]);
+}
 
 std::uint64_t SweepResult::not_nearest() const {
   std::uint64_t c = 0;
@@ -69,11 +71,13 @@ std::uint64_t SweepResult::not_nearest() const {
 }
 
 void SweepResult::merge(const SweepResult& o) {
-  if (o.arch != arch) throw std::invalid_argument("cannot merge architecture " + o.arch + " into " + arch);
-  if (o.engine != engine) throw std::invalid_argument("cannot merge engine " + o.engine + " into " + engine);
+  if (o.arch != arch)
+    throw std::invalid_argument("cannot merge architecture " + o.arch + " into " + arch);
+  if (o.engine != engine)
+    throw std::invalid_argument("cannot merge engine " + o.engine + " into " + engine);
   if (o.cos_frac != cos_frac) {
-    throw std::invalid_argument("cannot merge cos format Q1." + std::to_string(o.cos_frac) + " into Q1." +
-                                std::to_string(cos_frac));
+    throw std::invalid_argument("cannot merge cos format Q1." + std::to_string(o.cos_frac) +
+                                " into Q1." + std::to_string(cos_frac));
   }
   for (std::uint32_t n : o.n_codes) {
     if (std::binary_search(n_codes.begin(), n_codes.end(), n) &&
@@ -170,7 +174,8 @@ void sweep_one_n(std::uint32_t n_code, const SweepConfig& cfg, RefPowers& ref, R
     rtl_out.resize(count);
     thread_local std::vector<Vector> in;
     in.resize(count);
-    for (std::uint64_t i = 0; i < count; ++i) in[i] = {cfg.cos_lo + static_cast<std::int32_t>(i), n_code};
+    for (std::uint64_t i = 0; i < count; ++i)
+      in[i] = {cfg.cos_lo + static_cast<std::int32_t>(i), n_code};
     const std::uint64_t before = unit->cycles();
     unit->run_full_rate(in.data(), count, rtl_out.data());
     tr.cycles += unit->cycles() - before;
@@ -199,8 +204,10 @@ void sweep_one_n(std::uint32_t n_code, const SweepConfig& cfg, RefPowers& ref, R
       st.add(c, got[i].spec, y, r, ti >= core_t && ti > 0.0);
       // The series value carries nearest_code's error bound; pow's does not, so that mode (the
       // benchmark's) takes nearest_code's own estimate.
-      st.add_nearest(got[i].spec, pow_mode ? nearest_code(c, n, frac) : nearest_code(c, n, frac, r));
-      if (edges != nullptr) st.add_cell(y, std::floor(r * out_one + 0.5) / out_one, edge_pow[i], edge_pow[i + 1]);
+      st.add_nearest(got[i].spec,
+                     pow_mode ? nearest_code(c, n, frac) : nearest_code(c, n, frac, r));
+      if (edges != nullptr)
+        st.add_cell(y, std::floor(r * out_one + 0.5) / out_one, edge_pow[i], edge_pow[i + 1]);
     }
   }
   tr.vectors += count;
@@ -320,7 +327,8 @@ SweepResult run_sweep(const SweepConfig& cfg) {
     }
   }
   std::sort(res.first_mismatches.begin(), res.first_mismatches.end(), by_n_then_cos);
-  if (res.first_mismatches.size() > cfg.keep_mismatches) res.first_mismatches.resize(cfg.keep_mismatches);
+  if (res.first_mismatches.size() > cfg.keep_mismatches)
+    res.first_mismatches.resize(cfg.keep_mismatches);
   res.n_codes = sorted_codes;
   res.threads = threads;
   res.shards = {cfg.shard.str()};

@@ -49,14 +49,14 @@ struct SweepConfig {
   /// Also the error against the continuous cos each code stands for (ErrorStats::add_cell).
   /// Costs a second reference series.
   bool cell_error = false;
-  unsigned threads = 0;                ///< 0: every hardware thread
-  bool rtl = true;                     ///< false: golden model only (the speed limit)
+  unsigned threads = 0;  ///< 0: every hardware thread
+  bool rtl = true;       ///< false: golden model only (the speed limit)
   /// Reference by a pow() call per vector instead of PowSeries steps along n; only for the
   /// benchmark that measures what the series saves. Same metrics to about 1e-13 relative.
   bool ref_pow_per_vector = false;
-  bool progress = true;                ///< progress lines on stderr
+  bool progress = true;                           ///< progress lines on stderr
   std::size_t keep_mismatches = kKeptMismatches;  ///< how many mismatches to keep for the report
-  Shard shard;                         ///< recorded in the report
+  Shard shard;                                    ///< recorded in the report
   /// The architecture swept (its name goes into the report), its golden block evaluator and a
   /// factory of its RTL (called once inside each thread); sweep_config() sets all three.
   const arch::Config* arch = nullptr;
@@ -89,7 +89,7 @@ struct SweepResult {
   std::map<int, ErrorStats> per_n;         ///< legal n only (illegal codes are compared only)
   std::vector<std::uint32_t> n_codes;      ///< the n codes this result covers, sorted
   std::int32_t cos_lo = 0, cos_hi = 0;
-  int cos_frac = kCos.frac;  ///< input format Q1.cos_frac of the codes
+  int cos_frac = kCos.frac;      ///< input format Q1.cos_frac of the codes
   std::uint64_t rtl_cycles = 0;  ///< clock cycles of the RTL model
   int rtl_lanes = 0;             ///< units in lockstep in that model (0: golden only)
   double wall_s = 0.0;

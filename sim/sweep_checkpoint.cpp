@@ -31,8 +31,12 @@ constexpr int kFormat = 1;  // of the checkpoint file; another value is refused
 ojson options_json(const SweepConfig& cfg) {
   std::vector<std::uint32_t> codes = cfg.n_codes;
   std::sort(codes.begin(), codes.end());
-  return {{"engine", cfg.rtl ? "rtl" : "golden"},  {"shard", cfg.shard.str()}, {"n_codes", codes},
-          {"cos_range", {cfg.cos_lo, cfg.cos_hi}}, {"cos_frac", cfg.cos_frac}, {"cell_error", cfg.cell_error},
+  return {{"engine", cfg.rtl ? "rtl" : "golden"},
+          {"shard", cfg.shard.str()},
+          {"n_codes", codes},
+          {"cos_range", {cfg.cos_lo, cfg.cos_hi}},
+          {"cos_frac", cfg.cos_frac},
+          {"cell_error", cfg.cell_error},
           {"keep_mismatches", cfg.keep_mismatches}};
 }
 
@@ -100,16 +104,16 @@ SweepResult load(const CheckpointOptions& o, const SweepConfig& cfg) {
     throw refuse("is corrupt: its result does not match its hash");
   }
   if (j.value("arch", ojson()) != want["arch"]) {
-    throw refuse("is of architecture " + shown(j.value("arch", ojson())) + ", this sweep is of '" + cfg.arch->name +
-                 "'");
+    throw refuse("is of architecture " + shown(j.value("arch", ojson())) + ", this sweep is of '" +
+                 cfg.arch->name + "'");
   }
   const ojson theirs = j.value("options", ojson::object());
   for (const auto& [key, value] : want["options"].items()) {
     const ojson t = theirs.is_object() ? theirs.value(key, ojson()) : ojson();
     if (t != value) {
       auto show = key == "n_codes" ? shown_codes : shown;
-      throw refuse("was written with other options: " + key + " " + show(t) + " there, " + show(value) +
-                   " here");
+      throw refuse("was written with other options: " + key + " " + show(t) + " there, " +
+                   show(value) + " here");
     }
   }
   // After the options: the engine decides what the build's identity covers.
@@ -126,7 +130,8 @@ SweepResult load(const CheckpointOptions& o, const SweepConfig& cfg) {
   const auto& all = want["options"]["n_codes"];
   for (std::uint32_t n : r.n_codes) {
     if (std::find(all.begin(), all.end(), n) == all.end()) {
-      throw refuse("is corrupt: it holds n code " + std::to_string(n) + ", not one of this sweep's");
+      throw refuse("is corrupt: it holds n code " + std::to_string(n) +
+                   ", not one of this sweep's");
     }
   }
   return r;
@@ -137,7 +142,11 @@ SweepResult load(const CheckpointOptions& o, const SweepConfig& cfg) {
 class Writer {
  public:
   Writer(const CheckpointOptions& o, const arch::Config& a, ojson options, SweepResult done)
-      : o_(o), arch_(a), options_(std::move(options)), done_(std::move(done)), wall_before_(done_.wall_s) {
+      : o_(o),
+        arch_(a),
+        options_(std::move(options)),
+        done_(std::move(done)),
+        wall_before_(done_.wall_s) {
     // Blocked here, before the sweep's threads exist, so every thread inherits it and only
     // sigtimedwait() in loop() takes them; wake() only ends the loop.
     sigemptyset(&set_);
@@ -193,10 +202,10 @@ class Writer {
   [[noreturn]] void stopped_by(int sig) {
     const char* name = sig == SIGINT ? "SIGINT" : "SIGTERM";
     if (write(true)) {
-      std::fprintf(
-          stderr,
-          "\nsweep: %s: stopped; checkpoint '%s' holds %zu n codes: run again with --resume (exit code %d)\n",
-          name, o_.path.c_str(), done_.n_codes.size(), o_.signal_exit_code);
+      std::fprintf(stderr,
+                   "\nsweep: %s: stopped; checkpoint '%s' holds %zu n codes: run again with "
+                   "--resume (exit code %d)\n",
+                   name, o_.path.c_str(), done_.n_codes.size(), o_.signal_exit_code);
       // _Exit, not exit: the sweep's threads still run and static destructors would race them.
       std::_Exit(o_.signal_exit_code);
     }
@@ -246,7 +255,8 @@ class Writer {
 }  // namespace
 
 SweepResult run_checkpointed(SweepConfig cfg, const CheckpointOptions& o, CheckpointCost* cost) {
-  if (cfg.arch == nullptr) throw std::invalid_argument("sweep: no architecture configured (see sweep_config())");
+  if (cfg.arch == nullptr)
+    throw std::invalid_argument("sweep: no architecture configured (see sweep_config())");
   const std::size_t total = cfg.n_codes.size();
   const unsigned threads = util::thread_count(cfg.threads, total);
   const bool found = o.resume && util::exists(o.path);
@@ -258,11 +268,12 @@ SweepResult run_checkpointed(SweepConfig cfg, const CheckpointOptions& o, Checkp
   if (!found) before.threads = 0;  // no thread has run any of it
   std::vector<std::uint32_t> rest_codes;
   for (std::uint32_t n : cfg.n_codes) {
-    if (!std::binary_search(before.n_codes.begin(), before.n_codes.end(), n)) rest_codes.push_back(n);
+    if (!std::binary_search(before.n_codes.begin(), before.n_codes.end(), n))
+      rest_codes.push_back(n);
   }
   if (found) {
-    std::cerr << "sweep: resumed from '" << o.path << "': " << before.n_codes.size() << " of " << total
-              << " n codes done, " << rest_codes.size() << " to go\n";
+    std::cerr << "sweep: resumed from '" << o.path << "': " << before.n_codes.size() << " of "
+              << total << " n codes done, " << rest_codes.size() << " to go\n";
   }
   SweepResult whole = before;
   Writer w(o, *cfg.arch, options_json(cfg), before);

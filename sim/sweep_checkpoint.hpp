@@ -34,9 +34,9 @@ constexpr double kCheckpointEveryS = 5.0;
 struct CheckpointOptions {
   std::string path;                    ///< the checkpoint file (brdfsim: OUT/checkpoint.json)
   double every_s = kCheckpointEveryS;  ///< seconds between writes while the sweep runs
-  bool resume = false;                 ///< continue from `path` if it exists (else start from scratch)
-  bool handle_signals = true;          ///< SIGINT/SIGTERM write a last checkpoint and exit
-  int signal_exit_code = 75;           ///< the exit code after such a signal
+  bool resume = false;         ///< continue from `path` if it exists (else start from scratch)
+  bool handle_signals = true;  ///< SIGINT/SIGTERM write a last checkpoint and exit
+  int signal_exit_code = 75;   ///< the exit code after such a signal
 };
 
 /// What the checkpointing of one sweep cost (brdfsim bench reports it).
@@ -52,7 +52,8 @@ struct CheckpointCost {
 /// every o.every_s seconds while it runs. The result is what run_sweep(cfg) returns for the
 /// whole sweep. The caller removes the checkpoint (remove_checkpoint) once its report is
 /// written. `cost`, if given, receives what the checkpointing cost.
-SweepResult run_checkpointed(SweepConfig cfg, const CheckpointOptions& o, CheckpointCost* cost = nullptr);
+SweepResult run_checkpointed(SweepConfig cfg, const CheckpointOptions& o,
+                             CheckpointCost* cost = nullptr);
 
 /// Deletes the checkpoint file, if any.
 void remove_checkpoint(const std::string& path);

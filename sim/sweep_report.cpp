@@ -54,7 +54,9 @@ struct RangeTotals {
     }
   }
   double rms() const {
-    return count ? std::sqrt(std::ldexp(static_cast<double>(sq), -ErrorStats::kSqFrac) / double(count)) : 0.0;
+    return count ? std::sqrt(std::ldexp(static_cast<double>(sq), -ErrorStats::kSqFrac) /
+                             double(count))
+                 : 0.0;
   }
   double display_share() const { return count ? double(differ) / double(count) : 0.0; }
 };
@@ -158,7 +160,8 @@ SweepResult sweep_from_json(const nlohmann::json& j) {
   const char* top = "the report";
   // Older reports: without "arch" (from before the field was always written) they are the paper's.
   if (j.contains("arch")) r.arch = field<std::string>(j, "arch", top);
-  if (j.contains("provenance")) r.provenance = nlohmann::ordered_json::parse(j["provenance"].dump());
+  if (j.contains("provenance"))
+    r.provenance = nlohmann::ordered_json::parse(j["provenance"].dump());
   r.engine = field<std::string>(j, "engine", top);
   r.vectors = field<std::uint64_t>(j, "vectors", top);
   r.mismatches = field<std::uint64_t>(j, "mismatches", top);
@@ -169,14 +172,17 @@ SweepResult sweep_from_json(const nlohmann::json& j) {
   const auto range = field<std::vector<std::int32_t>>(j, "cos_range", top);
   if (range.size() != 2) throw std::invalid_argument("malformed field 'cos_range' in the report");
   r.cos_lo = range[0], r.cos_hi = range[1];
-  r.cos_frac = j.contains("cos_frac") ? field<int>(j, "cos_frac", top) : kCos.frac;  // older reports
+  r.cos_frac =
+      j.contains("cos_frac") ? field<int>(j, "cos_frac", top) : kCos.frac;  // older reports
   r.n_codes = field<std::vector<std::uint32_t>>(j, "n_codes", top);
   r.shards = field<std::vector<std::string>>(j, "shards", top);
   for (const auto& m : field<nlohmann::json>(j, "first_mismatches", top)) {
     const char* w = "a first_mismatches entry";
-    const auto rtl = field<nlohmann::json>(m, "rtl", w), gold = field<nlohmann::json>(m, "golden", w);
+    const auto rtl = field<nlohmann::json>(m, "rtl", w),
+               gold = field<nlohmann::json>(m, "golden", w);
     r.first_mismatches.push_back(
-        {field<std::int32_t>(m, "cos_code", w), field<std::uint32_t>(m, "n_code", w),
+        {field<std::int32_t>(m, "cos_code", w),
+         field<std::uint32_t>(m, "n_code", w),
          {field<std::uint32_t>(rtl, "spec", w), field<std::uint32_t>(rtl, "flags", w)},
          {field<std::uint32_t>(gold, "spec", w), field<std::uint32_t>(gold, "flags", w)}});
   }
@@ -232,23 +238,27 @@ std::string per_n_csv(const SweepResult& r) {
 std::string summary_table(const SweepResult& r) {
   std::ostringstream o;
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%llu vectors (%s engine), %llu mismatches, %.2f s wall on %u threads\n\n",
+  std::snprintf(buf, sizeof buf,
+                "%llu vectors (%s engine), %llu mismatches, %.2f s wall on %u threads\n\n",
                 static_cast<unsigned long long>(r.vectors), r.engine.c_str(),
                 static_cast<unsigned long long>(r.mismatches), r.wall_s, r.threads);
   o << buf;
-  const int edges[][2] = {{1, 1}, {2, 2}, {3, 10}, {11, 31}, {32, 63}, {64, 255}, {256, 1000}, {1, 1000}};
+  const int edges[][2] = {{1, 1},   {2, 2},    {3, 10},     {11, 31},
+                          {32, 63}, {64, 255}, {256, 1000}, {1, 1000}};
   std::snprintf(buf, sizeof buf, "%-10s %10s %12s %10s %12s %9s %10s %9s %11s\n", "n", "max abs",
-                "(at n, psi)", "rms", "max rel core", "max disp", "disp share", "monotone", "not nearest");
+                "(at n, psi)", "rms", "max rel core", "max disp", "disp share", "monotone",
+                "not nearest");
   o << buf;
   for (const auto& e : edges) {
     const RangeTotals t(r, e[0], e[1]);
     if (!t.any) continue;
     char range[32];
     std::snprintf(range, sizeof range, e[0] == e[1] ? "%d" : "%d..%d", e[0], e[1]);
-    std::snprintf(buf, sizeof buf, "%-10s %10.5f %5d, %5.3f %10.2e %11.2f%% %9u %9.2f%% %9llu %11llu\n",
-                  range, t.max_abs, t.max_abs_n, psi_of_code(t.max_abs_code, r.cos_frac), t.rms(),
-                  100 * t.max_rel, t.max_display, 100.0 * t.display_share(),
-                  static_cast<unsigned long long>(t.mono), static_cast<unsigned long long>(t.not_nearest));
+    std::snprintf(
+        buf, sizeof buf, "%-10s %10.5f %5d, %5.3f %10.2e %11.2f%% %9u %9.2f%% %9llu %11llu\n",
+        range, t.max_abs, t.max_abs_n, psi_of_code(t.max_abs_code, r.cos_frac), t.rms(),
+        100 * t.max_rel, t.max_display, 100.0 * t.display_share(),
+        static_cast<unsigned long long>(t.mono), static_cast<unsigned long long>(t.not_nearest));
     o << buf;
   }
   return o.str();
@@ -260,11 +270,12 @@ std::string mismatch_listing(const SweepResult& r) {
   o << r.mismatches << " mismatches; the first " << r.first_mismatches.size() << ":\n";
   char buf[256];
   for (const auto& m : r.first_mismatches) {
-    std::snprintf(buf, sizeof buf,
-                  "  cos %6d n %4u: rtl spec 0x%04x (%.6f) flags %u, golden spec 0x%04x (%.6f) flags %u\n"
-                  "    reproduce: ",
-                  m.cos_code, m.n_code, m.rtl.spec, decode(m.rtl.spec, kOut), m.rtl.flags,
-                  m.golden.spec, decode(m.golden.spec, kOut), m.golden.flags);
+    std::snprintf(
+        buf, sizeof buf,
+        "  cos %6d n %4u: rtl spec 0x%04x (%.6f) flags %u, golden spec 0x%04x (%.6f) flags %u\n"
+        "    reproduce: ",
+        m.cos_code, m.n_code, m.rtl.spec, decode(m.rtl.spec, kOut), m.rtl.flags, m.golden.spec,
+        decode(m.golden.spec, kOut), m.golden.flags);
     o << buf << wave_command(m) << "\n";
   }
   return o.str();

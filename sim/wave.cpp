@@ -37,8 +37,10 @@ std::vector<TraceSignal> vcd_signals(const std::string& vcd_header) {
       std::string path;
       for (const auto& s : scope) path += s + ".";
       path += name;
-      if (next != "$end" && next.front() == '[') path += next;
-      else if (width > 1) path += "[" + std::to_string(width - 1) + ":0]";
+      if (next != "$end" && next.front() == '[')
+        path += next;
+      else if (width > 1)
+        path += "[" + std::to_string(width - 1) + ":0]";
       out.push_back({path, width});
     } else if (tok == "$enddefinitions") {
       break;
@@ -62,7 +64,9 @@ std::string leaf(const std::string& path) {
 std::string radix(const TraceSignal& s, const std::set<std::string>& signed_paths) {
   if (s.width == 1) return "@28";  // binary
   if (leaf(s.path).find("flags") != std::string::npos) return "@28";
-  return signed_paths.count(s.path.substr(0, s.path.find('['))) ? "@420" : "@24";  // signed / unsigned decimal
+  return signed_paths.count(s.path.substr(0, s.path.find('[')))
+             ? "@420"
+             : "@24";  // signed / unsigned decimal
 }
 
 // The RTL without its comments, line for line.
@@ -73,9 +77,11 @@ std::string uncommented(const std::string& text) {
       k = text.find('\n', k);
     } else if (text.compare(k, 2, "/*") == 0) {
       const std::size_t end = text.find("*/", k + 2);
-      out += std::string(static_cast<std::size_t>(std::count(text.begin() + static_cast<long>(k),
-                                                             end == std::string::npos ? text.end() : text.begin() + static_cast<long>(end), '\n')),
-                         '\n');  // the lines stay where they were
+      out += std::string(
+          static_cast<std::size_t>(std::count(
+              text.begin() + static_cast<long>(k),
+              end == std::string::npos ? text.end() : text.begin() + static_cast<long>(end), '\n')),
+          '\n');  // the lines stay where they were
       k = end == std::string::npos ? end : end + 2;
     } else {
       out += text[k++];
@@ -89,7 +95,8 @@ std::string uncommented(const std::string& text) {
 // the ports of a module header (`input logic [..] x_i, output logic y_o`), `wire`s and `reg`s.
 // Split at the commas, a piece with a type starts a declaration and a bare name continues it.
 void declared(const std::string& statement, std::map<std::string, bool>& names) {
-  static const std::regex typed(R"(\b(?:logic|wire|reg)\b\s*(signed\b)?\s*(?:\[[^\]]*\]\s*)*(\w+))");
+  static const std::regex typed(
+      R"(\b(?:logic|wire|reg)\b\s*(signed\b)?\s*(?:\[[^\]]*\]\s*)*(\w+))");
   static const std::regex bare(R"(^\s*(\w+)\s*(=.*)?$)");
   std::istringstream in(statement);
   std::smatch m;
@@ -125,15 +132,19 @@ bool comment_says_signed(const std::string& line) {
 
 // Each module's declared names and whether each is signed: declared `signed`, or so described
 // by the comment on its line.
-std::map<std::string, std::map<std::string, bool>> declarations(const std::vector<SourceFile>& rtl) {
+std::map<std::string, std::map<std::string, bool>> declarations(
+    const std::vector<SourceFile>& rtl) {
   static const std::regex module_name(R"(^\s+(\w+))");
   std::map<std::string, std::map<std::string, bool>> out;
   for (const SourceFile& f : rtl) {
     const std::string text = uncommented(f.text);
     const std::vector<std::string> raw = lines_of(f.text), code = lines_of(text);
-    for (std::size_t at = text.find("module"); at != std::string::npos; at = text.find("module", at + 6)) {
-      const bool word = (at == 0 || (!std::isalnum(static_cast<unsigned char>(text[at - 1])) && text[at - 1] != '_')) &&
-                        at + 6 < text.size() && std::isspace(static_cast<unsigned char>(text[at + 6]));
+    for (std::size_t at = text.find("module"); at != std::string::npos;
+         at = text.find("module", at + 6)) {
+      const bool word =
+          (at == 0 ||
+           (!std::isalnum(static_cast<unsigned char>(text[at - 1])) && text[at - 1] != '_')) &&
+          at + 6 < text.size() && std::isspace(static_cast<unsigned char>(text[at + 6]));
       const std::size_t end = text.find("endmodule", at);
       std::smatch m;
       const std::string rest = text.substr(at + 6, 200);
@@ -141,9 +152,11 @@ std::map<std::string, std::map<std::string, bool>> declarations(const std::vecto
       auto& names = out[m[1]];
       std::istringstream body(text.substr(at, end - at));
       for (std::string statement; std::getline(body, statement, ';');) declared(statement, names);
-      const auto first = static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
-      const auto last = first + static_cast<std::size_t>(std::count(text.begin() + static_cast<long>(at),
-                                                                    text.begin() + static_cast<long>(end), '\n'));
+      const auto first = static_cast<std::size_t>(
+          std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+      const auto last =
+          first + static_cast<std::size_t>(std::count(text.begin() + static_cast<long>(at),
+                                                      text.begin() + static_cast<long>(end), '\n'));
       for (std::size_t l = first; l <= last && l < raw.size() && l < code.size(); ++l) {
         std::map<std::string, bool> on_line;
         std::string line = code[l];
@@ -178,7 +191,8 @@ std::string module_of(const std::string& path) {
 
 }  // namespace
 
-std::set<std::string> signed_signals(const std::vector<TraceSignal>& signals, const std::vector<SourceFile>& rtl) {
+std::set<std::string> signed_signals(const std::vector<TraceSignal>& signals,
+                                     const std::vector<SourceFile>& rtl) {
   const auto modules = declarations(rtl);
   std::map<std::string, std::vector<std::string>> scopes;  // scope -> its signals' names
   for (const TraceSignal& s : signals) {
@@ -242,7 +256,9 @@ std::string gtkw_save_file(const std::string& dumpfile, const std::vector<TraceS
   // Order stage groups as the data flows: front end first, then the core, by stage number.
   std::vector<std::pair<std::string, int>> keys;
   for (const auto& kv : stages) keys.push_back(kv.first);
-  auto rank = [](const std::string& m) { return m.find("acos") != std::string::npos ? 0 : m.find("core") != std::string::npos ? 1 : 2; };
+  auto rank = [](const std::string& m) {
+    return m.find("acos") != std::string::npos ? 0 : m.find("core") != std::string::npos ? 1 : 2;
+  };
   std::sort(keys.begin(), keys.end(), [&](const auto& a, const auto& b) {
     return rank(a.first) != rank(b.first) ? rank(a.first) < rank(b.first) : a.second < b.second;
   });
@@ -252,8 +268,8 @@ std::string gtkw_save_file(const std::string& dumpfile, const std::vector<TraceS
   return o.str();
 }
 
-void write_wave(const std::vector<Vector>& vectors, const std::string& fst_path, const arch::Config& arch,
-                std::uint64_t period_ps) {
+void write_wave(const std::vector<Vector>& vectors, const std::string& fst_path,
+                const arch::Config& arch, std::uint64_t period_ps) {
   const auto unit = make_rtl_unit(arch);
   unit->open_trace(fst_path, period_ps);
   unit->reset(2);
@@ -273,8 +289,9 @@ std::string path_stem(const std::string& path) {
              : path.substr(0, dot);
 }
 
-std::vector<TraceSignal> write_wave_files(const std::vector<Vector>& vectors, const std::string& out,
-                                          bool vcd, const arch::Config& arch, std::uint64_t period_ps) {
+std::vector<TraceSignal> write_wave_files(const std::vector<Vector>& vectors,
+                                          const std::string& out, bool vcd,
+                                          const arch::Config& arch, std::uint64_t period_ps) {
   const std::string base = path_stem(out);
   const std::string fst = vcd ? base + ".fst.tmp" : out + ".tmp";
   write_wave(vectors, fst, arch, period_ps);
@@ -302,7 +319,8 @@ std::vector<TraceSignal> write_wave_files(const std::vector<Vector>& vectors, co
   }
   const std::string dumpname = out.substr(out.rfind('/') + 1);
   const std::set<std::string> signed_paths = signed_signals(signals, config_rtl(arch));
-  util::write_file_atomic(base + ".gtkw", gtkw_save_file(dumpname, signals, signed_paths, period_ps));
+  util::write_file_atomic(base + ".gtkw",
+                          gtkw_save_file(dumpname, signals, signed_paths, period_ps));
   return signals;
 }
 

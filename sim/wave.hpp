@@ -24,7 +24,8 @@ std::vector<TraceSignal> vcd_signals(const std::string& vcd_header);
 /// trace is taken for the module of `rtl` that declares the most of its signals (an instance's
 /// scope holds its module's ports and locals), so one name may be signed in one module and
 /// unsigned in another. The RTL is the one source: no list of names to keep up to date.
-std::set<std::string> signed_signals(const std::vector<TraceSignal>& signals, const std::vector<SourceFile>& rtl);
+std::set<std::string> signed_signals(const std::vector<TraceSignal>& signals,
+                                     const std::vector<SourceFile>& rtl);
 
 /// A .gtkw save file for `dumpfile`: the ports first (inputs, then outputs), then one group per
 /// pipeline stage (signals named sK_* in any module), then the rest; signed decimal for the
@@ -35,8 +36,8 @@ std::string gtkw_save_file(const std::string& dumpfile, const std::vector<TraceS
 
 /// Streams `vectors` through a fresh unit of architecture `arch` with an FST trace into
 /// `fst_path`, one clock lasting `period_ps` of trace time (RtlUnit::open_trace).
-void write_wave(const std::vector<Vector>& vectors, const std::string& fst_path, const arch::Config& arch,
-                std::uint64_t period_ps);
+void write_wave(const std::vector<Vector>& vectors, const std::string& fst_path,
+                const arch::Config& arch, std::uint64_t period_ps);
 
 /// `path` without its extension ("a/b.fst" -> "a/b"; a dot in a directory name is not one).
 std::string path_stem(const std::string& path);
@@ -46,7 +47,8 @@ std::string path_stem(const std::string& path);
 /// fst2vcd when `vcd`) and a GTKWave save file `path_stem(out).gtkw` for it, each written whole
 /// or not at all. Returns the signals of the trace. Throws std::runtime_error when fst2vcd
 /// (gtkwave) is missing or fails, InputError when `out` cannot be written.
-std::vector<TraceSignal> write_wave_files(const std::vector<Vector>& vectors, const std::string& out,
-                                          bool vcd, const arch::Config& arch, std::uint64_t period_ps);
+std::vector<TraceSignal> write_wave_files(const std::vector<Vector>& vectors,
+                                          const std::string& out, bool vcd,
+                                          const arch::Config& arch, std::uint64_t period_ps);
 
 }  // namespace brdf::sim

@@ -38,7 +38,8 @@ std::vector<StageError> over_n(std::size_t rows, unsigned threads,
   std::mutex mu;
   auto work = [&](unsigned tid) {
     std::vector<StageError> b(rows);
-    for (int n = kNMin + static_cast<int>(tid); n <= kNMax; n += static_cast<int>(threads)) one_n(n, b);
+    for (int n = kNMin + static_cast<int>(tid); n <= kNMax; n += static_cast<int>(threads))
+      one_n(n, b);
     std::lock_guard<std::mutex> lock(mu);
     for (std::size_t i = 0; i < rows; ++i) join(total[i], b[i]);
   };
@@ -121,9 +122,13 @@ ErrorBudget fai_budget(const arch::Config& a, unsigned threads) {
   const arch::FaiDerived& d = arch::fai_derived(a.e2l);
   ErrorBudget out{};
   out.rows = {{"g_approx", "g(x) by linear interpolation of exact table entries", {}},
-              {"g_round", "g table entries and interpolation rounded to Q." + std::to_string(a.e2l.frac), {}},
-              {"l_round", "x g rounded to Q." + std::to_string(a.e2l.frac + arch::kFaiGuard) + ", n l to Q." +
-                              std::to_string(a.e2l.frac), {}},
+              {"g_round",
+               "g table entries and interpolation rounded to Q." + std::to_string(a.e2l.frac),
+               {}},
+              {"l_round",
+               "x g rounded to Q." + std::to_string(a.e2l.frac + arch::kFaiGuard) + ", n l to Q." +
+                   std::to_string(a.e2l.frac),
+               {}},
               {"exp_approx", "2^yf by linear interpolation of exact table entries", {}},
               {"exp_round", "exp2 table entries and interpolation rounded", {}},
               {"final", "rounded to Q1.15 (0 below 2^-17): the golden model", {}},
@@ -146,7 +151,10 @@ void cor_code(const arch::CorDerived& d, std::int32_t c, int n, std::vector<Stag
     const long double v = std::ldexp(static_cast<long double>(tr.e2), tr.yi - d.cfg.frac);
     take(b[0], static_cast<double>(std::fabs(v - ref)), n, c);
   }
-  take(b[1], static_cast<double>(std::fabs(std::ldexp(static_cast<long double>(tr.spec), -kOut.frac) - ref)), n, c);
+  take(b[1],
+       static_cast<double>(
+           std::fabs(std::ldexp(static_cast<long double>(tr.spec), -kOut.frac) - ref)),
+       n, c);
 }
 
 ErrorBudget cor_budget(const arch::Config& a, unsigned threads) {
@@ -154,12 +162,16 @@ ErrorBudget cor_budget(const arch::Config& a, unsigned threads) {
   const arch::CorBound& bd = d.bound;
   ErrorBudget out{};
   const std::string q = std::to_string(a.e2l.frac);
-  out.rows = {{"l_rel", "-log2 t = e + x g, quadratic g: relative error, every t (bound; n = 1)",
+  out.rows = {{"l_rel",
+               "-log2 t = e + x g, quadratic g: relative error, every t (bound; n = 1)",
                {bd.l_rel, 1, bd.l_rel_at}},
               {"l_round", "n l rounded to Q." + q + ": its error in L (bound)", {bd.l_round, 0, 0}},
-              {"exp2", "2^yf by quadratic segments at Q1." + q + ": interpolation + roundings (bound)",
+              {"exp2",
+               "2^yf by quadratic segments at Q1." + q + ": interpolation + roundings (bound)",
                {bd.exp_abs, 0, 0}},
-              {"eps", "bound on |v - t^n|, v before the final rounding, every input", {bd.eps, bd.eps_at_n, bd.eps_at_t}},
+              {"eps",
+               "bound on |v - t^n|, v before the final rounding, every input",
+               {bd.eps, bd.eps_at_n, bd.eps_at_t}},
               {"before_final", "measured |v - t^n| (v >= 2^-17; below, the output 0 is right)", {}},
               {"total", "golden model vs t^n (the nearest code is within 2^-16)", {}}};
   const auto one = static_cast<std::int32_t>(pow2(d.cos_frac));

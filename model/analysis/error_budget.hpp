@@ -18,9 +18,9 @@
 // every t, the L rounding, the exp2 table's bound), eps itself, and measured against it the
 // value before the final rounding and the golden model; with eps, the exception table's size and
 // the closest input outside it (the margin that makes the table complete).
-// faithful's rows end in "before final" (everything but the final rounding against t^n, which must stay under
-// 2^-16 for the unit to be faithful whatever the final rounding does: sufficient, not necessary)
-// and the total against t^n.
+// faithful's rows end in "before final" (everything but the final rounding against t^n, which must
+// stay under 2^-16 for the unit to be faithful whatever the final rounding does: sufficient, not
+// necessary) and the total against t^n.
 #pragma once
 
 #include <string>
@@ -44,7 +44,7 @@ struct BudgetRow {
 
 struct ErrorBudget {
   std::string arch;
-  std::vector<BudgetRow> rows;  ///< the stages, then the summary rows ("model", "total", ...)
+  std::vector<BudgetRow> rows;   ///< the stages, then the summary rows ("model", "total", ...)
   double psi_max_abs_rad = 0.0;  ///< paper: max |psi_fx - acos(t)| over all codes in (0, 1]
   int psi_at_code = 0;
   /// correct: the bound eps, the exception table's size, and the closest exact distance to a

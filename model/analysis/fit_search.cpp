@@ -115,8 +115,10 @@ Vec3 nelder_mead(F f, Vec3 x0, const Vec3& step, double* fbest) {
     if (fr < fv[0]) {
       const Vec3 e = along(-2);
       const double fe = f(e);
-      if (fe < fr) v[3] = e, fv[3] = fe;
-      else v[3] = r, fv[3] = fr;
+      if (fe < fr)
+        v[3] = e, fv[3] = fe;
+      else
+        v[3] = r, fv[3] = fr;
     } else if (fr < fv[2]) {
       v[3] = r, fv[3] = fr;
     } else {

@@ -28,7 +28,8 @@ void prune(std::vector<Candidate>& c, std::size_t keep, double slack) {
   std::nth_element(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(keep - 1), c.end(),
                    [](const Candidate& a, const Candidate& b) { return a.est < b.est; });
   const double limit = c[keep - 1].est + slack;
-  c.erase(std::remove_if(c.begin(), c.end(), [&](const Candidate& x) { return x.est > limit; }), c.end());
+  c.erase(std::remove_if(c.begin(), c.end(), [&](const Candidate& x) { return x.est > limit; }),
+          c.end());
 }
 
 }  // namespace
@@ -49,7 +50,8 @@ HardestN hardest_for_n(int n, int frac, int keep) {
     if (est < kExactBelowLsb) {
       const MidpointDistance m = midpoint_distance(k, n, frac);
       ++h.exact_checks;
-      for (int a = kTableAccLo; a <= kTableAccHi; ++a) h.table[a - kTableAccLo] += m.bits_to_round > a;
+      for (int a = kTableAccLo; a <= kTableAccHi; ++a)
+        h.table[a - kTableAccLo] += m.bits_to_round > a;
       if (m.tie) {
         ++h.ties;
         continue;

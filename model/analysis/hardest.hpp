@@ -17,7 +17,7 @@ constexpr int kTableAccHi = 40;
 
 struct HardCase {
   std::int64_t cos_code = 0;
-  double lsb = 0;        ///< distance to the midpoint, output LSB
+  double lsb = 0;         ///< distance to the midpoint, output LSB
   int bits_to_round = 0;  ///< MidpointDistance::bits_to_round
 };
 

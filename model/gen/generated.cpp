@@ -91,7 +91,8 @@ CheckResult check(const std::string& root, bool fast, unsigned threads) {
   r.orphans = orphans(root, in_list);
   // A listed source that does not exist is an error of the list, reported with the orphans.
   for (const std::string& f : in_list) {
-    if (!fs::exists(fs::path(root) / f)) r.orphans.push_back(f + " (listed in rtl/brdf.f, missing)");
+    if (!fs::exists(fs::path(root) / f))
+      r.orphans.push_back(f + " (listed in rtl/brdf.f, missing)");
   }
   return r;
 }

@@ -10,8 +10,8 @@
 namespace brdf::gen {
 
 struct GeneratedFile {
-  std::string path;   ///< relative to the repository root
-  std::string from;   ///< what it is generated from, for messages
+  std::string path;                                   ///< relative to the repository root
+  std::string from;                                   ///< what it is generated from, for messages
   std::function<std::string(unsigned threads)> text;  ///< its contents (the fits take threads)
   bool slow = false;  ///< solves fits (seconds to minutes): `gen --check --fast` skips it
 };

@@ -22,9 +22,9 @@ struct Table {
   std::string id;    ///< SystemVerilog name, "TabAcos"
   std::string what;  ///< one line for the package's index
   int addr_width = 0;
-  std::vector<int> widths;                       ///< field widths, LSB first
-  std::vector<std::vector<std::int64_t>> rows;   ///< rows[address][field]
-  int e2l_kind = 0;                              ///< 'l', 'e', 'g' or 0: a knob table's key
+  std::vector<int> widths;                      ///< field widths, LSB first
+  std::vector<std::vector<std::int64_t>> rows;  ///< rows[address][field]
+  int e2l_kind = 0;                             ///< 'l', 'e', 'g' or 0: a knob table's key
   int e2l_bits = 0, e2l_frac = 0;
   int word_width() const {
     int w = 0;
@@ -37,7 +37,8 @@ struct Table {
 void pack(std::vector<bool>& bits, std::size_t at, const std::vector<int>& widths,
           const std::vector<std::int64_t>& v) {
   for (std::size_t f = 0; f < widths.size(); ++f) {
-    for (int b = 0; b < widths[f]; ++b) bits[at++] = ((static_cast<std::uint64_t>(v[f]) >> b) & 1u) != 0;
+    for (int b = 0; b < widths[f]; ++b)
+      bits[at++] = ((static_cast<std::uint64_t>(v[f]) >> b) & 1u) != 0;
   }
 }
 
@@ -50,7 +51,8 @@ int chunk_words(const Table& t) { return std::max(1, kChunkBits / t.word_width()
 std::string literal(const Table& t, std::size_t first, std::size_t count) {
   const std::size_t width = count * static_cast<std::size_t>(t.word_width());
   std::vector<bool> bits(width + 3, false);
-  for (std::size_t a = 0; a < count; ++a) pack(bits, a * t.word_width(), t.widths, t.rows[first + a]);
+  for (std::size_t a = 0; a < count; ++a)
+    pack(bits, a * t.word_width(), t.widths, t.rows[first + a]);
   std::string hex;
   static const char* digits = "0123456789abcdef";
   for (std::size_t d = (width + 3) / 4; d-- > 0;) {
@@ -62,8 +64,11 @@ std::string literal(const Table& t, std::size_t first, std::size_t count) {
 }
 
 Table acos_tab() {
-  Table t{"TabAcos", "arccos segments of brdf_acos: {diff Q0.20, base Q1.20} at (octave, segment)",
-          bits_unsigned(kAcosEntries - 1), {acos_base_width(), acos_diff_width()}, {}};
+  Table t{"TabAcos",
+          "arccos segments of brdf_acos: {diff Q0.20, base Q1.20} at (octave, segment)",
+          bits_unsigned(kAcosEntries - 1),
+          {acos_base_width(), acos_diff_width()},
+          {}};
   for (const AcosEntry& e : acos_table()) t.rows.push_back({e.base, e.diff});
   return t;
 }
@@ -80,9 +85,11 @@ Table coef_tab(const std::string& id, const std::string& what, const arch::ChebC
 }
 
 Table seg_tab() {
-  Table t{"TabSegmented", "segmented: {K, psie, psi1, B, A} per n",
+  Table t{"TabSegmented",
+          "segmented: {K, psie, psi1, B, A} per n",
           kNWidth,
-          {arch::kSegAWidth, arch::kSegBWidth, arch::kSegPsi1Width, arch::kSegPsieWidth, arch::kSegKWidth},
+          {arch::kSegAWidth, arch::kSegBWidth, arch::kSegPsi1Width, arch::kSegPsieWidth,
+           arch::kSegKWidth},
           {}};
   t.rows.push_back({0, 0, 0, 0, 0});
   for (int n = kNMin; n <= kNMax; ++n) {
@@ -94,7 +101,8 @@ Table seg_tab() {
 
 // A base + difference table T[0..2^bits] as {T[i + 1] - T[i], T[i]} rows: exp2log2's log2
 // ('l') and exp2 ('e', shared with faithful) tables, faithful's g table ('g').
-Table bd_tab(int kind, int bits, int frac, const std::vector<std::int64_t>& v, int base_w, int diff_w) {
+Table bd_tab(int kind, int bits, int frac, const std::vector<std::int64_t>& v, int base_w,
+             int diff_w) {
   const std::string b = std::to_string(bits), q = std::to_string(frac);
   Table t{"", "", bits, {base_w, diff_w}, {}, kind, bits, frac};
   if (kind == 'l') {
@@ -118,7 +126,8 @@ Table quad_tab(int kind, const arch::QuadTable& q) {
   Table t{"", "", q.bits, {q.c0_w, q.c1_w, q.c2_w}, {}, kind, q.bits, q.frac};
   if (kind == 'G') {
     t.id = "TabCorGL" + b + "F" + f;
-    t.what = "correct: g(x) = -log2(1 - x)/x on 2^" + b + " segments of [0, 1/2), Q." + f + ", {c2, c1, c0}";
+    t.what = "correct: g(x) = -log2(1 - x)/x on 2^" + b + " segments of [0, 1/2), Q." + f +
+             ", {c2, c1, c0}";
   } else {
     t.id = "TabCorExpE" + b + "F" + f;
     t.what = "correct: 2^u on 2^" + b + " segments of [0, 1), Q1." + f + ", {c2, c1, c0}";
@@ -136,9 +145,11 @@ std::string exc_id(const arch::E2lConfig& k) {
 
 // correct's exception table: {up, n, t} rows, sorted by (n, t); one per configuration.
 Table exc_tab(const arch::CorDerived& d) {
-  Table t{exc_id(d.cfg), "correct " + arch::cor_tag(d.cfg) + ": inputs within eps of a midpoint, {up, n, t}",
+  Table t{exc_id(d.cfg),
+          "correct " + arch::cor_tag(d.cfg) + ": inputs within eps of a midpoint, {up, n, t}",
           bits_unsigned(std::max<std::int64_t>(1, static_cast<std::int64_t>(d.table.size()) - 1)),
-          {d.cos_frac + 1, kNWidth, 1}, {}};
+          {d.cos_frac + 1, kNWidth, 1},
+          {}};
   for (const arch::CorException& e : d.table) t.rows.push_back({e.t, e.n, e.up ? 1 : 0});
   return t;
 }
@@ -150,7 +161,8 @@ bool behind_acos(arch::Family f) {
 
 // The tables of `configs`, each once, and the ids of the fixed tables none of them reads (declared
 // all the same: Verilator resolves a package name even in a generate branch not taken).
-std::pair<std::vector<Table>, std::vector<std::string>> tables(const std::vector<const arch::Config*>& configs) {
+std::pair<std::vector<Table>, std::vector<std::string>> tables(
+    const std::vector<const arch::Config*>& configs) {
   auto uses = [&](bool (*pred)(arch::Family)) {
     for (const arch::Config* a : configs) {
       if (pred(a->family_id)) return true;
@@ -171,14 +183,16 @@ std::pair<std::vector<Table>, std::vector<std::string>> tables(const std::vector
         [] { return coef_tab("TabCheb", "cheb-rom: eq. 3.5 {C, B, A} per n", &arch::cheb_coef); });
   fixed(uses([](arch::Family f) { return f == arch::Family::kMinimax; }), "TabMinimax",
         [] { return coef_tab("TabMinimax", "minimax: {C, B, A} per n", &arch::mmx_coef); });
-  fixed(uses([](arch::Family f) { return f == arch::Family::kSegmented; }), "TabSegmented", [] { return seg_tab(); });
+  fixed(uses([](arch::Family f) { return f == arch::Family::kSegmented; }), "TabSegmented",
+        [] { return seg_tab(); });
   std::map<std::tuple<int, int, int>, bool> seen;  // (kind, bits, frac)
   auto once = [&](int kind, int bits, int frac, auto make) {
     if (seen[{kind, bits, frac}]) return;
     seen[{kind, bits, frac}] = true;
     v.push_back(make());
   };
-  auto add = [&](int kind, int bits, int frac, const std::vector<std::int64_t>& t, int base_w, int diff_w) {
+  auto add = [&](int kind, int bits, int frac, const std::vector<std::int64_t>& t, int base_w,
+                 int diff_w) {
     once(kind, bits, frac, [&] { return bd_tab(kind, bits, frac, t, base_w, diff_w); });
   };
   for (const arch::Config* a : configs) {
@@ -226,15 +240,17 @@ void e2l_lookup(std::ostringstream& o, const char* name, const char* bits, int k
 // The exception table of a correct configuration by its four knobs, -1 when there is none.
 void cor_exc_lookup(std::ostringstream& o, const std::vector<const arch::Config*>& configs,
                     const std::vector<Table>& ts) {
-  o << "  function automatic int cor_exc_table(input int cos_width, input int log_bits, input int exp_bits,\n"
+  o << "  function automatic int cor_exc_table(input int cos_width, input int log_bits, input int "
+       "exp_bits,\n"
        "                                       input int frac);\n    cor_exc_table = -1;\n";
   for (const arch::Config* a : configs) {
     if (a->family_id != arch::Family::kCorrect) continue;
     const arch::E2lConfig& k = a->e2l;
     const std::string id = exc_id(k);
     if (std::none_of(ts.begin(), ts.end(), [&](const Table& t) { return t.id == id; })) continue;
-    o << "    if (cos_width == " << k.cos_width << " && log_bits == " << k.log_bits << " && exp_bits == "
-      << k.exp_bits << " && frac == " << k.frac << ") cor_exc_table = " << id << ";\n";
+    o << "    if (cos_width == " << k.cos_width << " && log_bits == " << k.log_bits
+      << " && exp_bits == " << k.exp_bits << " && frac == " << k.frac << ") cor_exc_table = " << id
+      << ";\n";
   }
   o << "  endfunction\n";
 }
@@ -258,22 +274,27 @@ std::string rom_package(const std::vector<const arch::Config*>& configs) {
             : "//\n// brdf_rom_pkg of " + names + ": its tables")
     << ", each stored once, read through the one\n"
        "// ROM primitive brdf_rom #(.Table(id)). A table is 2^addr_width(id) words of\n"
-       "// word_width(id) bits, fields packed LSB first as listed; addresses past the last row read\n"
-       "// as 0. The rows are stored in chunks (Verilator reads no literal over 64K bits): word a is\n"
+       "// word_width(id) bits, fields packed LSB first as listed; addresses past the last row "
+       "read\n"
+       "// as 0. The rows are stored in chunks (Verilator reads no literal over 64K bits): word a "
+       "is\n"
        "// word a % chunk_words(id) of chunk(chunk_base(id) + a / chunk_words(id)), LSB first.\n"
     << "package brdf_rom_pkg;\n";
   for (std::size_t i = 0; i < ts.size(); ++i) {
     o << "  localparam int " << ts[i].id << " = " << i << ";  // " << ts[i].what << "\n";
   }
-  for (const std::string& id : absent) o << "  localparam int " << id << " = -1;  // not in this package\n";
+  for (const std::string& id : absent)
+    o << "  localparam int " << id << " = -1;  // not in this package\n";
   o << "  localparam int ChunkBits = " << kChunkBits << ";\n\n";
   id_function(o, "addr_width", ts, [](const Table& t) { return t.addr_width; });
   id_function(o, "word_width", ts, [](const Table& t) { return t.word_width(); });
   // Base + difference tables (arccos, exp2log2): field 0 is the base, field 1 the difference.
   id_function(o, "base_width", ts, [](const Table& t) { return t.widths[0]; });
-  id_function(o, "diff_width", ts, [](const Table& t) { return t.widths.size() > 1 ? t.widths[1] : 0; });
+  id_function(o, "diff_width", ts,
+              [](const Table& t) { return t.widths.size() > 1 ? t.widths[1] : 0; });
   // Quadratic tables: field 2 is c2 (base_width and diff_width give c0 and c1).
-  id_function(o, "c2_width", ts, [](const Table& t) { return t.widths.size() > 2 ? t.widths[2] : 0; });
+  id_function(o, "c2_width", ts,
+              [](const Table& t) { return t.widths.size() > 2 ? t.widths[2] : 0; });
   id_function(o, "row_count", ts, [](const Table& t) { return t.rows.size(); });
   id_function(o, "chunk_words", ts, [](const Table& t) { return chunk_words(t); });
   std::vector<int> base;
@@ -290,13 +311,14 @@ std::string rom_package(const std::vector<const arch::Config*>& configs) {
   e2l_lookup(o, "cor_g_table", "log_bits", 'G', ts);
   e2l_lookup(o, "cor_exp_table", "exp_bits", 'X', ts);
   cor_exc_lookup(o, configs, ts);
-  o << "\n  function automatic logic [ChunkBits-1:0] chunk(input int chunk_id);\n    case (chunk_id)\n";
+  o << "\n  function automatic logic [ChunkBits-1:0] chunk(input int chunk_id);\n    case "
+       "(chunk_id)\n";
   int c = 0;
   for (const Table& t : ts) {
     const std::size_t per = chunk_words(t);
     for (std::size_t first = 0; first < t.rows.size(); first += per, ++c) {
-      o << "      " << c << ": chunk = ChunkBits'(" << literal(t, first, std::min(per, t.rows.size() - first))
-        << ");  // " << t.id << "\n";
+      o << "      " << c << ": chunk = ChunkBits'("
+        << literal(t, first, std::min(per, t.rows.size() - first)) << ");  // " << t.id << "\n";
     }
   }
   o << "      default: chunk = ChunkBits'(0);\n    endcase\n  endfunction\nendpackage\n";

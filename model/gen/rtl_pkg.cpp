@@ -82,7 +82,8 @@ void paper_datapath(Params& p) {
   p("BIntervals", kBIntervals, "B(n) pieces");
   p("AcosStages", kAcosStages, "register stages of brdf_acos");
   p("CoreStages", kCoreStages, "register stages of brdf_horner_core after brdf_acos");
-  p("LatencyCycles", kLatencyCycles, "the paper's brdf_unit: accept in cycle c, result in c + this");
+  p("LatencyCycles", kLatencyCycles,
+    "the paper's brdf_unit: accept in cycle c, result in c + this");
 }
 
 void other_datapaths(Params& p) {
@@ -100,10 +101,10 @@ void other_datapaths(Params& p) {
 // A `function automatic <type> name(input int i)` over i = 0..count-1. A sized return type
 // spares the callers a cast (Icarus casts no function result).
 template <typename F>
-void table_function(std::ostringstream& o, const std::string& type, const char* name, const char* arg,
-                    int count, F value) {
-  o << "  function automatic " << type << " " << name << "(input int " << arg << ");\n    case (" << arg
-    << ")\n";
+void table_function(std::ostringstream& o, const std::string& type, const char* name,
+                    const char* arg, int count, F value) {
+  o << "  function automatic " << type << " " << name << "(input int " << arg << ");\n    case ("
+    << arg << ")\n";
   for (int i = 0; i < count; ++i) o << "      " << i << ": " << name << " = " << value(i) << ";\n";
   o << "      default: " << name << " = '0;\n    endcase\n  endfunction\n";
 }
@@ -111,12 +112,14 @@ void table_function(std::ostringstream& o, const std::string& type, const char* 
 void architectures(std::ostringstream& o) {
   o << "\n  // Architectures: brdf_unit's Arch parameter (model/arch_manifest.def).\n";
   for (arch::Family f : arch::families()) {
-    o << "  localparam int Arch" << arch::traits(f).sv_name << " = " << static_cast<int>(f) << ";\n";
+    o << "  localparam int Arch" << arch::traits(f).sv_name << " = " << static_cast<int>(f)
+      << ";\n";
   }
   o << "  // Register stages of each architecture's core: brdf_unit's latency in cycles.\n"
     << "  function automatic int latency_cycles(input int arch);\n    case (arch)\n";
   for (arch::Family f : arch::families()) {
-    o << "      Arch" << arch::traits(f).sv_name << ": latency_cycles = " << arch::traits(f).latency_cycles << ";\n";
+    o << "      Arch" << arch::traits(f).sv_name
+      << ": latency_cycles = " << arch::traits(f).latency_cycles << ";\n";
   }
   o << "      default: latency_cycles = 0;\n    endcase\n  endfunction\n";
 }
@@ -125,8 +128,9 @@ void architectures(std::ostringstream& o) {
 
 std::string rtl_package() {
   std::ostringstream o;
-  o << banner("model/formats.hpp, model/core_spec.hpp, model/acos_frontend.cpp and\n//"
-              " model/arch_manifest.def (model/gen/rtl_pkg.cpp)")
+  o << banner(
+           "model/formats.hpp, model/core_spec.hpp, model/acos_frontend.cpp and\n//"
+           " model/arch_manifest.def (model/gen/rtl_pkg.cpp)")
     << "//\n// Formats, widths and constants of brdfsim's RTL. Qm.f comments give the fixed-point\n"
        "// format; every width below is derived in the model from worst-case bounds.\n"
     << "package brdf_pkg;\n";
@@ -139,7 +143,8 @@ std::string rtl_package() {
     << "  typedef logic [" << kFlagWidth - 1 << ":0] flags_t;\n"
     << "  typedef logic [" << kPsi.width - 1 << ":0] psi_t;  // Q1.17 unsigned\n\n";
   paper_datapath(p);
-  o << "  // The paper's B(n) pieces: piece i holds n >= b_lo(i), B = b_slope(i)*n + b_icpt(i), Q.16.\n";
+  o << "  // The paper's B(n) pieces: piece i holds n >= b_lo(i), B = b_slope(i)*n + b_icpt(i), "
+       "Q.16.\n";
   const std::string n_type = "logic [" + std::to_string(kNWidth - 1) + ":0]";
   const std::string b_type = "logic signed [" + std::to_string(spec::kBWidth - 1) + ":0]";
   table_function(o, n_type, "b_lo", "i", kBIntervals,

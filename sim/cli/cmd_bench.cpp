@@ -31,13 +31,16 @@ Runner add_bench(CLI::App& app) {
                 "(minutes: the 18- and 20-bit inputs sweep 4x and 16x more vectors)");
   sub->add_option("--systemc", o->bench.systemc,
                   "The SystemC pipeline executable (default: next to brdfsim, if built)");
-  sub->add_option("--systemc-vectors", o->bench.systemc_vectors, "Transactions for the SystemC slice")
+  sub->add_option("--systemc-vectors", o->bench.systemc_vectors,
+                  "Transactions for the SystemC slice")
       ->check(CLI::Range(1000, 100000000))
       ->capture_default_str();
   sub->add_option("--work", o->work, "Scratch directory")->capture_default_str();
-  add_arch_option(sub, o->bench.arch, "Configuration of the headline sweeps")->capture_default_str();
+  add_arch_option(sub, o->bench.arch, "Configuration of the headline sweeps")
+      ->capture_default_str();
   sub->add_flag("--gates", o->gates,
-                "Also Verilator against the gate engine (generic netlist) on paper and exp2log2-w16-l8-e6-f18: "
+                "Also Verilator against the gate engine (generic netlist) on paper and "
+                "exp2log2-w16-l8-e6-f18: "
                 "RTL side ns per vector on one thread, full sweep and its ratio to golden-only");
   return [o] {
     if (!o->json.empty()) util::check_writable(o->json);
@@ -54,7 +57,8 @@ Runner add_bench(CLI::App& app) {
       b.gates = [](const arch::Config& a) {
         sim::GateSource g;
         g.make = gate_factory({"gates", "generic"}, a, true);
-        g.isa = sim::gates::best_isa().name + ", " + std::to_string(sim::gates::best_isa().lanes) + " lanes";
+        g.isa = sim::gates::best_isa().name + ", " + std::to_string(sim::gates::best_isa().lanes) +
+                " lanes";
         return g;
       };
     }

@@ -10,7 +10,9 @@
 namespace brdf::cli {
 namespace {
 
-nlohmann::ordered_json quad_json(const Quadratic& q) { return {{"A", q.A}, {"B", q.B}, {"C", q.C}}; }
+nlohmann::ordered_json quad_json(const Quadratic& q) {
+  return {{"A", q.A}, {"B", q.B}, {"C", q.C}};
+}
 
 }  // namespace
 
@@ -56,11 +58,11 @@ Runner add_coeffs(CLI::App& app) {
       std::cout << j.dump(2) << "\n";
       return 0;
     }
-    std::printf("%6s %9s | %11s %9s %8s %8s | %11s %9s %5s %8s\n", "n", "b(rad)", "cheb A",
-                "B", "C", "max rel", "paper A", "B", "C", "max rel");
+    std::printf("%6s %9s | %11s %9s %8s %8s | %11s %9s %5s %8s\n", "n", "b(rad)", "cheb A", "B",
+                "C", "max rel", "paper A", "B", "C", "max rel");
     for (const auto& r : rows) {
-      std::printf("%6d %9.6f | %11.4f %9.4f %8.5f %7.3f%% | %11.4f %9.4f %5.2f %7.2f%%\n", r.n,
-                  r.b, r.cheb.A, r.cheb.B, r.cheb.C, 100 * r.cheb_max_rel, r.paper.A, r.paper.B,
+      std::printf("%6d %9.6f | %11.4f %9.4f %8.5f %7.3f%% | %11.4f %9.4f %5.2f %7.2f%%\n", r.n, r.b,
+                  r.cheb.A, r.cheb.B, r.cheb.C, 100 * r.cheb_max_rel, r.paper.A, r.paper.B,
                   r.paper.C, 100 * r.paper_max_rel);
     }
     return 0;

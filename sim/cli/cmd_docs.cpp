@@ -11,7 +11,8 @@ Runner add_docs(CLI::App& app) {
   auto* sub = app.add_subcommand(
       "docs",
       "Writes every page of OUT that states measurements (OUT/PAGE.md) from its template "
-      "(OUT/templates/PAGE.md, every .md there but README.md) and the JSON reports in --data, each table stamped with the commit and machine its data "
+      "(OUT/templates/PAGE.md, every .md there but README.md) and the JSON reports in --data, each "
+      "table stamped with the commit and machine its data "
       "was measured on. With --check, writes nothing and exits 1 when a page disagrees with its "
       "data, naming the page, the table and the first differing line. Exits 2 for a missing "
       "folder, template or JSON file. scripts/refresh-docs-data reruns the commands that write "

@@ -27,8 +27,8 @@ std::vector<sim::Vector> fragments(const std::string& f, const arch::Config& a, 
     v = sim::gates::random_fragments(a.cos_width, count, seed);
   } else {
     if (a.cos_width != kCos.width) {
-      throw InputError("--fragments " + f + ": a fragment file holds 16-bit cos codes; " + a.name + " takes " +
-                       std::to_string(a.cos_width));
+      throw InputError("--fragments " + f + ": a fragment file holds 16-bit cos codes; " + a.name +
+                       " takes " + std::to_string(a.cos_width));
     }
     try {
       v = parse_eval_input(util::read_file(f));
@@ -45,8 +45,10 @@ std::vector<sim::Vector> fragments(const std::string& f, const arch::Config& a, 
 Runner add_energy(CLI::App& app) {
   auto* sub = app.add_subcommand(
       "energy",
-      "Energy per fragment (pJ) of a configuration's OSU 0.18 um netlist over a fragment stream: toggles per "
-      "cell output counted by the gate engine, weighed by the Liberty internal energy and 1/2 C V^2 of each "
+      "Energy per fragment (pJ) of a configuration's OSU 0.18 um netlist over a fragment stream: "
+      "toggles per "
+      "cell output counted by the gate engine, weighed by the Liberty internal energy and 1/2 C "
+      "V^2 of each "
       "cell's load, plus clock pins and leakage. Zero-delay toggles miss glitches: a lower bound.");
   struct Opts {
     std::string arch = "paper", fragments = "random", json;
@@ -57,35 +59,43 @@ Runner add_energy(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   sub->add_option("--arch", o->arch, "Architecture: " + arch::names())->capture_default_str();
   sub->add_option("--fragments", o->fragments,
-                  "exhaustive (every code, the sweep's order), random (uniform codes) or a file of 'cos_code "
+                  "exhaustive (every code, the sweep's order), random (uniform codes) or a file of "
+                  "'cos_code "
                   "n_code' lines (brdfsim scene --dump-fragments)")
       ->capture_default_str();
-  sub->add_option("--count", o->count, "Fragments of the random stream")->check(CLI::Range(1, 100000000))->capture_default_str();
+  sub->add_option("--count", o->count, "Fragments of the random stream")
+      ->check(CLI::Range(1, 100000000))
+      ->capture_default_str();
   sub->add_option("--seed", o->seed, "Seed of the random stream")->capture_default_str();
   sub->add_option("--clock-mhz", o->clock_mhz, "Clock for the leakage share and the power figure")
       ->check(CLI::Range(1.0, 2000.0))
       ->capture_default_str();
   sub->add_option("--json", o->json, "Also write the figures here as JSON");
-  sub->add_flag("--sta-check", o->sta, "Also OpenSTA's report_power at the measured average activity");
+  sub->add_flag("--sta-check", o->sta,
+                "Also OpenSTA's report_power at the measured average activity");
   return [o] {
     const arch::Config& a = arch_option(o->arch);
     if (!o->json.empty()) util::check_writable(o->json);
     const std::vector<sim::Vector> in = fragments(o->fragments, a, o->count, o->seed);
     auto say = [](const std::string& m) { std::cerr << "energy: " << m << "\n"; };
     const auto e = sim::gates::gate_engine(a, sim::gates::NetlistKind::kOsu018, true, say);
-    std::cerr << "energy: " << in.size() << " fragments, " << e->isa.name << " (" << e->isa.lanes << " lanes)\n";
+    std::cerr << "energy: " << in.size() << " fragments, " << e->isa.name << " (" << e->isa.lanes
+              << " lanes)\n";
     sim::gates::EnergyOptions eo;
     eo.clock_mhz = o->clock_mhz;
     const sim::gates::EnergyResult r = sim::gates::estimate_energy(*e, a, o->fragments, in, eo);
     nlohmann::ordered_json j = sim::gates::energy_json(r, eo);
     std::cout << sim::gates::energy_table({r}, eo);
     if (o->sta) {
-      const auto s = sim::gates::synthesise(a, sim::gates::NetlistKind::kOsu018, util::cache_root());
+      const auto s =
+          sim::gates::synthesise(a, sim::gates::NetlistKind::kOsu018, util::cache_root());
       const double mw = sim::tradeoff::sta_power_mw(s.verilog_path, r.activity, o->clock_mhz);
       j["sta_power_mw"] = mw;
       j["sta_pj_per_fragment"] = mw / o->clock_mhz * 1e3;
-      std::printf("OpenSTA report_power, every net at activity %.4f: %.3f mW = %.2f pJ a fragment (toggle count: %.3f mW)\n",
-                  r.activity, mw, mw / o->clock_mhz * 1e3, r.power_mw(o->clock_mhz));
+      std::printf(
+          "OpenSTA report_power, every net at activity %.4f: %.3f mW = %.2f pJ a fragment (toggle "
+          "count: %.3f mW)\n",
+          r.activity, mw, mw / o->clock_mhz * 1e3, r.power_mw(o->clock_mhz));
     }
     if (!o->json.empty()) util::write_file_atomic(o->json, j.dump(1) + "\n");
     return 0;

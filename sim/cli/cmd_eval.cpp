@@ -23,9 +23,10 @@ Runner add_eval(CLI::App& app) {
     std::string engine = "golden", input, output, arch = "paper", netlist = "generic";
   };
   auto o = std::make_shared<Opts>();
-  sub->add_option("--engine", o->engine,
-                  "rtl (the Verilated unit), gates (the synthesised netlist, bit-sliced; full rate only: "
-                  "no waveforms, back-pressure or X) or golden (the C++ model)")
+  sub->add_option(
+         "--engine", o->engine,
+         "rtl (the Verilated unit), gates (the synthesised netlist, bit-sliced; full rate only: "
+         "no waveforms, back-pressure or X) or golden (the C++ model)")
       ->check(CLI::IsMember({"rtl", "gates", "golden"}))
       ->capture_default_str();
   sub->add_option("--netlist", o->netlist, "With --engine gates: " + std::string(kNetlistHelp))

@@ -14,9 +14,12 @@ Runner add_formal(CLI::App& app) {
       "formal",
       "Proves brdf_unit's stream contract for each configuration with Yosys and yosys-smtbmc: P1 a "
       "waiting result is stable, P2 in_ready_o == !out_valid_o || out_ready_i, P3 the latency with "
-      "out_ready_i held, P4 no loss, duplication or reordering (a tracked transfer the solver picks "
-      "leaves once, in order, with its tag), P5 no valid or non-zero output during and after reset. "
-      "BMC, then k-induction, then every cover statement reached. Arithmetic is cut (free $mul/$div "
+      "out_ready_i held, P4 no loss, duplication or reordering (a tracked transfer the solver "
+      "picks "
+      "leaves once, in order, with its tag), P5 no valid or non-zero output during and after "
+      "reset. "
+      "BMC, then k-induction, then every cover statement reached. Arithmetic is cut (free "
+      "$mul/$div "
       "outputs). Writes OUT/formal.json, OUT/formal.txt and per configuration the model, the logs "
       "and any counterexample VCD. Exits 1 when a property fails.");
   auto o = std::make_shared<sim::formal::Options>();
@@ -28,9 +31,12 @@ Runner add_formal(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0, 200));
   sub->add_option("--out", o->out, "Output directory")->capture_default_str();
-  sub->add_option("--rtl-dir", o->rtl_dir, "The rtl/ folder to prove (default: this build's sources)");
+  sub->add_option("--rtl-dir", o->rtl_dir,
+                  "The rtl/ folder to prove (default: this build's sources)");
   sub->add_option("--solver", o->solver, "yosys-smtbmc solver")->capture_default_str();
-  sub->add_option("--jobs", o->jobs, "Configurations proven at once")->capture_default_str()->check(CLI::Range(1, 64));
+  sub->add_option("--jobs", o->jobs, "Configurations proven at once")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
   return [o, archs] {
     o->archs.clear();
     if (*archs == "all") {
@@ -44,7 +50,8 @@ Runner add_formal(CLI::App& app) {
     }
     util::ensure_dir(o->out);
     util::check_writable(o->out + "/formal.json");
-    const auto results = sim::formal::run(*o, [](const std::string& line) { std::cerr << line << "\n"; });
+    const auto results =
+        sim::formal::run(*o, [](const std::string& line) { std::cerr << line << "\n"; });
     util::write_file_atomic(o->out + "/formal.json", sim::formal::to_json(*o, results));
     const std::string table = sim::formal::to_table(results);
     util::write_file_atomic(o->out + "/formal.txt", table);

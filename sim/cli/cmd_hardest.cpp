@@ -32,7 +32,8 @@ struct Totals {
     for (const HardestN& h : per_n) {
       ties += h.ties, checks += h.exact_checks, bits = std::max(bits, h.bits_to_round);
       for (std::size_t i = 0; i < table.size(); ++i) table[i] += h.table[i];
-      if (!h.hardest.empty() && (worst == nullptr || h.hardest[0].lsb < worst->hardest[0].lsb)) worst = &h;
+      if (!h.hardest.empty() && (worst == nullptr || h.hardest[0].lsb < worst->hardest[0].lsb))
+        worst = &h;
     }
   }
 };
@@ -48,7 +49,9 @@ json hardest_json(const std::vector<HardestN>& per_n, int frac) {
   j["bits_to_round"] = tot.bits;
   if (tot.worst != nullptr) {
     const HardestN& w = *tot.worst;
-    j["hardest"] = {{"n", w.n}, {"cos_code", w.hardest[0].cos_code}, {"lsb", w.hardest[0].lsb},
+    j["hardest"] = {{"n", w.n},
+                    {"cos_code", w.hardest[0].cos_code},
+                    {"lsb", w.hardest[0].lsb},
                     {"bits_to_round", w.bits_to_round}};
   }
   // table[i]: inputs an approximation within 2^-(20+i) absolute cannot round alone (ties included)
@@ -60,8 +63,12 @@ json hardest_json(const std::vector<HardestN>& per_n, int frac) {
     for (const HardCase& c : h.hardest) {
       hc.push_back({{"cos_code", c.cos_code}, {"lsb", c.lsb}, {"bits_to_round", c.bits_to_round}});
     }
-    per.push_back({{"n", h.n}, {"ties", h.ties}, {"bits_to_round", h.bits_to_round}, {"hardest", hc},
-                   {"table", h.table}, {"exact_checks", h.exact_checks}});
+    per.push_back({{"n", h.n},
+                   {"ties", h.ties},
+                   {"bits_to_round", h.bits_to_round},
+                   {"hardest", hc},
+                   {"table", h.table},
+                   {"exact_checks", h.exact_checks}});
   }
   j["per_n"] = per;
   return j;
@@ -73,20 +80,25 @@ void print_table(const std::vector<HardestN>& per_n) {
   for (const HardestN& h : per_n) {
     if (!h.hardest.empty()) order.push_back(&h);
   }
-  std::sort(order.begin(), order.end(),
-            [](const HardestN* a, const HardestN* b) { return a->hardest[0].lsb < b->hardest[0].lsb; });
+  std::sort(order.begin(), order.end(), [](const HardestN* a, const HardestN* b) {
+    return a->hardest[0].lsb < b->hardest[0].lsb;
+  });
   if (order.size() > 20) order.resize(20);
   std::printf("%6s %9s %13s %6s %6s\n", "n", "cos code", "distance LSB", "bits", "ties");
   for (const HardestN* h : order) {
-    std::printf("%6d %9lld %13.4e %6d %6llu\n", h->n, static_cast<long long>(h->hardest[0].cos_code),
-                h->hardest[0].lsb, h->bits_to_round, static_cast<unsigned long long>(h->ties));
+    std::printf("%6d %9lld %13.4e %6d %6llu\n", h->n,
+                static_cast<long long>(h->hardest[0].cos_code), h->hardest[0].lsb, h->bits_to_round,
+                static_cast<unsigned long long>(h->ties));
   }
   const Totals tot(per_n);
-  std::printf("\nover %zu n: %llu exact ties; an approximation within 2^-%d absolute rounds every "
-              "other input correctly\n\n%-22s %14s\n", per_n.size(), static_cast<unsigned long long>(tot.ties),
-              tot.bits, "accuracy (absolute)", "table entries");
+  std::printf(
+      "\nover %zu n: %llu exact ties; an approximation within 2^-%d absolute rounds every "
+      "other input correctly\n\n%-22s %14s\n",
+      per_n.size(), static_cast<unsigned long long>(tot.ties), tot.bits, "accuracy (absolute)",
+      "table entries");
   for (int a = kTableAccLo; a <= kTableAccHi; ++a) {
-    std::printf("2^-%-19d %14llu\n", a, static_cast<unsigned long long>(tot.table[a - kTableAccLo]));
+    std::printf("2^-%-19d %14llu\n", a,
+                static_cast<unsigned long long>(tot.table[a - kTableAccLo]));
   }
 }
 
@@ -123,19 +135,25 @@ Runner add_hardest(CLI::App& app) {
     bool no_plots = false;
   };
   auto o = std::make_shared<Opts>();
-  sub->add_option("--n", o->n, "n values: 'legal' (1..1000) or a list like 1,8,30-34")->capture_default_str();
-  sub->add_option("--out", o->out, "Directory for hardest.json and the plot")->capture_default_str();
+  sub->add_option("--n", o->n, "n values: 'legal' (1..1000) or a list like 1,8,30-34")
+      ->capture_default_str();
+  sub->add_option("--out", o->out, "Directory for hardest.json and the plot")
+      ->capture_default_str();
   sub->add_option("--cos-width", o->cos_width, "Input width in bits (Q1.width-2)")
       ->check(CLI::Range(8, 20))
       ->capture_default_str();
-  sub->add_option("--keep", o->keep, "Hardest inputs listed per n")->check(CLI::Range(1, 100))->capture_default_str();
-  sub->add_option("--threads", o->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 256));
+  sub->add_option("--keep", o->keep, "Hardest inputs listed per n")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  sub->add_option("--threads", o->threads, "Worker threads (0: all cores)")
+      ->check(CLI::Range(0, 256));
   sub->add_flag("--no-plots", o->no_plots, "Do not draw the PNG");
   return [o] {
     std::vector<int> ns;
     for (std::uint32_t n : parse_n_codes(o->n)) {
       if (n < static_cast<std::uint32_t>(kNMin) || n > static_cast<std::uint32_t>(kNMax)) {
-        throw InputError("--n " + o->n + ": n " + std::to_string(n) + " is not a legal exponent (1..1000)");
+        throw InputError("--n " + o->n + ": n " + std::to_string(n) +
+                         " is not a legal exponent (1..1000)");
       }
       ns.push_back(static_cast<int>(n));
     }
@@ -159,7 +177,8 @@ Runner add_hardest(CLI::App& app) {
     util::write_file_atomic(json_path, j.dump(1) + "\n");
     if (!o->no_plots) plot_hardest(per_n, o->out + "/hardest_vs_n.png");
     print_table(per_n);
-    std::cout << "\nreport: " << json_path << (o->no_plots ? "" : ", " + o->out + "/hardest_vs_n.png") << "\n";
+    std::cout << "\nreport: " << json_path
+              << (o->no_plots ? "" : ", " + o->out + "/hardest_vs_n.png") << "\n";
     return 0;
   };
 }

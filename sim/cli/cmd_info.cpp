@@ -21,16 +21,23 @@ nlohmann::ordered_json info_json() {
   j["n"] = {{"width", kNWidth}, {"min", kNMin}, {"max", kNMax}};
   j["out"] = format_json(kOut);
   j["out"]["one_code"] = kOutOne;
-  j["flags"] = {{"width", kFlagWidth}, {"n_out_of_range", kFlagNRange}, {"cos_above_one", kFlagCosHigh}};
+  j["flags"] = {
+      {"width", kFlagWidth}, {"n_out_of_range", kFlagNRange}, {"cos_above_one", kFlagCosHigh}};
   j["latency_cycles"] = kLatencyCycles;
   j["initiation_interval"] = 1;
   j["psi"] = format_json(kPsi);
-  j["acos"] = {{"segment_bits", kAcosSegBits}, {"fraction_bits", kAcosFracBits},
-               {"entries", kAcosEntries}, {"base_width", acos_base_width()},
+  j["acos"] = {{"segment_bits", kAcosSegBits},    {"fraction_bits", kAcosFracBits},
+               {"entries", kAcosEntries},         {"base_width", acos_base_width()},
                {"diff_width", acos_diff_width()}, {"stages", kAcosStages}};
-  j["core"] = {{"coef_frac_bits", kCoefFrac}, {"h1_frac_bits", kH1Frac},
-               {"widths", {{"A", spec::kAWidth}, {"B", spec::kBWidth}, {"s1", spec::kS1Width},
-                           {"h1", spec::kH1Width}, {"s2", spec::kS2Width}, {"f", spec::kFWidth}}},
+  j["core"] = {{"coef_frac_bits", kCoefFrac},
+               {"h1_frac_bits", kH1Frac},
+               {"widths",
+                {{"A", spec::kAWidth},
+                 {"B", spec::kBWidth},
+                 {"s1", spec::kS1Width},
+                 {"h1", spec::kH1Width},
+                 {"s2", spec::kS2Width},
+                 {"f", spec::kFWidth}}},
                {"stages", kCoreStages}};
   return j;
 }
@@ -38,7 +45,8 @@ nlohmann::ordered_json info_json() {
 }  // namespace
 
 Runner add_info(CLI::App& app) {
-  auto* sub = app.add_subcommand("info", "Print the unit's formats, legal ranges, widths and latency");
+  auto* sub =
+      app.add_subcommand("info", "Print the unit's formats, legal ranges, widths and latency");
   auto json = std::make_shared<bool>(false);
   sub->add_flag("--json", *json, "Print JSON instead of a table");
   return [json] {
@@ -47,17 +55,17 @@ Runner add_info(CLI::App& app) {
       std::cout << j.dump(2) << "\n";
       return 0;
     }
-    std::cout << "cos input   Q1." << kCos.frac << " signed, " << kCos.width << " bits (1.0 = "
-              << kCosOne << ", codes above saturate and set flag bit 1)\n"
+    std::cout << "cos input   Q1." << kCos.frac << " signed, " << kCos.width
+              << " bits (1.0 = " << kCosOne << ", codes above saturate and set flag bit 1)\n"
               << "n           " << kNWidth << " bits unsigned, legal " << kNMin << ".." << kNMax
               << " (others clamp and set flag bit 0)\n"
-              << "output      Q1." << kOut.frac << " unsigned, " << kOut.width << " bits (1.0 = "
-              << kOutOne << ")\n"
+              << "output      Q1." << kOut.frac << " unsigned, " << kOut.width
+              << " bits (1.0 = " << kOutOne << ")\n"
               << "psi         Q1." << kPsi.frac << " unsigned, " << kPsi.width << " bits\n"
               << "latency     " << kLatencyCycles << " cycles, one result per clock\n"
               << "widths      A " << spec::kAWidth << ", B " << spec::kBWidth << ", s1 "
-              << spec::kS1Width << ", h1 " << spec::kH1Width << ", s2 " << spec::kS2Width
-              << ", f " << spec::kFWidth << " bits\n";
+              << spec::kS1Width << ", h1 " << spec::kH1Width << ", s2 " << spec::kS2Width << ", f "
+              << spec::kFWidth << " bits\n";
     return 0;
   };
 }

@@ -13,7 +13,8 @@ namespace brdf::cli {
 Runner add_models(CLI::App& app) {
   auto* sub = app.add_subcommand(
       "models",
-      "Builds the Verilated models of configurations into the model cache (" + sim::model_cache_dir() +
+      "Builds the Verilated models of configurations into the model cache (" +
+          sim::model_cache_dir() +
           "; $XDG_CACHE_HOME/brdfsim/models when set) and prints where each is. Every command "
           "builds the model it needs on first use; this does it ahead of time.");
   auto archs = std::make_shared<std::string>("all");
@@ -21,7 +22,8 @@ Runner add_models(CLI::App& app) {
   auto jobs = std::make_shared<unsigned>(1);
   add_arch_option(sub, *archs, "Comma-separated configurations, or all (every one of the manifest)")
       ->capture_default_str();
-  sub->add_option("--model", *which, "single (the unit, with tracing), lanes (the bulk-run model) or both")
+  sub->add_option("--model", *which,
+                  "single (the unit, with tracing), lanes (the bulk-run model) or both")
       ->check(CLI::IsMember({"single", "lanes", "both"}))
       ->capture_default_str();
   sub->add_option("--jobs", *jobs, "Models built at once (each with its share of the cores)")
@@ -38,7 +40,8 @@ Runner add_models(CLI::App& app) {
     std::vector<std::pair<const arch::Config*, sim::Model>> todo;
     for (const arch::Config* n : configs) {
       for (const sim::Model m : {sim::Model::kSingle, sim::Model::kLanes}) {
-        if (*which == "both" || (*which == "lanes") == (m == sim::Model::kLanes)) todo.emplace_back(n, m);
+        if (*which == "both" || (*which == "lanes") == (m == sim::Model::kLanes))
+          todo.emplace_back(n, m);
       }
     }
     std::vector<std::string> paths(todo.size());
@@ -47,7 +50,9 @@ Runner add_models(CLI::App& app) {
       paths[k] = sim::rtl_model_library(*todo[k].first, todo[k].second, each);
     });
     for (std::size_t k = 0; k < todo.size(); ++k) {
-      std::cout << todo[k].first->name << (todo[k].second == sim::Model::kLanes ? " lanes  " : " single ") << paths[k] << "\n";
+      std::cout << todo[k].first->name
+                << (todo[k].second == sim::Model::kLanes ? " lanes  " : " single ") << paths[k]
+                << "\n";
     }
     return 0;
   };

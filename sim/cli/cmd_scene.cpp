@@ -168,7 +168,8 @@ int run_sequence(const SceneOpts& o, const scene::Scene& s, const scene::RenderO
   j["ignored"] = s.notes;
   j["outputs"] = run.outputs;
   util::write_file_atomic(o.out + "/metrics.json", json_text(j));
-  std::cout << "\n" << total << " distinct (cos_code, n) simulated over " << o.frames
+  std::cout << "\n"
+            << total << " distinct (cos_code, n) simulated over " << o.frames
             << " frames; outputs: " << o.out << "/{frame_NNN.png, frames.png, metrics.json}\n";
   return 0;
 }
@@ -184,7 +185,8 @@ int run_frame(const SceneOpts& o, const scene::Scene& s, const scene::RenderOpti
 
   t.restart();
   const std::string hw_label =
-      (o.engine == "rtl" ? "RTL " + ro.arch->top : std::string("golden model")) + " (" + ro.arch->name + ")";
+      (o.engine == "rtl" ? "RTL " + ro.arch->top : std::string("golden model")) + " (" +
+      ro.arch->name + ")";
   const std::vector<std::pair<std::string, scene::Image>> files = {
       {"reference.png", im.ref},
       {"hardware.png", im.hw},
@@ -203,10 +205,10 @@ int run_frame(const SceneOpts& o, const scene::Scene& s, const scene::RenderOpti
         o.out + "/pixel_" + std::to_string(tx) + "_" + std::to_string(ty) + ".fst";
     const scene::PixelTrace pt = scene::trace_pixel(s, fr, tx, ty, *ro.arch, fst);
     if (pt.transactions == 0) {
-      trace_note = "trace: pixel " + o.trace_pixel + " sends nothing to the unit" +
-                   (pt.hit ? " (every fragment culled, see metrics.json trace_pixel)"
-                           : " (background)") +
-                   "; no FST written\n";
+      trace_note =
+          "trace: pixel " + o.trace_pixel + " sends nothing to the unit" +
+          (pt.hit ? " (every fragment culled, see metrics.json trace_pixel)" : " (background)") +
+          "; no FST written\n";
     } else {
       run.outputs.push_back(fst);
       trace_note = "trace: " + std::to_string(pt.transactions) + " transaction(s) of pixel " +
@@ -217,8 +219,7 @@ int run_frame(const SceneOpts& o, const scene::Scene& s, const scene::RenderOpti
   }
 
   run.outputs.push_back(o.out + "/metrics.json");
-  util::write_file_atomic(o.out + "/metrics.json",
-                          json_text(scene::metrics_json(s, fr, im, run)));
+  util::write_file_atomic(o.out + "/metrics.json", json_text(scene::metrics_json(s, fr, im, run)));
   std::cout << scene::summary_table(s, fr, im, run) << "\n"
             << trace_note << "outputs: " << o.out
             << "/{reference,hardware,diff_heatmap,side_by_side}.png, metrics.json\n";
@@ -244,10 +245,9 @@ int run_scene(const SceneOpts& o) {
   // Clamped Ns and ignored MTL/OBJ features: warned once here, listed again in the report.
   for (const auto& note : s.notes) std::cerr << "brdfsim scene: warning: " << note << "\n";
   if (trace && (tx >= s.width || ty >= s.height)) {
-    throw InputError("--trace-pixel " + o.trace_pixel + ": outside the " +
-                     std::to_string(s.width) + "x" + std::to_string(s.height) + " image (X 0.." +
-                     std::to_string(s.width - 1) + ", Y 0.." + std::to_string(s.height - 1) +
-                     ")");
+    throw InputError("--trace-pixel " + o.trace_pixel + ": outside the " + std::to_string(s.width) +
+                     "x" + std::to_string(s.height) + " image (X 0.." +
+                     std::to_string(s.width - 1) + ", Y 0.." + std::to_string(s.height - 1) + ")");
   }
   util::ensure_dir(o.out);
   util::check_writable(o.out + "/metrics.json");

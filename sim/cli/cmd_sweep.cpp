@@ -19,20 +19,24 @@ Runner add_sweep(CLI::App& app) {
       "sweep",
       "Exhaustive co-simulation: every cos code x every n code (67,108,864 vectors by default) "
       "through the Verilated unit, compared with the golden model; error against cos^n per n. "
-      "Exits 1 on any mismatch (and, with --require-nearest, on any output that is not the nearest code).");
+      "Exits 1 on any mismatch (and, with --require-nearest, on any output that is not the nearest "
+      "code).");
   struct Opts {
     std::string n = "all", cos = "all", out = "sweep-out", json, shard = "0/1";
     unsigned threads = 0;
     double checkpoint_every = sim::kCheckpointEveryS;
-    bool golden_only = false, no_plots = false, quiet = false, resume = false, require_nearest = false;
+    bool golden_only = false, no_plots = false, quiet = false, resume = false,
+         require_nearest = false;
     std::string psi_ns = "1,8,32,128,512,1000";
     std::string arch = "paper";
     GateOption gates;
   };
   auto o = std::make_shared<Opts>();
-  sub->add_option("--n", o->n, "n codes: 'all' (0..1023), 'legal' (1..1000), or a list like 1,8,30-34")
+  sub->add_option("--n", o->n,
+                  "n codes: 'all' (0..1023), 'legal' (1..1000), or a list like 1,8,30-34")
       ->capture_default_str();
-  sub->add_option("--cos", o->cos, "cos codes: 'all' or lo:hi (signed, inclusive)")->capture_default_str();
+  sub->add_option("--cos", o->cos, "cos codes: 'all' or lo:hi (signed, inclusive)")
+      ->capture_default_str();
   sub->add_option("--out", o->out, "Directory for sweep.json, per_n.csv and the plots")
       ->capture_default_str();
   sub->add_option("--json", o->json, "Write the JSON report here instead of OUT/sweep.json");
@@ -43,16 +47,19 @@ Runner add_sweep(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--golden-only", o->golden_only, "Skip the RTL: golden model and metrics only");
   sub->add_flag("--no-plots", o->no_plots, "Do not draw PNG plots");
-  sub->add_flag("--require-nearest", o->require_nearest,
-                "Exit 1 also when a legal output is not the correctly rounded code (not_nearest > 0): "
-                "the check of a correct* architecture");
-  sub->add_option("--plot-n", o->psi_ns, "n values for the error-against-psi plot")->capture_default_str();
+  sub->add_flag(
+      "--require-nearest", o->require_nearest,
+      "Exit 1 also when a legal output is not the correctly rounded code (not_nearest > 0): "
+      "the check of a correct* architecture");
+  sub->add_option("--plot-n", o->psi_ns, "n values for the error-against-psi plot")
+      ->capture_default_str();
   sub->add_flag("--quiet", o->quiet, "No progress on stderr");
   add_arch_option(sub, o->arch, "Architecture")->capture_default_str();
-  sub->add_option("--checkpoint-every", o->checkpoint_every,
-                  "Seconds between writes of the partial result to OUT/checkpoint.json (removed when "
-                  "the report is written); SIGINT and SIGTERM write a last one and exit with code " +
-                      std::to_string(kExitCheckpointed) + ". 0: no checkpoint")
+  sub->add_option(
+         "--checkpoint-every", o->checkpoint_every,
+         "Seconds between writes of the partial result to OUT/checkpoint.json (removed when "
+         "the report is written); SIGINT and SIGTERM write a last one and exit with code " +
+             std::to_string(kExitCheckpointed) + ". 0: no checkpoint")
       ->check(CLI::Range(0.0, 86400.0))
       ->capture_default_str();
   sub->add_flag("--resume", o->resume,
@@ -60,7 +67,8 @@ Runner add_sweep(CLI::App& app) {
                 "code); one of other options or another build of brdfsim is refused (exit code 2)");
   add_gate_options(*sub, o->gates);
   return [o] {
-    if (o->resume && o->checkpoint_every == 0) throw InputError("--resume needs --checkpoint-every above 0");
+    if (o->resume && o->checkpoint_every == 0)
+      throw InputError("--resume needs --checkpoint-every above 0");
     const arch::Config& info = arch_option(o->arch);
     sim::SweepConfig cfg = sim::sweep_config(info);
     if (o->gates.on() && !o->golden_only) cfg.make_unit = gate_factory(o->gates, info, !o->quiet);
@@ -75,7 +83,8 @@ Runner add_sweep(CLI::App& app) {
       std::tie(cfg.cos_lo, cfg.cos_hi) = parse_cos_range(o->cos);
     } else if (o->cos != "all") {
       // sweep_config() set the whole range of the architecture's own input format.
-      throw InputError("--cos " + o->cos + ": " + o->arch + " takes " + std::to_string(info.cos_width) +
+      throw InputError("--cos " + o->cos + ": " + o->arch + " takes " +
+                       std::to_string(info.cos_width) +
                        "-bit cos codes; only --cos all is supported for it");
     }
     std::vector<int> psi_ns;
@@ -91,10 +100,10 @@ Runner add_sweep(CLI::App& app) {
     util::check_writable(json_path);
     const std::string checkpoint = o->out + "/checkpoint.json";
     if (o->checkpoint_every > 0) util::check_writable(checkpoint);
-    sim::SweepResult r =
-        o->checkpoint_every > 0
-            ? sim::run_checkpointed(cfg, {checkpoint, o->checkpoint_every, o->resume, true, kExitCheckpointed})
-            : sim::run_sweep(cfg);
+    sim::SweepResult r = o->checkpoint_every > 0
+                             ? sim::run_checkpointed(cfg, {checkpoint, o->checkpoint_every,
+                                                           o->resume, true, kExitCheckpointed})
+                             : sim::run_sweep(cfg);
     if (o->gates.on() && !o->golden_only) r.engine = o->gates.engine_name();
     util::write_file_atomic(json_path, sim::sweep_to_json(r).dump(1) + "\n");
     util::write_file_atomic(o->out + "/per_n.csv", sim::per_n_csv(r));
@@ -109,7 +118,8 @@ Runner add_sweep(CLI::App& app) {
       return 1;
     }
     if (o->require_nearest && r.not_nearest() != 0) {
-      std::cout << "\n" << r.not_nearest() << " outputs are not the nearest code (--require-nearest)\n";
+      std::cout << "\n"
+                << r.not_nearest() << " outputs are not the nearest code (--require-nearest)\n";
       return 1;
     }
     return 0;

@@ -30,7 +30,8 @@ Runner add_wave(CLI::App& app) {
   };
   auto o = std::make_shared<Opts>();
   sub->add_option("--n", o->n, "n codes: a list like 1,8,30-34, 'legal' or 'all'")->required();
-  sub->add_option("--cos", o->cos, "cos codes: lo:hi (signed, inclusive) or 'all'")->capture_default_str();
+  sub->add_option("--cos", o->cos, "cos codes: lo:hi (signed, inclusive) or 'all'")
+      ->capture_default_str();
   sub->add_option("--out", o->out, "Output file (.fst, or .vcd with --vcd)")->capture_default_str();
   sub->add_flag("--vcd", o->vcd, "Write VCD instead of FST (converted with fst2vcd)");
   add_arch_option(sub, o->arch, "Architecture (16-bit cos input)")->capture_default_str();
@@ -50,8 +51,9 @@ Runner add_wave(CLI::App& app) {
     const auto [lo, hi] = parse_cos_range(o->cos);
     const std::uint64_t count = ns.size() * static_cast<std::uint64_t>(hi - lo + 1);
     if (count > kMaxVectors) {
-      throw InputError("--n " + o->n + " --cos " + o->cos + " is too many vectors for a waveform (" +
-                       std::to_string(count) + " > " + std::to_string(kMaxVectors) + "): narrow the slice");
+      throw InputError("--n " + o->n + " --cos " + o->cos +
+                       " is too many vectors for a waveform (" + std::to_string(count) + " > " +
+                       std::to_string(kMaxVectors) + "): narrow the slice");
     }
     std::vector<sim::Vector> v;
     v.reserve(count);
@@ -61,7 +63,8 @@ Runner add_wave(CLI::App& app) {
     const auto signals = sim::write_wave_files(v, o->out, o->vcd, *a, period_ps);
     const std::string base = sim::path_stem(o->out);
     std::cout << "wave: " << count << " vectors, " << signals.size() << " signals -> " << o->out
-              << " and " << base << ".gtkw (" << period_ps / 1000.0 << " ns a clock)\n  view: gtkwave " << o->out << " " << base << ".gtkw\n";
+              << " and " << base << ".gtkw (" << period_ps / 1000.0
+              << " ns a clock)\n  view: gtkwave " << o->out << " " << base << ".gtkw\n";
     return 0;
   };
 }

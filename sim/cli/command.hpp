@@ -44,7 +44,8 @@ inline std::vector<std::string> comma_list(const std::string& text) {
 inline std::vector<std::string> arch_list(const std::string& text) {
   std::vector<std::string> out;
   for (const std::string& piece : comma_list(text)) {
-    const bool knob = piece.size() > 2 && piece[1] == '=' && !out.empty() && out.back().find(':') != std::string::npos;
+    const bool knob = piece.size() > 2 && piece[1] == '=' && !out.empty() &&
+                      out.back().find(':') != std::string::npos;
     if (knob) {
       out.back() += "," + piece;
     } else {
@@ -65,7 +66,7 @@ inline CLI::Option* add_arch_option(CLI::App* sub, std::string& value, const std
 
 Runner add_info(CLI::App& app);
 Runner add_coeffs(CLI::App& app);
-Runner add_gen(CLI::App& app);            // sim/cli/cmd_gen.cpp, as are the other add_gen_*()
+Runner add_gen(CLI::App& app);  // sim/cli/cmd_gen.cpp, as are the other add_gen_*()
 Runner add_gen_rtl(CLI::App& app);
 Runner add_gen_btable(CLI::App& app);
 Runner add_paper(CLI::App& app);
@@ -78,15 +79,15 @@ Runner add_budget(CLI::App& app);
 Runner add_hardest(CLI::App& app);
 Runner add_borders(CLI::App& app);
 Runner add_scene(CLI::App& app);
-Runner add_tradeoff(CLI::App& app);     // sim/cli/cmd_tradeoff.cpp
-Runner add_design(CLI::App& app);       // sim/cli/cmd_design.cpp
+Runner add_tradeoff(CLI::App& app);  // sim/cli/cmd_tradeoff.cpp
+Runner add_design(CLI::App& app);    // sim/cli/cmd_design.cpp
 Runner add_formal(CLI::App& app);
 Runner add_mutate(CLI::App& app);
-Runner add_models(CLI::App& app);     // sim/cli/cmd_models.cpp
-Runner add_emit(CLI::App& app);       // sim/cli/cmd_emit.cpp
-Runner add_energy(CLI::App& app);     // sim/cli/cmd_energy.cpp
+Runner add_models(CLI::App& app);  // sim/cli/cmd_models.cpp
+Runner add_emit(CLI::App& app);    // sim/cli/cmd_emit.cpp
+Runner add_energy(CLI::App& app);  // sim/cli/cmd_energy.cpp
 Runner add_gen_arch_rtl(CLI::App& app);
 Runner add_gen_fit_tables(CLI::App& app);
-Runner add_docs(CLI::App& app);       // sim/cli/cmd_docs.cpp
+Runner add_docs(CLI::App& app);  // sim/cli/cmd_docs.cpp
 
 }  // namespace brdf::cli

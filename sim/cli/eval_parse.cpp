@@ -26,7 +26,8 @@ std::vector<sim::Vector> parse_eval_input(const std::string& text) {
     long long c = 0, n = 0;
     if (!parse_int(tok[0], kCosMinCode, kCosMaxCode, c)) {
       throw std::invalid_argument(where + "bad cos code '" + tok[0] + "' (expected an integer " +
-                                  std::to_string(kCosMinCode) + ".." + std::to_string(kCosMaxCode) + ")");
+                                  std::to_string(kCosMinCode) + ".." + std::to_string(kCosMaxCode) +
+                                  ")");
     }
     if (!parse_int(tok[1], 0, kNCodes - 1, n)) {
       throw std::invalid_argument(where + "bad n code '" + tok[1] + "' (expected an integer 0.." +
@@ -43,8 +44,7 @@ std::string format_fragments(const std::vector<sim::Vector>& in) {
   return out.str();
 }
 
-std::string format_results(const std::vector<sim::Vector>& in,
-                           const std::vector<UnitResult>& res) {
+std::string format_results(const std::vector<sim::Vector>& in, const std::vector<UnitResult>& res) {
   std::ostringstream out;
   for (std::size_t i = 0; i < in.size(); ++i) {
     out << in[i].cos_code << ' ' << in[i].n_code << ' ' << res[i].spec << ' ' << res[i].flags

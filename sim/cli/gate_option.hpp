@@ -22,9 +22,10 @@ struct GateOption {
 };
 
 inline void add_gate_options(CLI::App& sub, GateOption& g) {
-  sub.add_option("--engine", g.engine,
-                 "rtl (the Verilated lanes model, the reference) or gates (the synthesised netlist, "
-                 "bit-sliced over the CPU's widest word; full rate only: no waveforms, back-pressure or X)")
+  sub.add_option(
+         "--engine", g.engine,
+         "rtl (the Verilated lanes model, the reference) or gates (the synthesised netlist, "
+         "bit-sliced over the CPU's widest word; full rate only: no waveforms, back-pressure or X)")
       ->check(CLI::IsMember({"rtl", "gates"}))
       ->capture_default_str();
   sub.add_option("--netlist", g.netlist, std::string("With --engine gates: ") + kNetlistHelp)
@@ -33,8 +34,9 @@ inline void add_gate_options(CLI::App& sub, GateOption& g) {
 }
 
 /// Builds (or loads from the cache) the gate engine and reports the word width on stderr.
-inline std::function<std::unique_ptr<sim::RtlUnit>()> gate_factory(const GateOption& g, const arch::Config& a,
-                                                                  bool progress) {
+inline std::function<std::unique_ptr<sim::RtlUnit>()> gate_factory(const GateOption& g,
+                                                                   const arch::Config& a,
+                                                                   bool progress) {
   sim::gates::NetlistKind kind;
   try {
     kind = sim::gates::parse_netlist_kind(g.netlist);
@@ -47,8 +49,9 @@ inline std::function<std::unique_ptr<sim::RtlUnit>()> gate_factory(const GateOpt
   const auto e = sim::gates::gate_engine(a, kind, false, say);
   long cells = 0;
   for (const auto& [type, k] : e->netlist.cell_counts) cells += k;
-  std::cerr << "gates: " << a.name << ", " << sim::gates::kind_name(kind) << " netlist (" << cells << " cells, "
-            << e->netlist.flops.size() << " flops), " << e->isa.name << ": " << e->isa.lanes << " lanes a word\n";
+  std::cerr << "gates: " << a.name << ", " << sim::gates::kind_name(kind) << " netlist (" << cells
+            << " cells, " << e->netlist.flops.size() << " flops), " << e->isa.name << ": "
+            << e->isa.lanes << " lanes a word\n";
   return e->factory();
 }
 

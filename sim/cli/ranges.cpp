@@ -61,9 +61,9 @@ std::pair<std::int32_t, std::int32_t> parse_cos_range(const std::string& text) {
                             parse_int(text.substr(colon + 1), kCosMinCode, kCosMaxCode, hi) &&
                             lo <= hi;
   if (!ok) {
-    throw InputError("bad --cos value '" + text + "': expected lo:hi with " +
-                     std::to_string(kCosMinCode) + " <= lo <= hi <= " + std::to_string(kCosMaxCode) +
-                     ", a single code, or 'all'");
+    throw InputError(
+        "bad --cos value '" + text + "': expected lo:hi with " + std::to_string(kCosMinCode) +
+        " <= lo <= hi <= " + std::to_string(kCosMaxCode) + ", a single code, or 'all'");
   }
   return {static_cast<std::int32_t>(lo), static_cast<std::int32_t>(hi)};
 }

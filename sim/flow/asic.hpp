@@ -23,7 +23,8 @@ constexpr double kAsicPeriodNs = 10.0;
 /// library, reading OUT.constr's constraints (the caller writes kAsicConstraints there): `stat
 /// -liberty` into OUT.stat, the netlist as OUT.json and as OUT.v (the simple Verilog OpenSTA
 /// reads), OUT being `out` (a path without extension).
-std::string osu_script(const std::vector<std::string>& files, const arch::Config& a, const std::string& out);
+std::string osu_script(const std::vector<std::string>& files, const arch::Config& a,
+                       const std::string& out);
 
 /// OpenSTA's script (sta.tcl): the library and `netlist`, clk_i at `period_ns`, every input but
 /// the clock driven by a BUFX2 and every output loaded with 0.01 pF, as ABC was told; ideal

@@ -48,7 +48,8 @@ Accuracy accuracy(const SweepResult& s) {
 }
 
 // The golden model alone over `n_codes` (empty: every n code).
-Accuracy golden_accuracy(const arch::Config& a, const std::vector<std::uint32_t>& n_codes, unsigned threads) {
+Accuracy golden_accuracy(const arch::Config& a, const std::vector<std::uint32_t>& n_codes,
+                         unsigned threads) {
   SweepConfig cfg = sweep_config(a);
   cfg.rtl = false;
   cfg.progress = false;
@@ -59,9 +60,8 @@ Accuracy golden_accuracy(const arch::Config& a, const std::vector<std::uint32_t>
 
 tradeoff::ToolContext tool_context(const Options& o, Progress& prog, bool cache_only) {
   const bool dev = device_cost(o);
-  tradeoff::ToolContext ctx = tradeoff::tool_context(o.cache_dir, dev ? std::vector<std::string>{o.device}
-                                                                        : std::vector<std::string>{},
-                                                     dev, "");
+  tradeoff::ToolContext ctx = tradeoff::tool_context(
+      o.cache_dir, dev ? std::vector<std::string>{o.device} : std::vector<std::string>{}, dev, "");
   ctx.cache_only = cache_only;
   if (!cache_only) {
     ctx.started = [&prog](const std::string& w) { prog.started(w); };
@@ -105,16 +105,17 @@ std::vector<const arch::Config*> cached_configs(const Options& o, const std::str
     std::smatch m;
     const std::string n = e.path().filename().string();
     if (!std::regex_match(n, m, re) || std::stoi(m[2]) != o.cos_width) continue;
-    const arch::Config* a = arch::find(family + ":w=" + std::string(m[2]) + ",l=" + std::string(m[3]) +
-                                         ",e=" + std::string(m[4]) + ",f=" + std::string(m[5]));
+    const arch::Config* a =
+        arch::find(family + ":w=" + std::string(m[2]) + ",l=" + std::string(m[3]) +
+                   ",e=" + std::string(m[4]) + ",f=" + std::string(m[5]));
     if (a) out.insert(a);
   }
   return {out.begin(), out.end()};
 }
 
 // Runs the trade-off's tools on `archs` (jobs at once), each into a candidate.
-std::vector<Candidate> measure(const std::vector<const arch::Config*>& archs, const Options& o, Progress& prog,
-                               bool cache_only) {
+std::vector<Candidate> measure(const std::vector<const arch::Config*>& archs, const Options& o,
+                               Progress& prog, bool cache_only) {
   const tradeoff::ToolContext ctx = tool_context(o, prog, cache_only);
   std::vector<Candidate> out(archs.size());
   util::parallel_for(archs.size(), o.jobs, [&](std::size_t k) {
@@ -127,8 +128,8 @@ std::vector<Candidate> measure(const std::vector<const arch::Config*>& archs, co
 // The cost model of the knob families in `families` (each with its survivors of the screen):
 // fitted on the cache, topped up with calibration syntheses where a family has fewer than three
 // points.
-CostFit calibrate(const std::map<std::string, std::vector<const arch::Config*>>& families, const Options& o,
-                  Progress& prog, Result& res) {
+CostFit calibrate(const std::map<std::string, std::vector<const arch::Config*>>& families,
+                  const Options& o, Progress& prog, Result& res) {
   std::vector<CostPoint> points;
   for (const auto& [fam, survivors] : families) {
     std::vector<Candidate> have = measure(cached_configs(o, fam), o, prog, true);
@@ -139,7 +140,8 @@ CostFit calibrate(const std::map<std::string, std::vector<const arch::Config*>>&
     if (n >= 3) continue;
     std::vector<const arch::Config*> more;
     for (const arch::Config* a : calibration_specs(survivors)) {
-      const bool known = std::any_of(points.begin(), points.end(), [&](const CostPoint& p) { return p.arch == a; });
+      const bool known = std::any_of(points.begin(), points.end(),
+                                     [&](const CostPoint& p) { return p.arch == a; });
       if (!known) more.push_back(a), add_tool_steps(prog, *a, o);
     }
     res.calibrated += more.size();
@@ -186,8 +188,8 @@ bool passes(Candidate& c, const Options& o, Progress& prog, Result& res) {
 // A knob family is worth calibrating only when one of its kGateSweeps most accurate survivors
 // of the screen passes the exhaustive sweep: the screen's slice can miss the worst n by far
 // (exp2log2 at l = 10, f = 24 passes the faithful screen and fails the sweep).
-bool family_can_meet(std::vector<Candidate>& cands, std::vector<std::size_t> idx, const Options& o, Progress& prog,
-                     Result& res) {
+bool family_can_meet(std::vector<Candidate>& cands, std::vector<std::size_t> idx, const Options& o,
+                     Progress& prog, Result& res) {
   constexpr std::size_t kGateSweeps = 3;
   std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
     return cands[a].screen->max_abs < cands[b].screen->max_abs;
@@ -199,14 +201,16 @@ bool family_can_meet(std::vector<Candidate>& cands, std::vector<std::size_t> idx
   std::snprintf(buf, sizeof buf, "%.3g", cands[idx.front()].swept->max_abs);
   res.dropped.push_back(cands[idx.front()].arch->family + ": its " +
                         std::to_string(std::min(kGateSweeps, idx.size())) +
-                        " most accurate on the screen fail the exhaustive sweep (best " + buf + ")");
+                        " most accurate on the screen fail the exhaustive sweep (best " + buf +
+                        ")");
   return false;
 }
 
 // Predicted cost of every survivor: the fit for a knob family, the measurement for a knobless
 // one (synthesised here; a knobless candidate that does not fit drops out).
-std::vector<std::size_t> cost_order(std::vector<Candidate>& cands, const std::vector<std::size_t>& alive,
-                                    const Options& o, Progress& prog, Result& res) {
+std::vector<std::size_t> cost_order(std::vector<Candidate>& cands,
+                                    const std::vector<std::size_t>& alive, const Options& o,
+                                    Progress& prog, Result& res) {
   std::map<std::string, std::vector<std::size_t>> by_family;
   std::vector<const arch::Config*> single;
   for (std::size_t i : alive) {
@@ -226,7 +230,8 @@ std::vector<std::size_t> cost_order(std::vector<Candidate>& cands, const std::ve
   std::vector<std::size_t> order;
   for (std::size_t i : alive) {
     Candidate& c = cands[i];
-    const auto m = std::find_if(measured.begin(), measured.end(), [&](const Candidate& x) { return x.arch == c.arch; });
+    const auto m = std::find_if(measured.begin(), measured.end(),
+                                [&](const Candidate& x) { return x.arch == c.arch; });
     if (m != measured.end()) {
       const Candidate keep = c;
       c = *m;
@@ -245,7 +250,8 @@ std::vector<std::size_t> cost_order(std::vector<Candidate>& cands, const std::ve
 
 // The finalists' syntheses (those not measured yet), then their order by measured cost: those
 // that fit (and meet --min-fmax) first.
-std::vector<Candidate> rank_finalists(std::vector<Candidate> fin, const Options& o, Progress& prog) {
+std::vector<Candidate> rank_finalists(std::vector<Candidate> fin, const Options& o,
+                                      Progress& prog) {
   std::vector<const arch::Config*> todo;
   for (const Candidate& c : fin) {
     if (!c.measured_cost()) todo.push_back(c.arch), add_tool_steps(prog, *c.arch, o);
@@ -260,7 +266,9 @@ std::vector<Candidate> rank_finalists(std::vector<Candidate> fin, const Options&
     }
   }
   const bool dev = device_cost(o);
-  auto usable = [&](const Candidate& c) { return c.note.empty() && (dev ? c.lcs.has_value() : c.cells.has_value()); };
+  auto usable = [&](const Candidate& c) {
+    return c.note.empty() && (dev ? c.lcs.has_value() : c.cells.has_value());
+  };
   std::stable_sort(fin.begin(), fin.end(), [&](const Candidate& a, const Candidate& b) {
     if (usable(a) != usable(b)) return usable(a);
     return cost_key(a, dev) < cost_key(b, dev);
@@ -295,17 +303,20 @@ std::string why_none(const std::vector<Candidate>& cands, const Result& res, con
   }
   char buf[160];
   if (res.screen_passed == 0) {
-    std::snprintf(buf, sizeof buf, "the most accurate, %s, has max abs %.3g on the screen's n codes alone",
+    std::snprintf(buf, sizeof buf,
+                  "the most accurate, %s, has max abs %.3g on the screen's n codes alone",
                   best ? best->arch->name.c_str() : "-", best ? best->screen->max_abs : 0.0);
-    return "no configuration of " + std::to_string(res.screened) + " at " + std::to_string(o.cos_width) +
-           " bits meets " + o.target.text + ": " + buf;
+    return "no configuration of " + std::to_string(res.screened) + " at " +
+           std::to_string(o.cos_width) + " bits meets " + o.target.text + ": " + buf;
   }
   if (res.ranked.empty()) {
-    return std::to_string(res.screen_passed) + " passed the screen, but none of the " + std::to_string(res.swept) +
-           " swept exhaustively (cheapest first) meets " + o.target.text;
+    return std::to_string(res.screen_passed) + " passed the screen, but none of the " +
+           std::to_string(res.swept) + " swept exhaustively (cheapest first) meets " +
+           o.target.text;
   }
   std::string notes;
-  for (const Candidate& c : res.ranked) notes += (notes.empty() ? "" : "; ") + c.arch->name + ": " + c.note;
+  for (const Candidate& c : res.ranked)
+    notes += (notes.empty() ? "" : "; ") + c.arch->name + ": " + c.note;
   return "no finalist is usable on " + o.device + " (" + notes + ")";
 }
 
@@ -331,8 +342,9 @@ Result run(const Options& options) {
   }
   res.screen_passed = alive.size();
   const std::vector<std::size_t> order = cost_order(cands, alive, o, prog, res);
-  const std::vector<std::size_t> pass = sweep_in_order(
-      order, o.finalists, kSweepLimit, [&](std::size_t i) { return passes(cands[i], o, prog, res); });
+  const std::vector<std::size_t> pass =
+      sweep_in_order(order, o.finalists, kSweepLimit,
+                     [&](std::size_t i) { return passes(cands[i], o, prog, res); });
   std::vector<Candidate> fin;
   for (std::size_t i : pass) fin.push_back(cands[i]);
   res.ranked = rank_finalists(fin, o, prog);

@@ -59,9 +59,9 @@ struct Options {
 
 struct Candidate {
   const arch::Config* arch = nullptr;
-  std::optional<Accuracy> screen;  ///< on the screen's n codes: each figure a lower bound
-  std::optional<Accuracy> swept;   ///< exhaustive golden sweep
-  std::optional<double> predicted;   ///< the cost model's figure (LC or generic cells)
+  std::optional<Accuracy> screen;   ///< on the screen's n codes: each figure a lower bound
+  std::optional<Accuracy> swept;    ///< exhaustive golden sweep
+  std::optional<double> predicted;  ///< the cost model's figure (LC or generic cells)
   // Measured by synthesis (and place and route on a device).
   std::optional<long> cells, lcs, dsps, rams;
   std::optional<double> fmax_mhz;
@@ -103,8 +103,8 @@ std::vector<double> cost_features(const arch::Config& a);
 /// Indices of `order` (candidates in predicted-cost order) to sweep exhaustively: in order,
 /// until `want` of them pass (`passes(i)`, called lazily) or `limit` have been swept.
 template <class Pass>
-std::vector<std::size_t> sweep_in_order(const std::vector<std::size_t>& order, int want, std::size_t limit,
-                                        Pass passes) {
+std::vector<std::size_t> sweep_in_order(const std::vector<std::size_t>& order, int want,
+                                        std::size_t limit, Pass passes) {
   std::vector<std::size_t> ok;
   std::size_t swept = 0;
   for (std::size_t i : order) {
@@ -131,7 +131,7 @@ struct Result {
   std::vector<Candidate> ranked;  ///< finalists, cheapest first; ranked[0] the winner if any
   std::optional<std::size_t> winner;
   std::size_t screened = 0, screen_passed = 0, swept = 0, calibrated = 0;
-  std::string why_none;  ///< when no winner
+  std::string why_none;              ///< when no winner
   std::vector<std::string> dropped;  ///< knob families left out before calibration, and why
   double wall_s = 0;
 };

@@ -47,8 +47,10 @@ std::string num(const std::optional<long>& v) { return v ? tradeoff::with_commas
 nlohmann::ordered_json to_json(const Result& r, const Options& o) {
   nlohmann::ordered_json j;
   j["provenance"] = util::provenance();
-  j["target"] = {{"max_abs", o.target.max_abs}, {"strict", o.target.strict},
-                 {"nearest", o.target.nearest}, {"text", o.target.text}};
+  j["target"] = {{"max_abs", o.target.max_abs},
+                 {"strict", o.target.strict},
+                 {"nearest", o.target.nearest},
+                 {"text", o.target.text}};
   j["cos_width"] = o.cos_width;
   j["device"] = o.device;
   j["min_fmax_mhz"] = opt(o.min_fmax);
@@ -60,8 +62,10 @@ nlohmann::ordered_json to_json(const Result& r, const Options& o) {
   j["runners_up"] = others;
   j["why_none"] = r.why_none;
   j["families_dropped"] = r.dropped;
-  j["search"] = {{"candidates", r.screened},     {"passed_screen", r.screen_passed},
-                 {"golden_sweeps", r.swept},     {"calibration_syntheses", r.calibrated},
+  j["search"] = {{"candidates", r.screened},
+                 {"passed_screen", r.screen_passed},
+                 {"golden_sweeps", r.swept},
+                 {"calibration_syntheses", r.calibrated},
                  {"wall_s", r.wall_s}};
   return j;
 }
@@ -71,27 +75,32 @@ std::string to_table(const Result& r, const Options& o) {
   std::ostringstream s;
   s << "target: " << o.target.text << ", " << o.cos_width << "-bit input, cost: "
     << (dev ? o.device + " LC, then DSP, then EBR" : std::string("Yosys generic cells")) << "\n\n";
-  s << "| | arch | max abs | LSB | predicted | Yosys cells |" << (dev ? " LC | DSP | EBR | MHz |" : "")
-    << " RTL mismatches | note |\n|---|---|---:|---:|---:|---:|" << (dev ? "---:|---:|---:|---:|" : "") << "---:|---|\n";
+  s << "| | arch | max abs | LSB | predicted | Yosys cells |"
+    << (dev ? " LC | DSP | EBR | MHz |" : "")
+    << " RTL mismatches | note |\n|---|---|---:|---:|---:|---:|"
+    << (dev ? "---:|---:|---:|---:|" : "") << "---:|---|\n";
   char buf[256];
   for (std::size_t k = 0; k < r.ranked.size(); ++k) {
     const Candidate& c = r.ranked[k];
-    std::snprintf(buf, sizeof buf, "| %s | %s | %.3g | %.2f | %.0f | %s |", r.winner && k == *r.winner ? "**winner**" : "",
-                  c.arch->name.c_str(), c.swept.value_or(Accuracy{}).max_abs, c.swept.value_or(Accuracy{}).max_abs / kLsb,
-                  c.predicted.value_or(0),
-                  num(c.cells).c_str());
+    std::snprintf(buf, sizeof buf, "| %s | %s | %.3g | %.2f | %.0f | %s |",
+                  r.winner && k == *r.winner ? "**winner**" : "", c.arch->name.c_str(),
+                  c.swept.value_or(Accuracy{}).max_abs, c.swept.value_or(Accuracy{}).max_abs / kLsb,
+                  c.predicted.value_or(0), num(c.cells).c_str());
     s << buf;
     if (dev) {
       char mhz[32] = "-";
       if (c.fmax_mhz) std::snprintf(mhz, sizeof mhz, "%.1f", *c.fmax_mhz);
-      std::snprintf(buf, sizeof buf, " %s | %s | %s | %s |", num(c.lcs).c_str(), num(c.dsps).c_str(),
-                    num(c.rams).c_str(), mhz);
+      std::snprintf(buf, sizeof buf, " %s | %s | %s | %s |", num(c.lcs).c_str(),
+                    num(c.dsps).c_str(), num(c.rams).c_str(), mhz);
       s << buf;
     }
-    s << " " << (c.rtl_mismatches ? std::to_string(*c.rtl_mismatches) : std::string("-")) << " | " << c.note << " |\n";
+    s << " " << (c.rtl_mismatches ? std::to_string(*c.rtl_mismatches) : std::string("-")) << " | "
+      << c.note << " |\n";
   }
-  std::snprintf(buf, sizeof buf, "\n%zu candidates, %zu passed the screen, %zu golden sweeps, %zu calibration "
-                "syntheses, %.0f s\n", r.screened, r.screen_passed, r.swept, r.calibrated, r.wall_s);
+  std::snprintf(buf, sizeof buf,
+                "\n%zu candidates, %zu passed the screen, %zu golden sweeps, %zu calibration "
+                "syntheses, %.0f s\n",
+                r.screened, r.screen_passed, r.swept, r.calibrated, r.wall_s);
   s << buf;
   for (const std::string& d : r.dropped) s << "left out: " << d << "\n";
   if (r.winner) {

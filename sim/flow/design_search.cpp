@@ -15,13 +15,14 @@ namespace {
 constexpr int kLogLo = 3, kLogHi = 10, kExpLo = 3, kExpHi = 8, kFracLo = 16, kFracHi = 24;
 
 std::string spec(const std::string& family, int w, int l, int e, int f) {
-  return family + ":w=" + std::to_string(w) + ",l=" + std::to_string(l) + ",e=" + std::to_string(e) +
-         ",f=" + std::to_string(f);
+  return family + ":w=" + std::to_string(w) + ",l=" + std::to_string(l) +
+         ",e=" + std::to_string(e) + ",f=" + std::to_string(f);
 }
 
 // Solves the normal equations (X^T X) c = X^T y by Gaussian elimination with partial pivoting;
 // empty when singular.
-std::vector<double> least_squares(const std::vector<std::vector<double>>& x, const std::vector<double>& y) {
+std::vector<double> least_squares(const std::vector<std::vector<double>>& x,
+                                  const std::vector<double>& y) {
   const std::size_t k = x.front().size();
   std::vector<std::vector<double>> m(k, std::vector<double>(k + 1, 0.0));
   for (std::size_t r = 0; r < x.size(); ++r) {
@@ -65,7 +66,8 @@ std::vector<const arch::Config*> candidates(int cos_width) {
     for (int l = kLogLo; l <= kLogHi; ++l) {
       for (int e = kExpLo; e <= kExpHi; ++e) {
         for (int f = kFracLo; f <= kFracHi; ++f) {
-          if (const arch::Config* c = arch::find(spec(a.family, cos_width, l, e, f))) out.push_back(c);
+          if (const arch::Config* c = arch::find(spec(a.family, cos_width, l, e, f)))
+            out.push_back(c);
         }
       }
     }
@@ -125,18 +127,20 @@ std::vector<const arch::Config*> calibration_specs(std::vector<const arch::Confi
   std::vector<const arch::Config*> out;
   const std::size_t n = survivors.size();
   for (std::size_t q : {n / 4, n / 2, 3 * n / 4}) {
-    if (q < n && std::find(out.begin(), out.end(), survivors[q]) == out.end()) out.push_back(survivors[q]);
+    if (q < n && std::find(out.begin(), out.end(), survivors[q]) == out.end())
+      out.push_back(survivors[q]);
   }
   return out;
 }
 
 std::string manifest_line(const arch::Config& a) {
   const arch::E2lConfig& k = a.e2l;
-  const bool knobs = k.frac != 0;  // l, e, f: exp2log2, faithful, correct (0 for the others, as in the manifest)
+  const bool knobs =
+      k.frac != 0;  // l, e, f: exp2log2, faithful, correct (0 for the others, as in the manifest)
   std::string name = a.name;
   if (knobs && name.find(':') != std::string::npos) {
-    name = a.family + "-w" + std::to_string(k.cos_width) + "-l" + std::to_string(k.log_bits) + "-e" +
-           std::to_string(k.exp_bits) + "-f" + std::to_string(k.frac);
+    name = a.family + "-w" + std::to_string(k.cos_width) + "-l" + std::to_string(k.log_bits) +
+           "-e" + std::to_string(k.exp_bits) + "-f" + std::to_string(k.frac);
   }
   return "BRDF_CONFIG(\"" + name + "\", " + arch::traits(a.family_id).sv_name + ", " +
          std::to_string(a.cos_width) + ", " + std::to_string(knobs ? k.log_bits : 0) + ", " +

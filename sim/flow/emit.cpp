@@ -29,14 +29,16 @@ std::string module_of(const std::string& text) {
 // The modules of brdf_unit's hierarchy elaborated with `a`'s parameters, by Yosys from the
 // sources written under `work`. "$paramod$<hash>\brdf_lzc" and "$paramod\brdf_rom\Table=..."
 // are instances of brdf_lzc and brdf_rom.
-std::set<std::string> used_modules(const arch::Config& a, const std::vector<SourceFile>& rtl, const std::string& work) {
+std::set<std::string> used_modules(const arch::Config& a, const std::vector<SourceFile>& rtl,
+                                   const std::string& work) {
   if (util::run_cmd("command -v yosys >/dev/null 2>&1").status != 0) {
     throw InputError("brdfsim emit needs yosys on the PATH (scripts/install-deps.sh installs it)");
   }
   const std::string list = work + "/modules.txt";
-  const std::string script =
-      write_script(work + "/yosys.ys", hierarchy_script(write_sources(rtl, work + "/src"), a, list));
-  util::run_or_throw("yosys hierarchy of " + a.name, "yosys -q -s " + util::shell_quote(script), work + "/yosys.log");
+  const std::string script = write_script(
+      work + "/yosys.ys", hierarchy_script(write_sources(rtl, work + "/src"), a, list));
+  util::run_or_throw("yosys hierarchy of " + a.name, "yosys -q -s " + util::shell_quote(script),
+                     work + "/yosys.log");
   std::set<std::string> used;
   std::istringstream text(util::read_file(list));
   const std::regex line(R"(^\s+(\$paramod(\$[0-9a-f]+)?\\)?(\w+))");
@@ -53,9 +55,11 @@ std::string emitted_top(const arch::Config& a, std::string text) {
   for (const auto& [k, v] : a.params) {
     const std::regex re("(parameter int " + k + R"(\s*=\s*)[^,/\n]+?(\s*(,|///|\n)))");
     std::string value = std::to_string(v);
-    if (k == "Arch" && v == static_cast<int>(a.family_id)) value = std::string("brdf_pkg::Arch") + arch::traits(a.family_id).sv_name;
+    if (k == "Arch" && v == static_cast<int>(a.family_id))
+      value = std::string("brdf_pkg::Arch") + arch::traits(a.family_id).sv_name;
     std::smatch m;
-    if (!std::regex_search(text, m, re)) throw std::logic_error("brdf_unit.sv: no default to set for parameter " + k);
+    if (!std::regex_search(text, m, re))
+      throw std::logic_error("brdf_unit.sv: no default to set for parameter " + k);
     text = m.prefix().str() + m[1].str() + value + m[2].str() + m.suffix().str();
   }
   std::string head;
@@ -67,11 +71,14 @@ std::string emitted_top(const arch::Config& a, std::string text) {
 void check_out_dir(const std::string& out) {
   std::error_code ec;
   if (!fs::exists(out, ec)) return;
-  if (!fs::is_directory(out, ec)) throw InputError("--out '" + out + "' exists and is not a folder");
+  if (!fs::is_directory(out, ec))
+    throw InputError("--out '" + out + "' exists and is not a folder");
   const bool empty = fs::is_empty(out, ec);
   const bool earlier = fs::exists(out + "/brdf.f", ec) && fs::exists(out + "/tb_brdf_unit.sv", ec);
   if (!empty && !earlier) {
-    throw InputError("--out '" + out + "' holds other files (not an earlier brdfsim emit): give an empty or new folder");
+    throw InputError(
+        "--out '" + out +
+        "' holds other files (not an earlier brdfsim emit): give an empty or new folder");
   }
 }
 
@@ -106,11 +113,13 @@ class Staging {
 
 }  // namespace
 
-std::string hierarchy_script(const std::vector<std::string>& files, const arch::Config& a, const std::string& list) {
+std::string hierarchy_script(const std::vector<std::string>& files, const arch::Config& a,
+                             const std::string& list) {
   std::string chparams;
   for (const auto& [k, v] : a.params) chparams += " -chparam " + k + " " + std::to_string(v);
-  return fill_template("emit_hierarchy.ys",
-                       {{"FILES", space_joined(files)}, {"TOP", a.top}, {"CHPARAMS", chparams}, {"LIST", list}});
+  return fill_template(
+      "emit_hierarchy.ys",
+      {{"FILES", space_joined(files)}, {"TOP", a.top}, {"CHPARAMS", chparams}, {"LIST", list}});
 }
 
 Result emit_ip(const arch::Config& a, const std::string& out_dir) {
@@ -124,7 +133,8 @@ Result emit_ip(const arch::Config& a, const std::string& out_dir) {
   for (const SourceFile& f : rtl) {
     const std::string mod = module_of(f.text);
     if (!mod.empty() && used.count(mod) == 0) continue;
-    ip.push_back({"rtl/" + fs::path(f.path).filename().string(), mod == a.top ? emitted_top(a, f.text) : f.text});
+    ip.push_back({"rtl/" + fs::path(f.path).filename().string(),
+                  mod == a.top ? emitted_top(a, f.text) : f.text});
     if (mod == a.top) top_text = ip.back().text;
     rtl_paths.push_back(ip.back().path);
     list += ip.back().path + "\n";

@@ -35,11 +35,12 @@ std::vector<std::string> header_lines(const arch::Config& a, const std::string& 
 std::string bench_text(const arch::Config& a, std::size_t count, const std::string& vector_file);
 /// The Yosys script (sim/flow/templates/emit_hierarchy.ys) that elaborates `a`'s hierarchy from
 /// `files` and lists its modules into `list`.
-std::string hierarchy_script(const std::vector<std::string>& files, const arch::Config& a, const std::string& list);
+std::string hierarchy_script(const std::vector<std::string>& files, const arch::Config& a,
+                             const std::string& list);
 /// DIR/README.md: the header (`top_text` as for header_lines), the files (`rtl` the RTL's paths,
 /// in compile order), the commands that run the bench, lint and synthesis, the vectors' rule.
-std::string readme_text(const arch::Config& a, const std::string& top_text, const std::vector<std::string>& rtl,
-                        std::size_t vectors);
+std::string readme_text(const arch::Config& a, const std::string& top_text,
+                        const std::vector<std::string>& rtl, std::size_t vectors);
 /// The vector file's text: a comment header, then one "cos n spec flags" line (hex) a vector.
 std::string vector_file_text(const arch::Config& a, const std::vector<Vector>& v);
 

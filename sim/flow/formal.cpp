@@ -49,7 +49,8 @@ Check run_check(const std::string& mode, const std::string& smt2, const std::str
 
 // Proves configuration `a` from `tree` (--rtl-dir's files) or, when empty, from its own RTL
 // (tool_rtl(), written next to its logs).
-ConfigResult prove(const Options& opts, const std::vector<std::string>& tree, const arch::Config& a) {
+ConfigResult prove(const Options& opts, const std::vector<std::string>& tree,
+                   const arch::Config& a) {
   ConfigResult res;
   res.arch = a.name;
   res.latency_cycles = a.latency_cycles;
@@ -57,11 +58,13 @@ ConfigResult prove(const Options& opts, const std::vector<std::string>& tree, co
   const std::string dir = opts.out + "/" + a.name;
   util::ensure_dir(dir);
   const std::vector<std::string> files = tree.empty() ? tradeoff::write_tool_rtl(a, dir) : tree;
-  const std::string script = write_script(dir + "/yosys.ys", yosys_script(files, a, dir + "/model.smt2"));
+  const std::string script =
+      write_script(dir + "/yosys.ys", yosys_script(files, a, dir + "/model.smt2"));
   const util::CmdResult y = util::run_cmd("yosys -q -s " + util::shell_quote(script) + " > " +
                                           util::shell_quote(dir + "/yosys.log") + " 2>&1");
   if (y.exit_code() != 0) {
-    res.error = "yosys failed (exit " + std::to_string(y.exit_code()) + "): see " + dir + "/yosys.log";
+    res.error =
+        "yosys failed (exit " + std::to_string(y.exit_code()) + "): see " + dir + "/yosys.log";
     return res;
   }
   for (const char* mode : {"bmc", "induction", "cover"}) {
@@ -72,7 +75,8 @@ ConfigResult prove(const Options& opts, const std::vector<std::string>& tree, co
 
 }  // namespace
 
-std::string yosys_script(const std::vector<std::string>& files, const arch::Config& a, const std::string& smt2) {
+std::string yosys_script(const std::vector<std::string>& files, const arch::Config& a,
+                         const std::string& smt2) {
   Fields f = rtl_fields(files, a);
   f.emplace_back("SMT2", smt2);
   return fill_template("formal.ys", f);
@@ -96,7 +100,8 @@ Check parse_log(const std::string& mode, const std::string& log_text, int exit_c
   for (std::string line; std::getline(in, line);) {
     if (std::regex_search(line, m, failed)) c.failed.push_back(m[1]);
     if (std::regex_search(line, m, unreached)) c.failed.push_back(m[1]);
-    if (std::regex_search(line, m, reached)) c.reached.push_back(std::string(m[1]) + "@" + std::string(m[2]));
+    if (std::regex_search(line, m, reached))
+      c.reached.push_back(std::string(m[1]) + "@" + std::string(m[2]));
     if (std::regex_search(line, m, trace)) c.trace = m[1];
     if (line.find("Status: PASSED") != std::string::npos) status_passed = true;
   }
@@ -106,25 +111,28 @@ Check parse_log(const std::string& mode, const std::string& log_text, int exit_c
   return c;
 }
 
-std::vector<ConfigResult> run(const Options& opts, const std::function<void(const std::string&)>& progress) {
+std::vector<ConfigResult> run(const Options& opts,
+                              const std::function<void(const std::string&)>& progress) {
   const std::vector<std::string> tree = tree_sources(opts.rtl_dir);
   util::ensure_dir(opts.out);
   std::vector<ConfigResult> results(opts.archs.size());
   std::mutex mu;
   std::size_t done = 0;
-  util::parallel_for(opts.archs.size(), static_cast<unsigned>(std::max(1, opts.jobs)), [&](std::size_t k) {
-    results[k] = prove(opts, tree, *opts.archs[k]);
-    const std::lock_guard<std::mutex> lock(mu);
-    ++done;
-    std::string line = "[" + std::to_string(done) + "/" + std::to_string(results.size()) + "] " +
-                       results[k].arch + ": " + (results[k].proven() ? "proven" : "FAILED");
-    for (const Check& c : results[k].checks) {
-      char t[32];
-      std::snprintf(t, sizeof t, " %.1f s", c.seconds);
-      line += " " + c.mode + (c.passed ? t : " failed");
-    }
-    progress(line + (results[k].error.empty() ? "" : " (" + results[k].error + ")"));
-  });
+  util::parallel_for(
+      opts.archs.size(), static_cast<unsigned>(std::max(1, opts.jobs)), [&](std::size_t k) {
+        results[k] = prove(opts, tree, *opts.archs[k]);
+        const std::lock_guard<std::mutex> lock(mu);
+        ++done;
+        std::string line = "[" + std::to_string(done) + "/" + std::to_string(results.size()) +
+                           "] " + results[k].arch + ": " +
+                           (results[k].proven() ? "proven" : "FAILED");
+        for (const Check& c : results[k].checks) {
+          char t[32];
+          std::snprintf(t, sizeof t, " %.1f s", c.seconds);
+          line += " " + c.mode + (c.passed ? t : " failed");
+        }
+        progress(line + (results[k].error.empty() ? "" : " (" + results[k].error + ")"));
+      });
   return results;
 }
 
@@ -132,13 +140,18 @@ std::string to_json(const Options& opts, const std::vector<ConfigResult>& result
   nlohmann::ordered_json j;
   j["provenance"] = util::provenance();
   j["solver"] = opts.solver;
-  j["abstraction"] = "every $mul and $div output cut to a free value; registers, tables and control kept";
+  j["abstraction"] =
+      "every $mul and $div output cut to a free value; registers, tables and control kept";
   j["properties"] = {"P1 stable while stalled", "P2 in_ready == !out_valid || out_ready",
-                     "P3 latency with out_ready held", "P4 no loss, duplication or reordering (tracked tag)",
+                     "P3 latency with out_ready held",
+                     "P4 no loss, duplication or reordering (tracked tag)",
                      "P5 outputs 0 and invalid during and after reset, 0 whenever not valid"};
-  j["proven"] = std::all_of(results.begin(), results.end(), [](const ConfigResult& r) { return r.proven(); });
+  j["proven"] =
+      std::all_of(results.begin(), results.end(), [](const ConfigResult& r) { return r.proven(); });
   for (const ConfigResult& r : results) {
-    nlohmann::ordered_json c{{"arch", r.arch}, {"latency_cycles", r.latency_cycles}, {"depth", r.depth},
+    nlohmann::ordered_json c{{"arch", r.arch},
+                             {"latency_cycles", r.latency_cycles},
+                             {"depth", r.depth},
                              {"proven", r.proven()}};
     if (!r.error.empty()) c["error"] = r.error;
     for (const Check& k : r.checks) {
@@ -155,14 +168,15 @@ std::string to_json(const Options& opts, const std::vector<ConfigResult>& result
 std::string to_table(const std::vector<ConfigResult>& results) {
   std::string s;
   char line[256];
-  std::snprintf(line, sizeof line, "%-26s %7s %5s %12s %12s %12s  %s\n", "configuration", "latency", "depth",
-                "bmc", "induction", "cover", "verdict");
+  std::snprintf(line, sizeof line, "%-26s %7s %5s %12s %12s %12s  %s\n", "configuration", "latency",
+                "depth", "bmc", "induction", "cover", "verdict");
   s += line;
   for (const ConfigResult& r : results) {
     std::string cells[3] = {"-", "-", "-"};
     for (std::size_t k = 0; k < r.checks.size() && k < 3; ++k) {
       char t[32];
-      std::snprintf(t, sizeof t, "%s %.1fs", r.checks[k].passed ? "pass" : "FAIL", r.checks[k].seconds);
+      std::snprintf(t, sizeof t, "%s %.1fs", r.checks[k].passed ? "pass" : "FAIL",
+                    r.checks[k].seconds);
       cells[k] = t;
     }
     std::string verdict = r.proven() ? "proven" : "FAILED";
@@ -170,8 +184,9 @@ std::string to_table(const std::vector<ConfigResult>& results) {
       for (const auto& f : c.failed) verdict += " " + c.mode + ":" + f;
     }
     if (!r.error.empty()) verdict += " " + r.error;
-    std::snprintf(line, sizeof line, "%-26s %7d %5d %12s %12s %12s  %s\n", r.arch.c_str(), r.latency_cycles,
-                  r.depth, cells[0].c_str(), cells[1].c_str(), cells[2].c_str(), verdict.c_str());
+    std::snprintf(line, sizeof line, "%-26s %7d %5d %12s %12s %12s  %s\n", r.arch.c_str(),
+                  r.latency_cycles, r.depth, cells[0].c_str(), cells[1].c_str(), cells[2].c_str(),
+                  verdict.c_str());
     s += line;
   }
   return s;

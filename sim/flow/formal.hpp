@@ -44,12 +44,14 @@ struct ConfigResult {
 
 /// Proves every configuration of `opts` (in parallel, opts.jobs at once), calling `progress`
 /// with a line after each configuration. Throws InputError for a missing rtl/brdf.f.
-std::vector<ConfigResult> run(const Options& opts, const std::function<void(const std::string&)>& progress);
+std::vector<ConfigResult> run(const Options& opts,
+                              const std::function<void(const std::string&)>& progress);
 
 /// The Yosys script (sim/flow/templates/formal.ys) that writes the SMT-LIB model of `a` from
 /// `files` into `smt2`: the properties in, every $mul and $div output cut to a free value, the
 /// asynchronous reset made synchronous so the solver can step it. Written as OUT/ARCH/yosys.ys.
-std::string yosys_script(const std::vector<std::string>& files, const arch::Config& a, const std::string& smt2);
+std::string yosys_script(const std::vector<std::string>& files, const arch::Config& a,
+                         const std::string& smt2);
 
 /// The parsed verdict of one yosys-smtbmc log (exposed for the tests).
 Check parse_log(const std::string& mode, const std::string& log_text, int exit_code);

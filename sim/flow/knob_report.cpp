@@ -55,7 +55,7 @@ std::string knob_label(const std::string& k) {
   return k;
 }
 
-constexpr double kLossless = 1.0 / 1024;          // visually lossless target of the issue
+constexpr double kLossless = 1.0 / 1024;  // visually lossless target of the issue
 const double kOutHalfLsb = std::ldexp(1.0, -(kOut.frac + 1));  // output rounding alone
 
 }  // namespace
@@ -72,7 +72,8 @@ std::vector<KnobSeries> knob_groups(const std::vector<Row>& rows, const std::str
   for (const auto& [key, g] : groups) {
     if (g.size() < 3) continue;
     KnobSeries s{k, g};
-    std::sort(s.rows.begin(), s.rows.end(), [&](const Row* a, const Row* b) { return *knob(*a, k) < *knob(*b, k); });
+    std::sort(s.rows.begin(), s.rows.end(),
+              [&](const Row* a, const Row* b) { return *knob(*a, k) < *knob(*b, k); });
     out.push_back(std::move(s));
   }
   return out;
@@ -119,7 +120,8 @@ void write_knob_plots(const std::vector<Row>& rows, const std::string& dir) {
       report::Series c;
       c.name = name;
       c.style = st;
-      for (const Row* r : s.rows) c.x.push_back(knob_x(*r, s.knob)), c.y.push_back(std::max(r->*field, 1e-7));
+      for (const Row* r : s.rows)
+        c.x.push_back(knob_x(*r, s.knob)), c.y.push_back(std::max(r->*field, 1e-7));
       p.series.push_back(c);
     };
     curve("max abs (exact input code)", &Row::max_abs, report::Style::kLinesPoints);
@@ -127,7 +129,8 @@ void write_knob_plots(const std::vector<Row>& rows, const std::string& dir) {
     if (s.knob == "cos_width") {
       // Against the continuous cos a code stands for: here the input's quantisation shows.
       curve("max abs (continuous input)", &Row::max_abs_cell, report::Style::kLinesPoints);
-      curve("ideal unit (continuous input): the floor", &Row::max_abs_cell_ideal, report::Style::kDashed);
+      curve("ideal unit (continuous input): the floor", &Row::max_abs_cell_ideal,
+            report::Style::kDashed);
     }
     p.hlines.push_back({kLossless, "1/1024", "gray40", 0.02});
     p.hlines.push_back({kOutHalfLsb, "output 1/2 LSB", "gray60", 0.02});
@@ -143,8 +146,10 @@ void write_knob_plots(const std::vector<Row>& rows, const std::string& dir) {
   if (!widths.empty()) {
     report::Plot p;
     std::string fixed;
-    for (const KnobSeries& s : widths) fixed += (fixed.empty() ? "" : "; ") + others(*s.rows.front(), s.knob);
-    p.title = "Input width: max abs error against cos^n of the continuous cos, per n (" + fixed + ")";
+    for (const KnobSeries& s : widths)
+      fixed += (fixed.empty() ? "" : "; ") + others(*s.rows.front(), s.knob);
+    p.title =
+        "Input width: max abs error against cos^n of the continuous cos, per n (" + fixed + ")";
     p.xlabel = "n";
     p.ylabel = "max abs error";
     p.logx = p.logy = true;
@@ -161,8 +166,8 @@ void write_knob_plots(const std::vector<Row>& rows, const std::string& dir) {
         }
         if (unit.x.empty()) continue;
         const std::size_t colour = p.series.size() / 2;
-        static const char* kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b",
-                                         "#e377c2", "#7f7f7f"};
+        static const char* kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728",
+                                         "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
         unit.color = ideal.color = kColours[colour % 8];
         if (&s != &widths.front()) ideal.name.clear();  // one floor per width: in the legend once
         p.series.push_back(unit);
@@ -187,11 +192,14 @@ std::string knob_markdown(const std::vector<Row>& rows) {
   char buf[256];
   for (const KnobSeries& ks : knob_series(rows)) {
     s << "\n### " << knob_label(ks.knob) << " (" << others(*ks.rows.front(), ks.knob) << ")\n\n"
-      << "| " << ks.knob << " | arch | mismatches | max abs | rms | max abs, continuous input | "
-         "ideal unit, continuous input | table bits | Yosys cells |\n|---:|---|---:|---:|---:|---:|---:|---:|---:|\n";
+      << "| " << ks.knob
+      << " | arch | mismatches | max abs | rms | max abs, continuous input | "
+         "ideal unit, continuous input | table bits | Yosys cells "
+         "|\n|---:|---|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const Row* r : ks.rows) {
-      std::snprintf(buf, sizeof buf, "| %d | %s | %llu | %.3g | %.3g | %.3g | %.3g | %lld | ", *knob(*r, ks.knob),
-                    r->arch.c_str(), static_cast<unsigned long long>(r->mismatches), r->max_abs, r->rms,
+      std::snprintf(buf, sizeof buf, "| %d | %s | %llu | %.3g | %.3g | %.3g | %.3g | %lld | ",
+                    *knob(*r, ks.knob), r->arch.c_str(),
+                    static_cast<unsigned long long>(r->mismatches), r->max_abs, r->rms,
                     r->max_abs_cell, r->max_abs_cell_ideal, static_cast<long long>(r->table_bits));
       s << buf << (r->yosys_cells ? std::to_string(*r->yosys_cells) : "-") << " |\n";
     }

@@ -42,19 +42,23 @@ void write_wrapper(const std::string& dir, const arch::Config& a, int mutsel_wid
 void build_netlist(const Options& o, const std::string& dir, std::vector<Mutant>& list) {
   const std::vector<std::string> files = tradeoff::write_tool_rtl(*o.arch, dir);
   const std::string list_file = dir + "/list.ys";
-  const std::string ys_list = write_script(dir + "/yosys_list.ys", list_script(files, *o.arch, o.mutants, o.seed, list_file));
-  util::run_or_throw("yosys mutate -list", "yosys -q -s " + util::shell_quote(ys_list), dir + "/yosys_list.log");
+  const std::string ys_list = write_script(
+      dir + "/yosys_list.ys", list_script(files, *o.arch, o.mutants, o.seed, list_file));
+  util::run_or_throw("yosys mutate -list", "yosys -q -s " + util::shell_quote(ys_list),
+                     dir + "/yosys_list.log");
   list = parse_list(util::read_file(list_file));
   const int width = static_cast<int>(std::ceil(std::log2(static_cast<double>(list.size()) + 1.0)));
   std::string apply;
   for (const Mutant& m : list) {
-    apply += "mutate -ctrl mutsel " + std::to_string(width) + " " + std::to_string(m.id) + " " + m.options + "\n";
+    apply += "mutate -ctrl mutsel " + std::to_string(width) + " " + std::to_string(m.id) + " " +
+             m.options + "\n";
   }
   util::write_file_atomic(dir + "/apply.ys", apply);
   write_wrapper(dir, *o.arch, width);
-  const std::string ys_apply =
-      write_script(dir + "/yosys_apply.ys", apply_script(files, *o.arch, dir + "/apply.ys", dir + "/mutant.v"));
-  util::run_or_throw("yosys mutate -ctrl", "yosys -q -s " + util::shell_quote(ys_apply), dir + "/yosys_apply.log");
+  const std::string ys_apply = write_script(
+      dir + "/yosys_apply.ys", apply_script(files, *o.arch, dir + "/apply.ys", dir + "/mutant.v"));
+  util::run_or_throw("yosys mutate -ctrl", "yosys -q -s " + util::shell_quote(ys_apply),
+                     dir + "/yosys_apply.log");
 }
 
 // The netlist's model in the model cache (built once per netlist): a unit of it with any one
@@ -66,11 +70,14 @@ class Plugin {
     r.label = "the mutants of " + a.name;
     r.top = "brdf_mutant_top";
     r.prefix = "Vmutant";
-    r.sources = {{"mutant_top.v", util::read_file(dir + "/mutant_top.v")}, {"mutant.v", util::read_file(dir + "/mutant.v")}};
+    r.sources = {{"mutant_top.v", util::read_file(dir + "/mutant_top.v")},
+                 {"mutant.v", util::read_file(dir + "/mutant.v")}};
     r.args = {"-Wno-lint", "-Wno-style", "-Wno-UNOPTFLAT"};
     so_ = model_library(r);
   }
-  std::unique_ptr<RtlUnit> make(int cos_width, int mutsel) const { return load_unit(so_, cos_width, mutsel); }
+  std::unique_ptr<RtlUnit> make(int cos_width, int mutsel) const {
+    return load_unit(so_, cos_width, mutsel);
+  }
 
  private:
   std::string so_;
@@ -119,14 +126,17 @@ void classify(const Options& o, const Plugin& p, Mutant& m) {
   if (s.mismatches > 0) {
     const Mismatch& x = s.first_mismatches.front();
     std::ostringstream d;
-    d << s.mismatches << " of " << s.vectors << " vectors differ, first cos " << x.cos_code << " n " << x.n_code
-      << ": rtl 0x" << std::hex << x.rtl.spec << "/" << x.rtl.flags << " golden 0x" << x.golden.spec << "/"
-      << x.golden.flags;
+    d << s.mismatches << " of " << s.vectors << " vectors differ, first cos " << x.cos_code << " n "
+      << x.n_code << ": rtl 0x" << std::hex << x.rtl.spec << "/" << x.rtl.flags << " golden 0x"
+      << x.golden.spec << "/" << x.golden.flags;
     m.verdict = "test_gap";
     m.detail = d.str();
     return;
   }
-  StimulusSet stalls{"exhaustive: 200000 random under back-pressure", in_format(random_vectors(200000, 7), width), {}, false};
+  StimulusSet stalls{"exhaustive: 200000 random under back-pressure",
+                     in_format(random_vectors(200000, 7), width),
+                     {},
+                     false};
   stalls.opts.gap = 0.2;
   stalls.opts.stall = 0.5;
   stalls.opts.seed = 7;
@@ -137,7 +147,9 @@ void classify(const Options& o, const Plugin& p, Mutant& m) {
 
 // OUT/work/verdicts/ID: the netlist's hash, the verdict and its detail, written as each survivor is
 // classified; read back only for the same netlist (the same RTL, seed and mutant count).
-std::string verdict_path(const std::string& dir, int id) { return dir + "/verdicts/" + std::to_string(id); }
+std::string verdict_path(const std::string& dir, int id) {
+  return dir + "/verdicts/" + std::to_string(id);
+}
 
 bool reuse_verdict(const std::string& dir, const std::string& netlist_hash, Mutant& m) {
   const std::string path = verdict_path(dir, m.id);
@@ -161,7 +173,8 @@ void classify_survivors(const Options& o, const Plugin& p, const std::string& di
   for (const Mutant& m : r.list) n += m.verdict == "survived";
   for (Mutant& m : r.list) {
     if (m.verdict != "survived") continue;
-    const std::string which = std::to_string(++k) + "/" + std::to_string(n) + " (mutant " + std::to_string(m.id) + ")";
+    const std::string which =
+        std::to_string(++k) + "/" + std::to_string(n) + " (mutant " + std::to_string(m.id) + ")";
     if (o.resume && reuse_verdict(dir, hash, m)) {
       progress("survivor " + which + ": " + m.verdict + ", from the earlier run");
       continue;
@@ -170,7 +183,8 @@ void classify_survivors(const Options& o, const Plugin& p, const std::string& di
     classify(o, p, m);
     std::string detail = m.detail;
     std::replace(detail.begin(), detail.end(), '\n', ' ');
-    util::write_file_atomic(verdict_path(dir, m.id), hash + "\n" + m.verdict + "\n" + detail + "\n");
+    util::write_file_atomic(verdict_path(dir, m.id),
+                            hash + "\n" + m.verdict + "\n" + detail + "\n");
   }
 }
 
@@ -179,7 +193,8 @@ void tally(Report& r, const std::vector<StimulusSet>& sets) {
   for (const Mutant& m : r.list) {
     if (m.verdict == "killed") {
       ++r.killed;
-      for (std::size_t k = 0; k < sets.size(); ++k) r.kills_per_set[k] += sets[k].name == m.killed_by;
+      for (std::size_t k = 0; k < sets.size(); ++k)
+        r.kills_per_set[k] += sets[k].name == m.killed_by;
     } else {
       ++r.survived;
       r.equivalent += m.verdict == "equivalent";
@@ -192,15 +207,16 @@ void tally(Report& r, const std::vector<StimulusSet>& sets) {
 
 }  // namespace
 
-std::string list_script(const std::vector<std::string>& files, const arch::Config& a, int count, std::uint64_t seed,
-                        const std::string& list) {
+std::string list_script(const std::vector<std::string>& files, const arch::Config& a, int count,
+                        std::uint64_t seed, const std::string& list) {
   Fields f = rtl_fields(files, a);
-  f.insert(f.end(), {{"COUNT", std::to_string(count)}, {"SEED", std::to_string(seed)}, {"LIST", list}});
+  f.insert(f.end(),
+           {{"COUNT", std::to_string(count)}, {"SEED", std::to_string(seed)}, {"LIST", list}});
   return fill_template("mutate_list.ys", f);
 }
 
-std::string apply_script(const std::vector<std::string>& files, const arch::Config& a, const std::string& apply,
-                         const std::string& netlist) {
+std::string apply_script(const std::vector<std::string>& files, const arch::Config& a,
+                         const std::string& apply, const std::string& netlist) {
   Fields f = rtl_fields(files, a);
   f.insert(f.end(), {{"APPLY", apply}, {"NETLIST", netlist}});
   return fill_template("mutate_apply.ys", f);
@@ -221,18 +237,21 @@ std::vector<Mutant> parse_list(const std::string& text) {
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) {
     if (line.empty()) continue;
-    if (line.rfind("mutate ", 0) != 0) throw std::runtime_error("not a mutate line: '" + line + "'");
+    if (line.rfind("mutate ", 0) != 0)
+      throw std::runtime_error("not a mutate line: '" + line + "'");
     Mutant m;
     m.id = static_cast<int>(list.size()) + 1;
     m.options = line.substr(7);
-    for (auto it = std::sregex_iterator(line.begin(), line.end(), opt); it != std::sregex_iterator(); ++it) {
+    for (auto it = std::sregex_iterator(line.begin(), line.end(), opt);
+         it != std::sregex_iterator(); ++it) {
       const std::string key = (*it)[1], val = (*it)[2];
       if (key == "mode") m.mode = val;
       if (key == "module") m.module = val;
       if (key == "cell") m.cell = val;
       if (key == "src" && m.src.empty()) m.src = val;  // the innermost source line first
     }
-    if (m.mode.empty() || m.cell.empty()) throw std::runtime_error("mutate line without -mode/-cell: '" + line + "'");
+    if (m.mode.empty() || m.cell.empty())
+      throw std::runtime_error("mutate line without -mode/-cell: '" + line + "'");
     // The source as the repository names it (rtl/...), and its module: one module per file.
     if (const auto at = m.src.rfind("rtl/"); at != std::string::npos) m.src = m.src.substr(at);
     if (!m.src.empty()) {
@@ -277,22 +296,30 @@ Report run(const Options& o, const std::function<void(const std::string&)>& prog
 }
 
 std::string to_json(const Report& r) {
-  nlohmann::ordered_json j{{"arch", r.arch},           {"mutants", r.mutants},       {"killed", r.killed},
-                           {"survived", r.survived},   {"equivalent", r.equivalent}, {"test_gaps", r.test_gaps},
-                           {"score", r.score},         {"classified", r.classified}, {"seed", r.seed}};
+  nlohmann::ordered_json j{
+      {"arch", r.arch},         {"mutants", r.mutants},       {"killed", r.killed},
+      {"survived", r.survived}, {"equivalent", r.equivalent}, {"test_gaps", r.test_gaps},
+      {"score", r.score},       {"classified", r.classified}, {"seed", r.seed}};
   j["provenance"] = util::provenance();
-  j["score_exhaustive"] = r.classified && r.mutants > r.equivalent
-                              ? static_cast<double>(r.killed + r.test_gaps) / (r.mutants - r.equivalent)
-                              : 1.0;
+  j["score_exhaustive"] =
+      r.classified && r.mutants > r.equivalent
+          ? static_cast<double>(r.killed + r.test_gaps) / (r.mutants - r.equivalent)
+          : 1.0;
   for (std::size_t k = 0; k < r.sets.size(); ++k) {
-    j["sets"].push_back({{"name", r.sets[k].first}, {"vectors", r.sets[k].second}, {"kills", r.kills_per_set[k]}});
+    j["sets"].push_back(
+        {{"name", r.sets[k].first}, {"vectors", r.sets[k].second}, {"kills", r.kills_per_set[k]}});
   }
   j["seconds"] = {{"build", r.build_s}, {"grade", r.grade_s}, {"classify", r.classify_s}};
   j["survivors"] = nlohmann::ordered_json::array();
   for (const Mutant& m : r.list) {
     if (m.verdict == "killed") continue;
-    j["survivors"].push_back({{"id", m.id}, {"mode", m.mode}, {"src", m.src}, {"module", m.module},
-                              {"cell", m.cell}, {"verdict", m.verdict}, {"difference", m.detail}});
+    j["survivors"].push_back({{"id", m.id},
+                              {"mode", m.mode},
+                              {"src", m.src},
+                              {"module", m.module},
+                              {"cell", m.cell},
+                              {"verdict", m.verdict},
+                              {"difference", m.detail}});
   }
   return j.dump(2) + "\n";
 }
@@ -301,26 +328,32 @@ std::string to_table(const Report& r) {
   std::ostringstream s;
   char line[512];
   if (r.classified) {
-    std::snprintf(line, sizeof line, "%s: %d mutants, %d killed, %d survived (%d equivalent, %d test gaps), score %.4f\n",
-                  r.arch.c_str(), r.mutants, r.killed, r.survived, r.equivalent, r.test_gaps, r.score);
+    std::snprintf(
+        line, sizeof line,
+        "%s: %d mutants, %d killed, %d survived (%d equivalent, %d test gaps), score %.4f\n",
+        r.arch.c_str(), r.mutants, r.killed, r.survived, r.equivalent, r.test_gaps, r.score);
   } else {  // an unclassified survivor may be equivalent: the score is a lower bound
-    std::snprintf(line, sizeof line, "%s: %d mutants, %d killed, %d survived (not classified), score >= %.4f\n",
+    std::snprintf(line, sizeof line,
+                  "%s: %d mutants, %d killed, %d survived (not classified), score >= %.4f\n",
                   r.arch.c_str(), r.mutants, r.killed, r.survived, r.score);
   }
   s << line << "\n";
-  std::snprintf(line, sizeof line, "%-44s %9s %6s\n", "regression set (in order)", "vectors", "kills");
+  std::snprintf(line, sizeof line, "%-44s %9s %6s\n", "regression set (in order)", "vectors",
+                "kills");
   s << line;
   for (std::size_t k = 0; k < r.sets.size(); ++k) {
-    std::snprintf(line, sizeof line, "%-44s %9zu %6d\n", r.sets[k].first.c_str(), r.sets[k].second, r.kills_per_set[k]);
+    std::snprintf(line, sizeof line, "%-44s %9zu %6d\n", r.sets[k].first.c_str(), r.sets[k].second,
+                  r.kills_per_set[k]);
     s << line;
   }
   s << "\n";
-  std::snprintf(line, sizeof line, "%5s %-10s %-7s %-18s %s\n", "id", "verdict", "mode", "module", "source / difference");
+  std::snprintf(line, sizeof line, "%5s %-10s %-7s %-18s %s\n", "id", "verdict", "mode", "module",
+                "source / difference");
   s << line;
   for (const Mutant& m : r.list) {
     if (m.verdict == "killed") continue;
-    std::snprintf(line, sizeof line, "%5d %-10s %-7s %-18s %s %s\n", m.id, m.verdict.c_str(), m.mode.c_str(),
-                  m.module.c_str(), m.src.c_str(), m.detail.c_str());
+    std::snprintf(line, sizeof line, "%5d %-10s %-7s %-18s %s %s\n", m.id, m.verdict.c_str(),
+                  m.mode.c_str(), m.module.c_str(), m.src.c_str(), m.detail.c_str());
     s << line;
   }
   return s.str();

@@ -21,9 +21,9 @@ struct Options {
   const arch::Config* arch = nullptr;
   int mutants = 500;
   std::uint64_t seed = 1;
-  std::string out;        ///< mutation.json, mutation.txt; the netlist and its build in OUT/work
-  unsigned threads = 0;   ///< 0: every hardware thread
-  bool classify = true;   ///< sweep each survivor exhaustively
+  std::string out;       ///< mutation.json, mutation.txt; the netlist and its build in OUT/work
+  unsigned threads = 0;  ///< 0: every hardware thread
+  bool classify = true;  ///< sweep each survivor exhaustively
   /// Reuse the verdicts an earlier run into the same OUT wrote for the same netlist
   /// (OUT/work/verdicts/ID), so an interrupted classification goes on where it stopped.
   bool resume = false;
@@ -33,7 +33,8 @@ struct Options {
 struct Mutant {
   int id = 0;  ///< its mutsel value, 1..N
   std::string mode;
-  std::string module;  ///< the RTL module of its source line (the netlist is flat: brdf_unit without one)
+  std::string
+      module;  ///< the RTL module of its source line (the netlist is flat: brdf_unit without one)
   std::string cell, src;  ///< the netlist cell; its innermost source line, rtl/...
   std::string options;    ///< the line's options, given back to `mutate -ctrl`
   std::string killed_by;  ///< the first regression set that failed; empty: survived
@@ -57,10 +58,10 @@ struct Report {
 /// mutate sees it (`files` flattened, word-level cells, the ROMs kept as memories): the first
 /// lists `count` mutations (seed `seed`) into `list`; the second applies the `mutate -ctrl` lines
 /// of `apply` and writes the netlist to `netlist`.
-std::string list_script(const std::vector<std::string>& files, const arch::Config& a, int count, std::uint64_t seed,
-                        const std::string& list);
-std::string apply_script(const std::vector<std::string>& files, const arch::Config& a, const std::string& apply,
-                         const std::string& netlist);
+std::string list_script(const std::vector<std::string>& files, const arch::Config& a, int count,
+                        std::uint64_t seed, const std::string& list);
+std::string apply_script(const std::vector<std::string>& files, const arch::Config& a,
+                         const std::string& apply, const std::string& netlist);
 
 /// OUT/work/mutant_top.v (mutant_top.v): the mutant netlist's brdf_unit behind a wrapper that
 /// samples every input at the falling edge, with a `mutsel_width`-bit mutant select.

@@ -15,7 +15,8 @@ constexpr int kCtrlIn = 2, kCtrlOut = 2;
 std::string param_list(const std::vector<std::pair<std::string, int>>& params) {
   if (params.empty()) return "";
   std::string s = "#(";
-  for (const auto& [k, v] : params) s += (s.size() > 2 ? ", ." : ".") + k + "(" + std::to_string(v) + ")";
+  for (const auto& [k, v] : params)
+    s += (s.size() > 2 ? ", ." : ".") + k + "(" + std::to_string(v) + ")";
   return s + ") ";
 }
 
@@ -65,7 +66,8 @@ Harness harness_for(const Device& d, int cos_width) {
 
 Wrapper make_wrapper(const Unit& u, Harness h) {
   const int cos_width = u.cos_width;
-  if (u.top.empty() || u.tag.empty()) throw std::invalid_argument("pnr wrapper: empty top module name");
+  if (u.top.empty() || u.tag.empty())
+    throw std::invalid_argument("pnr wrapper: empty top module name");
   if (cos_width < 2 || cos_width > 32) {
     throw std::invalid_argument("pnr wrapper: cos width " + std::to_string(cos_width) +
                                 " outside 2..32");

@@ -29,20 +29,23 @@ const std::string& template_text(const std::string& name) {
     for (const EmbeddedTemplate& e : embedded_templates()) {
       std::string t = e.text;
       const std::string n = e.name;
-      if (n.size() > 3 && n.compare(n.size() - 3, 3, ".ys") == 0 && !t.empty() && t.back() == '\n') t.pop_back();
+      if (n.size() > 3 && n.compare(n.size() - 3, 3, ".ys") == 0 && !t.empty() && t.back() == '\n')
+        t.pop_back();
       m.emplace(n, std::move(t));
     }
     return m;
   }();
   const auto it = texts.find(name);
-  if (it == texts.end()) throw std::logic_error("no flow template '" + name + "' in sim/flow/templates");
+  if (it == texts.end())
+    throw std::logic_error("no flow template '" + name + "' in sim/flow/templates");
   return it->second;
 }
 
 std::string fill(const std::string& text, const Fields& fields) {
   std::map<std::string, std::string> value;
   for (const auto& [k, v] : fields) {
-    if (!value.emplace(k, v).second) throw std::logic_error("template field @" + k + "@ given twice");
+    if (!value.emplace(k, v).second)
+      throw std::logic_error("template field @" + k + "@ given twice");
   }
   std::set<std::string> used;
   std::string out;
@@ -59,7 +62,8 @@ std::string fill(const std::string& text, const Fields& fields) {
     at = end - 1;
   }
   for (const auto& [k, v] : fields) {
-    if (used.count(k) == 0) throw std::logic_error("template field @" + k + "@ is not in the template");
+    if (used.count(k) == 0)
+      throw std::logic_error("template field @" + k + "@ is not in the template");
   }
   return out + text.substr(from);
 }
@@ -87,7 +91,8 @@ Fields rtl_fields(const std::vector<std::string>& files, const arch::Config& a) 
 std::string abc_script_option(const arch::Config& a, bool sized) {
   if (a.family_id != arch::Family::kCorrect) return "";
   const std::string map =
-      "+strash;&get,-n;&fraig,-x,-C,1000;&put;scorr;dc2;dretime;strash;&get,-n;&dch,-f;&nf,{D};&put";
+      "+strash;&get,-n;&fraig,-x,-C,1000;&put;scorr;dc2;dretime;strash;&get,-n;&dch,-f;&nf,{D};&"
+      "put";
   return " -script " + map + (sized ? ";buffer;upsize,{D};dnsize,{D};stime,-p" : "");
 }
 

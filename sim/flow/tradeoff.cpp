@@ -44,8 +44,8 @@ void fill_row_info(const arch::Config& a, Row& r) {
   r.initiation_interval = a.initiation_interval;
   r.multipliers = arch::multiplier_count(a);
   for (const auto& m : a.mults) {
-    r.multiplier_widths += (r.multiplier_widths.empty() ? "" : ", ") + std::to_string(m.count) + "x " +
-                           std::to_string(m.a_bits) + "x" + std::to_string(m.b_bits);
+    r.multiplier_widths += (r.multiplier_widths.empty() ? "" : ", ") + std::to_string(m.count) +
+                           "x " + std::to_string(m.a_bits) + "x" + std::to_string(m.b_bits);
   }
   r.table_bits = a.table_bits;
 }
@@ -95,7 +95,8 @@ nlohmann::json sweep_fields(Row r) {
 
 void read_sweep_fields(const nlohmann::json& j, Row& r) {
   for_sweep_fields(r, [&](const char* k, auto& v) { j.at(k).get_to(v); });
-  for (const auto& [n, e] : j.at("per_n_err").items()) r.per_n_err[std::stoi(n)] = e.get<std::array<double, 3>>();
+  for (const auto& [n, e] : j.at("per_n_err").items())
+    r.per_n_err[std::stoi(n)] = e.get<std::array<double, 3>>();
 }
 
 SweepConfig row_sweep_config(const arch::Config& a, const Options& opts) {
@@ -111,8 +112,9 @@ SweepConfig row_sweep_config(const arch::Config& a, const Options& opts) {
 // executable holds the golden models, the model cache's key names the Verilated one).
 void sweep_row(const arch::Config& a, const Options& opts, Progress& prog, Row& r) {
   const SweepConfig cfg = row_sweep_config(a, opts);
-  std::string key = "sweep\n" + sweep_build_id(a, true) + "\n" + a.name + " cos " + std::to_string(cfg.cos_lo) + ".." +
-                    std::to_string(cfg.cos_hi) + " cell_error n";
+  std::string key = "sweep\n" + sweep_build_id(a, true) + "\n" + a.name + " cos " +
+                    std::to_string(cfg.cos_lo) + ".." + std::to_string(cfg.cos_hi) +
+                    " cell_error n";
   for (std::uint32_t n : cfg.n_codes) key += " " + std::to_string(n);
   const std::string path = entry_path(opts.cache_dir, a.name + "-sweep", key);
   const std::string what = "sweep " + a.name;
@@ -128,16 +130,18 @@ void sweep_row(const arch::Config& a, const Options& opts, Progress& prog, Row& 
 }
 
 // The tool runs of every row on opts.jobs threads, announced to the progress line.
-std::vector<ToolResult> run_all_tools(const std::vector<const arch::Config*>& archs, ToolContext ctx,
-                                      const Options& opts, Progress& prog) {
+std::vector<ToolResult> run_all_tools(const std::vector<const arch::Config*>& archs,
+                                      ToolContext ctx, const Options& opts, Progress& prog) {
   ctx.started = [&prog](const std::string& w) { prog.started(w); };
   ctx.finished = [&prog](const std::string& w, bool c) { prog.finished(w, c); };
   std::vector<ToolResult> out(archs.size());
   std::vector<AsicResult> asic(archs.size());
   // The ASIC runs are tasks of their own beside the FPGA ones: the pool keeps every core busy.
   util::parallel_for(2 * archs.size(), opts.jobs, [&](std::size_t k) {
-    if (k < archs.size()) out[k] = run_tools(ctx, *archs[k]);
-    else asic[k - archs.size()] = run_asic(ctx, *archs[k - archs.size()]);
+    if (k < archs.size())
+      out[k] = run_tools(ctx, *archs[k]);
+    else
+      asic[k - archs.size()] = run_asic(ctx, *archs[k - archs.size()]);
   });
   for (std::size_t k = 0; k < archs.size(); ++k) out[k].asic = asic[k];
   return out;
@@ -173,7 +177,9 @@ std::vector<const arch::Config*> selected(const Options& opts) {
 
 }  // namespace
 
-std::vector<std::uint32_t> quick_n_codes() { return {0, 1, 2, 8, 31, 64, 255, 256, 700, 1000, 1023}; }
+std::vector<std::uint32_t> quick_n_codes() {
+  return {0, 1, 2, 8, 31, 64, 255, 256, 700, 1000, 1023};
+}
 
 // Tool runs (on their own threads) and sweeps (each on every core) go on at once: the tools
 // are single-threaded, and the sweeps fill the cores they leave.
@@ -189,7 +195,8 @@ std::vector<Row> run(const Options& options) {
   if (pnr) util::ensure_dir(opts.out + "/harness");
   Progress prog(opts.progress);
   for (const auto* a : archs) {
-    const double vectors = double(row_sweep_config(*a, opts).n_codes.size()) * double(1 << a->cos_width);
+    const double vectors =
+        double(row_sweep_config(*a, opts).n_codes.size()) * double(1 << a->cos_width);
     prog.add("sweep " + a->name, vectors / kVectorsPerSecond);
     if (synth) prog.add("yosys " + a->name, kYosysWeight);
     if (synth) prog.add("asic " + a->name, kYosysWeight);
@@ -233,12 +240,15 @@ std::vector<Row> run(const Options& options) {
 
 void mark_target(std::vector<Row>& rows) {
   Row *best = nullptr, *best_faithful = nullptr;
-  auto cost = [](const Row& r) { return r.yosys_cells ? double(*r.yosys_cells) : double(r.table_bits); };
+  auto cost = [](const Row& r) {
+    return r.yosys_cells ? double(*r.yosys_cells) : double(r.table_bits);
+  };
   auto pick = [&](Row*& b, Row& r) {
     if (b == nullptr || cost(r) < cost(*b)) b = &r;
   };
   for (Row& r : rows) {
-    const bool sound = r.mismatches == 0 && r.vectors > 0 && r.initiation_interval == 1 && r.cos_width == kCos.width;
+    const bool sound = r.mismatches == 0 && r.vectors > 0 && r.initiation_interval == 1 &&
+                       r.cos_width == kCos.width;
     r.meets_target = sound && r.max_abs <= kTargetMaxAbs && r.multipliers <= kTargetMults;
     r.meets_faithful = sound && r.max_abs < kFaithfulMaxAbs && r.multipliers <= kFaithfulMults &&
                        r.table_bits <= kFaithfulTableBits;
@@ -283,7 +293,8 @@ nlohmann::ordered_json to_json(const std::vector<Row>& rows, const Options& opts
     e["rms"] = r.rms;
     e["meets_target"] = r.meets_target;  // max abs <= 1/1024, <= 3 multipliers, 1 per clock
     e["recommended"] = r.recommended;
-    e["meets_faithful"] = r.meets_faithful;  // max abs < 2^-15, <= 4 multipliers, <= 64 kbit, 1 per clock
+    e["meets_faithful"] =
+        r.meets_faithful;  // max abs < 2^-15, <= 4 multipliers, <= 64 kbit, 1 per clock
     e["recommended_faithful"] = r.recommended_faithful;
     // Against the continuous cos each input code stands for: the unit, and the floor an ideal
     // unit (exact t^n of the code, rounded to Q1.15) reaches.
@@ -304,9 +315,11 @@ nlohmann::ordered_json to_json(const std::vector<Row>& rows, const Options& opts
     e["asic_cells"] = opt_json(r.asic_cells);
     e["asic_critical_ns"] = opt_json(r.asic_critical_ns);
     e["asic_note"] = r.asic_note;
-    e["energy_pj_per_fragment"] = opt_json(r.energy_pj);  // OSU netlist, 1 M uniform random fragments
+    e["energy_pj_per_fragment"] =
+        opt_json(r.energy_pj);  // OSU netlist, 1 M uniform random fragments
     // The primary device's figures (null without place and route or when it does not fit).
-    e["primary_device"] = r.pnr.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(r.pnr.front().device);
+    e["primary_device"] =
+        r.pnr.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(r.pnr.front().device);
     e["ice40_lcs"] = opt_json(r.ice40_lcs);
     e["fmax_mhz"] = opt_json(r.fmax_mhz);
     e["latency_ns"] = opt_json(r.latency_ns);
@@ -348,37 +361,50 @@ std::string to_markdown(const std::vector<Row>& rows, const Options& opts) {
        "monotonic viol. | not nearest | max abs, continuous input (ideal unit) | sweep s |\n"
     << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const Row& r : rows) {
-    std::snprintf(buf, sizeof buf, "| %s | %llu | %.3g | %.3g | %.3g | %u | %.2f %% | %llu | %llu | %.3g (%.3g) | %.1f |\n",
-                  r.arch.c_str(), static_cast<unsigned long long>(r.mismatches), r.max_abs, r.max_rel_core,
-                  r.rms, r.max_display, 100.0 * r.display_share,
-                  static_cast<unsigned long long>(r.monotonic_violations),
-                  static_cast<unsigned long long>(r.not_nearest), r.max_abs_cell, r.max_abs_cell_ideal,
-                  r.sweep_s);
+    std::snprintf(
+        buf, sizeof buf,
+        "| %s | %llu | %.3g | %.3g | %.3g | %u | %.2f %% | %llu | %llu | %.3g (%.3g) | %.1f |\n",
+        r.arch.c_str(), static_cast<unsigned long long>(r.mismatches), r.max_abs, r.max_rel_core,
+        r.rms, r.max_display, 100.0 * r.display_share,
+        static_cast<unsigned long long>(r.monotonic_violations),
+        static_cast<unsigned long long>(r.not_nearest), r.max_abs_cell, r.max_abs_cell_ideal,
+        r.sweep_s);
     s << buf;
   }
-  s << "\n" << (opts.quick ? "Quick run: n codes 0,1,2,8,31,64,255,256,700,1000,1023 only.\n"
-                           : "Exhaustive: every cos code x 1024 n codes per architecture.\n");
-  s << "Errors against cos^n of the decoded input code; relative error inside psi <= b(n). sweep s:\n"
-       "wall time of the sweep (RTL and golden model, both threads). The continuous-input column is\n"
+  s << "\n"
+    << (opts.quick ? "Quick run: n codes 0,1,2,8,31,64,255,256,700,1000,1023 only.\n"
+                   : "Exhaustive: every cos code x 1024 n codes per architecture.\n");
+  s << "Errors against cos^n of the decoded input code; relative error inside psi <= b(n). sweep "
+       "s:\n"
+       "wall time of the sweep (RTL and golden model, both threads). The continuous-input column "
+       "is\n"
        "against cos^n of the continuous cos each code stands for (the code +- 1/2 LSB), and in\n"
-       "brackets what an ideal unit (exact t^n of the code, rounded to Q1.15) reaches there: the floor\n"
+       "brackets what an ideal unit (exact t^n of the code, rounded to Q1.15) reaches there: the "
+       "floor\n"
        "that the input and output quantisation set.\n\n";
   s << asic_markdown(rows);
   std::string target;
   for (const Row& r : rows) {
-    if (r.meets_target) target += (target.empty() ? "" : ", ") + r.arch + (r.recommended ? " (recommended)" : "");
+    if (r.meets_target)
+      target += (target.empty() ? "" : ", ") + r.arch + (r.recommended ? " (recommended)" : "");
   }
-  s << "Target (max abs <= 1/1024 at every n and code, <= 3 multipliers, 1 result per clock, 16-bit\n"
-       "input): " << (target.empty() ? "none" : target) << ". Recommended: the one with the fewest Yosys cells\n"
+  s << "Target (max abs <= 1/1024 at every n and code, <= 3 multipliers, 1 result per clock, "
+       "16-bit\n"
+       "input): "
+    << (target.empty() ? "none" : target)
+    << ". Recommended: the one with the fewest Yosys cells\n"
        "(table bits without synthesis).\n";
   std::string faithful;
   for (const Row& r : rows) {
     if (r.meets_faithful) {
-      faithful += (faithful.empty() ? "" : ", ") + r.arch + (r.recommended_faithful ? " (recommended)" : "");
+      faithful += (faithful.empty() ? "" : ", ") + r.arch +
+                  (r.recommended_faithful ? " (recommended)" : "");
     }
   }
-  s << "Faithful (max abs < 2^-15 = one output LSB at every n and code, <= 4 multipliers, <= 64 kbit of\n"
-       "tables, 1 result per clock, 16-bit input): " << (faithful.empty() ? "none" : faithful)
+  s << "Faithful (max abs < 2^-15 = one output LSB at every n and code, <= 4 multipliers, <= 64 "
+       "kbit of\n"
+       "tables, 1 result per clock, 16-bit input): "
+    << (faithful.empty() ? "none" : faithful)
     << ". Recommended: the cheapest, by the same rule.\n\n";
 
   // Cost: the devices of the first row that was placed (every row has the same list).
@@ -391,8 +417,8 @@ std::string to_markdown(const std::vector<Row>& rows, const Options& opts) {
   s << "| arch | latency (cycles) | mults | table bits | Yosys cells |";
   std::string rule = "|---|---:|---:|---:|---:|";
   for (const pnr::Device* d : devs) {
-    s << " " << d->label << " LC |" << (d->dsps > 0 ? " " + d->label + " DSP |" : "") << " " << d->label
-      << " MHz |";
+    s << " " << d->label << " LC |" << (d->dsps > 0 ? " " + d->label + " DSP |" : "") << " "
+      << d->label << " MHz |";
     rule += d->dsps > 0 ? "---:|---:|---:|" : "---:|---:|";
   }
   if (!devs.empty()) {
@@ -402,8 +428,9 @@ std::string to_markdown(const std::vector<Row>& rows, const Options& opts) {
   s << "\n" << rule << "\n";
   std::vector<std::string> notes;
   for (const Row& r : rows) {
-    std::snprintf(buf, sizeof buf, "| %s | %d | %d | %s | %s |", r.arch.c_str(), r.latency_cycles, r.multipliers,
-                  with_commas(r.table_bits).c_str(), r.yosys_cells ? with_commas(*r.yosys_cells).c_str() : "-");
+    std::snprintf(buf, sizeof buf, "| %s | %d | %d | %s | %s |", r.arch.c_str(), r.latency_cycles,
+                  r.multipliers, with_commas(r.table_bits).c_str(),
+                  r.yosys_cells ? with_commas(*r.yosys_cells).c_str() : "-");
     s << buf;
     if (devs.empty()) {
       s << "\n";
@@ -449,16 +476,21 @@ std::string to_markdown(const std::vector<Row>& rows, const Options& opts) {
   }
   s << "\n";
   if (devs.empty()) {
-    s << "No place and route (--skip-pnr, --skip-synth or --quick): no iCE40 figures, no latency in ns.\n";
+    s << "No place and route (--skip-pnr, --skip-synth or --quick): no iCE40 figures, no latency "
+         "in ns.\n";
     return s.str();
   }
   // Notes are numbered in table order.
   for (size_t i = 0; i < notes.size(); ++i) s << "[" << i + 1 << "] " << notes[i] << "  \n";
   if (!notes.empty()) s << "\n";
-  s << "iCE40: Yosys synth_ice40 + nextpnr-ice40 (seed 1) on a generated harness (OUT/harness/<arch>-<top>_pnr_*.sv) "
-       "that puts one flop stage on every port of the unit, so Fmax (clk_i, post-route) is register to "
-       "register, the input conditioning and the combinational in_ready path included. LC = ICESTORM_LC "
-       "(LUT4 + flop), the harness's own flops included (about one LC per port bit); + N EBR: 4-kbit block RAMs "
+  s << "iCE40: Yosys synth_ice40 + nextpnr-ice40 (seed 1) on a generated harness "
+       "(OUT/harness/<arch>-<top>_pnr_*.sv) "
+       "that puts one flop stage on every port of the unit, so Fmax (clk_i, post-route) is "
+       "register to "
+       "register, the input conditioning and the combinational in_ready path included. LC = "
+       "ICESTORM_LC "
+       "(LUT4 + flop), the harness's own flops included (about one LC per port bit); + N EBR: "
+       "4-kbit block RAMs "
        "that Yosys mapped ROMs into.\n";
   for (const pnr::Device* d : devs) {
     std::set<std::string> harnesses;
@@ -469,29 +501,39 @@ std::string to_markdown(const std::vector<Row>& rows, const Options& opts) {
     }
     std::string hs;
     for (const auto& h : harnesses) hs += (hs.empty() ? "" : ", ") + h;
-    s << "- " << d->label << " (`" << d->nextpnr << "`, " << with_commas(d->lcs) << " LC, " << d->io_pins
-      << " user IOs" << (d->dsps ? ", " + std::to_string(d->dsps) + " SB_MAC16 DSPs, synth_ice40 -dsp" : "")
+    s << "- " << d->label << " (`" << d->nextpnr << "`, " << with_commas(d->lcs) << " LC, "
+      << d->io_pins << " user IOs"
+      << (d->dsps ? ", " + std::to_string(d->dsps) + " SB_MAC16 DSPs, synth_ice40 -dsp" : "")
       << "): " << hs << " harness"
-      << (harnesses.count("shift") ? " (5 pins: a shift register in, parallel to the unit, a load/shift register "
-                                     "out; the registered ports need " +
-                                         std::to_string(pnr::registered_pins(kCos.width)) + " pins)"
-                                   : "")
-      << (d == devs.front() ? ". **Primary**: its Fmax gives latency ns and M results/s" : "") << ".";
+      << (harnesses.count("shift")
+              ? " (5 pins: a shift register in, parallel to the unit, a load/shift register "
+                "out; the registered ports need " +
+                    std::to_string(pnr::registered_pins(kCos.width)) + " pins)"
+              : "")
+      << (d == devs.front() ? ". **Primary**: its Fmax gives latency ns and M results/s" : "")
+      << ".";
     bool dsp_paths = false;
     for (const Row& r : rows) {
       for (const PnrResult& p : r.pnr) dsp_paths |= p.device == d->id && p.dsp_paths && p.fmax_mhz;
     }
     if (dsp_paths) {
-      s << " With DSPs, nextpnr-ice40 times an unregistered SB_MAC16 as a register clocked by its grounded "
-           "CLK and leaves every path through it out of clk_i's Fmax; the MHz here put them back as the worst "
-           "clk_i -> DSP + DSP -> DSP + DSP -> clk_i delay (JSON: fmax_clk_mhz is nextpnr's own figure). The "
-           "MAC16's internal multiply delay is not in nextpnr's model: these figures are optimistic by it.";
+      s << " With DSPs, nextpnr-ice40 times an unregistered SB_MAC16 as a register clocked by its "
+           "grounded "
+           "CLK and leaves every path through it out of clk_i's Fmax; the MHz here put them back "
+           "as the worst "
+           "clk_i -> DSP + DSP -> DSP + DSP -> clk_i delay (JSON: fmax_clk_mhz is nextpnr's own "
+           "figure). The "
+           "MAC16's internal multiply delay is not in nextpnr's model: these figures are "
+           "optimistic by it.";
     }
     s << "\n";
   }
-  s << "\nlatency ns = latency cycles x 1000 / Fmax MHz; M results/s = Fmax MHz / initiation interval. "
-       "tool s: wall seconds of the architecture's Yosys runs (generic synth and every synth_ice40) + "
-       "nextpnr-ice40 per device (in the order above), from the run that filled the cache; tool runs share the "
+  s << "\nlatency ns = latency cycles x 1000 / Fmax MHz; M results/s = Fmax MHz / initiation "
+       "interval. "
+       "tool s: wall seconds of the architecture's Yosys runs (generic synth and every "
+       "synth_ice40) + "
+       "nextpnr-ice40 per device (in the order above), from the run that filled the cache; tool "
+       "runs share the "
        "cores with each other and with the sweeps.\n";
   return s.str();
 }

@@ -25,11 +25,11 @@ namespace brdf::sim::tradeoff {
 
 struct Options {
   std::string out = "tradeoff-out";
-  std::string cache_dir;  ///< the shared cache (util::cache_root())
+  std::string cache_dir;           ///< the shared cache (util::cache_root())
   std::vector<std::string> archs;  ///< empty: all
-  bool quick = false;      ///< a slice of n codes instead of all 1024
-  bool skip_synth = false; ///< no Yosys at all
-  bool skip_pnr = false;   ///< no synth_ice40 / nextpnr-ice40
+  bool quick = false;              ///< a slice of n codes instead of all 1024
+  bool skip_synth = false;         ///< no Yosys at all
+  bool skip_pnr = false;           ///< no synth_ice40 / nextpnr-ice40
   /// pnr::Device ids to place on; the first is the primary device (latency_ns, throughput).
   std::vector<std::string> devices = {"hx8k", "up5k"};
   bool plots = true;
@@ -43,23 +43,23 @@ struct Options {
 
 /// One place and route of the unit inside its harness on one iCE40 device.
 struct PnrResult {
-  std::string device;   ///< pnr::Device::id
-  std::string harness;  ///< "registered" or "shift" (pnr::harness_name)
-  bool dsp = false;     ///< synthesised with synth_ice40 -dsp
+  std::string device;                   ///< pnr::Device::id
+  std::string harness;                  ///< "registered" or "shift" (pnr::harness_name)
+  bool dsp = false;                     ///< synthesised with synth_ice40 -dsp
   std::optional<long> lcs, dsps, rams;  ///< used, from nextpnr's utilisation (even when over)
   long lc_capacity = 0, dsp_capacity = 0;
-  std::optional<double> fmax_mhz;  ///< post-route Fmax of clk_i, paths through DSPs included
+  std::optional<double> fmax_mhz;      ///< post-route Fmax of clk_i, paths through DSPs included
   std::optional<double> fmax_clk_mhz;  ///< nextpnr's own clk_i figure (leaves DSP paths out)
   bool dsp_paths = false;              ///< fmax_mhz had to add paths through DSPs
   bool skipped = false;  ///< not synthesised for the device: its generic cells cannot fit (note)
-  std::string note;                ///< no Fmax (does not fit, failed), or a fallback taken
+  std::string note;      ///< no Fmax (does not fit, failed), or a fallback taken
   std::optional<double> pnr_s;  ///< wall s of nextpnr, from the run that filled the cache
   bool cached = false;          ///< figures from the cache
 };
 
 struct Row {
   std::string arch, config, top;
-  std::vector<std::pair<std::string, int>> knobs;  ///< Config::knobs
+  std::vector<std::pair<std::string, int>> knobs;   ///< Config::knobs
   std::vector<std::pair<std::string, int>> params;  ///< Config::params: brdf_unit's, in the JSON
   /// Against the continuous cos each code stands for (ErrorStats::add_cell): the unit, and an
   /// ideal unit (exact t^n rounded to the output), whose error is the quantisation floor.
@@ -88,19 +88,19 @@ struct Row {
   double yosys_s = 0;  ///< wall s of the row's Yosys runs: generic and every device's synth_ice40
   // iCE40 place and route (empty / unset with --skip-pnr): every device, then the primary's.
   std::vector<PnrResult> pnr;
-  std::string family;               ///< Config::family: one plot colour per family
-  std::optional<long> ice40_lcs;    ///< primary device's logic cells
-  std::optional<double> fmax_mhz;   ///< primary device's Fmax
+  std::string family;                    ///< Config::family: one plot colour per family
+  std::optional<long> ice40_lcs;         ///< primary device's logic cells
+  std::optional<double> fmax_mhz;        ///< primary device's Fmax
   std::optional<double> latency_ns;      ///< latency_cycles * 1000 / fmax_mhz
   std::optional<double> throughput_mps;  ///< million results/s: fmax_mhz / initiation_interval
-  std::string pnr_note;  ///< why the primary device has no figure, when it has none
+  std::string pnr_note;                  ///< why the primary device has no figure, when it has none
   /// OSU 0.18 um (sim/flow/asic.hpp): area, cells, critical path; unset without synthesis.
   std::optional<double> asic_area_um2, asic_critical_ns;
   std::optional<long> asic_cells;
   std::string asic_note;
   std::optional<double> energy_pj;  ///< Options::energy's figure
-  double sweep_s = 0;        ///< from the run that filled the cache
-  bool sweep_cached = false;  ///< the sweep's figures from the cache
+  double sweep_s = 0;               ///< from the run that filled the cache
+  bool sweep_cached = false;        ///< the sweep's figures from the cache
 };
 
 std::vector<Row> run(const Options& opts);

@@ -38,7 +38,8 @@ std::string first_line(const std::string& cmd) {
 }  // namespace
 
 const std::string& tool_versions() {
-  static const std::string v = first_line("yosys -V") + "\n" + first_line("nextpnr-ice40 --version");
+  static const std::string v =
+      first_line("yosys -V") + "\n" + first_line("nextpnr-ice40 --version");
   return v;
 }
 
@@ -50,8 +51,11 @@ std::string tool_path(const std::string& dir, const std::string& tag, const std:
   return dir + "/" + tag + "-" + util::hash_hex(tool_versions() + "\n" + key) + ".log";
 }
 
-std::string script_beside(const std::string& log, const std::string& script, const std::string& ext) {
-  const std::string stem = log.size() > 4 && log.compare(log.size() - 4, 4, ".log") == 0 ? log.substr(0, log.size() - 4) : log;
+std::string script_beside(const std::string& log, const std::string& script,
+                          const std::string& ext) {
+  const std::string stem = log.size() > 4 && log.compare(log.size() - 4, 4, ".log") == 0
+                               ? log.substr(0, log.size() - 4)
+                               : log;
   const std::filesystem::path path = std::filesystem::absolute(stem + ext);
   util::ensure_dir(path.parent_path().string());
   return write_script(path.string(), script);
@@ -72,7 +76,8 @@ ToolRun run_tool(const std::string& dir, const std::string& tag, const std::stri
     std::string out = r.out;
     if (!out.empty() && out.back() != '\n') out += '\n';
     const std::string code = std::to_string(r.exit_code());
-    const std::string head = r.status == 0 ? "" : kFailed + (kFailedCode + code + "): " + cmd + "\n");
+    const std::string head =
+        r.status == 0 ? "" : kFailed + (kFailedCode + code + "): " + cmd + "\n");
     text = head + out + times;
     util::write_file_atomic(c.path, text);
   }

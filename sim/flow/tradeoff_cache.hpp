@@ -15,13 +15,12 @@
 
 namespace brdf::sim::tradeoff {
 
-
 /// `yosys -V` and `nextpnr-ice40 --version`, run once per process: part of every tool key.
 const std::string& tool_versions();
 
 struct ToolRun {
-  std::string text;    ///< the command's output (stdout and stderr)
-  int exit_code = 0;   ///< the command's exit code (-1: killed by a signal), cached with its output
+  std::string text;   ///< the command's output (stdout and stderr)
+  int exit_code = 0;  ///< the command's exit code (-1: killed by a signal), cached with its output
   bool ok() const { return exit_code == 0; }
   bool cached = false;
   std::optional<double> total_s;  ///< wall s of the run that filled the cache
@@ -33,7 +32,8 @@ std::string tool_path(const std::string& dir, const std::string& tag, const std:
 
 /// Writes `script` beside the tool log `log` (its ".log" replaced by `ext`) and returns its
 /// absolute path: the file a run's command gives the tool, and the one that reruns it by hand.
-std::string script_beside(const std::string& log, const std::string& script, const std::string& ext = ".ys");
+std::string script_beside(const std::string& log, const std::string& script,
+                          const std::string& ext = ".ys");
 
 /// Output of `cmd`, from tool_path() when present (unless `refresh`), else run now (stderr
 /// folded into stdout) and stored. `key` must not depend on paths that do not change the

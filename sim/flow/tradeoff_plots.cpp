@@ -60,9 +60,9 @@ std::vector<std::string> label_commands(const std::vector<Label>& labels, const 
     double dx, dy;
     bool right;
   };
-  static const Spot kSpots[] = {{0.8, 0.0, false},  {0.8, 0.9, false},  {0.8, -0.9, false},
-                                {-0.8, 0.0, true},  {-0.8, 0.9, true},  {-0.8, -0.9, true},
-                                {0.8, 1.8, false},  {0.8, -1.8, false}, {-0.8, 1.8, true},
+  static const Spot kSpots[] = {{0.8, 0.0, false}, {0.8, 0.9, false},  {0.8, -0.9, false},
+                                {-0.8, 0.0, true}, {-0.8, 0.9, true},  {-0.8, -0.9, true},
+                                {0.8, 1.8, false}, {0.8, -1.8, false}, {-0.8, 1.8, true},
                                 {-0.8, -1.8, true}};
   for (const Label& l : labels) {
     const double px = frac(l.x, p.xrange->lo, p.xrange->hi, p.logx) * w;
@@ -116,7 +116,8 @@ std::string log_xtics(const report::Plot& p, const report::Figure& fig) {
     bool apart = true;
     for (size_t i = 1; i < tics.size(); ++i) {
       char a[32], b[32];
-      const int la = std::snprintf(a, sizeof a, "%g", tics[i - 1]), lb = std::snprintf(b, sizeof b, "%g", tics[i]);
+      const int la = std::snprintf(a, sizeof a, "%g", tics[i - 1]),
+                lb = std::snprintf(b, sizeof b, "%g", tics[i]);
       const double gap = std::log(tics[i] / tics[i - 1]) / std::log(hi / lo) * w;
       apart &= gap > 0.7 * fig.font_pt * (0.5 * (la + lb) + 1.5);
     }
@@ -167,7 +168,6 @@ std::string short_name(const Row& r) {
   return r.arch.compare(0, pre.size(), pre) == 0 ? r.arch.substr(pre.size()) : r.arch;
 }
 
-
 }  // namespace
 
 void write_plots(const std::vector<Row>& rows, const std::string& dir) {
@@ -176,8 +176,9 @@ void write_plots(const std::vector<Row>& rows, const std::string& dir) {
   // separates paper and cheb-rom, equal in max abs: both cut the tail); a staircase through the
   // Pareto points. Labels: every point of a one-row family, and in a family of configurations
   // the family's default and the points on the panel's frontier (the rest are in tradeoff.md).
-  static const char* const kFamilyColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
-                                               "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+  static const char* const kFamilyColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728",
+                                               "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
+                                               "#bcbd22", "#17becf"};
   std::vector<std::string> families;
   std::map<std::string, int> family_rows;
   for (const Row& r : rows) {
@@ -190,7 +191,8 @@ void write_plots(const std::vector<Row>& rows, const std::string& dir) {
   };
 
   using XOf = double (*)(const Row&);
-  auto panel = [&](const std::string& xlabel, XOf xof, bool logx, bool rms, std::vector<Label>& labels) {
+  auto panel = [&](const std::string& xlabel, XOf xof, bool logx, bool rms,
+                   std::vector<Label>& labels) {
     report::Plot p;
     p.xlabel = xlabel;
     p.ylabel = rms ? "rms error against cos^n" : "max abs error against cos^n";
@@ -257,8 +259,9 @@ void write_plots(const std::vector<Row>& rows, const std::string& dir) {
         const bool on = frontier.count(pts[i]) > 0;
         if ((pass == 0) != on) continue;
         if (r.recommended || r.recommended_faithful) {
-          labels.push_back({pts[i].first, pts[i].second,
-                            (r.recommended ? "recommended: " : "recommended faithful: ") + short_name(r)});
+          labels.push_back(
+              {pts[i].first, pts[i].second,
+               (r.recommended ? "recommended: " : "recommended faithful: ") + short_name(r)});
         } else if (on || family_rows[r.family] == 1 || r.arch == r.family) {
           labels.push_back({pts[i].first, pts[i].second, short_name(r)});
         }
@@ -274,7 +277,8 @@ void write_plots(const std::vector<Row>& rows, const std::string& dir) {
     fig.width_px = 1600;
     fig.height_px = 760;
     std::vector<std::vector<Label>> labels(2);
-    fig.panels = {panel(xlabel, xof, logx, false, labels[0]), panel(xlabel, xof, logx, true, labels[1])};
+    fig.panels = {panel(xlabel, xof, logx, false, labels[0]),
+                  panel(xlabel, xof, logx, true, labels[1])};
     // Room right of the largest x for its label.
     if (!xr) {
       double lo = INFINITY, hi = 0;
@@ -299,42 +303,53 @@ void write_plots(const std::vector<Row>& rows, const std::string& dir) {
       unplaced += (unplaced.empty() ? "" : ", ") + r.arch;
     }
   }
-  const std::string cycles_title = "Accuracy vs latency in cycles (every architecture fully pipelined, 1 result per clock)";
+  const std::string cycles_title =
+      "Accuracy vs latency in cycles (every architecture fully pipelined, 1 result per clock)";
   if (have_ns) {
-    figure("Accuracy vs latency at the iCE40 " + primary + " Fmax (register-wrapped unit, post-route)" +
-               (unplaced.empty() ? "" : "; no Fmax, not shown: " + unplaced),
-           "latency (ns) = latency cycles x 1000 / Fmax MHz on iCE40 " + primary,
-           [](const Row& r) { return r.latency_ns ? *r.latency_ns : 0.0; }, true, std::nullopt,
-           "pareto_latency.png");
-    figure(cycles_title, "latency (cycles)", [](const Row& r) { return double(r.latency_cycles); }, false,
-           report::Range{0, 12}, "pareto_latency_cycles.png");
+    figure(
+        "Accuracy vs latency at the iCE40 " + primary +
+            " Fmax (register-wrapped unit, post-route)" +
+            (unplaced.empty() ? "" : "; no Fmax, not shown: " + unplaced),
+        "latency (ns) = latency cycles x 1000 / Fmax MHz on iCE40 " + primary,
+        [](const Row& r) { return r.latency_ns ? *r.latency_ns : 0.0; }, true, std::nullopt,
+        "pareto_latency.png");
+    figure(
+        cycles_title, "latency (cycles)", [](const Row& r) { return double(r.latency_cycles); },
+        false, report::Range{0, 12}, "pareto_latency_cycles.png");
   } else {
     std::remove((dir + "/pareto_latency_cycles.png").c_str());  // a previous run's, now stale
-    figure(cycles_title, "latency (clock cycles; no place and route, so no Fmax and no ns)",
-           [](const Row& r) { return double(r.latency_cycles); }, false, report::Range{0, 12},
-           "pareto_latency.png");
+    figure(
+        cycles_title, "latency (clock cycles; no place and route, so no Fmax and no ns)",
+        [](const Row& r) { return double(r.latency_cycles); }, false, report::Range{0, 12},
+        "pareto_latency.png");
   }
   bool have_cells = false;
   for (const Row& r : rows) have_cells |= r.yosys_cells.has_value();
   if (have_cells) {
-    figure("Accuracy vs area (Yosys generic cells after synth -flatten)", "Yosys generic cells",
-           [](const Row& r) { return r.yosys_cells ? double(*r.yosys_cells) : 0.0; }, true,
-           std::nullopt, "pareto_area.png");
+    figure(
+        "Accuracy vs area (Yosys generic cells after synth -flatten)", "Yosys generic cells",
+        [](const Row& r) { return r.yosys_cells ? double(*r.yosys_cells) : 0.0; }, true,
+        std::nullopt, "pareto_area.png");
   }
   bool have_asic = false;
   for (const Row& r : rows) have_asic |= r.asic_area_um2.has_value();
   if (have_asic) {
-    figure("Accuracy vs ASIC area (OSU 0.18 um, academic library, typical corner; no wires: for ranking)",
-           "area (mm2), OSU 0.18 um standard cells",
-           [](const Row& r) { return r.asic_area_um2 ? *r.asic_area_um2 * 1e-6 : 0.0; }, true, std::nullopt,
-           "pareto_asic_area.png");
+    figure(
+        "Accuracy vs ASIC area (OSU 0.18 um, academic library, typical corner; no wires: for "
+        "ranking)",
+        "area (mm2), OSU 0.18 um standard cells",
+        [](const Row& r) { return r.asic_area_um2 ? *r.asic_area_um2 * 1e-6 : 0.0; }, true,
+        std::nullopt, "pareto_asic_area.png");
   }
   bool have_energy = false;
   for (const Row& r : rows) have_energy |= r.energy_pj.has_value();
   if (have_energy) {
-    figure("Accuracy vs energy per fragment (OSU 0.18 um, 1.8 V; zero-delay toggles over 1 M random fragments: a lower bound)",
-           "pJ per fragment, OSU 0.18 um", [](const Row& r) { return r.energy_pj ? *r.energy_pj : 0.0; }, true,
-           std::nullopt, "pareto_energy.png");
+    figure(
+        "Accuracy vs energy per fragment (OSU 0.18 um, 1.8 V; zero-delay toggles over 1 M random "
+        "fragments: a lower bound)",
+        "pJ per fragment, OSU 0.18 um",
+        [](const Row& r) { return r.energy_pj ? *r.energy_pj : 0.0; }, true, std::nullopt,
+        "pareto_energy.png");
   }
 }
 

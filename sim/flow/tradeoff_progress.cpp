@@ -30,7 +30,8 @@ void Progress::started(const std::string& what) {
 void Progress::finished(const std::string& what, bool cached) {
   const std::lock_guard<std::mutex> lock(m_);
   running_.erase(what);
-  if (!finished_.insert(what).second) return print((cached ? "cached " : "done ") + what);  // a retry
+  if (!finished_.insert(what).second)
+    return print((cached ? "cached " : "done ") + what);  // a retry
   const double w = weight_.count(what) ? weight_[what] : 0.0;
   if (cached) {
     total_ -= w;  // costs nothing: no longer part of the estimate
@@ -43,7 +44,8 @@ void Progress::finished(const std::string& what, bool cached) {
 
 std::string Progress::status() const {
   const double t = clock_.seconds();
-  std::string s = std::to_string(steps_done_) + "/" + std::to_string(weight_.size()) + " steps, " + clock_text(t);
+  std::string s = std::to_string(steps_done_) + "/" + std::to_string(weight_.size()) + " steps, " +
+                  clock_text(t);
   if (done_ > 0 && total_ > done_) s += ", ETA " + clock_text(t * (total_ - done_) / done_);
   return s;
 }

@@ -22,7 +22,8 @@ namespace brdf::sim::tradeoff {
 class Progress {
  public:
   /// `label` heads every line ("tradeoff", "design").
-  explicit Progress(bool print, std::string label = "tradeoff") : print_(print), label_(std::move(label)) {}
+  explicit Progress(bool print, std::string label = "tradeoff")
+      : print_(print), label_(std::move(label)) {}
   /// Announces a step before the run starts; `weight` in expected seconds.
   void add(const std::string& what, double weight);
   void started(const std::string& what);

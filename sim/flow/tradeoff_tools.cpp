@@ -51,9 +51,12 @@ std::string generic_synth_script(const std::vector<std::string>& files, const ar
   return fill_template("synth_generic.ys", rtl_fields(files, a));
 }
 
-std::string ice40_script(const std::vector<std::string>& files, const std::string& harness, const std::string& id,
-                         int dsps) {
-  Fields f = {{"FILES", space_joined(files)}, {"HARNESS", harness}, {"JSON", id + ".json"}, {"DONE", std::string(kSynthDone) + " " + id}};
+std::string ice40_script(const std::vector<std::string>& files, const std::string& harness,
+                         const std::string& id, int dsps) {
+  Fields f = {{"FILES", space_joined(files)},
+              {"HARNESS", harness},
+              {"JSON", id + ".json"},
+              {"DONE", std::string(kSynthDone) + " " + id}};
   if (dsps < 0) return fill_template("synth_ice40.ys", f);
   f.emplace_back("DSPS", std::to_string(dsps));
   return fill_template("synth_ice40_dsp.ys", f);
@@ -65,8 +68,10 @@ namespace {
 std::string file_tag(const arch::Config& a) {
   std::string t;
   for (char c : a.name) {
-    if (c == ':' || c == ',') t += '-';
-    else if (c != '=') t += c;
+    if (c == ':' || c == ',')
+      t += '-';
+    else if (c != '=')
+      t += c;
   }
   return t;
 }
@@ -74,7 +79,8 @@ std::string file_tag(const arch::Config& a) {
 long last_number_after(const std::string& text, const std::string& label) {
   const std::regex re(label + R"(\s*(\d+))");
   long v = -1;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator();
+       ++it) {
     v = std::stol((*it)[1]);
   }
   return v;
@@ -99,7 +105,8 @@ class WorkDir {
           const std::vector<Plan>& plans) {
     std::ostringstream tid;
     tid << std::this_thread::get_id();
-    dir_ = ctx.cache_dir + "/work/" + file_tag(a) + "-" + std::to_string(::getpid()) + "-" + tid.str();
+    dir_ =
+        ctx.cache_dir + "/work/" + file_tag(a) + "-" + std::to_string(::getpid()) + "-" + tid.str();
     std::filesystem::remove_all(dir_);
     util::ensure_dir(dir_);
     write_sources(rtl, dir_ + "/rtl");
@@ -116,12 +123,12 @@ class WorkDir {
   std::string dir_;
 };
 
-
 // nextpnr's utilisation line "ICESTORM_LC:  2568/ 7680    33%": used and available, last one.
 bool utilisation(const std::string& log, const std::string& cell, long& used, long& avail) {
   const std::regex re(cell + R"(:\s*(\d+)/\s*(\d+))");
   bool found = false;
-  for (auto it = std::sregex_iterator(log.begin(), log.end(), re); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(log.begin(), log.end(), re); it != std::sregex_iterator();
+       ++it) {
     used = std::stol((*it)[1]);
     avail = std::stol((*it)[2]);
     found = true;
@@ -139,11 +146,14 @@ void timing(const std::string& log, PnrResult& p) {
   std::map<std::string, double> fmax;                             // clock -> MHz
   std::map<std::pair<std::string, std::string>, double> between;  // (from, to) clock -> ns
   const std::regex fre(R"(Max frequency for clock\s+'([^']+)':\s*([0-9.]+) MHz)");
-  for (auto it = std::sregex_iterator(log.begin(), log.end(), fre); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(log.begin(), log.end(), fre); it != std::sregex_iterator();
+       ++it) {
     fmax[(*it)[1]] = std::stod((*it)[2]);
   }
-  const std::regex dre(R"(Max delay (?:posedge|negedge) (\S+)\s+-> (?:posedge|negedge) (\S+)\s*:\s*([0-9.]+) ns)");
-  for (auto it = std::sregex_iterator(log.begin(), log.end(), dre); it != std::sregex_iterator(); ++it) {
+  const std::regex dre(
+      R"(Max delay (?:posedge|negedge) (\S+)\s+-> (?:posedge|negedge) (\S+)\s*:\s*([0-9.]+) ns)");
+  for (auto it = std::sregex_iterator(log.begin(), log.end(), dre); it != std::sregex_iterator();
+       ++it) {
     between[{(*it)[1], (*it)[2]}] = std::stod((*it)[3]);
   }
   std::string clk;
@@ -181,18 +191,22 @@ struct Round {
   std::optional<long> dsp_needed;  ///< the count that ended a -dsp script
 };
 
-Round synth_round(const ToolContext& ctx, const ConfigRtl& rtl, const arch::Config& a, const Plan* p,
-                  const WorkDir& wd, bool refresh) {
+Round synth_round(const ToolContext& ctx, const ConfigRtl& rtl, const arch::Config& a,
+                  const Plan* p, const WorkDir& wd, bool refresh) {
   Round r;
   const std::string script = yosys_script(rtl, a, p);
   r.key = "yosys\n" + rtl.text + script + (p ? "\n" + p->w.text : "");
   const std::string what = "yosys " + a.name + (p ? " " + p->dev->label : "");
-  if (ctx.cache_only && !util::exists(tool_path(ctx.cache_dir, file_tag(a) + "-yosys", r.key))) throw NotCached{};
+  if (ctx.cache_only && !util::exists(tool_path(ctx.cache_dir, file_tag(a) + "-yosys", r.key)))
+    throw NotCached{};
   if (ctx.started) ctx.started(what);
-  const std::string ys = script_beside(tool_path(ctx.cache_dir, file_tag(a) + "-yosys", r.key), script);
-  r.run = run_tool(ctx.cache_dir, file_tag(a) + "-yosys", r.key, wd.cd() + "yosys -q -s " + util::shell_quote(ys), refresh);
+  const std::string ys =
+      script_beside(tool_path(ctx.cache_dir, file_tag(a) + "-yosys", r.key), script);
+  r.run = run_tool(ctx.cache_dir, file_tag(a) + "-yosys", r.key,
+                   wd.cd() + "yosys -q -s " + util::shell_quote(ys), refresh);
   if (ctx.finished) ctx.finished(what, r.run.cached);
-  if (p) r.done = r.run.text.find(std::string(kSynthDone) + " " + p->id() + "\n") != std::string::npos;
+  if (p)
+    r.done = r.run.text.find(std::string(kSynthDone) + " " + p->id() + "\n") != std::string::npos;
   const std::regex over(R"(Assertion failed: selection contains (\d+) elements)");
   std::smatch m;
   if (std::regex_search(r.run.text, m, over)) r.dsp_needed = std::stol(m[1]);
@@ -203,7 +217,8 @@ std::string pnr_key(const Round& r, const Plan& p) {
   return "nextpnr\n" + r.key + "\n" + p.id() + " " + p.dev->nextpnr + kPnrArgs;
 }
 
-PnrResult place(const ToolContext& ctx, const arch::Config& a, const Round& r, const Plan& p, const WorkDir& wd) {
+PnrResult place(const ToolContext& ctx, const arch::Config& a, const Round& r, const Plan& p,
+                const WorkDir& wd) {
   PnrResult res;
   res.device = p.dev->id;
   res.harness = pnr::harness_name(p.w.harness);
@@ -211,12 +226,14 @@ PnrResult place(const ToolContext& ctx, const arch::Config& a, const Round& r, c
   res.lc_capacity = p.dev->lcs;
   res.dsp_capacity = p.dev->dsps;
   const std::string what = "nextpnr-ice40 " + a.name + " " + p.dev->label;
-  if (ctx.cache_only && !util::exists(tool_path(ctx.cache_dir, file_tag(a) + "-" + p.dev->id, pnr_key(r, p)))) {
+  if (ctx.cache_only &&
+      !util::exists(tool_path(ctx.cache_dir, file_tag(a) + "-" + p.dev->id, pnr_key(r, p)))) {
     throw NotCached{};
   }
   if (ctx.started) ctx.started(what);
-  const ToolRun t = run_tool(ctx.cache_dir, file_tag(a) + "-" + p.dev->id, pnr_key(r, p),
-                             wd.cd() + "nextpnr-ice40 " + p.dev->nextpnr + " --json " + p.json() + kPnrArgs);
+  const ToolRun t =
+      run_tool(ctx.cache_dir, file_tag(a) + "-" + p.dev->id, pnr_key(r, p),
+               wd.cd() + "nextpnr-ice40 " + p.dev->nextpnr + " --json " + p.json() + kPnrArgs);
   if (ctx.finished) ctx.finished(what, t.cached);
   res.cached = t.cached;
   res.pnr_s = t.total_s;
@@ -231,7 +248,9 @@ PnrResult place(const ToolContext& ctx, const arch::Config& a, const Round& r, c
 // judged this way (its multipliers leave the LUTs), only its LUT fallback.
 constexpr long kCellsPerLc = 5;
 
-bool cannot_fit(const Plan& p, long generic_cells) { return !p.dsp && generic_cells > kCellsPerLc * p.dev->lcs; }
+bool cannot_fit(const Plan& p, long generic_cells) {
+  return !p.dsp && generic_cells > kCellsPerLc * p.dev->lcs;
+}
 
 PnrResult unplaced(const Plan& p, bool cached) {
   PnrResult f;
@@ -244,20 +263,23 @@ PnrResult unplaced(const Plan& p, bool cached) {
 // when the generic cells already rule the LUT mapping out (cannot_fit). A Yosys run read from
 // the cache is run again (refresh) when its nextpnr result is missing, since only the run makes
 // the netlist.
-PnrResult synth_and_place(const ToolContext& ctx, const ConfigRtl& rtl, const arch::Config& a, Plan p,
-                          const WorkDir& wd, long generic_cells, bool generic_cached, double& yosys_s) {
+PnrResult synth_and_place(const ToolContext& ctx, const ConfigRtl& rtl, const arch::Config& a,
+                          Plan p, const WorkDir& wd, long generic_cells, bool generic_cached,
+                          double& yosys_s) {
   std::string note;
   for (;;) {
     if (cannot_fit(p, generic_cells)) {
       PnrResult f = unplaced(p, generic_cached);
       f.skipped = true;
-      f.note = (note.empty() ? "" : note + "; ") + "not synthesised: " + with_commas(generic_cells) +
-               " Yosys cells, over " + std::to_string(kCellsPerLc) + " per LC of the " + p.dev->label + "'s " +
+      f.note = (note.empty() ? "" : note + "; ") +
+               "not synthesised: " + with_commas(generic_cells) + " Yosys cells, over " +
+               std::to_string(kCellsPerLc) + " per LC of the " + p.dev->label + "'s " +
                with_commas(p.dev->lcs);
       return f;
     }
     Round r = synth_round(ctx, rtl, a, &p, wd, false);
-    if (r.done && r.run.cached && !util::exists(tool_path(ctx.cache_dir, file_tag(a) + "-" + p.dev->id, pnr_key(r, p)))) {
+    if (r.done && r.run.cached &&
+        !util::exists(tool_path(ctx.cache_dir, file_tag(a) + "-" + p.dev->id, pnr_key(r, p)))) {
       r = synth_round(ctx, rtl, a, &p, wd, true);
     }
     if (r.run.total_s) yosys_s += *r.run.total_s;
@@ -285,7 +307,8 @@ ToolResult run_plans(const ToolContext& ctx, const ConfigRtl& rtl, const arch::C
   ToolResult out;
   const Round g = synth_round(ctx, rtl, a, nullptr, wd, false);
   const long cells = last_number_after(g.run.text, "Number of cells:");
-  if (!g.run.ok() || cells < 0) throw std::runtime_error("Yosys synthesis of " + a.name + " failed: " + g.run.path);
+  if (!g.run.ok() || cells < 0)
+    throw std::runtime_error("Yosys synthesis of " + a.name + " failed: " + g.run.path);
   out.yosys_cells = cells;
   out.cached = g.run.cached;
   if (g.run.total_s) out.yosys_s += *g.run.total_s;
@@ -304,7 +327,8 @@ std::string with_commas(long v) {
   return (v < 0 ? "-" : "") + s;
 }
 
-void read_pnr_log(const std::string& log, bool ok, const pnr::Device& dev, const std::string& path, PnrResult& p) {
+void read_pnr_log(const std::string& log, bool ok, const pnr::Device& dev, const std::string& path,
+                  PnrResult& p) {
   long used = 0, avail = 0;
   if (utilisation(log, "ICESTORM_LC", used, avail)) p.lcs = used, p.lc_capacity = avail;
   if (utilisation(log, "ICESTORM_DSP", used, avail)) p.dsps = used, p.dsp_capacity = avail;
@@ -321,7 +345,8 @@ void read_pnr_log(const std::string& log, bool ok, const pnr::Device& dev, const
     p.note = "needs " + std::to_string(*p.dsps) + " of " + std::to_string(p.dsp_capacity) + " DSPs";
   } else if (p.lcs && *p.lcs > p.lc_capacity) {
     p.note = "does not fit: " + with_commas(*p.lcs) + " of " + with_commas(p.lc_capacity) + " LCs";
-  } else if (log.find("Unable to place") != std::string::npos || log.find("more than available") != std::string::npos ||
+  } else if (log.find("Unable to place") != std::string::npos ||
+             log.find("more than available") != std::string::npos ||
              log.find("Unable to find a placement location") != std::string::npos) {
     p.note = "does not fit " + dev.label;
   } else {
@@ -329,14 +354,16 @@ void read_pnr_log(const std::string& log, bool ok, const pnr::Device& dev, const
   }
 }
 
-ToolContext tool_context(const std::string& cache_dir, const std::vector<std::string>& devices, bool pnr,
-                         const std::string& harness_dir) {
+ToolContext tool_context(const std::string& cache_dir, const std::vector<std::string>& devices,
+                         bool pnr, const std::string& harness_dir) {
   ToolContext c;
   c.cache_dir = cache_dir;
   if (pnr) {
     for (const std::string& d : devices) {
       const pnr::Device* dev = pnr::find_device(d);
-      if (dev == nullptr) throw std::invalid_argument("unknown iCE40 device '" + d + "' (known: " + pnr::device_names() + ")");
+      if (dev == nullptr)
+        throw std::invalid_argument("unknown iCE40 device '" + d +
+                                    "' (known: " + pnr::device_names() + ")");
       c.devices.push_back(dev);
     }
   }
@@ -348,9 +375,12 @@ ToolResult run_tools(const ToolContext& ctx, const arch::Config& a) {
   std::vector<Plan> plans;
   for (const pnr::Device* d : ctx.devices) {
     const pnr::Harness h = pnr::harness_for(*d, a.cos_width);
-    plans.push_back({d, pnr::make_wrapper({a.rtl_name, a.top, a.params, a.cos_width}, h), d->dsps > 0});
+    plans.push_back(
+        {d, pnr::make_wrapper({a.rtl_name, a.top, a.params, a.cos_width}, h), d->dsps > 0});
     if (!ctx.harness_dir.empty()) {
-      util::write_file_atomic(ctx.harness_dir + "/" + file_tag(a) + "-" + plans.back().w.module + ".sv", plans.back().w.text);
+      util::write_file_atomic(
+          ctx.harness_dir + "/" + file_tag(a) + "-" + plans.back().w.module + ".sv",
+          plans.back().w.text);
     }
   }
   const ConfigRtl rtl = config_rtl_for_tools(a);

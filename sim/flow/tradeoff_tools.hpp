@@ -63,8 +63,8 @@ std::string generic_synth_script(const std::vector<std::string>& files, const ar
 /// (synth_ice40_dsp.ys): it stops after the coarse stage, where every multiplier is an SB_MAC16,
 /// prints their count and asserts that it is at most `dsps`, so the script ends there when they
 /// do not fit, before the rest of the synthesis and any nextpnr run.
-std::string ice40_script(const std::vector<std::string>& files, const std::string& harness, const std::string& id,
-                         int dsps);
+std::string ice40_script(const std::vector<std::string>& files, const std::string& harness,
+                         const std::string& id, int dsps);
 
 /// OSU 0.18 um figures of one architecture (sim/flow/asic.hpp).
 struct AsicResult {
@@ -78,9 +78,9 @@ struct AsicResult {
 struct ToolResult {
   std::optional<long> yosys_cells;  ///< generic `synth` cells of the bare unit
   AsicResult asic;
-  std::vector<PnrResult> pnr;       ///< one per ToolContext::devices, in order
-  double yosys_s = 0;               ///< wall s of the Yosys runs, from the runs that filled the cache
-  bool cached = true;               ///< every figure from the cache
+  std::vector<PnrResult> pnr;  ///< one per ToolContext::devices, in order
+  double yosys_s = 0;          ///< wall s of the Yosys runs, from the runs that filled the cache
+  bool cached = true;          ///< every figure from the cache
 };
 
 /// The cache folder and the devices (each configuration's RTL is sim::config_rtl()'s).
@@ -96,6 +96,7 @@ ToolResult run_tools(const ToolContext& ctx, const arch::Config& a);
 std::string with_commas(long v);
 
 /// `path` (the cache file) is named in the notes that send the reader to the log.
-void read_pnr_log(const std::string& log, bool ok, const pnr::Device& dev, const std::string& path, PnrResult& p);
+void read_pnr_log(const std::string& log, bool ok, const pnr::Device& dev, const std::string& path,
+                  PnrResult& p);
 
 }  // namespace brdf::sim::tradeoff

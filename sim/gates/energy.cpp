@@ -10,7 +10,8 @@ namespace brdf::sim::gates {
 namespace {
 
 // Mean of the tables at (load, transition): rise and fall alternate on a toggling output.
-double mean_energy(const std::vector<Table>& rise, const std::vector<Table>& fall, double load, double tr) {
+double mean_energy(const std::vector<Table>& rise, const std::vector<Table>& fall, double load,
+                   double tr) {
   double sum = 0;
   std::size_t n = 0;
   for (const auto* ts : {&rise, &fall}) {
@@ -39,13 +40,15 @@ std::vector<Vector> random_fragments(int cos_width, std::uint64_t count, std::ui
   std::vector<Vector> v;
   v.reserve(count);
   for (std::uint64_t i = 0; i < count; ++i) {
-    v.push_back({lo + static_cast<std::int32_t>(rng() % (1u << cos_width)), static_cast<std::uint32_t>(rng() % kNCodes)});
+    v.push_back({lo + static_cast<std::int32_t>(rng() % (1u << cos_width)),
+                 static_cast<std::uint32_t>(rng() % kNCodes)});
   }
   return v;
 }
 
-EnergyResult estimate_energy(const GateEngine& e, const arch::Config& arch, const std::string& stream_name,
-                             const std::vector<Vector>& stream, const EnergyOptions& o) {
+EnergyResult estimate_energy(const GateEngine& e, const arch::Config& arch,
+                             const std::string& stream_name, const std::vector<Vector>& stream,
+                             const EnergyOptions& o) {
   if (e.kind != NetlistKind::kOsu018) throw std::logic_error("energy needs the OSU netlist");
   const Library& lib = osu018();
   const Netlist& n = e.netlist;
@@ -68,7 +71,8 @@ EnergyResult estimate_energy(const GateEngine& e, const arch::Config& arch, cons
     const CellOutput& c = n.cell_outputs[k];
     const Pin& pin = lib.cell(c.type).pins.at(c.pin);
     const double load = load_pf(lib, c, is_top[static_cast<std::size_t>(c.node)], o);
-    internal += static_cast<double>(toggles[k]) * mean_energy(pin.rise_energy, pin.fall_energy, load, o.input_transition_ns);
+    internal += static_cast<double>(toggles[k]) *
+                mean_energy(pin.rise_energy, pin.fall_energy, load, o.input_transition_ns);
     switching += static_cast<double>(toggles[k]) * 0.5 * load * v2;
   }
   // Per lane clock: every flop's clock pin rises and falls; every cell leaks for one period.
@@ -78,7 +82,9 @@ EnergyResult estimate_energy(const GateEngine& e, const arch::Config& arch, cons
     leak_nw += c.leakage * static_cast<double>(count);
     if (!c.has_ff) continue;
     const Pin& clk = c.pins.at(c.ff.clocked_on);
-    clock += static_cast<double>(count) * (2 * mean_energy(clk.rise_energy, clk.fall_energy, 0, o.input_transition_ns) + clk.capacitance * v2);
+    clock += static_cast<double>(count) *
+             (2 * mean_energy(clk.rise_energy, clk.fall_energy, 0, o.input_transition_ns) +
+              clk.capacitance * v2);
   }
   const double frag = static_cast<double>(r.fragments), clocks = static_cast<double>(r.lane_clocks);
   r.internal_pj = internal / frag;
@@ -113,18 +119,21 @@ nlohmann::ordered_json energy_json(const EnergyResult& r, const EnergyOptions& o
 std::string energy_table(const std::vector<EnergyResult>& rs, const EnergyOptions& o) {
   std::string t;
   char line[256];
-  std::snprintf(line, sizeof line, "%-26s %-12s %10s %8s %9s %9s %9s %9s %9s\n", "arch", "stream", "fragments",
-                "activity", "pJ/frag", "internal", "switching", "clock", "leakage");
+  std::snprintf(line, sizeof line, "%-26s %-12s %10s %8s %9s %9s %9s %9s %9s\n", "arch", "stream",
+                "fragments", "activity", "pJ/frag", "internal", "switching", "clock", "leakage");
   t += line;
   for (const EnergyResult& r : rs) {
-    std::snprintf(line, sizeof line, "%-26s %-12s %10llu %8.4f %9.2f %9.2f %9.2f %9.2f %9.4f\n", r.arch.c_str(),
-                  r.stream.c_str(), static_cast<unsigned long long>(r.fragments), r.activity, r.total_pj(),
-                  r.internal_pj, r.switching_pj, r.clock_pj, r.leakage_pj);
+    std::snprintf(line, sizeof line, "%-26s %-12s %10llu %8.4f %9.2f %9.2f %9.2f %9.2f %9.4f\n",
+                  r.arch.c_str(), r.stream.c_str(), static_cast<unsigned long long>(r.fragments),
+                  r.activity, r.total_pj(), r.internal_pj, r.switching_pj, r.clock_pj,
+                  r.leakage_pj);
     t += line;
   }
   std::snprintf(line, sizeof line,
-                "\nOSU 0.18 um (academic library, typical corner, %.1f V), %.0f MHz, one fragment a clock. Lower "
-                "bounds: zero-delay toggles (no glitches), no wires, ideal clock tree; for ranking, not sign-off.\n",
+                "\nOSU 0.18 um (academic library, typical corner, %.1f V), %.0f MHz, one fragment "
+                "a clock. Lower "
+                "bounds: zero-delay toggles (no glitches), no wires, ideal clock tree; for "
+                "ranking, not sign-off.\n",
                 rs.empty() ? 0.0 : rs.front().voltage, o.clock_mhz);
   return t + line;
 }

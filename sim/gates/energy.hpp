@@ -36,8 +36,9 @@ struct EnergyResult {
 std::vector<Vector> random_fragments(int cos_width, std::uint64_t count, std::uint64_t seed);
 
 /// `engine` must be the OSU netlist's, generated with toggle counting.
-EnergyResult estimate_energy(const GateEngine& engine, const arch::Config& arch, const std::string& stream_name,
-                             const std::vector<Vector>& stream, const EnergyOptions& o);
+EnergyResult estimate_energy(const GateEngine& engine, const arch::Config& arch,
+                             const std::string& stream_name, const std::vector<Vector>& stream,
+                             const EnergyOptions& o);
 
 nlohmann::ordered_json energy_json(const EnergyResult& r, const EnergyOptions& o);
 std::string energy_table(const std::vector<EnergyResult>& rs, const EnergyOptions& o);

@@ -17,8 +17,8 @@
 
 namespace brdf::sim::gates {
 
-std::string yosys_script(const std::vector<std::string>& files, const arch::Config& a, NetlistKind kind,
-                         const std::string& out) {
+std::string yosys_script(const std::vector<std::string>& files, const arch::Config& a,
+                         NetlistKind kind, const std::string& out) {
   if (kind == NetlistKind::kOsu018) return tradeoff::osu_script(files, a, out);
   Fields f = rtl_fields(files, a);
   f.insert(f.end(), {{"OUT", out}, {"ABC", abc_script_option(a, false)}});
@@ -40,9 +40,11 @@ const Library& osu018() {
 
 Synthesis synthesise(const arch::Config& a, NetlistKind kind, const std::string& cache_dir) {
   const tradeoff::ConfigRtl rtl = tradeoff::config_rtl_for_tools(a);
-  std::string key = tradeoff::tool_versions() + "\n" + rtl.text + yosys_script(rtl.files, a, kind, "OUT");
+  std::string key =
+      tradeoff::tool_versions() + "\n" + rtl.text + yosys_script(rtl.files, a, kind, "OUT");
   if (kind == NetlistKind::kOsu018) key += util::read_file(tradeoff::kOsu018Lib);
-  const std::string stem = cache_dir + "/gates-net/" + a.name + "-" + kind_name(kind) + "-" + util::hash_hex(key);
+  const std::string stem =
+      cache_dir + "/gates-net/" + a.name + "-" + kind_name(kind) + "-" + util::hash_hex(key);
   const std::string last = stem + (kind == NetlistKind::kOsu018 ? ".v" : ".json");
   Synthesis out;
   out.cached = util::exists(last);
@@ -52,10 +54,11 @@ Synthesis synthesise(const arch::Config& a, NetlistKind kind, const std::string&
     util::write_file_atomic(tmp + ".constr", tradeoff::kAsicConstraints);
     write_sources(rtl.sources, tmp + ".rtl/rtl");
     write_script(tmp + ".ys", yosys_script(rtl.files, a, kind, tmp));
-    const util::CmdResult r = util::run_cmd("cd " + util::shell_quote(tmp + ".rtl") + " && yosys -q -s " +
-                                            util::shell_quote(tmp + ".ys") + " > " + util::shell_quote(tmp + ".log") +
-                                            " 2>&1");
-    if (r.exit_code() != 0) throw std::runtime_error("yosys failed on " + a.name + ": see " + tmp + ".log");
+    const util::CmdResult r = util::run_cmd("cd " + util::shell_quote(tmp + ".rtl") +
+                                            " && yosys -q -s " + util::shell_quote(tmp + ".ys") +
+                                            " > " + util::shell_quote(tmp + ".log") + " 2>&1");
+    if (r.exit_code() != 0)
+      throw std::runtime_error("yosys failed on " + a.name + ": see " + tmp + ".log");
     // The script stays beside the netlist; the last file renamed last: its presence says the set
     // is complete.
     for (const char* ext : {".ys", ".stat", ".json", ".v"}) {
@@ -79,9 +82,9 @@ std::function<std::unique_ptr<RtlUnit>()> GateEngine::factory() const {
   return [p] { return std::unique_ptr<RtlUnit>(p->make()); };
 }
 
-std::shared_ptr<const GateEngine> engine_from_json(const std::string& json, const arch::Config& a,
-                                                   NetlistKind kind, bool count_toggles,
-                                                   const std::function<void(const std::string&)>& progress) {
+std::shared_ptr<const GateEngine> engine_from_json(
+    const std::string& json, const arch::Config& a, NetlistKind kind, bool count_toggles,
+    const std::function<void(const std::string&)>& progress) {
   auto e = std::make_shared<GateEngine>();
   e->isa = best_isa();
   e->kind = kind;
@@ -93,8 +96,9 @@ std::shared_ptr<const GateEngine> engine_from_json(const std::string& json, cons
   return e;
 }
 
-std::shared_ptr<const GateEngine> gate_engine(const arch::Config& a, NetlistKind kind, bool count_toggles,
-                                              const std::function<void(const std::string&)>& progress) {
+std::shared_ptr<const GateEngine> gate_engine(
+    const arch::Config& a, NetlistKind kind, bool count_toggles,
+    const std::function<void(const std::string&)>& progress) {
   const std::string dir = util::cache_root();
   if (progress) progress("yosys: the " + kind_name(kind) + " netlist of " + a.name);
   const Synthesis s = synthesise(a, kind, dir);

@@ -36,8 +36,8 @@ Synthesis synthesise(const arch::Config& a, NetlistKind kind, const std::string&
 /// synthesise()'s Yosys script (sim/flow/templates/gates_generic.ys, or the ASIC flow's
 /// asic_osu018.ys for kOsu018) of `files` (relative to the folder it runs in), writing OUT.stat
 /// and OUT.json (and OUT.v for kOsu018), OUT being `out`.
-std::string yosys_script(const std::vector<std::string>& files, const arch::Config& a, NetlistKind kind,
-                         const std::string& out);
+std::string yosys_script(const std::vector<std::string>& files, const arch::Config& a,
+                         NetlistKind kind, const std::string& out);
 
 struct GateEngine {
   Isa isa;
@@ -49,13 +49,14 @@ struct GateEngine {
 };
 
 /// The engine of a netlist given as Yosys JSON (the library is read for the OSU kind).
-std::shared_ptr<const GateEngine> engine_from_json(const std::string& json, const arch::Config& a,
-                                                   NetlistKind kind, bool count_toggles,
-                                                   const std::function<void(const std::string&)>& progress);
+std::shared_ptr<const GateEngine> engine_from_json(
+    const std::string& json, const arch::Config& a, NetlistKind kind, bool count_toggles,
+    const std::function<void(const std::string&)>& progress);
 
 /// synthesise() then engine_from_json(), in the trade-off's cache folder.
-std::shared_ptr<const GateEngine> gate_engine(const arch::Config& a, NetlistKind kind, bool count_toggles,
-                                              const std::function<void(const std::string&)>& progress);
+std::shared_ptr<const GateEngine> gate_engine(
+    const arch::Config& a, NetlistKind kind, bool count_toggles,
+    const std::function<void(const std::string&)>& progress);
 
 /// The OSU library, read once per process.
 const Library& osu018();

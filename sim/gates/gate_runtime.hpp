@@ -50,7 +50,7 @@ inline int uniform(const W& x) {
 /// What the generated half gives the runtime.
 struct Design {
   int cos_width = 16;
-  const char* reset_state = "";  ///< per flop '0' or '1'
+  const char* reset_state = "";              ///< per flop '0' or '1'
   void (*step)(W*, const W*, W*) = nullptr;  ///< null in a counting plug-in
   void (*step_count)(W*, const W*, W*, W*) = nullptr;
   std::size_t counted = 0;  ///< cell outputs step_count writes
@@ -61,20 +61,26 @@ class GateUnitImpl final : public GateUnit {
   static constexpr int kOutBits = kOut.width + kFlagWidth;  // then out_valid_o, in_ready_o
 
   explicit GateUnitImpl(const Design& d)
-      : d_(d), q_(std::strlen(d.reset_state)), in_(static_cast<std::size_t>(d.cos_width + kNWidth)), out_(kOutBits + 2) {
+      : d_(d),
+        q_(std::strlen(d.reset_state)),
+        in_(static_cast<std::size_t>(d.cos_width + kNWidth)),
+        out_(kOutBits + 2) {
     reset(1);
   }
   void open_trace(const std::string& path, std::uint64_t) override {
-    throw std::logic_error("trace '" + path + "': the gate engine has no waveforms (use the Verilator engine)");
+    throw std::logic_error("trace '" + path +
+                           "': the gate engine has no waveforms (use the Verilator engine)");
   }
   void close_trace() override {}
   void reset(int) override {
     in_flight_.clear();
     for (std::size_t i = 0; i < q_.size(); ++i) q_[i] = d_.reset_state[i] == '1' ? ~W{} : W{};
   }
-  std::vector<Delivered> stream(const std::vector<Vector>& in, const StreamOpts& opts, StreamStats* stats) override {
+  std::vector<Delivered> stream(const std::vector<Vector>& in, const StreamOpts& opts,
+                                StreamStats* stats) override {
     if (opts.gap != 0 || opts.stall != 0 || opts.reset_at_cycle != 0) {
-      throw std::logic_error("the gate engine runs at full rate only: no gaps, back-pressure or reset pulses");
+      throw std::logic_error(
+          "the gate engine runs at full rate only: no gaps, back-pressure or reset pulses");
     }
     std::vector<UnitResult> r(in.size());
     const std::uint64_t before = cycles_;
@@ -90,7 +96,8 @@ class GateUnitImpl final : public GateUnit {
     return d;
   }
   void run_full_rate(const Vector* in, std::uint64_t count, UnitResult* out) override;
-  std::uint64_t count_toggles(const Vector* in, std::uint64_t count, std::uint64_t* toggles) override;
+  std::uint64_t count_toggles(const Vector* in, std::uint64_t count,
+                              std::uint64_t* toggles) override;
   std::uint64_t cycles() const override { return cycles_; }
   int lanes() const override { return kLanes; }
 
@@ -111,32 +118,38 @@ class GateUnitImpl final : public GateUnit {
 inline void GateUnitImpl::pack(const Vector* in, std::uint64_t n) {
   bool run = true;
   for (std::uint64_t j = 1; j < n; ++j) {
-    run = run && in[j].n_code == in[0].n_code && in[j].cos_code == in[0].cos_code + static_cast<std::int32_t>(j);
+    run = run && in[j].n_code == in[0].n_code &&
+          in[j].cos_code == in[0].cos_code + static_cast<std::int32_t>(j);
   }
   if (!run) return pack_any(in, n);
   // cos = base + lane, bit-sliced: lane bit b is a constant plane, base bit b all or nothing.
-  static const std::uint64_t kLaneBit[6] = {0xaaaaaaaaaaaaaaaaull, 0xccccccccccccccccull, 0xf0f0f0f0f0f0f0f0ull,
-                                           0xff00ff00ff00ff00ull, 0xffff0000ffff0000ull, 0xffffffff00000000ull};
+  static const std::uint64_t kLaneBit[6] = {0xaaaaaaaaaaaaaaaaull, 0xccccccccccccccccull,
+                                            0xf0f0f0f0f0f0f0f0ull, 0xff00ff00ff00ff00ull,
+                                            0xffff0000ffff0000ull, 0xffffffff00000000ull};
   const std::uint64_t base = to_raw(in[0].cos_code, d_.cos_width);
   W carry{};
   for (int b = 0; b < d_.cos_width; ++b) {
     W lane{};
-    for (int e = 0; e < kElems; ++e) lane[e] = b < 6 ? kLaneBit[b] : ((e >> (b - 6)) & 1) ? ~0ull : 0ull;
+    for (int e = 0; e < kElems; ++e)
+      lane[e] = b < 6 ? kLaneBit[b] : ((e >> (b - 6)) & 1) ? ~0ull : 0ull;
     if ((1 << b) >= kLanes) lane = W{};
     const W y = ((base >> b) & 1) ? ~W{} : W{};
     in_[static_cast<std::size_t>(b)] = lane ^ y ^ carry;
     carry = (lane & y) | (carry & (lane ^ y));
   }
-  for (int b = 0; b < kNWidth; ++b) in_[static_cast<std::size_t>(d_.cos_width + b)] = ((in[0].n_code >> b) & 1) ? ~W{} : W{};
+  for (int b = 0; b < kNWidth; ++b)
+    in_[static_cast<std::size_t>(d_.cos_width + b)] = ((in[0].n_code >> b) & 1) ? ~W{} : W{};
 }
 
 inline void GateUnitImpl::pack_any(const Vector* in, std::uint64_t n) {
   const int bits = d_.cos_width + kNWidth;
   for (int b = 0; b < bits; ++b) in_[static_cast<std::size_t>(b)] = W{};
   for (std::uint64_t j = 0; j < n; ++j) {
-    const std::uint64_t raw = to_raw(in[j].cos_code, d_.cos_width) | std::uint64_t{in[j].n_code & (kNCodes - 1)} << d_.cos_width;
+    const std::uint64_t raw = to_raw(in[j].cos_code, d_.cos_width) |
+                              std::uint64_t{in[j].n_code & (kNCodes - 1)} << d_.cos_width;
     const int e = static_cast<int>(j >> 6);
-    for (int b = 0; b < bits; ++b) in_[static_cast<std::size_t>(b)][e] |= ((raw >> b) & 1) << (j & 63);
+    for (int b = 0; b < bits; ++b)
+      in_[static_cast<std::size_t>(b)][e] |= ((raw >> b) & 1) << (j & 63);
   }
 }
 
@@ -149,16 +162,22 @@ inline void GateUnitImpl::unpack(UnitResult* dst, std::uint64_t m) const {
     __m512i g[3] = {_mm512_setzero_si512(), _mm512_setzero_si512(), _mm512_setzero_si512()};
     for (int p = 0; p < kOutBits; ++p) {
       const int gi = p < kOut.width ? p / 8 : 2, bit = p < kOut.width ? p % 8 : p - kOut.width;
-      g[gi] = _mm512_mask_add_epi8(g[gi], out_[static_cast<std::size_t>(p)][e], g[gi], _mm512_set1_epi8(static_cast<char>(1 << bit)));
+      g[gi] = _mm512_mask_add_epi8(g[gi], out_[static_cast<std::size_t>(p)][e], g[gi],
+                                   _mm512_set1_epi8(static_cast<char>(1 << bit)));
     }
     alignas(64) std::uint8_t b[3][64];
     for (int k = 0; k < 3; ++k) _mm512_store_si512(b[k], g[k]);
-    for (std::uint64_t j = 0; j < me; ++j) o[j] = {std::uint32_t{b[0][j]} | std::uint32_t{b[1][j]} << 8, b[2][j]};
+    for (std::uint64_t j = 0; j < me; ++j)
+      o[j] = {std::uint32_t{b[0][j]} | std::uint32_t{b[1][j]} << 8, b[2][j]};
 #else
     for (std::uint64_t j = 0; j < me; ++j) {
       std::uint32_t spec = 0, flags = 0;
-      for (int p = 0; p < kOut.width; ++p) spec |= static_cast<std::uint32_t>((out_[static_cast<std::size_t>(p)][e] >> j) & 1) << p;
-      for (int p = 0; p < kFlagWidth; ++p) flags |= static_cast<std::uint32_t>((out_[static_cast<std::size_t>(kOut.width + p)][e] >> j) & 1) << p;
+      for (int p = 0; p < kOut.width; ++p)
+        spec |= static_cast<std::uint32_t>((out_[static_cast<std::size_t>(p)][e] >> j) & 1) << p;
+      for (int p = 0; p < kFlagWidth; ++p)
+        flags |=
+            static_cast<std::uint32_t>((out_[static_cast<std::size_t>(kOut.width + p)][e] >> j) & 1)
+            << p;
       o[j] = {spec, flags};
     }
 #endif
@@ -170,10 +189,13 @@ inline bool GateUnitImpl::clock(W* vals) {
     scratch_.resize(d_.counted);
     vals = scratch_.data();
   }
-  if (vals != nullptr) d_.step_count(q_.data(), in_.data(), out_.data(), vals);
-  else d_.step(q_.data(), in_.data(), out_.data());
+  if (vals != nullptr)
+    d_.step_count(q_.data(), in_.data(), out_.data(), vals);
+  else
+    d_.step(q_.data(), in_.data(), out_.data());
   ++cycles_;
-  if (uniform(out_[kOutBits + 1]) != 1) throw std::runtime_error("gate unit: in_ready_o low at full rate");
+  if (uniform(out_[kOutBits + 1]) != 1)
+    throw std::runtime_error("gate unit: in_ready_o low at full rate");
   const int valid = uniform(out_[kOutBits]);
   if (valid == 0) throw std::runtime_error("gate unit: out_valid_o differs between lanes");
   return valid == 1;
@@ -202,8 +224,10 @@ inline void GateUnitImpl::run_full_rate(const Vector* in, std::uint64_t count, U
   }
 }
 
-inline std::uint64_t GateUnitImpl::count_toggles(const Vector* in, std::uint64_t count, std::uint64_t* toggles) {
-  if (d_.step_count == nullptr) throw std::logic_error("this gate plug-in was generated without toggle counting");
+inline std::uint64_t GateUnitImpl::count_toggles(const Vector* in, std::uint64_t count,
+                                                 std::uint64_t* toggles) {
+  if (d_.step_count == nullptr)
+    throw std::logic_error("this gate plug-in was generated without toggle counting");
   if (count == 0) return 0;
   reset(1);
   const std::uint64_t len = (count + kLanes - 1) / kLanes;

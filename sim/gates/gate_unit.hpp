@@ -16,7 +16,8 @@ class GateUnit : public RtlUnit {
   /// clock (zero delay: no glitches), from the first input's clock until the last result is out.
   /// Returns the lane clocks run (every lane counts, idle ones too). Throws std::logic_error when
   /// the plug-in was generated without toggle counting.
-  virtual std::uint64_t count_toggles(const Vector* in, std::uint64_t count, std::uint64_t* toggles) = 0;
+  virtual std::uint64_t count_toggles(const Vector* in, std::uint64_t count,
+                                      std::uint64_t* toggles) = 0;
 };
 
 }  // namespace brdf::sim::gates

@@ -12,7 +12,7 @@ namespace {
 struct Group {
   std::string type;
   std::vector<std::string> args;
-  std::vector<std::pair<std::string, std::string>> attrs;                // simple attributes
+  std::vector<std::pair<std::string, std::string>> attrs;               // simple attributes
   std::vector<std::pair<std::string, std::vector<std::string>>> lists;  // complex attributes
   std::vector<Group> groups;
   std::string attr(const std::string& k) const {
@@ -46,12 +46,14 @@ class Parser {
 
  private:
   [[noreturn]] void fail(const std::string& what) const {
-    const long line = 1 + std::count(t_.begin(), t_.begin() + static_cast<long>(std::min(p_, t_.size())), '\n');
+    const long line =
+        1 + std::count(t_.begin(), t_.begin() + static_cast<long>(std::min(p_, t_.size())), '\n');
     throw std::runtime_error("liberty line " + std::to_string(line) + ": " + what);
   }
   void skip() {
     for (;;) {
-      while (p_ < t_.size() && (std::isspace(static_cast<unsigned char>(t_[p_])) || t_[p_] == '\\')) ++p_;
+      while (p_ < t_.size() && (std::isspace(static_cast<unsigned char>(t_[p_])) || t_[p_] == '\\'))
+        ++p_;
       if (t_.compare(p_, 2, "/*") == 0) {
         const auto e = t_.find("*/", p_ + 2);
         if (e == std::string::npos) fail("unterminated comment");
@@ -175,8 +177,9 @@ Cell cell(const Group& g) {
       for (const std::string& n : s.args) c.pins[n] = pin(s);
     } else if (s.type == "ff") {
       c.has_ff = true;
-      c.ff = {s.args.at(0), s.args.size() > 1 ? s.args[1] : "", s.attr("next_state"), s.attr("clocked_on"),
-              s.attr("clear"), s.attr("preset")};
+      c.ff = {s.args.at(0),         s.args.size() > 1 ? s.args[1] : "",
+              s.attr("next_state"), s.attr("clocked_on"),
+              s.attr("clear"),      s.attr("preset")};
     }
   }
   return c;

@@ -19,9 +19,9 @@ struct Table {
 };
 
 struct Pin {
-  std::string direction;  ///< "input" or "output"
+  std::string direction;   ///< "input" or "output"
   double capacitance = 0;  ///< pF
-  std::string function;   ///< outputs: the Boolean expression of the inputs (or the ff's state)
+  std::string function;    ///< outputs: the Boolean expression of the inputs (or the ff's state)
   /// Outputs: energy per rising and per falling output transition (pJ, the library's unit), by
   /// total output load (pF) and input transition (ns), one table per related input pin.
   std::vector<Table> rise_energy, fall_energy;

@@ -14,8 +14,9 @@ namespace {
 // The headers the generated source includes, as the cache key must see them.
 std::string runtime_text() {
   std::string t;
-  for (const char* f : {"sim/gates/gate_runtime.hpp", "sim/gates/gate_unit.hpp", "sim/harness.hpp", "sim/vector.hpp",
-                        "model/shell.hpp", "model/golden.hpp", "model/fixed.hpp", "model/formats.hpp"}) {
+  for (const char* f : {"sim/gates/gate_runtime.hpp", "sim/gates/gate_unit.hpp", "sim/harness.hpp",
+                        "sim/vector.hpp", "model/shell.hpp", "model/golden.hpp", "model/fixed.hpp",
+                        "model/formats.hpp"}) {
     t += std::string(f) + "\n" + util::read_file(std::string(BRDF_SOURCE_DIR) + "/" + f) + "\n";
   }
   return t;
@@ -43,19 +44,24 @@ GatePlugin::GatePlugin(const std::string& so)
 
 std::unique_ptr<GateUnit> GatePlugin::make() const { return std::unique_ptr<GateUnit>(make_()); }
 
-std::shared_ptr<const GatePlugin> load_gate_unit(const std::string& source, const Isa& isa,
-                                                 const std::function<void(const std::string&)>& progress) {
+std::shared_ptr<const GatePlugin> load_gate_unit(
+    const std::string& source, const Isa& isa,
+    const std::function<void(const std::string&)>& progress) {
   // Hidden and -Bsymbolic: the plug-in's inline copies stay apart from brdfsim's own.
-  const std::string flags = "-std=c++17 -O2 -fPIC -shared -fvisibility=hidden -Wl,-Bsymbolic " + isa.flags;
-  const std::string entry = model_cache_dir() + "/gates-" +
-                            util::hash_hex(std::string(BRDF_CXX) + "\n" + flags + "\n" + runtime_text() + source);
-  const std::string what = "the gate netlist for " + isa.name + " (" + std::to_string(source.size() / 1024) + " kB of C++)";
+  const std::string flags =
+      "-std=c++17 -O2 -fPIC -shared -fvisibility=hidden -Wl,-Bsymbolic " + isa.flags;
+  const std::string entry =
+      model_cache_dir() + "/gates-" +
+      util::hash_hex(std::string(BRDF_CXX) + "\n" + flags + "\n" + runtime_text() + source);
+  const std::string what = "the gate netlist for " + isa.name + " (" +
+                           std::to_string(source.size() / 1024) + " kB of C++)";
   if (progress && !util::exists(entry + "/model.so")) progress("compiling " + what);
   const std::string so = cached_object(entry, what, [&](const std::string& tmp) {
     util::write_file_atomic(tmp + "/gates.cpp", source);
-    util::run_or_throw("compiling the gate plug-in", std::string(BRDF_CXX) + " " + flags + " -I" + BRDF_SOURCE_DIR +
-                                                         " -o " + util::shell_quote(tmp + "/model.so") + " " +
-                                                         util::shell_quote(tmp + "/gates.cpp"),
+    util::run_or_throw("compiling the gate plug-in",
+                       std::string(BRDF_CXX) + " " + flags + " -I" + BRDF_SOURCE_DIR + " -o " +
+                           util::shell_quote(tmp + "/model.so") + " " +
+                           util::shell_quote(tmp + "/gates.cpp"),
                        tmp + "/compile.log");
   });
   return std::make_shared<const GatePlugin>(so);

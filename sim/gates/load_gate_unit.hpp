@@ -36,7 +36,8 @@ class GatePlugin {
 /// by the source, the runtime headers it includes and the compiler flags; reused when present)
 /// and loaded. `progress` hears when a compilation starts. Throws std::runtime_error when the
 /// compiler fails (its log is named) or the object cannot be loaded.
-std::shared_ptr<const GatePlugin> load_gate_unit(const std::string& source, const Isa& isa,
-                                                 const std::function<void(const std::string&)>& progress);
+std::shared_ptr<const GatePlugin> load_gate_unit(
+    const std::string& source, const Isa& isa,
+    const std::function<void(const std::string&)>& progress);
 
 }  // namespace brdf::sim::gates

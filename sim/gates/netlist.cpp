@@ -16,7 +16,8 @@ using Json = nlohmann::json;
 // then + and |, left to right; names resolve through `env`.
 class Expr {
  public:
-  Expr(const std::string& text, std::vector<Node>& nodes, const std::function<int(const std::string&)>& env)
+  Expr(const std::string& text, std::vector<Node>& nodes,
+       const std::function<int(const std::string&)>& env)
       : t_(text), nodes_(nodes), env_(env) {}
   int parse() {
     const int r = any_or();
@@ -25,7 +26,9 @@ class Expr {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& why) const { throw std::runtime_error("function \"" + t_ + "\": " + why); }
+  [[noreturn]] void fail(const std::string& why) const {
+    throw std::runtime_error("function \"" + t_ + "\": " + why);
+  }
   char peek() {
     while (p_ < t_.size() && t_[p_] == ' ') ++p_;
     return p_ < t_.size() ? t_[p_] : '\0';
@@ -44,7 +47,9 @@ class Expr {
   }
   int any_and() {
     int l = any_xor();
-    for (char c = peek(); c == '*' || c == '&' || c == '!' || c == '(' || std::isalnum(static_cast<unsigned char>(c)) || c == '_'; c = peek()) {
+    for (char c = peek(); c == '*' || c == '&' || c == '!' || c == '(' ||
+                          std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+         c = peek()) {
       if (c == '*' || c == '&') ++p_;
       l = add(Op::kAnd, l, any_xor());
     }
@@ -71,7 +76,8 @@ class Expr {
       ++p_;
     } else {
       const std::size_t b = p_;
-      while (p_ < t_.size() && (std::isalnum(static_cast<unsigned char>(t_[p_])) || t_[p_] == '_')) ++p_;
+      while (p_ < t_.size() && (std::isalnum(static_cast<unsigned char>(t_[p_])) || t_[p_] == '_'))
+        ++p_;
       if (b == p_) fail("expected a name");
       const std::string name = t_.substr(b, p_ - b);
       v = name == "0" ? add(Op::kZero, -1) : name == "1" ? add(Op::kOne, -1) : env_(name);
@@ -91,12 +97,20 @@ class Expr {
 
 // Yosys's internal combinational gates as Liberty-style functions of their ports.
 const std::map<std::string, std::string>& internal_gates() {
-  static const std::map<std::string, std::string> g = {
-      {"$_BUF_", "A"},          {"$_NOT_", "!A"},           {"$_AND_", "A&B"},
-      {"$_NAND_", "!(A&B)"},    {"$_OR_", "A|B"},           {"$_NOR_", "!(A|B)"},
-      {"$_XOR_", "A^B"},        {"$_XNOR_", "!(A^B)"},      {"$_ANDNOT_", "A&!B"},
-      {"$_ORNOT_", "A|!B"},     {"$_AOI3_", "!((A&B)|C)"},  {"$_OAI3_", "!((A|B)&C)"},
-      {"$_AOI4_", "!((A&B)|(C&D))"}, {"$_OAI4_", "!((A|B)&(C|D))"}};
+  static const std::map<std::string, std::string> g = {{"$_BUF_", "A"},
+                                                       {"$_NOT_", "!A"},
+                                                       {"$_AND_", "A&B"},
+                                                       {"$_NAND_", "!(A&B)"},
+                                                       {"$_OR_", "A|B"},
+                                                       {"$_NOR_", "!(A|B)"},
+                                                       {"$_XOR_", "A^B"},
+                                                       {"$_XNOR_", "!(A^B)"},
+                                                       {"$_ANDNOT_", "A&!B"},
+                                                       {"$_ORNOT_", "A|!B"},
+                                                       {"$_AOI3_", "!((A&B)|C)"},
+                                                       {"$_OAI3_", "!((A|B)&C)"},
+                                                       {"$_AOI4_", "!((A&B)|(C&D))"},
+                                                       {"$_OAI4_", "!((A|B)&(C|D))"}};
   return g;
 }
 
@@ -115,7 +129,8 @@ class Builder {
   }
   void drive(const Json& b, Op op, int a, int bb = -1, int c = -1) {
     const int k = bit(b);
-    if (n_.nodes[k].a != -1 || n_.nodes[k].op != Op::kBuf) throw std::runtime_error("a net with two drivers");
+    if (n_.nodes[k].a != -1 || n_.nodes[k].op != Op::kBuf)
+      throw std::runtime_error("a net with two drivers");
     n_.nodes[k] = {op, a, bb, c};
   }
   int add(Op op, int a, int b = -1, int c = -1) {
@@ -136,8 +151,10 @@ class Builder {
       record(name, type, "Y", con.at("Y").at(0));
     } else if (type == "$_MUX_" || type == "$_NMUX_") {
       const int m = add(Op::kMux, pin("S"), pin("A"), pin("B"));
-      if (type == "$_MUX_") drive(con.at("Y").at(0), Op::kBuf, m);
-      else drive(con.at("Y").at(0), Op::kNot, m);
+      if (type == "$_MUX_")
+        drive(con.at("Y").at(0), Op::kBuf, m);
+      else
+        drive(con.at("Y").at(0), Op::kNot, m);
       record(name, type, "Y", con.at("Y").at(0));
     } else if (type.rfind("$_", 0) == 0) {
       internal_flop(type, con, pin);
@@ -160,11 +177,13 @@ class Builder {
     if (slot < 0) slot = add(op, -1);
     return slot;
   }
-  void function(const Json& out, const std::string& f, const std::function<int(const std::string&)>& env) {
+  void function(const Json& out, const std::string& f,
+                const std::function<int(const std::string&)>& env) {
     const int r = Expr(f, n_.nodes, env).parse();
     drive(out, Op::kBuf, r);
   }
-  void record(const std::string& cell, const std::string& type, const std::string& pin, const Json& b) {
+  void record(const std::string& cell, const std::string& type, const std::string& pin,
+              const Json& b) {
     n_.cell_outputs.push_back({cell, type, pin, bit(b), {}});
   }
   int active(int node, char pol) { return pol == 'P' ? node : add(Op::kNot, node); }
@@ -222,7 +241,9 @@ class Builder {
     }
     for (const auto& [pname, p] : lc.pins) {
       if (p.direction != "output" || !con.contains(pname)) continue;
-      if (p.function.empty()) throw std::runtime_error("unsupported cell " + lc.name + ": output " + pname + " has no function");
+      if (p.function.empty())
+        throw std::runtime_error("unsupported cell " + lc.name + ": output " + pname +
+                                 " has no function");
       function(con.at(pname).at(0), p.function, env);
       record(name, lc.name, pname, con.at(pname).at(0));
     }
@@ -239,8 +260,8 @@ int Netlist::port_node(const std::string& port, int bit, bool output) const {
   for (const PortBit& p : output ? outputs : inputs) {
     if (p.port == port && p.bit == bit) return p.node;
   }
-  throw std::runtime_error("netlist has no " + std::string(output ? "output " : "input ") + port + "[" +
-                           std::to_string(bit) + "]");
+  throw std::runtime_error("netlist has no " + std::string(output ? "output " : "input ") + port +
+                           "[" + std::to_string(bit) + "]");
 }
 
 Netlist read_yosys_json(const std::string& text, const std::string& top, const Library* lib) {
@@ -261,7 +282,8 @@ Netlist read_yosys_json(const std::string& text, const std::string& top, const L
   for (const auto& [name, p] : m.at("ports").items()) {
     const Json& bits = p.at("bits");
     for (std::size_t i = 0; i < bits.size(); ++i) {
-      if (p.at("direction") == "output") n.outputs.push_back({name, static_cast<int>(i), b.bit(bits[i])});
+      if (p.at("direction") == "output")
+        n.outputs.push_back({name, static_cast<int>(i), b.bit(bits[i])});
     }
   }
   b.finish();

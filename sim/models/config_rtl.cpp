@@ -30,7 +30,8 @@ std::vector<SourceFile> config_rtl(const arch::Config& a) {
   std::vector<SourceFile> out;
   for (const std::string& rel : list) {  // "rtl/common/brdf_pkg.sv"
     const std::string path = rel.substr(4);
-    out.push_back({path, path == "common/brdf_rom_pkg.sv" ? gen::rom_package({&a}) : util::read_file(root + "/" + rel)});
+    out.push_back({path, path == "common/brdf_rom_pkg.sv" ? gen::rom_package({&a})
+                                                          : util::read_file(root + "/" + rel)});
   }
   return out;
 }
@@ -46,9 +47,12 @@ std::vector<SourceFile> tool_rtl(const arch::Config& a) {
   return files;
 }
 
-SourceFile rtl_waivers() { return {"lint/waivers.vlt", util::read_file(rtl_dir() + "/lint/waivers.vlt")}; }
+SourceFile rtl_waivers() {
+  return {"lint/waivers.vlt", util::read_file(rtl_dir() + "/lint/waivers.vlt")};
+}
 
-std::vector<std::string> write_sources(const std::vector<SourceFile>& files, const std::string& dir) {
+std::vector<std::string> write_sources(const std::vector<SourceFile>& files,
+                                       const std::string& dir) {
   std::vector<std::string> paths;
   for (const SourceFile& f : files) {
     const std::string p = dir + "/" + f.path;

@@ -39,6 +39,7 @@ std::vector<SourceFile> tool_rtl(const arch::Config& a);
 SourceFile rtl_waivers();
 
 /// Writes every file under `dir` (dir/<path>) and returns their paths, in order.
-std::vector<std::string> write_sources(const std::vector<SourceFile>& files, const std::string& dir);
+std::vector<std::string> write_sources(const std::vector<SourceFile>& files,
+                                       const std::string& dir);
 
 }  // namespace brdf::sim

@@ -31,7 +31,8 @@ namespace {
 const std::string kPlugin = "sim/models/unit_plugin.cpp";
 // Verilator's runtime: compiled once per cache into a static archive every model links.
 const char* const kRuntime[] = {"verilated.cpp", "verilated_threads.cpp", "verilated_fst_c.cpp"};
-const std::string kDefines = "-DVM_COVERAGE=0 -DVM_SC=0 -DVM_TRACE=1 -DVM_TRACE_VCD=0 -DVM_TRACE_FST=1";
+const std::string kDefines =
+    "-DVM_COVERAGE=0 -DVM_SC=0 -DVM_TRACE=1 -DVM_TRACE_VCD=0 -DVM_TRACE_FST=1";
 
 std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 
@@ -44,10 +45,15 @@ const Toolchain& toolchain(const std::string& label) {
   static Toolchain t;
   static std::string missing;
   std::call_once(once, [] {
-    auto have = [](const std::string& tool) { return util::run_cmd("command -v " + tool + " >/dev/null 2>&1").status == 0; };
-    if (!have("verilator")) missing = "Verilator (the Debian package verilator), which is not on PATH";
-    else if (!have("make")) missing = "make, which is not on PATH";
-    else if (!have(util::shell_quote(BRDF_CXX))) missing = std::string("the C++ compiler ") + BRDF_CXX;
+    auto have = [](const std::string& tool) {
+      return util::run_cmd("command -v " + tool + " >/dev/null 2>&1").status == 0;
+    };
+    if (!have("verilator"))
+      missing = "Verilator (the Debian package verilator), which is not on PATH";
+    else if (!have("make"))
+      missing = "make, which is not on PATH";
+    else if (!have(util::shell_quote(BRDF_CXX)))
+      missing = std::string("the C++ compiler ") + BRDF_CXX;
     if (!missing.empty()) return;
     t.verilator = first_line(util::run_cmd("verilator --version").out);
     t.cxx = first_line(util::run_cmd(util::shell_quote(BRDF_CXX) + " --version").out);
@@ -84,17 +90,20 @@ const std::string& harness_text() {
     std::set<std::string> files;
     project_includes(kPlugin, files);
     std::string t;
-    for (const std::string& f : files) t += f + " " + util::hash_hex(util::read_file(std::string(BRDF_SOURCE_DIR) + "/" + f)) + "\n";
+    for (const std::string& f : files)
+      t += f + " " + util::hash_hex(util::read_file(std::string(BRDF_SOURCE_DIR) + "/" + f)) + "\n";
     return t;
   }();
   return text;
 }
 
-std::string compile_flags() { return std::string("-std=c++17 -O2 -fPIC -fvisibility=hidden ") + BRDF_PLUGIN_FLAGS; }
+std::string compile_flags() {
+  return std::string("-std=c++17 -O2 -fPIC -fvisibility=hidden ") + BRDF_PLUGIN_FLAGS;
+}
 
 std::string verilator_args(const ModelRecipe& r) {
-  std::string s = "--cc --x-assign fast --x-initial fast --noassert -Wno-fatal --top-module " + r.top +
-                  " --prefix " + r.prefix + (r.trace ? " --trace-fst" : "");
+  std::string s = "--cc --x-assign fast --x-initial fast --noassert -Wno-fatal --top-module " +
+                  r.top + " --prefix " + r.prefix + (r.trace ? " --trace-fst" : "");
   for (const std::string& a : r.args) s += " " + util::shell_quote(a);
   return s;
 }
@@ -115,7 +124,8 @@ class FileLock {
 
 // <cache>/runtime-<key>/libverilated.a, built once.
 std::string runtime_archive(const Toolchain& t) {
-  const std::string key = util::hash_hex(t.verilator + "\n" + t.cxx + "\n" + compile_flags() + kDefines);
+  const std::string key =
+      util::hash_hex(t.verilator + "\n" + t.cxx + "\n" + compile_flags() + kDefines);
   const std::string dir = model_cache_dir() + "/runtime-" + key;
   const std::string lib = dir + "/libverilated.a";
   const FileLock lock(dir + ".lock");
@@ -124,18 +134,21 @@ std::string runtime_archive(const Toolchain& t) {
   std::string cmd, objs;
   for (const char* src : kRuntime) {
     const std::string obj = dir + "/" + src + ".o";
-    cmd += t.ccache + util::shell_quote(BRDF_CXX) + " " + compile_flags() + " " + kDefines + " -I" + t.include + " -I" +
-           t.include + "/vltstd -c " + t.include + "/" + src + " -o " + obj + " & ";
+    cmd += t.ccache + util::shell_quote(BRDF_CXX) + " " + compile_flags() + " " + kDefines + " -I" +
+           t.include + " -I" + t.include + "/vltstd -c " + t.include + "/" + src + " -o " + obj +
+           " & ";
     objs += " " + obj;
   }
-  util::run_or_throw("compiling Verilator's runtime", cmd + "wait && ar rcs " + lib + ".tmp" + objs + " && mv " + lib + ".tmp " + lib,
-               dir + "/build.log");
+  util::run_or_throw(
+      "compiling Verilator's runtime",
+      cmd + "wait && ar rcs " + lib + ".tmp" + objs + " && mv " + lib + ".tmp " + lib,
+      dir + "/build.log");
   return lib;
 }
 
 // Builds the entry for `r` into `tmp`: sources, Verilator, the plug-in.
-void build_entry(const ModelRecipe& r, const Toolchain& t, const std::string& tmp, const std::string& key_text,
-                 unsigned jobs) {
+void build_entry(const ModelRecipe& r, const Toolchain& t, const std::string& tmp,
+                 const std::string& key_text, unsigned jobs) {
   write_sources(r.sources, tmp + "/rtl");
   // Relative to the entry, so no entry's path reaches the generated C++ (ccache then hits
   // across entries whose Verilated code is the same).
@@ -143,20 +156,24 @@ void build_entry(const ModelRecipe& r, const Toolchain& t, const std::string& tm
   for (const SourceFile& f : r.sources) list += " " + util::shell_quote("rtl/" + f.path);
   const std::string obj = tmp + "/obj";
   const std::string cache = t.ccache.empty() ? "" : " OBJCACHE=ccache";
-  util::run_or_throw("verilating " + r.label,
-               "cd " + util::shell_quote(tmp) + " && CCACHE_BASEDIR=" + util::shell_quote(tmp) + " verilator " +
-                   verilator_args(r) + " --Mdir obj -CFLAGS -fPIC -CFLAGS -fvisibility=hidden --build -j " +
-                   std::to_string(jobs) + " -MAKEFLAGS " +
-                   util::shell_quote("OPT_FAST=-O3 OPT_SLOW=-O1 OPT_GLOBAL=-O2" + cache) + list,
-               tmp + "/verilator.log");
+  util::run_or_throw(
+      "verilating " + r.label,
+      "cd " + util::shell_quote(tmp) + " && CCACHE_BASEDIR=" + util::shell_quote(tmp) +
+          " verilator " + verilator_args(r) +
+          " --Mdir obj -CFLAGS -fPIC -CFLAGS -fvisibility=hidden --build -j " +
+          std::to_string(jobs) + " -MAKEFLAGS " +
+          util::shell_quote("OPT_FAST=-O3 OPT_SLOW=-O1 OPT_GLOBAL=-O2" + cache) + list,
+      tmp + "/verilator.log");
   const std::string lib = runtime_archive(t);
   // Hidden and -Bsymbolic: each model's Verilator runtime and classes stay apart from the others'.
   util::run_or_throw("compiling the harness of " + r.label,
-               t.ccache + util::shell_quote(BRDF_CXX) + " " + compile_flags() + " -shared -Wl,-Bsymbolic " + kDefines +
-                   " -DBRDF_TOP=" + r.prefix + " -DBRDF_TOP_HEADER='\"" + r.prefix + ".h\"' -I" + obj + " -I" +
-                   t.include + " -I" + t.include + "/vltstd -I" + BRDF_SOURCE_DIR + " -o " + tmp + "/model.so " +
-                   BRDF_SOURCE_DIR + "/" + kPlugin + " " + obj + "/" + r.prefix + "__ALL.a " + lib + " -lz -pthread",
-               tmp + "/plugin.log");
+                     t.ccache + util::shell_quote(BRDF_CXX) + " " + compile_flags() +
+                         " -shared -Wl,-Bsymbolic " + kDefines + " -DBRDF_TOP=" + r.prefix +
+                         " -DBRDF_TOP_HEADER='\"" + r.prefix + ".h\"' -I" + obj + " -I" +
+                         t.include + " -I" + t.include + "/vltstd -I" + BRDF_SOURCE_DIR + " -o " +
+                         tmp + "/model.so " + BRDF_SOURCE_DIR + "/" + kPlugin + " " + obj + "/" +
+                         r.prefix + "__ALL.a " + lib + " -lz -pthread",
+                     tmp + "/plugin.log");
   fs::remove_all(obj);  // the shared object holds everything; the logs stay
   util::write_file_atomic(tmp + "/key.txt", key_text);
 }
@@ -177,7 +194,9 @@ std::string entry_of(const ModelRecipe& r, const std::string& key) {
 
 std::string model_cache_dir() { return util::cache_root() + "/models"; }
 
-std::string model_entry(const ModelRecipe& r) { return entry_of(r, key_text(r, toolchain(r.label))); }
+std::string model_entry(const ModelRecipe& r) {
+  return entry_of(r, key_text(r, toolchain(r.label)));
+}
 
 std::string cached_object(const std::string& entry, const std::string& what,
                           const std::function<void(const std::string& tmp)>& build) {
@@ -194,7 +213,8 @@ std::string cached_object(const std::string& entry, const std::string& what,
   try {
     build(tmp);
   } catch (...) {
-    std::fprintf(stderr, "brdfsim: the build of %s failed; its logs stay in %s\n", what.c_str(), tmp.c_str());
+    std::fprintf(stderr, "brdfsim: the build of %s failed; its logs stay in %s\n", what.c_str(),
+                 tmp.c_str());
     throw;
   }
   fs::remove_all(entry);  // what a deleted model.so left
@@ -206,7 +226,8 @@ std::string cached_object(const std::string& entry, const std::string& what,
 
 void* load_symbol(const std::string& so, const std::string& name) {
   static std::mutex mu;
-  static std::map<std::pair<std::string, std::string>, void*> loaded;  // kept loaded: units outlive callers
+  static std::map<std::pair<std::string, std::string>, void*>
+      loaded;  // kept loaded: units outlive callers
   const std::lock_guard<std::mutex> lock(mu);
   void*& slot = loaded[{so, name}];
   if (slot == nullptr) {
@@ -221,8 +242,9 @@ void* load_symbol(const std::string& so, const std::string& name) {
 std::string model_library(const ModelRecipe& r, unsigned jobs) {
   const Toolchain& t = toolchain(r.label);
   const std::string key = key_text(r, t);
-  return cached_object(entry_of(r, key), "the RTL model " + r.label + " (Verilator and C++)",
-                       [&](const std::string& tmp) { build_entry(r, t, tmp, key, util::thread_count(jobs)); });
+  return cached_object(
+      entry_of(r, key), "the RTL model " + r.label + " (Verilator and C++)",
+      [&](const std::string& tmp) { build_entry(r, t, tmp, key, util::thread_count(jobs)); });
 }
 
 std::unique_ptr<RtlUnit> load_unit(const std::string& so, int cos_width, int mutsel) {

@@ -21,12 +21,12 @@ namespace brdf::sim {
 
 /// What one Verilated model is built from.
 struct ModelRecipe {
-  std::string label;                  ///< for progress and errors: "paper (lanes)"
-  std::string top;                    ///< top module
-  std::string prefix;                 ///< the Verilated class, "Vbrdf_unit"
-  std::vector<SourceFile> sources;    ///< in compile order (.sv, .v, .vlt), written into the entry
-  std::vector<std::string> args;      ///< further Verilator arguments: -G..., -Wno-...
-  bool trace = true;                  ///< FST tracing compiled in (off until opened)
+  std::string label;                ///< for progress and errors: "paper (lanes)"
+  std::string top;                  ///< top module
+  std::string prefix;               ///< the Verilated class, "Vbrdf_unit"
+  std::vector<SourceFile> sources;  ///< in compile order (.sv, .v, .vlt), written into the entry
+  std::vector<std::string> args;    ///< further Verilator arguments: -G..., -Wno-...
+  bool trace = true;                ///< FST tracing compiled in (off until opened)
 };
 
 /// The cache folder: <cache root>/models (util::cache_root()).

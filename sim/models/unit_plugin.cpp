@@ -1,7 +1,7 @@
-// The plug-in every Verilated model of the model cache is compiled into (sim/models/model_cache.hpp):
-// not part of the build, compiled at run time against one Verilated class, BRDF_TOP (header
-// BRDF_TOP_HEADER), and loaded with dlopen. Its one entry point makes a reset unit behind the
-// one harness (sim/harness_impl.hpp).
+// The plug-in every Verilated model of the model cache is compiled into
+// (sim/models/model_cache.hpp): not part of the build, compiled at run time against one Verilated
+// class, BRDF_TOP (header BRDF_TOP_HEADER), and loaded with dlopen. Its one entry point makes a
+// reset unit behind the one harness (sim/harness_impl.hpp).
 #include BRDF_TOP_HEADER
 #include "sim/harness_impl.hpp"
 
@@ -28,6 +28,7 @@ brdf::sim::RtlUnit* make_unit(int cos_width, int mutsel) {
 }  // namespace
 
 /// A reset unit of BRDF_TOP; `mutsel` goes to its mutsel input when it has one (0: unmutated).
-extern "C" __attribute__((visibility("default"))) brdf::sim::RtlUnit* brdf_make_unit(int cos_width, int mutsel) {
+extern "C" __attribute__((visibility("default"))) brdf::sim::RtlUnit* brdf_make_unit(int cos_width,
+                                                                                     int mutsel) {
   return make_unit<BRDF_TOP>(cos_width, mutsel);
 }

@@ -205,8 +205,9 @@ std::vector<Page> render_all(const Options& o) {
   const std::string front = tdir + "/" + kFrontPage;
   if (util::exists(front)) {
     const std::string top = (fs::path(o.out) / "..").lexically_normal().string();
-    Page p = render(kFrontPage, util::read_file(front), data, relative_link(top, o.data),
-                    relative_link(top, front) + " and the JSON of " + relative_link(top, o.data) + "/");
+    Page p =
+        render(kFrontPage, util::read_file(front), data, relative_link(top, o.data),
+               relative_link(top, front) + " and the JSON of " + relative_link(top, o.data) + "/");
     p.name = "../README.md";
     pages.push_back(std::move(p));
   }

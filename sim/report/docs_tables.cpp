@@ -191,13 +191,13 @@ Table borders(Data& d) {
     const Json& fit = at(b, "b_fit", file);
     const Json& out = at(b, "out_lsb", file);
     const std::string rise = f(out, "max_rise", file, "%d");
-    rows.push_back({f(b, "n_lo", file, "%d") + "/" + f(b, "n_hi", file, "%d"),
-                    f(fit, "lo", file, "%.3f") + " → " + f(fit, "hi", file, "%.3f"),
-                    f(fit, "jump", file, "%+.3f"), f(fit, "step_inside", file, "%+.3f"),
-                    f(at(b, "b_exact", file), "jump", file, "%+.4f"), f(fit, "jump_q16", file, "%d"),
-                    rise == "0" ? rise : rise + " (cos " + f(out, "rise_cos_code", file, "%d") + ")",
-                    f(out, "max_fall", file, "%d") + " (" + f(out, "inside_max_fall", file, "%d") +
-                        ")"});
+    rows.push_back(
+        {f(b, "n_lo", file, "%d") + "/" + f(b, "n_hi", file, "%d"),
+         f(fit, "lo", file, "%.3f") + " → " + f(fit, "hi", file, "%.3f"),
+         f(fit, "jump", file, "%+.3f"), f(fit, "step_inside", file, "%+.3f"),
+         f(at(b, "b_exact", file), "jump", file, "%+.4f"), f(fit, "jump_q16", file, "%d"),
+         rise == "0" ? rise : rise + " (cos " + f(out, "rise_cos_code", file, "%d") + ")",
+         f(out, "max_fall", file, "%d") + " (" + f(out, "inside_max_fall", file, "%d") + ")"});
   }
   return {{file},
           md({"border", "B fit n-1 → n", "jump", "the piece's own step", "exact eq. 3.5 jump",
@@ -213,13 +213,12 @@ Table widths(Data& d) {
   for (const Json& w : at(d.get(file), "widths", file)) {
     const Json& lo_at = at(w, "min_at", file);
     const Json& hi_at = at(w, "max_at", file);
-    rows.push_back({f(w, "name", file, "%s"), f(w, "declared", file, "%d"),
-                    f(w, "needed", file, "%d"),
-                    f(w, "min", file, "%.4g") + " .. " + f(w, "max", file, "%.4g"),
-                    f(w, "bound", file, "%.4g"),
-                    "(" + format_value(lo_at.at(0), "%d") + ", " + format_value(lo_at.at(1), "%d") +
-                        ") / (" + format_value(hi_at.at(0), "%d") + ", " +
-                        format_value(hi_at.at(1), "%d") + ")"});
+    rows.push_back(
+        {f(w, "name", file, "%s"), f(w, "declared", file, "%d"), f(w, "needed", file, "%d"),
+         f(w, "min", file, "%.4g") + " .. " + f(w, "max", file, "%.4g"),
+         f(w, "bound", file, "%.4g"),
+         "(" + format_value(lo_at.at(0), "%d") + ", " + format_value(lo_at.at(1), "%d") + ") / (" +
+             format_value(hi_at.at(0), "%d") + ", " + format_value(hi_at.at(1), "%d") + ")"});
   }
   return {{file},
           md({"value", "declared bits", "needed bits", "observed range", "analytic bound",
@@ -293,11 +292,10 @@ Table scene(Data& d) {
                     f(diff, "mean_8bit", file, "%.2f"), f(diff, "psnr_db", file, "%.1f"),
                     f(diff, "share_pixels_differing", file, "pct:1")});
   }
-  t.markdown =
-      md({"scene", "configuration (engine)", "image", "fragments", "sent to the unit",
-          "distinct inputs", "max error (levels)", "mean error (levels)", "PSNR dB",
-          "pixels differing"},
-         "llrrrrrrrr", rows);
+  t.markdown = md({"scene", "configuration (engine)", "image", "fragments", "sent to the unit",
+                   "distinct inputs", "max error (levels)", "mean error (levels)", "PSNR dB",
+                   "pixels differing"},
+                  "llrrrrrrrr", rows);
   return t;
 }
 
@@ -404,7 +402,8 @@ std::string stamp(const std::vector<std::string>& sources, Data& data) {
     const Json& p = holder["provenance"];
     const std::string where = describe(p);
     const std::string date = p.value("date", "?");
-    auto it = std::find_if(runs.begin(), runs.end(), [&](const Run& r) { return r.where == where; });
+    auto it =
+        std::find_if(runs.begin(), runs.end(), [&](const Run& r) { return r.where == where; });
     if (it == runs.end()) {
       runs.push_back({where, date, date});
     } else {
@@ -423,8 +422,8 @@ std::string stamp(const std::vector<std::string>& sources, Data& data) {
                                         std::to_string(sources.size()) + " files";
   }
   const std::string dir = sources[0].substr(0, sources[0].rfind('/') + 1);
-  const std::string files = sources.size() <= 3 ? join(sources)
-                                                : dir + " (" + std::to_string(sources.size()) + " files)";
+  const std::string files =
+      sources.size() <= 3 ? join(sources) : dir + " (" + std::to_string(sources.size()) + " files)";
   return "<sub>" + out + ". Data: " + files + ".</sub>\n";
 }
 
@@ -456,7 +455,8 @@ std::string format_value(const Json& v, const std::string& fmt) {
     return buf;
   }
   if (fmt.size() < 2 || fmt[0] != '%' || fmt.find('%', 1) != std::string::npos) {
-    throw InputError("bad format '" + fmt + "': a printf conversion, 'commas', 'pct:D', 'pctg:S' or 'lsb:S'");
+    throw InputError("bad format '" + fmt +
+                     "': a printf conversion, 'commas', 'pct:D', 'pctg:S' or 'lsb:S'");
   }
   const char conv = fmt.back();
   if (conv == 's') {
@@ -471,7 +471,8 @@ std::string format_value(const Json& v, const std::string& fmt) {
     if (!v.is_number()) throw InputError("format '" + fmt + "' needs a number, not " + v.dump());
     std::snprintf(buf, sizeof buf, fmt.c_str(), v.get<double>());
   } else {
-    throw InputError("bad format '" + fmt + "': a printf conversion, 'commas', 'pct:D', 'pctg:S' or 'lsb:S'");
+    throw InputError("bad format '" + fmt +
+                     "': a printf conversion, 'commas', 'pct:D', 'pctg:S' or 'lsb:S'");
   }
   return buf;
 }

@@ -95,8 +95,10 @@ void set_lobe(Material* m, double roughness, const Vec3& ks, const std::string& 
   m->specular = ks;
   m->ns = gltf_exponent(roughness);
   m->mapping = what + " " + fmt(roughness);
-  set_exponent(m, m->ns, "material '" + m->name + "': " + what + " " + fmt(roughness) +
-                             " gives n = 2/alpha^2 - 2 =", notes);
+  set_exponent(
+      m, m->ns,
+      "material '" + m->name + "': " + what + " " + fmt(roughness) + " gives n = 2/alpha^2 - 2 =",
+      notes);
 }
 
 // The glTF material `i` as the base lobe and (with a clearcoat) the lobe after it.
@@ -114,8 +116,8 @@ std::vector<Material> gltf_material(const aiMaterial* am, unsigned i, const json
   const double spec = ext_number(doc, i, "KHR_materials_specular", "specularFactor", 1.0);
   const Vec3 b = rgb(base);
   m.diffuse = b * (1.0 - metallic);
-  m.emission = rgb(emissive) * ext_number(doc, i, "KHR_materials_emissive_strength",
-                                           "emissiveStrength", 1.0);
+  m.emission = rgb(emissive) *
+               ext_number(doc, i, "KHR_materials_emissive_strength", "emissiveStrength", 1.0);
   int shading = 0;
   const bool unlit =
       am->Get(AI_MATKEY_SHADING_MODEL, shading) == AI_SUCCESS && shading == aiShadingMode_Unlit;

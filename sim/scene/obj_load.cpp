@@ -40,8 +40,7 @@ class PreReadMtl : public tinyobj::MaterialReader {
  public:
   explicit PreReadMtl(const std::vector<std::string>& texts) : texts_(texts) {}
   bool operator()(const std::string&, std::vector<tinyobj::material_t>* materials,
-                  std::map<std::string, int>* names, std::string* warn,
-                  std::string* err) override {
+                  std::map<std::string, int>* names, std::string* warn, std::string* err) override {
     for (const std::string& t : texts_) {
       std::istringstream in(t);
       tinyobj::LoadMtl(names, materials, &in, warn, err);
@@ -115,8 +114,7 @@ Material default_obj_material() {
   return m;
 }
 
-void set_exponent(Material* m, double x, const std::string& what,
-                  std::vector<std::string>* notes) {
+void set_exponent(Material* m, double x, const std::string& what, std::vector<std::string>* notes) {
   if (!(x >= 1)) {  // NaN cannot reach here from a file; below 1 includes it anyway
     m->n = 1;
     m->ns_clamp = -1;
@@ -130,8 +128,8 @@ void set_exponent(Material* m, double x, const std::string& what,
   }
 }
 
-Material mtl_material(const std::string& name, const Vec3& kd, const Vec3& ks, double ns,
-                      int illum, std::vector<std::string>* notes) {
+Material mtl_material(const std::string& name, const Vec3& kd, const Vec3& ks, double ns, int illum,
+                      std::vector<std::string>* notes) {
   Material m;
   m.name = name;
   m.model = SpecModel::kBlinn;  // the spec's highlight term Ks (N.H)^Ns
@@ -174,8 +172,8 @@ ObjMesh parse_obj(const std::string& path, const std::string& text, const FileTe
     const auto it = has_illum.find(m.name);
     const int illum = it != has_illum.end() && it->second ? m.illum : -1;
     out.materials.push_back(mtl_material(m.name, {m.diffuse[0], m.diffuse[1], m.diffuse[2]},
-                                         {m.specular[0], m.specular[1], m.specular[2]},
-                                         m.shininess, illum, &out.notes));
+                                         {m.specular[0], m.specular[1], m.specular[2]}, m.shininess,
+                                         illum, &out.notes));
     // Ke: its faces are an area light (emitters.hpp); any brightness, never negative.
     const Vec3 ke{m.emission[0], m.emission[1], m.emission[2]};
     out.materials.back().emission = vmax(ke, Vec3{0, 0, 0});
@@ -200,9 +198,9 @@ ObjMesh parse_obj(const std::string& path, const std::string& text, const FileTe
         out.materials.push_back(default_obj_material());
         fallback = static_cast<std::uint32_t>(out.materials.size());
       }
-      const auto material =
-          id >= 0 && id < static_cast<int>(mats.size()) ? static_cast<std::uint32_t>(id)
-                                                        : fallback - 1;
+      const auto material = id >= 0 && id < static_cast<int>(mats.size())
+                                ? static_cast<std::uint32_t>(id)
+                                : fallback - 1;
       for (std::size_t k = 1; k + 1 < nv; ++k) {  // a fan, should tinyobjloader keep a polygon
         const Corner c[3] = {corner(attrib, shape.mesh.indices[off], smooth),
                              corner(attrib, shape.mesh.indices[off + k], smooth),

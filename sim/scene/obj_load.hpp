@@ -49,13 +49,12 @@ ObjMesh load_model(const std::string& path, bool use_materials, bool smooth);
 
 /// The MTL rules for one material: `ns` as written, `illum` (-1: no illum line), Ks and Kd.
 /// Appends a note to `notes` when Ns is clamped.
-Material mtl_material(const std::string& name, const Vec3& kd, const Vec3& ks, double ns,
-                      int illum, std::vector<std::string>* notes);
+Material mtl_material(const std::string& name, const Vec3& kd, const Vec3& ks, double ns, int illum,
+                      std::vector<std::string>* notes);
 
 /// m->n = `x` rounded to the nearest integer, clamped to the unit's 1..1000 with
 /// Material::ns_clamp set and the note "WHAT X below 1, n = 1" (or above 1000).
-void set_exponent(Material* m, double x, const std::string& what,
-                  std::vector<std::string>* notes);
+void set_exponent(Material* m, double x, const std::string& what, std::vector<std::string>* notes);
 
 /// The material of faces without `usemtl` (and of every face without use_mtl): documented in
 /// docs/scene.md.

@@ -207,8 +207,8 @@ struct Images {
 
 // One hit pixel: its diffuse colour, the reference, and the fragments (one per light and lobe)
 // for the unit.
-void light_pixel(const Scene& s, const Tracer& tracer, const Sample& f, std::uint32_t p,
-                 bool cull, Images im, Band* out) {
+void light_pixel(const Scene& s, const Tracer& tracer, const Sample& f, std::uint32_t p, bool cull,
+                 Images im, Band* out) {
   const Material& m = s.materials[f.hit.material];
   Vec3 col = s.ambient * m.diffuse + m.emission;
   Vec3 spec_ref;
@@ -365,8 +365,7 @@ Frame render(const Scene& s, const RenderOptions& opts) {
   return fr;
 }
 
-Frame render(const Scene& s, const Tracer& tracer, const RenderOptions& opts,
-             ResultCache& cache) {
+Frame render(const Scene& s, const Tracer& tracer, const RenderOptions& opts, ResultCache& cache) {
   if (s.materials.size() > 65535 || s.lights.size() > 255)
     throw std::invalid_argument("too many materials or lights");
   Frame fr;
@@ -381,8 +380,7 @@ Frame render(const Scene& s, const Tracer& tracer, const RenderOptions& opts,
   // ---- ray casting and lighting: diffuse, dot products, cull, quantise, the references ----
   util::Stopwatch t0;
   const std::clock_t cpu0 = std::clock();
-  std::vector<Band> bands =
-      render_bands(s, tracer, opts.cull, opts.threads, {base, fr.ref});
+  std::vector<Band> bands = render_bands(s, tracer, opts.cull, opts.threads, {base, fr.ref});
   fr.times.ray_cast_lighting = t0.seconds();
   fr.times.ray_cast_lighting_cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
 

@@ -39,7 +39,7 @@ const char* fate_name(Fate f);
 
 /// One fragment that went to the unit.
 struct SpecTerm {
-  std::uint32_t pixel;  ///< y * width + x
+  std::uint32_t pixel;     ///< y * width + x
   std::uint16_t material;  ///< index into Scene::materials
   std::uint8_t light;
   bool contributes;       ///< lit with specular on; false only for fragments sent with cull off
@@ -53,8 +53,8 @@ struct Counts {
   std::uint64_t hit_pixels = 0;
   std::uint64_t fragments = 0;  ///< hit pixels x lights
   std::uint64_t light_behind = 0, shadow = 0, specular_off = 0, cos_nonpositive = 0;
-  std::uint64_t sent = 0;      ///< fragments that needed the unit
-  std::uint64_t distinct = 0;  ///< distinct (cos_code, n) inputs among them
+  std::uint64_t sent = 0;        ///< fragments that needed the unit
+  std::uint64_t distinct = 0;    ///< distinct (cos_code, n) inputs among them
   std::uint64_t new_inputs = 0;  ///< of those, simulated in this frame (not in the cache before)
   std::uint64_t cache_hits = 0;  ///< of those, answered by the result cache
   std::uint64_t culled() const { return light_behind + shadow + specular_off + cos_nonpositive; }

@@ -35,13 +35,13 @@ struct Material {
   /// The specular lobe this entry is: "base", or "clearcoat" for a second lobe that no face
   /// refers to directly (the base material's `coat` names it; its diffuse is not added).
   std::string lobe = "base";
-  int coat = -1;  ///< index into Scene::materials of this material's clearcoat lobe, or -1
+  int coat = -1;        ///< index into Scene::materials of this material's clearcoat lobe, or -1
   std::string mapping;  ///< how n was derived when not from Ns/n (glTF: "roughness 0.3")
 };
 
 struct Triangle {
   Vec3 p[3];
-  Vec3 n[3];                  ///< vertex normals (unit length); the face normal when flat
+  Vec3 n[3];                   ///< vertex normals (unit length); the face normal when flat
   std::uint32_t material = 0;  ///< index into Scene::materials (after load_meshes)
 };
 

@@ -76,8 +76,10 @@ Scene model_scene(const std::string& path) {
   s.camera_from_rule = file.cameras.empty();  // finish_scene() applies the camera rule
   if (!file.cameras.empty()) {
     s.camera = file.cameras[0];
-    s.camera_source = "the file's" + std::string(file.cameras.size() > 1 ? " (the first of " +
-                                                 std::to_string(file.cameras.size()) + ")" : "");
+    s.camera_source = "the file's" + std::string(file.cameras.size() > 1
+                                                     ? " (the first of " +
+                                                           std::to_string(file.cameras.size()) + ")"
+                                                     : "");
   }
   return s;
 }
@@ -115,8 +117,9 @@ std::vector<std::string> split(const std::string& t, char sep) {
 }  // namespace
 
 Camera parse_camera_arg(const std::string& text, const Camera& base) {
-  const std::string want = "px,py,pz:lx,ly,lz:fov (position, look-at point, vertical field of "
-                           "view in degrees, 0 < fov <= 179)";
+  const std::string want =
+      "px,py,pz:lx,ly,lz:fov (position, look-at point, vertical field of "
+      "view in degrees, 0 < fov <= 179)";
   const auto parts = split(text, ':');
   Camera c = base;
   char* end = nullptr;
@@ -134,8 +137,7 @@ Camera parse_camera_arg(const std::string& text, const Camera& base) {
 }
 
 Light parse_light_arg(const std::string& text) {
-  const std::string want =
-      "point:x,y,z[:r,g,b] or dir:dx,dy,dz[:r,g,b] (colour components 0..100)";
+  const std::string want = "point:x,y,z[:r,g,b] or dir:dx,dy,dz[:r,g,b] (colour components 0..100)";
   const auto parts = split(text, ':');
   if (parts.size() < 2 || parts.size() > 3) bad("--light", text, want);
   Light l;

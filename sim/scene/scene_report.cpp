@@ -291,16 +291,14 @@ std::string materials_table(const Scene& s, const Frame& fr) {
     std::snprintf(ks, sizeof ks, "%.2f,%.2f,%.2f", m["ks"][0].get<double>(),
                   m["ks"][1].get<double>(), m["ks"][2].get<double>());
     std::snprintf(ns, sizeof ns, "%g", m["ns"].get<double>());
-    const std::string on = m["specular_on"].get<bool>()
-                               ? "on"
-                               : "off: " + m["reason_off"].get<std::string>();
+    const std::string on =
+        m["specular_on"].get<bool>() ? "on" : "off: " + m["reason_off"].get<std::string>();
     const std::string illum = m["illum"].is_null() ? "-" : std::to_string(m["illum"].get<int>());
     std::string name = m["name"].get<std::string>();
     if (name.size() > 24) name = name.substr(0, 21) + "...";
-    std::snprintf(b, sizeof b, "  %-24s %-9s %8s %5d %5s %-16s %-28s %10s %10s %9s\n",
-                  name.c_str(), m["lobe"].get<std::string>().c_str(), ns, m["n"].get<int>(),
-                  illum.c_str(), ks, on.c_str(),
-                  grouped(m["fragments"].get<std::uint64_t>()).c_str(),
+    std::snprintf(b, sizeof b, "  %-24s %-9s %8s %5d %5s %-16s %-28s %10s %10s %9s\n", name.c_str(),
+                  m["lobe"].get<std::string>().c_str(), ns, m["n"].get<int>(), illum.c_str(), ks,
+                  on.c_str(), grouped(m["fragments"].get<std::uint64_t>()).c_str(),
                   grouped(m["fragments_sent"].get<std::uint64_t>()).c_str(),
                   grouped(m["distinct_inputs"].get<std::uint64_t>()).c_str());
     o << b;
@@ -337,7 +335,8 @@ std::string summary_table(const Scene& s, const Frame& fr, const SceneImages& im
       grouped(c.cache_hits) + " from the result cache");
   row("unit transactions", grouped(fr.unit.transactions));
   row("unit cycles", run.engine == "rtl" ? grouped(fr.unit.cycles) : "-",
-      run.engine == "rtl" ? std::to_string(fr.unit.lanes) + " units in lockstep" : "(golden engine)");
+      run.engine == "rtl" ? std::to_string(fr.unit.lanes) + " units in lockstep"
+                          : "(golden engine)");
   o << "\nmaterials\n" << materials_table(s, fr);
   std::string ns;
   for (std::uint32_t n : n_values(fr)) ns += (ns.empty() ? "" : " ") + std::to_string(n);

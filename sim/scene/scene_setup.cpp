@@ -17,8 +17,8 @@ constexpr double kWallDepth = 0.05;   // of the box's depth: a hit nearer is the
 constexpr double kClosedShare = 0.9;  // of the probe rays: that many on a wall close the side
 
 struct Side {
-  Vec3 out;       // outward normal of the side
-  Vec3 u, v;      // the side's axes (v vertical)
+  Vec3 out;   // outward normal of the side
+  Vec3 u, v;  // the side's axes (v vertical)
   const char* name;
 };
 
@@ -80,8 +80,7 @@ void choose_lights(Scene& s, int light_samples) {
   std::string from = s.lights.empty() ? "" : "the file's (" + std::to_string(s.lights.size()) + ")";
   if (!area.empty()) {
     from += (from.empty() ? "" : " + ") + std::string("emitters (") +
-            std::to_string(count_emitters(s)) + " x " + std::to_string(light_samples) +
-            " samples)";
+            std::to_string(count_emitters(s)) + " x " + std::to_string(light_samples) + " samples)";
   }
   if (s.lights.empty() && area.empty()) {
     s.lights = default_lights(s.camera, scene_bounds(s));

@@ -8,8 +8,8 @@
 
 namespace brdf::scene {
 
-std::size_t render_sequence(const Scene& s, const RenderOptions& opts, int frames,
-                            double orbit_deg, const FrameSink& sink) {
+std::size_t render_sequence(const Scene& s, const RenderOptions& opts, int frames, double orbit_deg,
+                            const FrameSink& sink) {
   Scene frame_scene = s;  // only its camera changes from frame to frame
   util::Stopwatch t0;
   const Tracer tracer(frame_scene);
@@ -40,12 +40,10 @@ nlohmann::ordered_json frame_json(int index, const Scene& s, const Frame& fr) {
   j["unit_transactions"] = fr.unit.transactions;
   j["unit_cycles"] = fr.unit.cycles;
   j["unit_lanes"] = fr.unit.lanes;
-  j["wall_time_s"] = {{"bvh_build", fr.times.bvh},
-                      {"ray_cast_lighting", fr.times.ray_cast_lighting},
-                      {"dedup", fr.times.dedup},
-                      {"simulate", fr.times.simulate},
-                      {"shade", fr.times.shade},
-                      {"total", fr.times.total()}};
+  j["wall_time_s"] = {
+      {"bvh_build", fr.times.bvh}, {"ray_cast_lighting", fr.times.ray_cast_lighting},
+      {"dedup", fr.times.dedup},   {"simulate", fr.times.simulate},
+      {"shade", fr.times.shade},   {"total", fr.times.total()}};
   return j;
 }
 

@@ -20,8 +20,8 @@ using FrameSink = std::function<void(int index, const Scene& scene, const Frame&
 /// about the vertical axis through the centre of the scene's bounds (the camera's look-at point
 /// when the scene has no bounded object). Returns the result cache's final size: the distinct
 /// inputs simulated over the sequence.
-std::size_t render_sequence(const Scene& s, const RenderOptions& opts, int frames,
-                            double orbit_deg, const FrameSink& sink);
+std::size_t render_sequence(const Scene& s, const RenderOptions& opts, int frames, double orbit_deg,
+                            const FrameSink& sink);
 
 /// One frame's line of a sequence's metrics.json: its camera, fragments, distinct inputs, new
 /// inputs simulated, cache hits, unit cycles and wall times.

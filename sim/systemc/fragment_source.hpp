@@ -27,9 +27,9 @@ class FragmentSource : public sc_core::sc_module {
     const std::vector<sim::Vector>* list = nullptr;  ///< a fragment file; null: random
     std::uint64_t count = 0;                         ///< random fragments to send
     std::uint64_t seed = 1;
-    unsigned rate = 1;      ///< fragments offered per clock at most
-    double gap = 0.0;       ///< probability of offering nothing in a cycle
-    bool record = false;    ///< keep every sent fragment (for --dump-fragments)
+    unsigned rate = 1;    ///< fragments offered per clock at most
+    double gap = 0.0;     ///< probability of offering nothing in a cycle
+    bool record = false;  ///< keep every sent fragment (for --dump-fragments)
   };
 
   SC_HAS_PROCESS(FragmentSource);

@@ -7,12 +7,18 @@ namespace brdf::sc {
 
 nlohmann::json RunReport::to_json() const {
   nlohmann::json j;
-  j["config"] = {{"source", source},         {"label", label},
-                 {"seed", seed},             {"units", units},
-                 {"dispatch", dispatch},     {"source_rate", rate},
-                 {"in_fifo_depth", in_fifo_depth}, {"unit_fifo_depth", unit_fifo_depth},
-                 {"stall", stall},           {"gap", gap},
-                 {"clock_mhz", clock_mhz},   {"period_ps", period_ps}};
+  j["config"] = {{"source", source},
+                 {"label", label},
+                 {"seed", seed},
+                 {"units", units},
+                 {"dispatch", dispatch},
+                 {"source_rate", rate},
+                 {"in_fifo_depth", in_fifo_depth},
+                 {"unit_fifo_depth", unit_fifo_depth},
+                 {"stall", stall},
+                 {"gap", gap},
+                 {"clock_mhz", clock_mhz},
+                 {"period_ps", period_ps}};
   j["transactions"] = transactions;
   j["sent"] = sent;
   j["accepted"] = accepted;
@@ -62,9 +68,8 @@ std::string RunReport::to_text() const {
                 "  cycles %llu, stall cycles %llu (unit-cycles), source blocked %llu, unit starved "
                 "%llu (unit-cycles), latency %llu..%llu (mean %.2f)\n",
                 (unsigned long long)cycles, (unsigned long long)stall_cycles,
-                (unsigned long long)source_blocked_cycles,
-                (unsigned long long)unit_starved_cycles, (unsigned long long)latency_min,
-                (unsigned long long)latency_max, latency_mean);
+                (unsigned long long)source_blocked_cycles, (unsigned long long)unit_starved_cycles,
+                (unsigned long long)latency_min, (unsigned long long)latency_max, latency_mean);
   o << buf;
   std::snprintf(buf, sizeof buf,
                 "  throughput %.4f results/cycle = %.4g results/s simulated\n"

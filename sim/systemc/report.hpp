@@ -20,7 +20,7 @@ struct RunReport {
   unsigned rate = 1;
   unsigned in_fifo_depth = 0, unit_fifo_depth = 0;
   double stall = 0.0, gap = 0.0;
-  double clock_mhz = 0.0;        ///< effective: 1 / the period in whole picoseconds
+  double clock_mhz = 0.0;  ///< effective: 1 / the period in whole picoseconds
   std::uint64_t period_ps = 0;
   // Scoreboard
   std::uint64_t transactions = 0;  ///< fragments the source had to send
@@ -28,8 +28,8 @@ struct RunReport {
   std::uint64_t mismatches = 0, lost = 0, duplicated = 0, out_of_order = 0;
   bool timed_out = false;
   // Cycles
-  std::uint64_t cycles = 0;             ///< rising edges up to the last delivery, reset included
-  std::uint64_t stall_cycles = 0;       ///< unit-cycles with a result held by back-pressure
+  std::uint64_t cycles = 0;        ///< rising edges up to the last delivery, reset included
+  std::uint64_t stall_cycles = 0;  ///< unit-cycles with a result held by back-pressure
   std::uint64_t source_blocked_cycles = 0;  ///< input FIFO full when the source had fragments
   std::uint64_t dispatch_blocked_cycles = 0;
   std::uint64_t unit_starved_cycles = 0;  ///< unit-cycles out of reset with no fragment offered
@@ -38,7 +38,7 @@ struct RunReport {
   double latency_mean = 0.0;
   std::vector<std::uint64_t> delivered_per_unit;
   // Times
-  double simulated_s = 0.0;  ///< cycles / f_clk
+  double simulated_s = 0.0;                       ///< cycles / f_clk
   double elaboration_wall_s = 0.0, wall_s = 0.0;  ///< wall: sc_start() until the end of the run
 
   bool pass() const {

@@ -99,9 +99,7 @@ int run(const Options& o) {
 
   RunReport r;
   r.source = o.fragments.empty() ? "random" : o.fragments;
-  r.label = !o.label.empty() ? o.label
-            : o.fragments.empty() ? "random fragments"
-                                  : o.fragments;
+  r.label = !o.label.empty() ? o.label : o.fragments.empty() ? "random fragments" : o.fragments;
   r.seed = o.seed;
   r.units = o.units;
   r.dispatch = o.dispatch;

@@ -12,8 +12,8 @@ constexpr std::uint64_t kMaxPrinted = 10;  // mismatch and delivery errors print
 
 std::string describe(const UnitResult& r) {
   char buf[96];
-  std::snprintf(buf, sizeof buf, "spec %.9f (0x%04x) flags 0x%x",
-                double(r.spec) / double(kOutOne), r.spec, r.flags);
+  std::snprintf(buf, sizeof buf, "spec %.9f (0x%04x) flags 0x%x", double(r.spec) / double(kOutOne),
+                r.spec, r.flags);
   return buf;
 }
 }  // namespace
@@ -56,8 +56,8 @@ void Scoreboard::delivered(unsigned unit, const UnitResult& got, std::uint64_t c
   if (q.empty()) {
     // An output with nothing in flight: the unit made up or repeated a transaction.
     if (duplicated_++ < kMaxPrinted) {
-      std::cerr << "scoreboard: unit " << unit << " cycle " << cycle << ": output "
-                << describe(got) << " with nothing in flight (duplicated)\n";
+      std::cerr << "scoreboard: unit " << unit << " cycle " << cycle << ": output " << describe(got)
+                << " with nothing in flight (duplicated)\n";
     }
     return;
   }

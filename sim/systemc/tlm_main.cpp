@@ -35,8 +35,9 @@ struct Options {
 struct Top : sc_core::sc_module {
   brdf::sc::UnitTarget unit;
   brdf::sc::ShaderCore core;
-  Top(const sc_core::sc_module_name& n, const Options& o, const brdf::arch::Config& a, brdf::sc::Fidelity f,
-      const sc_core::sc_time& period, const std::vector<brdf::sim::Vector>& frags)
+  Top(const sc_core::sc_module_name& n, const Options& o, const brdf::arch::Config& a,
+      brdf::sc::Fidelity f, const sc_core::sc_time& period,
+      const std::vector<brdf::sim::Vector>& frags)
       : sc_module(n), unit("unit", a, f, period), core("core", frags, o.block) {
     core.socket.bind(unit.socket);
   }
@@ -58,8 +59,8 @@ std::vector<brdf::sim::Vector> checked_input(const Options& o) {
 
 int run(const Options& o) {
   using namespace brdf;
-  const sc::Fidelity f = o.fidelity == "ca" ? sc::Fidelity::CycleAccurate
-                                            : sc::Fidelity::LooselyTimed;
+  const sc::Fidelity f =
+      o.fidelity == "ca" ? sc::Fidelity::CycleAccurate : sc::Fidelity::LooselyTimed;
   const arch::Config& a = cli::arch_option(o.arch);  // InputError naming it and the known ones
   const std::vector<sim::Vector> frags = checked_input(o);
   const std::uint64_t period_ps = util::period_ps(o.clock_mhz);

@@ -101,12 +101,23 @@ tlm_response_status UnitTarget::access(tlm::tlm_generic_payload& p, sc_core::sc_
 tlm_response_status UnitTarget::read_register(tlm::tlm_generic_payload& p) const {
   std::uint32_t v = 0;
   switch (p.get_address()) {
-    case map::kId: v = map::kIdValue; break;
-    case map::kLatency: v = static_cast<std::uint32_t>(arch_.latency_cycles); break;
-    case map::kIi: v = static_cast<std::uint32_t>(arch_.initiation_interval); break;
-    case map::kMaxBlockReg: v = map::kMaxBlock; break;
-    case map::kCount: v = static_cast<std::uint32_t>(results_.size()); break;
-    default: return tlm::TLM_ADDRESS_ERROR_RESPONSE;
+    case map::kId:
+      v = map::kIdValue;
+      break;
+    case map::kLatency:
+      v = static_cast<std::uint32_t>(arch_.latency_cycles);
+      break;
+    case map::kIi:
+      v = static_cast<std::uint32_t>(arch_.initiation_interval);
+      break;
+    case map::kMaxBlockReg:
+      v = map::kMaxBlock;
+      break;
+    case map::kCount:
+      v = static_cast<std::uint32_t>(results_.size());
+      break;
+    default:
+      return tlm::TLM_ADDRESS_ERROR_RESPONSE;
   }
   map::put_word(p.get_data_ptr(), v);
   return tlm::TLM_OK_RESPONSE;

@@ -15,9 +15,9 @@
 namespace brdf::sc {
 
 struct Fragment {
-  std::uint64_t tag = 0;     ///< position in the source's stream
-  std::int32_t cos_code = 0; ///< Q1.14 code, -32768..32767
-  std::uint32_t n_code = 1;  ///< 0..1023
+  std::uint64_t tag = 0;      ///< position in the source's stream
+  std::int32_t cos_code = 0;  ///< Q1.14 code, -32768..32767
+  std::uint32_t n_code = 1;   ///< 0..1023
 
   bool operator==(const Fragment& o) const {
     return tag == o.tag && cos_code == o.cos_code && n_code == o.n_code;

@@ -72,8 +72,8 @@ void ensure_dir(const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir)) {
-    throw InputError("cannot create directory '" + dir + "': " +
-                     (ec ? ec.message() : std::string("not a directory")));
+    throw InputError("cannot create directory '" + dir +
+                     "': " + (ec ? ec.message() : std::string("not a directory")));
   }
 }
 

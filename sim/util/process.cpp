@@ -46,8 +46,8 @@ void run_or_throw(const std::string& what, const std::string& cmd, const std::st
   std::ifstream in(log);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::size_t tail = text.size() > 2000 ? text.size() - 2000 : 0;
-  throw std::runtime_error(what + " failed (exit " + std::to_string(r.exit_code()) + ", log " + log + "):\n" +
-                           text.substr(tail));
+  throw std::runtime_error(what + " failed (exit " + std::to_string(r.exit_code()) + ", log " +
+                           log + "):\n" + text.substr(tail));
 }
 
 }  // namespace brdf::util

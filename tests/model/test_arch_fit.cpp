@@ -53,7 +53,7 @@ TEST_CASE("minimax's ROM parabola is never worse than cheb-rom's, on a dense psi
     const auto [c_mmx, v_mmx] = code_error(&arch::mmx_core, n);
     CHECK(c_mmx <= code_error(&arch::cheb_core, n).first);
     CHECK(c_mmx <= arch::mmx_fit_error(n) + 5e-4);  // psi and output quantisation on top
-    CHECK(v_mmx == 0);  // the vertex rule keeps it monotone
+    CHECK(v_mmx == 0);                              // the vertex rule keeps it monotone
   }
 }
 

@@ -14,7 +14,8 @@ TEST_CASE("every architecture keeps brdf_unit's contract", "[arch][model]") {
     INFO(a.name);
     // The input format is the architecture's own (a knob of exp2log2): Q1.(cos_width - 2).
     const auto one = static_cast<std::int32_t>(pow2(a.cos_width - 2));
-    const auto min_code = -static_cast<std::int32_t>(pow2(a.cos_width - 1)), max_code = -min_code - 1;
+    const auto min_code = -static_cast<std::int32_t>(pow2(a.cos_width - 1)),
+               max_code = -min_code - 1;
     CHECK(a.eval(0, 10) == UnitResult{0, 0});
     CHECK(a.eval(-5, 10) == UnitResult{0, 0});
     CHECK(a.eval(min_code, 0) == UnitResult{0, kFlagNRange});
@@ -63,12 +64,14 @@ TEST_CASE("exp2log2 configurations: every intermediate fits its derived width", 
   }
 }
 
-TEST_CASE("exp2log2: a configuration the datapath cannot hold is refused with its name", "[arch][model]") {
+TEST_CASE("exp2log2: a configuration the datapath cannot hold is refused with its name",
+          "[arch][model]") {
   CHECK_THROWS_WITH(arch::e2l_derive({16, 14, 6, 20}), Catch::Contains("w16-l14-e6-f20"));
   CHECK_THROWS_WITH(arch::e2l_derive({16, 6, 6, 12}), Catch::Contains("fraction bits"));
 }
 
-TEST_CASE("faithful configurations: widths, exact corners and the one-LSB bound (sampled)", "[arch][model]") {
+TEST_CASE("faithful configurations: widths, exact corners and the one-LSB bound (sampled)",
+          "[arch][model]") {
   // The sweep checks every code exhaustively; this catches a broken configuration in seconds.
   for (const auto& a : arch::all()) {
     if (a.family_id != arch::Family::kFaithful) continue;
@@ -78,8 +81,8 @@ TEST_CASE("faithful configurations: widths, exact corners and the one-LSB bound 
     const auto one = static_cast<std::int32_t>(pow2(f));
     CHECK(d.g.front() == quantise(1.0 / std::log(2.0), q));  // g(0) = 1/ln 2
     CHECK(std::is_sorted(d.g.begin(), d.g.end()));           // g rises: unsigned differences
-    CHECK(arch::fai_eval(d, one, 1000) == kOutOne);           // x = 0 and e = 0: exactly 1.0
-    for (int k = 1; k <= std::min(15, f); ++k) {  // t = 2^-k must be a code (k <= F)
+    CHECK(arch::fai_eval(d, one, 1000) == kOutOne);          // x = 0 and e = 0: exactly 1.0
+    for (int k = 1; k <= std::min(15, f); ++k) {             // t = 2^-k must be a code (k <= F)
       // t = 2^-k: x = 0, so t^n = 2^(15 - k n) exactly while it is at least one LSB.
       for (int n = 1; k * n <= 15; ++n) {
         CHECK(arch::fai_eval(d, one >> k, n) == (1u << (15 - k * n)));
@@ -98,7 +101,8 @@ TEST_CASE("faithful configurations: widths, exact corners and the one-LSB bound 
   }
 }
 
-TEST_CASE("faithful: a configuration the datapath cannot hold is refused with its name", "[arch][model]") {
+TEST_CASE("faithful: a configuration the datapath cannot hold is refused with its name",
+          "[arch][model]") {
   CHECK_THROWS_WITH(arch::fai_derive({16, 13, 7, 20}), Catch::Contains("w16-l13-e7-f20"));
   CHECK_THROWS_WITH(arch::fai_derive({10, 4, 7, 20}), Catch::Contains("input width"));
   CHECK_THROWS_WITH(arch::fai_derive({16, 6, 20, 20}), Catch::Contains("exp index bits"));

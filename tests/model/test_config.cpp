@@ -38,7 +38,8 @@ TEST_CASE("a manifest name resolves to its line: names, parameters, traits", "[c
   CHECK(c.e2l.log_bits == 8);
   CHECK(c.e2l.exp_bits == 6);
   CHECK(c.e2l.frac == 18);
-  CHECK(c.params == Params{{"Arch", 2}, {"CosWidth", 16}, {"LogBits", 8}, {"ExpBits", 6}, {"Frac", 18}});
+  CHECK(c.params ==
+        Params{{"Arch", 2}, {"CosWidth", 16}, {"LogBits", 8}, {"ExpBits", 6}, {"Frac", 18}});
   CHECK(c.knobs == Params{{"cos_width", 16}, {"log_bits", 8}, {"exp_bits", 6}, {"frac", 18}});
   CHECK(c.latency_cycles == 3);  // brdf_pkg::latency_cycles(ArchE2l)
   CHECK(c.config == "input 16 bits, 256/64-entry log2/exp2 tables, Q.18");
@@ -48,7 +49,8 @@ TEST_CASE("a manifest name resolves to its line: names, parameters, traits", "[c
   CHECK(&arch::resolve("exp2log2-w16-l8-e6-f18") == &c);  // resolved once, the same entry
 }
 
-TEST_CASE("a family without knobs: the paper's unit and its cost from the formats", "[config][model]") {
+TEST_CASE("a family without knobs: the paper's unit and its cost from the formats",
+          "[config][model]") {
   const arch::Config& p = arch::resolve("paper");
   CHECK(p.family == "paper");
   CHECK(p.rtl_name == "brdf_unit");
@@ -71,7 +73,8 @@ TEST_CASE("a family without knobs: the paper's unit and its cost from the format
   CHECK(&arch::resolve("paper:w=16") == &p);
 }
 
-TEST_CASE("a knob string: equal to a line gives the line, otherwise a new stable entry", "[config][model]") {
+TEST_CASE("a knob string: equal to a line gives the line, otherwise a new stable entry",
+          "[config][model]") {
   CHECK(&arch::resolve("exp2log2:w=16,l=8,e=6,f=18") == &arch::resolve("exp2log2-w16-l8-e6-f18"));
   const arch::Config& k = arch::resolve("exp2log2:w=17,l=9,e=6,f=19");
   CHECK(k.name == "exp2log2:w=17,l=9,e=6,f=19");
@@ -79,9 +82,11 @@ TEST_CASE("a knob string: equal to a line gives the line, otherwise a new stable
   CHECK_FALSE(k.in_manifest);
   CHECK(k.cos_width == 17);
   CHECK(k.rtl_name == "brdf_unit_exp2log2_w_17_l_9_e_6_f_19");
-  CHECK(k.params == Params{{"Arch", 2}, {"CosWidth", 17}, {"LogBits", 9}, {"ExpBits", 6}, {"Frac", 19}});
+  CHECK(k.params ==
+        Params{{"Arch", 2}, {"CosWidth", 17}, {"LogBits", 9}, {"ExpBits", 6}, {"Frac", 19}});
   CHECK(k.config == "input 17 bits, 512/64-entry log2/exp2 tables, Q.19");
-  CHECK(&arch::resolve("exp2log2:f=19,e=6,l=9,w=17") == &k);  // the order of the keys does not matter
+  CHECK(&arch::resolve("exp2log2:f=19,e=6,l=9,w=17") ==
+        &k);  // the order of the keys does not matter
 }
 
 TEST_CASE("a knob left out takes the family default, its first manifest line", "[config][model]") {
@@ -94,11 +99,15 @@ TEST_CASE("a knob left out takes the family default, its first manifest line", "
 
 TEST_CASE("an out-of-range knob names the knob, its family and its range", "[config][model]") {
   CHECK(refusal("exp2log2:l=20") ==
-        "'exp2log2:l=20': knob l (index bits of the log2 (faithful: g) table) of exp2log2 must be 1..13, not 20");
+        "'exp2log2:l=20': knob l (index bits of the log2 (faithful: g) table) of exp2log2 must be "
+        "1..13, not 20");
   CHECK(refusal("correct:f=40") ==
-        "'correct:f=40': knob f (fraction bits of the log and exp intermediates) of correct must be 24..38, not 40");
-  CHECK(refusal("faithful:w=25") == "'faithful:w=25': knob w (input width in bits) of faithful must be 12..24, not 25");
-  CHECK(refusal("lyon:w=17") == "'lyon:w=17': knob w (input width in bits) of lyon must be 16..16, not 17");
+        "'correct:f=40': knob f (fraction bits of the log and exp intermediates) of correct must "
+        "be 24..38, not 40");
+  CHECK(refusal("faithful:w=25") ==
+        "'faithful:w=25': knob w (input width in bits) of faithful must be 12..24, not 25");
+  CHECK(refusal("lyon:w=17") ==
+        "'lyon:w=17': knob w (input width in bits) of lyon must be 16..16, not 17");
   CHECK(refusal("lyon:l=3") == "'lyon:l=3': lyon has no knob 'l' (its knobs: w)");
   CHECK(refusal("exp2log2:l=x") == "'exp2log2:l=x': knob l needs a whole number");
   CHECK(refusal("exp2log2:l=7,l=8") == "'exp2log2:l=7,l=8': knob l given twice");
@@ -107,12 +116,15 @@ TEST_CASE("an out-of-range knob names the knob, its family and its range", "[con
 TEST_CASE("an unknown name gets the one message: the value, the configurations, the knob form",
           "[config][model]") {
   const std::string families =
-      "; or FAMILY:KEY=VALUE,... with a family of exp2log2, faithful, correct, paper, pow-exact, cheb-rom, "
+      "; or FAMILY:KEY=VALUE,... with a family of exp2log2, faithful, correct, paper, pow-exact, "
+      "cheb-rom, "
       "schlick, lyon, minimax, segmented)";
   for (const std::string bad : {"nope", "exp3log3:w=16", "", "Paper"}) {
     INFO(bad);
     const std::string msg = refusal(bad);
-    CHECK(msg.rfind("unknown architecture '" + bad + "' (known: paper, pow-exact, exp2log2, cheb-rom, ", 0) == 0);
+    CHECK(msg.rfind(
+              "unknown architecture '" + bad + "' (known: paper, pow-exact, exp2log2, cheb-rom, ",
+              0) == 0);
     CHECK(msg.find("faithful-w20-l6-e7-f20, correct" + families) != std::string::npos);
     CHECK(msg == arch::unknown_architecture(bad).what());
   }
@@ -123,8 +135,8 @@ TEST_CASE("an unknown name gets the one message: the value, the configurations, 
 TEST_CASE("every family has traits, in brdf_pkg's order", "[config][model]") {
   const std::vector<arch::Family> f = arch::families();
   REQUIRE(f.size() == 10);
-  const char* sv[10] = {"Paper", "Pow", "E2l", "Lyon", "Cheb", "Schlick", "Minimax", "Segmented", "Faithful",
-                        "Correct"};
+  const char* sv[10] = {"Paper",   "Pow",     "E2l",       "Lyon",     "Cheb",
+                        "Schlick", "Minimax", "Segmented", "Faithful", "Correct"};
   const int latency[10] = {5, 10, 3, 4, 5, 2, 5, 5, 4, 4};
   for (std::size_t i = 0; i < f.size(); ++i) {
     CHECK(static_cast<int>(f[i]) == static_cast<int>(i));

@@ -14,7 +14,8 @@ namespace {
 const arch::CorDerived& derived() { return arch::cor_derived(arch::resolve("correct").e2l); }
 }  // namespace
 
-TEST_CASE("correct: the table holds the hardest non-tie, every entry rounded as GMP rounds it", "[correct]") {
+TEST_CASE("correct: the table holds the hardest non-tie, every entry rounded as GMP rounds it",
+          "[correct]") {
   const arch::CorDerived& d = derived();
   const int f = d.cos_frac;
   bool hardest = false;  // n = 591, cos 16332: 5.78e-8 LSB from a midpoint (brdfsim hardest)
@@ -26,7 +27,8 @@ TEST_CASE("correct: the table holds the hardest non-tie, every entry rounded as 
   }
   CHECK(hardest);
   CHECK(d.bound.closest_outside > d.bound.eps);
-  CHECK(d.table_bits == d.g.table_bits() + d.exp.table_bits() + static_cast<std::int64_t>(d.table.size()) * d.key_bits);
+  CHECK(d.table_bits == d.g.table_bits() + d.exp.table_bits() +
+                            static_cast<std::int64_t>(d.table.size()) * d.key_bits);
 }
 
 TEST_CASE("correct: the 139 exact ties round up, through the tie detector", "[correct]") {
@@ -59,14 +61,16 @@ TEST_CASE("correct: sampled inputs are the nearest code", "[correct]") {
   CHECK(wrong == 0);
 }
 
-TEST_CASE("correct: a configuration the datapath cannot hold is refused with its name", "[correct]") {
+TEST_CASE("correct: a configuration the datapath cannot hold is refused with its name",
+          "[correct]") {
   CHECK_THROWS_WITH(arch::cor_derive({16, 8, 8, 20}), Catch::Contains("w16-l8-e8-f20"));
   CHECK_THROWS_WITH(arch::resolve("correct:f=40"), Catch::Contains("24..38"));
   // Too coarse for a table: eps would reach 2^-17.
   CHECK_THROWS_WITH(arch::cor_derive({16, 1, 1, 24}), Catch::Contains("not accurate enough"));
 }
 
-TEST_CASE("correct: the measured error before the final rounding stays within eps", "[correct][.exhaustive]") {
+TEST_CASE("correct: the measured error before the final rounding stays within eps",
+          "[correct][.exhaustive]") {
   const arch::Config& a = arch::resolve("correct");
   const ErrorBudget b = measure_error_budget(a);
   CHECK(b.row("before_final").max_abs <= b.eps);

@@ -50,7 +50,7 @@ TEST_CASE("code round trips through ports and formats", "[fixed]") {
   }
   for (std::int64_t c = 0; c < pow2(kOut.width); ++c) REQUIRE(encode(decode(c, kOut), kOut) == c);
   CHECK(encode(1.0, kCos) == kCosOne);
-  CHECK(encode(5.0, kCos) == kCosMaxCode);   // saturates
+  CHECK(encode(5.0, kCos) == kCosMaxCode);  // saturates
   CHECK(encode(-5.0, kCos) == kCosMinCode);
   CHECK(encode(1.0, kOut) == kOutOne);
   CHECK(encode(-0.1, kOut) == 0);

@@ -52,11 +52,10 @@ class WidthRanges {
   }
 
  private:
-  Range r_[9] = {{"u", kUWidth, false},          {"psi", kPsi.width, false},
-                 {"A", spec::kAWidth, true},     {"B", spec::kBWidth, true},
-                 {"s1", spec::kS1Width, true},   {"h1", spec::kH1Width, true},
-                 {"s2", spec::kS2Width, true},   {"f", spec::kFWidth, true},
-                 {"out", kOut.width, false}};
+  Range r_[9] = {
+      {"u", kUWidth, false},        {"psi", kPsi.width, false},   {"A", spec::kAWidth, true},
+      {"B", spec::kBWidth, true},   {"s1", spec::kS1Width, true}, {"h1", spec::kH1Width, true},
+      {"s2", spec::kS2Width, true}, {"f", spec::kFWidth, true},   {"out", kOut.width, false}};
 };
 
 }  // namespace
@@ -105,7 +104,8 @@ TEST_CASE("output is non-decreasing in cos and never above 1.0, for every n", "[
     std::uint32_t prev = 0;
     for (std::int32_t c = kCosMinCode; c <= kCosMaxCode; ++c) {
       const std::uint32_t y = eval(c, n).spec;
-      if (y < prev || y > kOutOne) FAIL("n " << n << " cos " << c << ": " << y << " after " << prev);
+      if (y < prev || y > kOutOne)
+        FAIL("n " << n << " cos " << c << ": " << y << " after " << prev);
       prev = y;
     }
   }
@@ -145,7 +145,8 @@ TEST_CASE("every intermediate fits its RTL width (sampled: every n code, every 7
   WidthRanges w;
   for (std::uint32_t n = 0; n < kNCodes; ++n) {
     for (std::int32_t c = kCosMinCode; c <= kCosMaxCode; c += 7) w.add(c, n);
-    for (std::int32_t c : {kCosMinCode, -1, 0, 1, 2, kCosOne - 1, kCosOne, kCosMaxCode}) w.add(c, n);
+    for (std::int32_t c : {kCosMinCode, -1, 0, 1, 2, kCosOne - 1, kCosOne, kCosMaxCode})
+      w.add(c, n);
   }
   w.check();
 }

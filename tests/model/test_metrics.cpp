@@ -81,9 +81,9 @@ TEST_CASE("overlapping ranges refuse to merge", "[metrics]") {
 
 TEST_CASE("metric definitions on hand-made samples", "[metrics]") {
   ErrorStats s;
-  s.add(1, 100, 0.5, 0.5, true);      // exact
-  s.add(2, 90, 0.4, 0.5, true);       // falls: a monotonicity violation; rel 0.2; display 26
-  s.add(3, 95, 0.3, 0.0, false);      // ref 0: not in the core, no relative error
+  s.add(1, 100, 0.5, 0.5, true);  // exact
+  s.add(2, 90, 0.4, 0.5, true);   // falls: a monotonicity violation; rel 0.2; display 26
+  s.add(3, 95, 0.3, 0.0, false);  // ref 0: not in the core, no relative error
   s.add_nearest(100, 100);
   s.add_nearest(90, 91);  // one code off the nearest
   s.add_nearest(95, 95);

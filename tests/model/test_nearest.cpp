@@ -17,7 +17,7 @@ TEST_CASE("nearest_code: hand-computed cases, ties up, clamps", "[nearest]") {
   // 192^2 / 2^13 = 36864 / 8192 = 4.5 exactly: the tie goes up.
   CHECK(nearest_code_exact(192, 2, 14) == 5);
   CHECK(nearest_code(192, 2, 14) == 5);
-  CHECK(nearest_code(191, 2, 14) == 4);  // 36481 / 8192 = 4.453
+  CHECK(nearest_code(191, 2, 14) == 4);    // 36481 / 8192 = 4.453
   CHECK(nearest_code(8192, 16, 14) == 1);  // 0.5^16 = 2^-16: half an LSB, up
   CHECK(nearest_code(8192, 17, 14) == 0);  // 2^-17: a quarter LSB
   for (std::int64_t k : {1, 77, 8191, 16383}) CHECK(nearest_code(k, 1, 14) == 2 * k);
@@ -85,7 +85,8 @@ TEST_CASE("nearest_code equals 128-bit integer rounding for every code, n <= 9",
     for (std::int64_t k = 1; k < 16384; ++k) {
       u128 x = 1;
       for (int i = 0; i < n; ++i) x *= static_cast<u128>(k);
-      const auto want = static_cast<std::uint32_t>(s <= 0 ? x << -s : (x + (u128{1} << (s - 1))) >> s);
+      const auto want =
+          static_cast<std::uint32_t>(s <= 0 ? x << -s : (x + (u128{1} << (s - 1))) >> s);
       PowSeries ser(std::ldexp(static_cast<double>(k), -14));
       for (int i = 1; i < n; ++i) ser.next();
       INFO("k = " << k << " n = " << n);
@@ -144,8 +145,8 @@ std::uint64_t exhaustive_mismatches(int frac) {
                static_cast<std::uint32_t>(mpz_tstbit(x, static_cast<mp_bitcnt_t>(s - 1)));
       }
       if (nearest_code(k, n, frac, ser.value()) != want && bad++ < 5) {
-        std::printf("frac %d k %lld n %d: nearest_code %u, exact %u\n", frac, static_cast<long long>(k), n,
-                    nearest_code(k, n, frac, ser.value()), want);
+        std::printf("frac %d k %lld n %d: nearest_code %u, exact %u\n", frac,
+                    static_cast<long long>(k), n, nearest_code(k, n, frac, ser.value()), want);
       }
     }
   }

@@ -24,9 +24,9 @@ TEST_CASE("paper fit values at both sides of each border", "[fit]") {
     double A, B;
   };
   // Hand-evaluated from the paper's formulas.
-  const Case cases[] = {{1, -0.432, -0.176},     {31, -8.592, -0.716},  {32, -8.864, -0.700},
-                        {63, -17.296, -1.010},   {64, -17.568, -1.020}, {255, -69.520, -1.975},
-                        {256, -69.792, -1.968},  {1000, -272.160, -4.200}};
+  const Case cases[] = {{1, -0.432, -0.176},    {31, -8.592, -0.716},    {32, -8.864, -0.700},
+                        {63, -17.296, -1.010},  {64, -17.568, -1.020},   {255, -69.520, -1.975},
+                        {256, -69.792, -1.968}, {1000, -272.160, -4.200}};
   for (const auto& c : cases) {
     INFO("n = " << c.n);
     CHECK(paper_coeffs(c.n).A == Approx(c.A).margin(1e-12));

@@ -10,7 +10,8 @@
 #include "sim/harness.hpp"
 
 #if !defined(BRDF_RTL_CONFIGS) || !defined(BRDF_HANDSHAKE_CONFIGS)
-#error "BRDF_RTL_CONFIGS (the configurations the RTL tests run, comma-separated, empty: all) and BRDF_HANDSHAKE_CONFIGS"
+#error \
+    "BRDF_RTL_CONFIGS (the configurations the RTL tests run, comma-separated, empty: all) and BRDF_HANDSHAKE_CONFIGS"
 #endif
 
 namespace brdf::testvec {

@@ -20,7 +20,8 @@ arch::BlockEval block_of(const arch::CorDerived& d) {
 }
 }  // namespace
 
-TEST_CASE("correct: every input, RTL against golden, is the nearest code", "[correct][.exhaustive]") {
+TEST_CASE("correct: every input, RTL against golden, is the nearest code",
+          "[correct][.exhaustive]") {
   sim::SweepConfig cfg = sim::sweep_config(arch::resolve("correct"));
   cfg.progress = false;
   const sim::SweepResult r = sim::run_sweep(cfg);
@@ -29,7 +30,8 @@ TEST_CASE("correct: every input, RTL against golden, is the nearest code", "[cor
   CHECK(r.not_nearest() == 0);
 }
 
-TEST_CASE("correct: a planted wrong table entry fails the exhaustive check", "[correct][.exhaustive]") {
+TEST_CASE("correct: a planted wrong table entry fails the exhaustive check",
+          "[correct][.exhaustive]") {
   const arch::Config& a = arch::resolve("correct");
   arch::CorDerived planted = arch::cor_derived(a.e2l);
   REQUIRE(!planted.table.empty());
@@ -40,7 +42,7 @@ TEST_CASE("correct: a planted wrong table entry fails the exhaustive check", "[c
   cfg.golden_block = block_of(planted);
   cfg.rtl = false;  // the planted golden model over every input: one output off the nearest
   CHECK(sim::run_sweep(cfg).not_nearest() == 1);
-  cfg.rtl = true;   // against the RTL at the entry's n: one mismatch
+  cfg.rtl = true;  // against the RTL at the entry's n: one mismatch
   cfg.n_codes = {static_cast<std::uint32_t>(e.n)};
   CHECK(sim::run_sweep(cfg).mismatches == 1);
 }

@@ -13,7 +13,8 @@ using namespace brdf;
 
 namespace {
 
-std::vector<sim::Vector> random_legal(const arch::Config& a, std::size_t count, std::uint64_t seed) {
+std::vector<sim::Vector> random_legal(const arch::Config& a, std::size_t count,
+                                      std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   const std::int32_t hi = (std::int32_t{1} << (a.cos_width - 1)) - 1;
   std::uniform_int_distribution<std::int32_t> cos(-hi - 1, hi);
@@ -25,7 +26,8 @@ std::vector<sim::Vector> random_legal(const arch::Config& a, std::size_t count, 
 
 }  // namespace
 
-TEST_CASE("every architecture's lanes model equals its golden model at every group boundary", "[rtl]") {
+TEST_CASE("every architecture's lanes model equals its golden model at every group boundary",
+          "[rtl]") {
   for (const arch::Config* ap : testvec::test_archs()) {
     const arch::Config& a = *ap;
     const int lanes = sim::make_rtl_unit(a, sim::Model::kLanes)->lanes();

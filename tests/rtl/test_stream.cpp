@@ -18,7 +18,8 @@ TEST_CASE("every architecture passes every regression set", "[rtl]") {
     const arch::Config& a = *ap;
     const auto unit = sim::make_rtl_unit(a);
     for (const sim::StimulusSet& s : sim::regression_sets(a)) {
-      INFO("arch " << a.name << ", set '" << s.name << "', seed " << s.opts.seed << ", stall " << s.opts.stall);
+      INFO("arch " << a.name << ", set '" << s.name << "', seed " << s.opts.seed << ", stall "
+                   << s.opts.stall);
       CHECK(sim::first_failure(*unit, a, s).empty());
     }
   }
@@ -71,7 +72,8 @@ TEST_CASE("every architecture: reset in mid-stream drops what is in flight, the 
   }
 }
 
-TEST_CASE("a regression set that differs from the golden model is reported, naming the input", "[rtl]") {
+TEST_CASE("a regression set that differs from the golden model is reported, naming the input",
+          "[rtl]") {
   // The check itself can fail: the paper's RTL against exp2log2's golden model differs.
   const arch::Config& paper = *arch::find("paper");
   const arch::Config& other = *arch::find("exp2log2");
@@ -80,7 +82,8 @@ TEST_CASE("a regression set that differs from the golden model is reported, nami
   CHECK_THAT(why, Catch::Contains("cos ") && Catch::Contains("golden 0x"));
 }
 
-TEST_CASE("a configuration off the manifest is built on first use and equals its golden model", "[rtl]") {
+TEST_CASE("a configuration off the manifest is built on first use and equals its golden model",
+          "[rtl]") {
   // Knobs no manifest line has: its tables, RTL and models are made for it alone.
   const arch::Config& a = arch::resolve("exp2log2:w=13,l=5,e=5,f=18");
   REQUIRE(!a.in_manifest);

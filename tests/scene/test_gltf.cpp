@@ -118,8 +118,8 @@ TEST_CASE("camera rule: a Cornell box is seen from its open side, at the height 
 
 TEST_CASE("glTF: the mapping n = 2/alpha^2 - 2, alpha = roughness^2", "[scene][gltf]") {
   CHECK(gltf_exponent(1.0) == 0.0);
-  CHECK(gltf_exponent(0.5) == Approx(30.0));   // alpha 0.25: 2/0.0625 - 2
-  CHECK(gltf_exponent(0.25) == Approx(510.0)); // alpha 0.0625
+  CHECK(gltf_exponent(0.5) == Approx(30.0));    // alpha 0.25: 2/0.0625 - 2
+  CHECK(gltf_exponent(0.25) == Approx(510.0));  // alpha 0.0625
   CHECK(std::isinf(gltf_exponent(0.0)));
 }
 
@@ -131,7 +131,7 @@ TEST_CASE("glTF: clearcoat is a second lobe with its own n; specular 0 and unlit
   CHECK(s.camera.position.z == Approx(12.0).epsilon(1e-6));  // placed once by its node
   const Material& base = named(s, "clearcoat_red", "base");
   const Material& coat = named(s, "clearcoat_red", "clearcoat");
-  CHECK(base.n == 13);  // roughness 0.6: 2/0.1296 - 2 = 13.43
+  CHECK(base.n == 13);   // roughness 0.6: 2/0.1296 - 2 = 13.43
   CHECK(coat.n == 510);  // clearcoat roughness 0.25
   CHECK(&s.materials[base.coat] == &coat);
   CHECK(named(s, "gold_metal", "base").specular.x == Approx(1.0));  // metal: F0 = base colour

@@ -42,8 +42,8 @@ Material one(const std::string& mtl, std::vector<std::string>* notes = nullptr) 
   Files f;
   f.texts["m/a.mtl"] = "newmtl m\n" + mtl;
   const ObjMesh mesh =
-      parse_obj("m/a.obj", std::string("mtllib a.mtl\n") + kTri + "usemtl m\nf 1 2 3\n",
-                f.reader(), true, true);
+      parse_obj("m/a.obj", std::string("mtllib a.mtl\n") + kTri + "usemtl m\nf 1 2 3\n", f.reader(),
+                true, true);
   REQUIRE(mesh.materials.size() == 1);
   if (notes) *notes = mesh.notes;
   return mesh.materials[0];
@@ -156,9 +156,9 @@ TEST_CASE("what the unit does not model is listed once", "[scene][obj][mtl]") {
   f.texts["m/a.mtl"] =
       "newmtl a\nKs 1 1 1\nmap_Kd a.png\nd 0.5\nNi 1.5\nillum 7\n"
       "newmtl b\nKs 1 1 1\nmap_Kd b.png\nd 0.5\n";
-  const ObjMesh mesh = parse_obj(
-      "m/a.obj", std::string("mtllib a.mtl\n") + kTri + "vt 0 0\nusemtl a\nf 1 2 3\n", f.reader(),
-      true, true);
+  const ObjMesh mesh =
+      parse_obj("m/a.obj", std::string("mtllib a.mtl\n") + kTri + "vt 0 0\nusemtl a\nf 1 2 3\n",
+                f.reader(), true, true);
   std::map<std::string, int> count;
   for (const auto& n : mesh.notes) ++count[n];
   for (const auto& [n, k] : count) CHECK(k == 1);
@@ -189,10 +189,10 @@ TEST_CASE("vertex normals are interpolated; faces without them use the face norm
     CHECK(h.p.x == Approx(0.25));
     CHECK(h.p.y == Approx(0.5));
     CHECK(h.t == Approx(5.0));
-    const Vec3 want = smooth ? normalize(normalize(Vec3{-1, 0, 1}) * 0.25 +
-                                         normalize(Vec3{1, 0, 1}) * 0.25 +
-                                         normalize(Vec3{0, 1, 1}) * 0.5)
-                             : Vec3{0, 0, 1};
+    const Vec3 want =
+        smooth ? normalize(normalize(Vec3{-1, 0, 1}) * 0.25 + normalize(Vec3{1, 0, 1}) * 0.25 +
+                           normalize(Vec3{0, 1, 1}) * 0.5)
+               : Vec3{0, 0, 1};
     CHECK(h.n.x == Approx(want.x).margin(1e-12));
     CHECK(h.n.y == Approx(want.y).margin(1e-12));
     CHECK(h.n.z == Approx(want.z).margin(1e-12));
@@ -249,9 +249,9 @@ TEST_CASE("Debian's assimp test models: the broken ones fail naming file and lin
     return std::string("(no error)");
   };
   // Its mtllib names a file that is not there (the MTL is cube_mtllib_after_g.mtl).
-  CHECK(err("cube_mtllib_after_g.obj").find("cube_mtllib_after_g.obj:2: mtllib "
-                                            "'cube_mtllib_after_g.mat': cannot read") !=
-        std::string::npos);
+  CHECK(err("cube_mtllib_after_g.obj")
+            .find("cube_mtllib_after_g.obj:2: mtllib "
+                  "'cube_mtllib_after_g.mat': cannot read") != std::string::npos);
   // "3.1+e2" is not a number.
   CHECK(err("number_formats.obj").find("number_formats.obj:11: bad number '3.1+e2'") !=
         std::string::npos);

@@ -279,8 +279,8 @@ TEST_CASE("OBJ scene: a material whose highlight is off sends nothing to the uni
 TEST_CASE("OBJ scenes: the RTL image equals the golden image bit for bit", "[scene][rtl][obj]") {
   for (const char* name : {"showcase.obj", "obj_in_json.json"}) {
     INFO(name);
-    const Scene s = std::string(name) == "showcase.obj" ? showcase(160, 90)
-                                                         : bundled("obj_in_json", 160, 90);
+    const Scene s =
+        std::string(name) == "showcase.obj" ? showcase(160, 90) : bundled("obj_in_json", 160, 90);
     RenderOptions rtl;
     rtl.engine = Engine::kRtl;
     const Frame r = render(s, rtl);
@@ -297,23 +297,23 @@ TEST_CASE("sequence: one result cache, each distinct input simulated once", "[sc
   std::set<std::uint32_t> all;
   std::uint64_t simulated = 0, distinct_sum = 0;
   std::vector<Frame> frames;
-  const std::size_t total = render_sequence(s, golden(), 3, 8.0, [&](int k, const Scene& fs,
-                                                                     const Frame& fr) {
-    INFO("frame " << k);
-    CHECK(fr.counts.new_inputs + fr.counts.cache_hits == fr.counts.distinct);
-    CHECK(fr.unit.transactions == fr.counts.new_inputs);
-    std::uint64_t fresh = 0;
-    for (const auto& v : fr.inputs) fresh += all.insert(input_key(v.cos_code, v.n_code)).second;
-    CHECK(fresh == fr.counts.new_inputs);  // new = not in any earlier frame
-    if (k == 0) CHECK(fr.counts.cache_hits == 0);
-    if (k > 0) CHECK(fr.counts.cache_hits > 0);
-    simulated += fr.counts.new_inputs;
-    distinct_sum += fr.counts.distinct;
-    // The cache changes no pixel: the frame alone, with its own fresh cache, is the same image.
-    const Frame alone = render(fs, golden());
-    CHECK(alone.hw == fr.hw);
-    frames.push_back(fr);
-  });
+  const std::size_t total =
+      render_sequence(s, golden(), 3, 8.0, [&](int k, const Scene& fs, const Frame& fr) {
+        INFO("frame " << k);
+        CHECK(fr.counts.new_inputs + fr.counts.cache_hits == fr.counts.distinct);
+        CHECK(fr.unit.transactions == fr.counts.new_inputs);
+        std::uint64_t fresh = 0;
+        for (const auto& v : fr.inputs) fresh += all.insert(input_key(v.cos_code, v.n_code)).second;
+        CHECK(fresh == fr.counts.new_inputs);  // new = not in any earlier frame
+        if (k == 0) CHECK(fr.counts.cache_hits == 0);
+        if (k > 0) CHECK(fr.counts.cache_hits > 0);
+        simulated += fr.counts.new_inputs;
+        distinct_sum += fr.counts.distinct;
+        // The cache changes no pixel: the frame alone, with its own fresh cache, is the same image.
+        const Frame alone = render(fs, golden());
+        CHECK(alone.hw == fr.hw);
+        frames.push_back(fr);
+      });
   CHECK(total == all.size());
   CHECK(simulated == all.size());
   CHECK(simulated < distinct_sum);

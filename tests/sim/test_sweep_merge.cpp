@@ -11,8 +11,8 @@ namespace {
 
 using brdf::InputError;
 using brdf::sim::merge_shard_reports;
-using brdf::sim::sweep_to_json;
 using brdf::sim::ShardReport;
+using brdf::sim::sweep_to_json;
 
 // A per_n entry: the fields sweep_from_json reads.
 std::string per_n(int n, int count, double max_abs, int max_abs_code, const char* sum_sq,

@@ -22,10 +22,12 @@ std::string radix_of(const std::string& gtkw, const std::string& path) {
   return gtkw.substr(start + 1, at - start - 1);
 }
 
-std::vector<sim::TraceSignal> scope(const std::string& prefix, const std::vector<std::pair<std::string, int>>& leaves) {
+std::vector<sim::TraceSignal> scope(const std::string& prefix,
+                                    const std::vector<std::pair<std::string, int>>& leaves) {
   std::vector<sim::TraceSignal> v;
   for (const auto& [name, width] : leaves) {
-    v.push_back({prefix + "." + name + (width > 1 ? "[" + std::to_string(width - 1) + ":0]" : ""), width});
+    v.push_back(
+        {prefix + "." + name + (width > 1 ? "[" + std::to_string(width - 1) + ":0]" : ""), width});
   }
   return v;
 }
@@ -39,16 +41,20 @@ TEST_CASE("gtkw: a Verilator trace of segmented, signed where its RTL says so", 
   text << in.rdbuf();
   const auto signals = sim::vcd_signals(text.str());
   REQUIRE(signals.size() > 100);
-  const auto signed_paths = sim::signed_signals(signals, sim::config_rtl(arch::resolve("segmented")));
+  const auto signed_paths =
+      sim::signed_signals(signals, sim::config_rtl(arch::resolve("segmented")));
   const std::string core = "TOP.brdf_unit.gen_horner.u_core";
-  for (const std::string& p : std::vector<std::string>{core + ".s2_ax", core + ".s2_bsh", core + ".s2_h1_q", core + ".s3_f",
-                              "TOP.brdf_unit.gen_horner.gen_segmented.u_select.diff", "TOP.brdf_unit.in_cos_i",
-                              core + ".sel_a_i", core + ".s1_a_q", core + ".s1_c_q", core + ".u_h1.in_i", core + ".u_acos.u_round.in_i"}) {
+  for (const std::string& p : std::vector<std::string>{
+           core + ".s2_ax", core + ".s2_bsh", core + ".s2_h1_q", core + ".s3_f",
+           "TOP.brdf_unit.gen_horner.gen_segmented.u_select.diff", "TOP.brdf_unit.in_cos_i",
+           core + ".sel_a_i", core + ".s1_a_q", core + ".s1_c_q", core + ".u_h1.in_i",
+           core + ".u_acos.u_round.in_i"}) {
     INFO(p);
     CHECK(signed_paths.count(p) == 1);
   }
-  for (const std::string& p : std::vector<std::string>{core + ".u_acos.s1_diff_q", core + ".s1_x_q", "TOP.brdf_unit.out_spec_o",
-                              core + ".u_acos.u_lzc.in_i"}) {
+  for (const std::string& p :
+       std::vector<std::string>{core + ".u_acos.s1_diff_q", core + ".s1_x_q",
+                                "TOP.brdf_unit.out_spec_o", core + ".u_acos.u_lzc.in_i"}) {
     INFO(p);
     CHECK(signed_paths.count(p) == 0);
   }
@@ -61,27 +67,30 @@ TEST_CASE("gtkw: a Verilator trace of segmented, signed where its RTL says so", 
   CHECK(radix_of(gtkw, "TOP.brdf_unit.in_valid_i") == "@28");
 }
 
-TEST_CASE("gtkw: each core's signed signals, one name signed in one core and not another", "[wave]") {
+TEST_CASE("gtkw: each core's signed signals, one name signed in one core and not another",
+          "[wave]") {
   const auto rtl = sim::config_rtl(arch::resolve("paper"));  // every module of rtl/brdf.f
-  const std::vector<std::pair<std::string, int>> ports = {{"clk_i", 1}, {"rst_ni", 1}, {"en_i", 1},
-                                                          {"t_i", 14}, {"n_i", 10}, {"spec_o", 16}};
+  const std::vector<std::pair<std::string, int>> ports = {
+      {"clk_i", 1}, {"rst_ni", 1}, {"en_i", 1}, {"t_i", 14}, {"n_i", 10}, {"spec_o", 16}};
   auto with = [&](std::vector<std::pair<std::string, int>> extra) {
     extra.insert(extra.end(), ports.begin(), ports.end());
     return extra;
   };
   std::vector<sim::TraceSignal> all;
-  for (auto part : {scope("TOP.brdf_unit.gen_e2l.u_core", with({{"s1_l", 27}, {"s1_q", 27}, {"s2_y", 37}, {"s2_q", 37}})),
-                    scope("TOP.brdf_unit.gen_faithful.u_core",
-                          with({{"s2_xgr", 30}, {"s2_q", 27}, {"s3_big_l", 37}, {"s3_q", 37}})),
-                    scope("TOP.brdf_unit.gen_lyon.u_core", with({{"s1_v", 27}, {"s1_q", 16}, {"s2_q", 16}}))}) {
+  for (auto part :
+       {scope("TOP.brdf_unit.gen_e2l.u_core",
+              with({{"s1_l", 27}, {"s1_q", 27}, {"s2_y", 37}, {"s2_q", 37}})),
+        scope("TOP.brdf_unit.gen_faithful.u_core",
+              with({{"s2_xgr", 30}, {"s2_q", 27}, {"s3_big_l", 37}, {"s3_q", 37}})),
+        scope("TOP.brdf_unit.gen_lyon.u_core", with({{"s1_v", 27}, {"s1_q", 16}, {"s2_q", 16}}))}) {
     all.insert(all.end(), part.begin(), part.end());
   }
   const auto s = sim::signed_signals(all, rtl);
   const std::set<std::string> want = {
-      "TOP.brdf_unit.gen_e2l.u_core.s1_l",          "TOP.brdf_unit.gen_e2l.u_core.s1_q",
-      "TOP.brdf_unit.gen_e2l.u_core.s2_y",          "TOP.brdf_unit.gen_e2l.u_core.s2_q",
-      "TOP.brdf_unit.gen_faithful.u_core.s2_xgr",   "TOP.brdf_unit.gen_faithful.u_core.s3_big_l",
-      "TOP.brdf_unit.gen_faithful.u_core.s3_q",     "TOP.brdf_unit.gen_lyon.u_core.s1_v"};
+      "TOP.brdf_unit.gen_e2l.u_core.s1_l",        "TOP.brdf_unit.gen_e2l.u_core.s1_q",
+      "TOP.brdf_unit.gen_e2l.u_core.s2_y",        "TOP.brdf_unit.gen_e2l.u_core.s2_q",
+      "TOP.brdf_unit.gen_faithful.u_core.s2_xgr", "TOP.brdf_unit.gen_faithful.u_core.s3_big_l",
+      "TOP.brdf_unit.gen_faithful.u_core.s3_q",   "TOP.brdf_unit.gen_lyon.u_core.s1_v"};
   CHECK(s == want);
 }
 
@@ -106,9 +115,15 @@ TEST_CASE("gtkw: the whole save file of a small trace, groups in data-flow order
       "[sst_width] 260\n[signals_width] 360\n[sst_expanded] 1\n[sst_vpaned_height] 250\n"
       "@200\n-Inputs\n@28\nTOP.brdf_unit.clk_i\n@420\nTOP.brdf_unit.in_cos_i[15:0]\n"
       "@200\n-u_acos stage 1\n@24\nTOP.brdf_unit.u_acos.s1_diff_q[14:0]\n"
-      "@200\n-u_core stage 1\n@24\n" + core + ".s1_x_q[13:0]\n"
-      "@200\n-u_core stage 2\n@420\n" + core + ".s2_ax[42:0]\n"
-      "@200\n-Pipeline control\n@28\n" + core + ".valid_q\n"
+      "@200\n-u_core stage 1\n@24\n" +
+      core +
+      ".s1_x_q[13:0]\n"
+      "@200\n-u_core stage 2\n@420\n" +
+      core +
+      ".s2_ax[42:0]\n"
+      "@200\n-Pipeline control\n@28\n" +
+      core +
+      ".valid_q\n"
       "@200\n-Outputs\n@24\nTOP.brdf_unit.out_spec_o[15:0]\n@28\nTOP.brdf_unit.out_flags_o[1:0]\n";
   CHECK(sim::gtkw_save_file("u.fst", signals, signed_paths, 10000) == want);
   // 10 ps a clock: 2^-4 ps a pixel, GTKWave's zoom -4.

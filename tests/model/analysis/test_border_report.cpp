@@ -1,5 +1,6 @@
-// The numerical-stability report (model/analysis/border_report.hpp) holds the numbers docs/stability.md
-// quotes: the B(n) border jumps, the output steps in n, and each internal width used.
+// The numerical-stability report (model/analysis/border_report.hpp) holds the numbers
+// docs/stability.md quotes: the B(n) border jumps, the output steps in n, and each internal width
+// used.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <iterator>
@@ -15,7 +16,8 @@ TEST_CASE("border report: B(n) jumps of the fit, the RTL and exact eq. 3.5", "[b
   const auto bs = measure_border_jumps();
   const int lo[] = {31, 63, 255};
   REQUIRE(bs.size() == std::size(lo));
-  const double fit_jump[] = {+0.016, -0.010, +0.007};  // the paper's fitted B(n) (model/paper_fit.hpp), by hand
+  const double fit_jump[] = {+0.016, -0.010,
+                             +0.007};  // the paper's fitted B(n) (model/paper_fit.hpp), by hand
   for (std::size_t i = 0; i < bs.size(); ++i) {
     const BorderJump& b = bs[i];
     INFO("border " << b.n_lo << "/" << b.n_hi);

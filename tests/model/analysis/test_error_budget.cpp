@@ -9,7 +9,8 @@
 
 using namespace brdf;
 
-TEST_CASE("faithful budget: total = the golden model's worst error, rows chain, under 2^-15", "[model][budget]") {
+TEST_CASE("faithful budget: total = the golden model's worst error, rows chain, under 2^-15",
+          "[model][budget]") {
   const arch::Config& a = *arch::find("faithful");
   const ErrorBudget b = measure_error_budget(a, 2);
   const arch::FaiDerived& d = arch::fai_derived(a.e2l);
@@ -17,7 +18,8 @@ TEST_CASE("faithful budget: total = the golden model's worst error, rows chain, 
   double worst = 0;
   for (int n = kNMin; n <= kNMax; ++n) {
     for (std::int32_t c = 1; c <= one; ++c) {
-      worst = std::max(worst, std::fabs(arch::fai_eval(d, c, n) / 32768.0 - std::pow(double(c) / one, n)));
+      worst = std::max(worst,
+                       std::fabs(arch::fai_eval(d, c, n) / 32768.0 - std::pow(double(c) / one, n)));
     }
   }
   CHECK(b.row("total").max_abs == Approx(worst).epsilon(1e-9));
@@ -26,7 +28,8 @@ TEST_CASE("faithful budget: total = the golden model's worst error, rows chain, 
   CHECK(b.row("before_final").max_abs < 1.0 / 65536);
   // Triangle inequality: the chain of stages bounds each summary row.
   double chain = 0;
-  for (const char* r : {"g_approx", "g_round", "l_round", "exp_approx", "exp_round"}) chain += b.row(r).max_abs;
+  for (const char* r : {"g_approx", "g_round", "l_round", "exp_approx", "exp_round"})
+    chain += b.row(r).max_abs;
   CHECK(b.row("before_final").max_abs <= chain * (1 + 1e-12));
   CHECK(b.row("total").max_abs <= (chain + b.row("final").max_abs) * (1 + 1e-12));
 }

@@ -7,7 +7,9 @@
 using namespace brdf;
 
 namespace {
-std::uint64_t table_at(const HardestN& h, int a) { return h.table.at(static_cast<std::size_t>(a - kTableAccLo)); }
+std::uint64_t table_at(const HardestN& h, int a) {
+  return h.table.at(static_cast<std::size_t>(a - kTableAccLo));
+}
 }  // namespace
 
 TEST_CASE("hardest_for_n: the brute-force figures at n = 2, 5, 100, 1000", "[hardest]") {

@@ -21,10 +21,12 @@ std::set<std::string> names(const std::vector<const arch::Config*>& v) {
 
 }  // namespace
 
-TEST_CASE("design's candidates: every family at its width, manifest knobs among them", "[arch][design]") {
+TEST_CASE("design's candidates: every family at its width, manifest knobs among them",
+          "[arch][design]") {
   const auto c16 = sim::design::candidates(16);
   const auto n16 = names(c16);
-  for (const char* m : {"paper", "pow-exact", "schlick", "faithful-w16-l6-e7-f16", "exp2log2-w16-l8-e6-f18"}) {
+  for (const char* m :
+       {"paper", "pow-exact", "schlick", "faithful-w16-l6-e7-f16", "exp2log2-w16-l8-e6-f18"}) {
     INFO(m);
     REQUIRE(n16.count(m) == 1);
   }
@@ -37,10 +39,14 @@ TEST_CASE("design's candidates: every family at its width, manifest knobs among 
   REQUIRE(n18.count("exp2log2-w18-l8-e6-f22") == 1);
 }
 
-TEST_CASE("design's cost fit recovers a linear cost and drops features with few points", "[arch][design]") {
-  auto cost = [](const arch::Config& a) { return 300.0 + 0.05 * double(a.table_bits) + 40.0 * a.e2l.frac; };
+TEST_CASE("design's cost fit recovers a linear cost and drops features with few points",
+          "[arch][design]") {
+  auto cost = [](const arch::Config& a) {
+    return 300.0 + 0.05 * double(a.table_bits) + 40.0 * a.e2l.frac;
+  };
   std::vector<sim::design::CostPoint> pts;
-  for (const char* s : {"faithful", "faithful-w16-l6-e7-f16", "faithful-w16-l6-e6-f20", "faithful:w=16,l=8,e=7,f=18"}) {
+  for (const char* s : {"faithful", "faithful-w16-l6-e7-f16", "faithful-w16-l6-e6-f20",
+                        "faithful:w=16,l=8,e=7,f=18"}) {
     const auto& a = arch::resolve(s);
     pts.push_back({&a, cost(a)});
   }
@@ -83,17 +89,20 @@ TEST_CASE("design's device cost is logic cells, then DSPs, then block RAM", "[ar
   REQUIRE(sim::design::cost_key(b, false) < sim::design::cost_key(a, false));
 }
 
-TEST_CASE("design's manifest line is the manifest's own for a manifest configuration", "[arch][design]") {
+TEST_CASE("design's manifest line is the manifest's own for a manifest configuration",
+          "[arch][design]") {
   std::ifstream in(std::string(BRDF_RTL_DIR) + "/../model/arch_manifest.def");
   std::stringstream def;
   def << in.rdbuf();
   REQUIRE(!def.str().empty());
-  for (const char* m : {"faithful-w16-l6-e7-f16", "exp2log2-w18-l8-e6-f22", "pow-exact", "faithful", "correct"}) {
+  for (const char* m :
+       {"faithful-w16-l6-e7-f16", "exp2log2-w18-l8-e6-f22", "pow-exact", "faithful", "correct"}) {
     INFO(m);
     REQUIRE(def.str().find(sim::design::manifest_line(arch::resolve(m))) != std::string::npos);
   }
   const auto& off = arch::resolve("exp2log2:w=17,l=9,e=6,f=19");
-  REQUIRE(sim::design::manifest_line(off) == "BRDF_CONFIG(\"exp2log2-w17-l9-e6-f19\", E2l, 17, 9, 6, 19)");
+  REQUIRE(sim::design::manifest_line(off) ==
+          "BRDF_CONFIG(\"exp2log2-w17-l9-e6-f19\", E2l, 17, 9, 6, 19)");
   REQUIRE(sim::design::manifest_line(arch::resolve("correct:w=18")) ==
           "BRDF_CONFIG(\"correct-w18-l8-e8-f36\", Correct, 18, 8, 8, 36)");
 }
@@ -107,7 +116,8 @@ TEST_CASE("design's faithful target is strict, the others inclusive", "[arch][de
   REQUIRE(t.met({0.99 / 32768, 0}));
 }
 
-TEST_CASE("design's correct target refuses any output that is not the nearest code", "[arch][design]") {
+TEST_CASE("design's correct target refuses any output that is not the nearest code",
+          "[arch][design]") {
   sim::design::Target t;
   t.max_abs = 1.0 / 32768, t.strict = true;
   REQUIRE(t.met({0.6 / 32768, 3}));

@@ -8,14 +8,17 @@
 using namespace brdf::sim;
 
 TEST_CASE("a passing BMC log is a pass; a failed assert is named and fails", "[flow][formal]") {
-  const formal::Check ok = formal::parse_log("bmc", "##   0:00:02  Checking assertions in step 23..\n"
-                                                    "##   0:00:02  Status: PASSED\n", 0);
+  const formal::Check ok = formal::parse_log("bmc",
+                                             "##   0:00:02  Checking assertions in step 23..\n"
+                                             "##   0:00:02  Status: PASSED\n",
+                                             0);
   CHECK(ok.passed);
   CHECK(ok.failed.empty());
   const formal::Check bad = formal::parse_log(
       "bmc",
       "##   0:00:01  BMC failed!\n##   0:00:01  Assert failed in brdf_unit: p1_stable\n"
-      "##   0:00:01  Assert failed in brdf_unit: inv_bubble\n##   0:00:01  Writing trace to VCD file: x.vcd\n"
+      "##   0:00:01  Assert failed in brdf_unit: inv_bubble\n##   0:00:01  Writing trace to VCD "
+      "file: x.vcd\n"
       "##   0:00:01  Status: FAILED\n",
       1);
   CHECK_FALSE(bad.passed);
@@ -38,9 +41,11 @@ TEST_CASE("covers: every one reached passes, an unreached one fails by name", "[
 
 TEST_CASE("the mutation list is read back with each line's options", "[flow][mutate]") {
   const auto list = mutate::parse_list(
-      "mutate -mode inv -module brdf_unit -cell $procmux$4446 -port Y -portbit 0 -wire flags_in -wirebit 1 "
+      "mutate -mode inv -module brdf_unit -cell $procmux$4446 -port Y -portbit 0 -wire flags_in "
+      "-wirebit 1 "
       "-src /r/brdf_unit.sv:77.31-77.39 -src /r/brdf_unit.sv:92.5-95.8\n"
-      "mutate -mode const0 -module brdf_unit -cell $y$2 -port Y -portbit 1 -src /w/rtl/../rtl/common/brdf_round.sv:26.32-26.35\n"
+      "mutate -mode const0 -module brdf_unit -cell $y$2 -port Y -portbit 1 -src "
+      "/w/rtl/../rtl/common/brdf_round.sv:26.32-26.35\n"
       "mutate -mode cnot1 -module brdf_unit -cell $x$1 -port Y -portbit 7 -ctrlbit 18\n");
   REQUIRE(list.size() == 3);
   CHECK(list[0].id == 1);

@@ -20,14 +20,18 @@ TEST_CASE("the place-and-route harnesses pass Verilator lint and Icarus around t
   for (const std::string name : {"exp2log2", "exp2log2-w18-l8-e6-f22"}) {
     const arch::Config& a = *arch::find(name);
     for (const auto h : {sim::pnr::Harness::kRegistered, sim::pnr::Harness::kShift}) {
-      const sim::pnr::Wrapper w = sim::pnr::make_wrapper({a.rtl_name, a.top, a.params, a.cos_width}, h);
+      const sim::pnr::Wrapper w =
+          sim::pnr::make_wrapper({a.rtl_name, a.top, a.params, a.cos_width}, h);
       const std::string sv = dir + "/" + w.module + ".sv";
       std::ofstream(sv) << w.text;
       INFO(sv);
-      CHECK(std::system(("verilator --lint-only -Wall " + std::string(BRDF_RTL_DIR) + "/lint/waivers.vlt " +
-                         files + sv + " --top-module " + w.module + " > " + sv + ".lint 2>&1").c_str()) == 0);
-      CHECK(std::system(("iverilog -g2012 -o " + sv + ".vvp -s " + w.module + " " + files + sv + " > " + sv +
-                         ".icarus 2>&1").c_str()) == 0);
+      CHECK(std::system(("verilator --lint-only -Wall " + std::string(BRDF_RTL_DIR) +
+                         "/lint/waivers.vlt " + files + sv + " --top-module " + w.module + " > " +
+                         sv + ".lint 2>&1")
+                            .c_str()) == 0);
+      CHECK(std::system(("iverilog -g2012 -o " + sv + ".vvp -s " + w.module + " " + files + sv +
+                         " > " + sv + ".icarus 2>&1")
+                            .c_str()) == 0);
     }
   }
 }

@@ -37,7 +37,8 @@ std::string old_script(const std::string& name) {
 std::vector<std::string> files_of(const std::string& script) {
   std::vector<std::string> files;
   const std::regex sv(R"((\S+/\S+\.sv)\b)");
-  for (auto it = std::sregex_iterator(script.begin(), script.end(), sv); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(script.begin(), script.end(), sv);
+       it != std::sregex_iterator(); ++it) {
     files.push_back((*it)[1]);
   }
   return files;
@@ -45,7 +46,8 @@ std::vector<std::string> files_of(const std::string& script) {
 
 std::string first_match(const std::string& text, const std::string& re) {
   std::smatch m;
-  if (!std::regex_search(text, m, std::regex(re))) throw std::runtime_error("no " + re + " in the captured script");
+  if (!std::regex_search(text, m, std::regex(re)))
+    throw std::runtime_error("no " + re + " in the captured script");
   return m[1];
 }
 
@@ -55,11 +57,12 @@ const std::vector<std::string> kArchs = {"paper", "schlick"};
 
 TEST_CASE("templates: formal's Yosys script as before, on and off the manifest", "[templates]") {
   for (const std::string name : {"paper", "schlick", "exp2log2:w=17,l=9,e=6,f=19"}) {
-    std::string tag = std::regex_replace(std::regex_replace(name, std::regex("[:,]"), "-"), std::regex("="), "");
+    std::string tag =
+        std::regex_replace(std::regex_replace(name, std::regex("[:,]"), "-"), std::regex("="), "");
     const std::string old = old_script("formal-" + tag + ".ys");
     INFO(name);
-    CHECK(sim::formal::yosys_script(files_of(old), arch::resolve(name), "/tmp/f28cap/formal/" + name + "/model.smt2") ==
-          old);
+    CHECK(sim::formal::yosys_script(files_of(old), arch::resolve(name),
+                                    "/tmp/f28cap/formal/" + name + "/model.smt2") == old);
   }
 }
 
@@ -71,7 +74,8 @@ TEST_CASE("templates: mutate's scripts and wrapper as before", "[templates]") {
     const std::string list = old_script("mutate-list-" + name + ".ys");
     CHECK(sim::mutate::list_script(files_of(list), a, 12, 1, dir + "/list.ys") == list);
     const std::string apply = old_script("mutate-apply-" + name + ".ys");
-    CHECK(sim::mutate::apply_script(files_of(apply), a, dir + "/apply.ys", dir + "/mutant.v") == apply);
+    CHECK(sim::mutate::apply_script(files_of(apply), a, dir + "/apply.ys", dir + "/mutant.v") ==
+          apply);
     // 12 mutants and none: a 4-bit mutsel.
     CHECK(sim::mutate::wrapper_text(a, 4) == old_script("mutant_top-" + name + ".v"));
   }
@@ -101,7 +105,8 @@ TEST_CASE("templates: the ASIC and gate-engine scripts as before", "[templates]"
     INFO(name);
     const arch::Config& a = arch::resolve(name);
     const std::string asic = old_script("asic-" + name + ".ys");
-    CHECK(sim::tradeoff::osu_script(files_of(asic), a, first_match(asic, R"(-constr (\S+)\.constr)")) == asic);
+    CHECK(sim::tradeoff::osu_script(files_of(asic), a,
+                                    first_match(asic, R"(-constr (\S+)\.constr)")) == asic);
     const std::string gates = old_script("gates-generic-" + name + ".ys");
     CHECK(sim::gates::yosys_script(files_of(gates), a, sim::gates::NetlistKind::kGeneric,
                                    first_match(gates, R"(-o (\S+)\.stat)")) == gates);
@@ -113,21 +118,27 @@ TEST_CASE("templates: emit's hierarchy script and test bench as before", "[templ
     INFO(name);
     const arch::Config& a = arch::resolve(name);
     const std::string hier = old_script("emit-hierarchy-" + name + ".ys");
-    CHECK(sim::emit::hierarchy_script(files_of(hier), a, first_match(hier, R"(tee -q -o (\S+) ls)")) == hier);
+    CHECK(sim::emit::hierarchy_script(files_of(hier), a,
+                                      first_match(hier, R"(tee -q -o (\S+) ls)")) == hier);
     // brdfsim emit's 65,536 vectors.
-    CHECK(sim::emit::bench_text(a, 65536, "brdf_unit_vectors.hex") == old_script("tb_brdf_unit-" + name + ".sv"));
+    CHECK(sim::emit::bench_text(a, 65536, "brdf_unit_vectors.hex") ==
+          old_script("tb_brdf_unit-" + name + ".sv"));
   }
 }
 
-TEST_CASE("templates: fill replaces every field once and refuses a missing, unused or doubled one", "[templates]") {
+TEST_CASE("templates: fill replaces every field once and refuses a missing, unused or doubled one",
+          "[templates]") {
   using brdf::sim::fill;
   CHECK(fill("a @X@ b @X@ @(posedge clk) x@y.z @Y_2@", {{"X", "@Y_2@"}, {"Y_2", "2"}}) ==
         "a @Y_2@ b @Y_2@ @(posedge clk) x@y.z 2");
   CHECK_THROWS_WITH(fill("@X@ @Z@", {{"X", "1"}}), Catch::Contains("@Z@ has no value"));
-  CHECK_THROWS_WITH(fill("@X@", {{"X", "1"}, {"W", "2"}}), Catch::Contains("@W@ is not in the template"));
+  CHECK_THROWS_WITH(fill("@X@", {{"X", "1"}, {"W", "2"}}),
+                    Catch::Contains("@W@ is not in the template"));
   CHECK_THROWS_WITH(fill("@X@", {{"X", "1"}, {"X", "2"}}), Catch::Contains("@X@ given twice"));
-  CHECK_THROWS_WITH(brdf::sim::fill_template("formal.ys", {}), Catch::Contains("sim/flow/templates/formal.ys"));
-  CHECK_THROWS_WITH(brdf::sim::template_text("none.ys"), Catch::Contains("no flow template 'none.ys'"));
+  CHECK_THROWS_WITH(brdf::sim::fill_template("formal.ys", {}),
+                    Catch::Contains("sim/flow/templates/formal.ys"));
+  CHECK_THROWS_WITH(brdf::sim::template_text("none.ys"),
+                    Catch::Contains("no flow template 'none.ys'"));
 }
 
 TEST_CASE("templates: a .ys is one command line, its file's final newline dropped", "[templates]") {

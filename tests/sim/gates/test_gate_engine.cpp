@@ -57,10 +57,12 @@ TEST_CASE("liberty functions and flops of the OSU library are read", "[gates]") 
 TEST_CASE("the gate engine matches the golden model and catches an altered netlist", "[gates]") {
   const brdf::arch::Config& a = *brdf::arch::find("paper");
   const auto s = gates::synthesise(a, gates::NetlistKind::kGeneric, brdf::util::cache_root());
-  const auto good = gates::engine_from_json(s.json, a, gates::NetlistKind::kGeneric, false, nullptr);
+  const auto good =
+      gates::engine_from_json(s.json, a, gates::NetlistKind::kGeneric, false, nullptr);
   const SweepResult r = slice_sweep(*good, a);
   CHECK(r.vectors == 8u * 65536u);
   CHECK(r.mismatches == 0);
-  const auto bad = gates::engine_from_json(invert_spec_bit(s.json), a, gates::NetlistKind::kGeneric, false, nullptr);
+  const auto bad = gates::engine_from_json(invert_spec_bit(s.json), a, gates::NetlistKind::kGeneric,
+                                           false, nullptr);
   CHECK(slice_sweep(*bad, a).mismatches > 0);
 }

@@ -45,6 +45,8 @@ TEST_CASE("a configuration's RTL holds its own tables and declares the others' n
   };
   const std::string e2l = pkg("exp2log2:w=17,l=9,e=6,f=19");
   CHECK_THAT(e2l, Catch::Contains("TabE2lLogL9F19 = ") && Catch::Contains("TabE2lExpE6F19 = ") &&
-                      Catch::Contains("localparam int TabCheb = -1;") && !Catch::Contains("TabE2lLogL8F18"));
-  CHECK_THAT(pkg("cheb-rom"), Catch::Contains("TabCheb = 1;") && Catch::Contains("TabMinimax = -1;"));
+                      Catch::Contains("localparam int TabCheb = -1;") &&
+                      !Catch::Contains("TabE2lLogL8F18"));
+  CHECK_THAT(pkg("cheb-rom"),
+             Catch::Contains("TabCheb = 1;") && Catch::Contains("TabMinimax = -1;"));
 }

@@ -39,7 +39,8 @@ fs::path fixture() {
   for (const char* date : {"18", "19"}) {
     put(d / ("data/run/at" + std::string(date) + ".json"),
         R"({"provenance": {"commit": "abc1234", "host": "box", "cpu": "Some CPU", "threads": 2,
-                           "date": "2026-12-20T)" + std::string(date) + R"(:00:00Z"}})");
+                           "date": "2026-12-20T)" +
+            std::string(date) + R"(:00:00Z"}})");
   }
   return d;
 }

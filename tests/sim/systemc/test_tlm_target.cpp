@@ -43,8 +43,8 @@ struct Bench : sc_core::sc_module {
       for (Fidelity f : {Fidelity::LooselyTimed, Fidelity::CycleAccurate}) {
         const std::string name = a + "_" + sc::fidelity_name(f);
         Endpoint e;
-        e.target = std::make_unique<sc::UnitTarget>(
-            (name + "_t").c_str(), arch::resolve(a), f, sc_core::sc_time(kPeriodNs, sc_core::SC_NS));
+        e.target = std::make_unique<sc::UnitTarget>((name + "_t").c_str(), arch::resolve(a), f,
+                                                    sc_core::sc_time(kPeriodNs, sc_core::SC_NS));
         e.socket = std::make_unique<Socket>((name + "_s").c_str());
         e.socket->bind(e.target->socket);
         ends.push_back(std::move(e));
@@ -66,8 +66,8 @@ struct Outcome {
   tlm::tlm_response_status status;
   sc_core::sc_time delay, waited;
 };
-Outcome raw(Socket& s, tlm::tlm_command cmd, std::uint64_t addr, unsigned char* data,
-            unsigned len, unsigned char* byte_enable = nullptr, unsigned streaming = 0) {
+Outcome raw(Socket& s, tlm::tlm_command cmd, std::uint64_t addr, unsigned char* data, unsigned len,
+            unsigned char* byte_enable = nullptr, unsigned streaming = 0) {
   tlm::tlm_generic_payload p;
   sc::set_payload(p, cmd, addr, data, len);
   if (streaming) p.set_streaming_width(streaming);
@@ -94,13 +94,15 @@ std::uint64_t write_block(Socket& s, const std::vector<sim::Vector>& in) {
   const Outcome o = raw(s, tlm::TLM_WRITE_COMMAND, map::kFragments, buf.data(),
                         static_cast<unsigned>(buf.size()));
   REQUIRE(o.status == tlm::TLM_OK_RESPONSE);
-  return static_cast<std::uint64_t>((o.delay + o.waited) / sc_core::sc_time(kPeriodNs, sc_core::SC_NS));
+  return static_cast<std::uint64_t>((o.delay + o.waited) /
+                                    sc_core::sc_time(kPeriodNs, sc_core::SC_NS));
 }
 
 std::vector<UnitResult> read_results(Socket& s, std::size_t count) {
   std::vector<unsigned char> buf(count * map::kResultBytes);
-  REQUIRE(raw(s, tlm::TLM_READ_COMMAND, map::kResults, buf.data(), static_cast<unsigned>(buf.size()))
-              .status == tlm::TLM_OK_RESPONSE);
+  REQUIRE(
+      raw(s, tlm::TLM_READ_COMMAND, map::kResults, buf.data(), static_cast<unsigned>(buf.size()))
+          .status == tlm::TLM_OK_RESPONSE);
   std::vector<UnitResult> out(count);
   for (std::size_t k = 0; k < count; ++k) out[k] = map::get_result(&buf[k * 8]);
   return out;
@@ -160,11 +162,14 @@ TEST_CASE("tlm: a malformed payload gets an error response and changes nothing",
       {"read of FRAGMENTS", TLM_READ_COMMAND, map::kFragments, 8, tlm::TLM_COMMAND_ERROR_RESPONSE},
       {"write of RESULTS", TLM_WRITE_COMMAND, map::kResults, 8, tlm::TLM_COMMAND_ERROR_RESPONSE},
       {"write of ID", TLM_WRITE_COMMAND, map::kId, 4, tlm::TLM_COMMAND_ERROR_RESPONSE},
-      {"unmapped after the registers", TLM_READ_COMMAND, map::kRegEnd, 4, tlm::TLM_ADDRESS_ERROR_RESPONSE},
+      {"unmapped after the registers", TLM_READ_COMMAND, map::kRegEnd, 4,
+       tlm::TLM_ADDRESS_ERROR_RESPONSE},
       {"unmapped between windows", TLM_WRITE_COMMAND, map::kFragments + map::kWindowBytes, 8,
        tlm::TLM_ADDRESS_ERROR_RESPONSE},
-      {"unmapped, top of the space", TLM_READ_COMMAND, ~std::uint64_t{0}, 4, tlm::TLM_ADDRESS_ERROR_RESPONSE},
-      {"misaligned register", TLM_READ_COMMAND, map::kLatency + 2, 4, tlm::TLM_ADDRESS_ERROR_RESPONSE},
+      {"unmapped, top of the space", TLM_READ_COMMAND, ~std::uint64_t{0}, 4,
+       tlm::TLM_ADDRESS_ERROR_RESPONSE},
+      {"misaligned register", TLM_READ_COMMAND, map::kLatency + 2, 4,
+       tlm::TLM_ADDRESS_ERROR_RESPONSE},
       {"block not at the window's start", TLM_WRITE_COMMAND, map::kFragments + 8, 8,
        tlm::TLM_ADDRESS_ERROR_RESPONSE},
       {"register read of 8 bytes", TLM_READ_COMMAND, map::kId, 8, tlm::TLM_BURST_ERROR_RESPONSE},
@@ -173,12 +178,14 @@ TEST_CASE("tlm: a malformed payload gets an error response and changes nothing",
       {"half a fragment", TLM_WRITE_COMMAND, map::kFragments, 12, tlm::TLM_BURST_ERROR_RESPONSE},
       {"block above MAX_BLOCK", TLM_WRITE_COMMAND, map::kFragments, unsigned(map::kWindowBytes + 8),
        tlm::TLM_BURST_ERROR_RESPONSE},
-      {"more results than COUNT", TLM_READ_COMMAND, map::kResults, 5 * 8, tlm::TLM_BURST_ERROR_RESPONSE},
+      {"more results than COUNT", TLM_READ_COMMAND, map::kResults, 5 * 8,
+       tlm::TLM_BURST_ERROR_RESPONSE},
       {"streaming width below the length", TLM_WRITE_COMMAND, map::kFragments, 16,
        tlm::TLM_BURST_ERROR_RESPONSE, false, 8},
       {"byte enables on a block", TLM_WRITE_COMMAND, map::kFragments, 8,
        tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE, true},
-      {"byte enables on a register", TLM_READ_COMMAND, map::kId, 4, tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE, true},
+      {"byte enables on a register", TLM_READ_COMMAND, map::kId, 4,
+       tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE, true},
       {"no data pointer", TLM_WRITE_COMMAND, map::kFragments, 8, tlm::TLM_GENERIC_ERROR_RESPONSE,
        false, 0, true},
   };
@@ -200,11 +207,13 @@ TEST_CASE("tlm: a malformed payload gets an error response and changes nothing",
       CHECK(o.waited == sc_core::SC_ZERO_TIME);
     }
     // Codes outside the ports' ranges: cos beyond 16 bits, n beyond 10 bits.
-    for (const sim::Vector bad : {sim::Vector{40000, 1}, sim::Vector{-40000, 1}, sim::Vector{100, 1024}}) {
+    for (const sim::Vector bad :
+         {sim::Vector{40000, 1}, sim::Vector{-40000, 1}, sim::Vector{100, 1024}}) {
       INFO("fragment " << bad.cos_code << " " << bad.n_code);
       unsigned char f[8];
       map::put_fragment(f, bad);
-      CHECK(raw(s, TLM_WRITE_COMMAND, map::kFragments, f, 8).status == tlm::TLM_GENERIC_ERROR_RESPONSE);
+      CHECK(raw(s, TLM_WRITE_COMMAND, map::kFragments, f, 8).status ==
+            tlm::TLM_GENERIC_ERROR_RESPONSE);
     }
     CHECK(read_reg(s, map::kCount) == good.size());
     CHECK(read_results(s, good.size()) == before);
@@ -212,7 +221,8 @@ TEST_CASE("tlm: a malformed payload gets an error response and changes nothing",
 }
 
 int sc_main(int argc, char* argv[]) {
-  sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
+  sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO,
+                                          sc_core::SC_DO_NOTHING);
   Bench bench("bench", argc, argv);
   g_bench = &bench;
   sc_core::sc_start();
