@@ -216,12 +216,12 @@ add_test(NAME package_consumer
           $<TARGET_FILE:brdfsim> ${CMAKE_CURRENT_BINARY_DIR}/package)
 set_tests_properties(package_consumer PROPERTIES LABELS "package" TIMEOUT 300)
 
-# The README's sharded sweep (GNU parallel) and scripts/slurm-sweep's array: 2 shards merge to
+# docs/usage.md's sharded sweep (GNU parallel) and scripts/slurm-sweep's array: 2 shards merge to
 # the bits of one run.
-add_test(NAME cli_shard_readme
+add_test(NAME cli_shard_usage
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/shard_test.sh $<TARGET_FILE:brdfsim>
-          ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/scripts/slurm-sweep)
-set_tests_properties(cli_shard_readme PROPERTIES LABELS "cli" TIMEOUT 300)
+          ${PROJECT_SOURCE_DIR}/docs/usage.md ${PROJECT_SOURCE_DIR}/scripts/slurm-sweep)
+set_tests_properties(cli_shard_usage PROPERTIES LABELS "cli" TIMEOUT 300)
 
 # Label `kill-resume`: the whole paper sweep SIGKILLed at random times (at least 5 kills) and
 # resumed, and a sharded run with one shard killed, equal to one run; SIGTERM/SIGINT exit 75;
