@@ -30,13 +30,6 @@ const AcosTable& acos_table();
 int acos_base_width();
 int acos_diff_width();
 
-/// Octave of a non-zero u code: position of its leading one.
-constexpr int leading_one(std::uint32_t u) {
-  int e = 0;
-  while ((u >> (e + 1)) != 0) ++e;
-  return e;
-}
-
 /// psi code (Q1.17) for u code (Q0.14, 0 <= u < 2^14). u = 0 (cos = 1.0) gives psi = 0.
 std::int64_t acos_psi_code(std::uint32_t u_code);
 

@@ -11,10 +11,6 @@
 namespace brdf::arch {
 
 namespace {
-const long double kLn2 = 0.693147180559945309417232121458176568L;
-
-// g(x) = -log2(1 - x) / x = sum_k x^k / ((k + 1) ln 2), and its limit 1 / ln 2 at 0.
-long double g_exact(long double x) { return x == 0 ? 1 / kLn2 : -std::log1p(-x) / (x * kLn2); }
 // g''' from the series: every coefficient is positive, so on [a, b] it is largest at b.
 long double g_d3(long double, long double b) {
   long double s = 0, p = 1;  // p = b^(k - 3)
@@ -134,7 +130,7 @@ CorDerived cor_derive(const E2lConfig& c) {
   if (c.exp_bits < 1 || c.exp_bits > 12) throw bad("exp index bits must be 1..12");
   d.g_rest = f - 1 - c.log_bits;
   const std::string what = "correct configuration " + cor_tag(c);
-  d.g = quad_fit(g_exact, g_d3, 0, std::ldexp(1.0L, -(c.log_bits + 1)), c.log_bits, d.g_rest, q,
+  d.g = quad_fit(fai_g, g_d3, 0, std::ldexp(1.0L, -(c.log_bits + 1)), c.log_bits, d.g_rest, q,
                  what);
   d.exp = quad_fit([](long double u) { return std::exp2(u); }, exp2_d3, 0,
                    std::ldexp(1.0L, -c.exp_bits), c.exp_bits, q - c.exp_bits, q, what);

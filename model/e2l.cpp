@@ -8,8 +8,6 @@
 namespace brdf::arch {
 
 namespace {
-int msb_index(std::uint32_t x) { return 31 - __builtin_clz(x); }
-
 std::int64_t max_of(const std::vector<std::int64_t>& t, bool diff) {
   std::int64_t m = 0;
   for (std::size_t i = 0; i + 1 < t.size(); ++i) m = std::max(m, diff ? t[i + 1] - t[i] : t[i]);
@@ -82,7 +80,7 @@ const E2lDerived& e2l_derived(const E2lConfig& c) {
 // Stage 3: exp2_out(y).
 std::uint32_t e2l_eval(const E2lDerived& d, std::int32_t t, int n) {
   const int q = d.cfg.frac;
-  const int p = msb_index(static_cast<std::uint32_t>(t));  // 0..F
+  const int p = leading_one(static_cast<std::uint32_t>(t));  // 0..F
   const int e = p - d.cos_frac;                            // -F..0
   const std::int64_t f = (std::int64_t{t} << (d.cos_frac - p)) & (pow2(d.cos_frac) - 1);
   const auto li = static_cast<std::size_t>(f >> d.log_rest);

@@ -7,12 +7,9 @@
 
 namespace brdf::arch {
 
-namespace {
-int msb_index(std::uint32_t x) { return 31 - __builtin_clz(x); }
-
-// g(x) = -log2(1 - x) / x, and its limit 1 / ln 2 at 0.
-double g_exact(double x) { return x == 0.0 ? 1.0 / std::log(2.0) : -std::log2(1.0 - x) / x; }
-}  // namespace
+long double fai_g(long double x) {
+  return x == 0 ? 1 / kLn2 : -std::log1p(-x) / (x * kLn2);
+}
 
 std::string fai_tag(const E2lConfig& c) { return e2l_tag(c); }
 
@@ -30,7 +27,7 @@ FaiDerived fai_derive(const E2lConfig& c) {
   d.g_rest = d.cos_frac - 1 - c.log_bits;
   const int gn = 1 << c.log_bits;
   for (int i = 0; i <= gn; ++i)
-    d.g.push_back(quantise(g_exact(std::ldexp(i, -(c.log_bits + 1))), c.frac));
+    d.g.push_back(quantise(static_cast<double>(fai_g(std::ldexp(i, -(c.log_bits + 1)))), c.frac));
   std::int64_t gmax = 0, dmax = 0;
   for (int i = 0; i < gn; ++i)
     gmax = std::max(gmax, d.g[i]), dmax = std::max(dmax, d.g[i + 1] - d.g[i]);
@@ -53,7 +50,7 @@ const FaiDerived& fai_derived(const E2lConfig& c) {
 
 FaiSplit fai_split(std::int32_t t, int f) {
   // m = t * 2^e in (1/2, 1]: the leading one of t - 1 sits one bit below m's (t = 1: e = F).
-  const int e = t == 1 ? f : f - 1 - msb_index(static_cast<std::uint32_t>(t - 1));
+  const int e = t == 1 ? f : f - 1 - leading_one(static_cast<std::uint32_t>(t - 1));
   return {e, pow2(f) - (std::int64_t{t} << e)};  // 1 - m, exact
 }
 

@@ -45,6 +45,12 @@ struct FaiDerived {
 };
 
 /// Throws std::invalid_argument (naming the configuration) for one the datapath cannot hold.
+inline constexpr long double kLn2 = 0.693147180559945309417232121458176568L;
+
+/// g(x) = -log2(1 - x) / x, and its limit 1 / ln 2 at 0: the function the g table samples
+/// (faithful) and fits (correct), in long double.
+long double fai_g(long double x);
+
 FaiDerived fai_derive(const E2lConfig& c);
 /// "w16-l6-e7-f20"
 std::string fai_tag(const E2lConfig& c);

@@ -12,6 +12,10 @@
 
 namespace brdf {
 
+/// Position of the leading one of x (0 for x = 0): the RTL's leading-zero count, as the octave
+/// of acos's u and the exponent of exp2log2's and faithful's t.
+constexpr int leading_one(std::uint32_t x) { return x == 0 ? 0 : 31 - __builtin_clz(x); }
+
 /// x / 2^shift rounded half up (towards +inf). shift = 0 returns x. Requires an arithmetic
 /// right shift of negative values, which C++20 guarantees and every C++17 compiler we use does.
 constexpr std::int64_t round_shift(std::int64_t x, int shift) {

@@ -67,8 +67,7 @@ Runner add_tradeoff(CLI::App& app) {
   sub->add_flag(
       "--energy", *energy,
       "Also pJ per fragment of each OSU 0.18 um netlist over 1 M uniform random fragments (brdfsim "
-      "energy; "
-      "a counting plug-in compiled per configuration, a few minutes each the first time)");
+      "energy; a counting plug-in compiled at -O0 per configuration the first time)");
   auto no_plots = std::make_shared<bool>(false);
   sub->add_flag("--no-plots", *no_plots, "Do not draw the PNG plots");
   return [o, archs, devices, no_plots, energy] {

@@ -92,7 +92,8 @@ std::shared_ptr<const GateEngine> engine_from_json(
   CodegenOptions o;
   o.cos_width = a.cos_width;
   o.count_toggles = count_toggles;
-  e->plugin = load_gate_unit(generate_cpp(e->netlist, o), e->isa, progress);
+  // A counting plug-in runs the energy's short streams: compiled for compile time.
+  e->plugin = load_gate_unit(generate_cpp(e->netlist, o), e->isa, !count_toggles, progress);
   return e;
 }
 

@@ -45,11 +45,11 @@ GatePlugin::GatePlugin(const std::string& so)
 std::unique_ptr<GateUnit> GatePlugin::make() const { return std::unique_ptr<GateUnit>(make_()); }
 
 std::shared_ptr<const GatePlugin> load_gate_unit(
-    const std::string& source, const Isa& isa,
+    const std::string& source, const Isa& isa, bool optimise,
     const std::function<void(const std::string&)>& progress) {
   // Hidden and -Bsymbolic: the plug-in's inline copies stay apart from brdfsim's own.
-  const std::string flags =
-      "-std=c++17 -O2 -fPIC -shared -fvisibility=hidden -Wl,-Bsymbolic " + isa.flags;
+  const std::string flags = std::string("-std=c++17 ") + (optimise ? "-O2" : "-O0") +
+                            " -fPIC -shared -fvisibility=hidden -Wl,-Bsymbolic " + isa.flags;
   const std::string entry =
       model_cache_dir() + "/gates-" +
       util::hash_hex(std::string(BRDF_CXX) + "\n" + flags + "\n" + runtime_text() + source);

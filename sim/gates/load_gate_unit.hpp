@@ -36,8 +36,12 @@ class GatePlugin {
 /// by the source, the runtime headers it includes and the compiler flags; reused when present)
 /// and loaded. `progress` hears when a compilation starts. Throws std::runtime_error when the
 /// compiler fails (its log is named) or the object cannot be loaded.
+/// `optimise` false compiles at -O0, for a plug-in that runs a short stream (the energy count
+/// of a million fragments): GCC's register allocation grows faster than linearly in the one
+/// large step function, so paper's OSU netlist with counting takes 3 s at -O0 against 60 s at
+/// -O1, and pow-exact's 10 s against more than 40 min at -O2, while the count runs about 2x slower.
 std::shared_ptr<const GatePlugin> load_gate_unit(
-    const std::string& source, const Isa& isa,
+    const std::string& source, const Isa& isa, bool optimise,
     const std::function<void(const std::string&)>& progress);
 
 }  // namespace brdf::sim::gates
