@@ -13,6 +13,7 @@ add_library(brdf_flow STATIC
   design_search.cpp
   knob_report.cpp
   pnr_wrapper.cpp
+  synthesis.cpp
   template.cpp
   tradeoff.cpp
   tradeoff_cache.cpp

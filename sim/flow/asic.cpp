@@ -2,19 +2,18 @@
 
 #include <unistd.h>
 
-#include <filesystem>
-#include <regex>
 #include <cstdio>
+#include <regex>
 #include <sstream>
-#include <thread>
+#include <stdexcept>
 
+#include "sim/flow/synthesis.hpp"
 #include "sim/flow/tradeoff_cache.hpp"
 #include "sim/flow/template.hpp"
 #include "sim/util/fs.hpp"
 #include "sim/util/process.hpp"
 
 namespace brdf::sim::tradeoff {
-namespace {}  // namespace
 
 std::string osu_script(const std::vector<std::string>& files, const arch::Config& a,
                        const std::string& out) {
@@ -57,42 +56,35 @@ AsicResult read_asic_log(const std::string& log) {
 }
 
 AsicResult run_asic(const ToolContext& ctx, const arch::Config& a) {
-  std::ostringstream tid;
-  tid << std::this_thread::get_id();
-  const std::string work =
-      ctx.cache_dir + "/work/asic-" + a.name + "-" + std::to_string(::getpid()) + "-" + tid.str();
-  util::ensure_dir(work);
-  const ConfigRtl rtl = config_rtl_for_tools(a);
-  write_sources(rtl.sources, work + "/rtl");
-  util::write_file_atomic(work + "/net.constr", kAsicConstraints);
-  const std::string sta =
-      sta_script("net.v", kAsicPeriodNs, "report_checks -path_delay max -digits 3");
-  // The key: the script with its output stem as OUT, the RTL, the library, the STA script, the
-  // tools.
-  const std::string key = "asic\n" + osu_script(rtl.files, a, "OUT") + "\n" + sta + rtl.text +
-                          util::read_file(kOsu018Lib) + util::run_cmd("sta -version 2>&1").out;
-  // Beside the log: the scripts a person reruns in a folder holding rtl/ and net.constr.
-  const std::string log = tool_path(ctx.cache_dir, "asic-" + a.name, key);
-  const std::string ys = script_beside(log, osu_script(rtl.files, a, "net"));
-  const std::string tcl = script_beside(log, sta, ".sta.tcl");
-  // In a subshell: run_tool's 2>&1 then catches every step's stderr, not only the last one's.
-  const std::string cmd = "(cd " + util::shell_quote(work) + " && timeout " +
-                          std::to_string(kAsicTimeoutS) + " yosys -q -s " + util::shell_quote(ys) +
-                          " && cat net.stat && sta -no_splash -exit " + util::shell_quote(tcl) +
-                          ")";
   if (ctx.started) ctx.started("asic " + a.name);
-  const ToolRun t = run_tool(ctx.cache_dir, "asic-" + a.name, key, cmd);
-  std::error_code ec;
-  std::filesystem::remove_all(work, ec);
-  if (ctx.finished) ctx.finished("asic " + a.name, t.cached);
-  AsicResult r = t.ok() ? read_asic_log(t.text) : AsicResult{};
-  const bool timed_out = t.exit_code == kTimedOut;
-  if (!t.ok()) {
-    r.note = timed_out ? "the OSU mapping did not finish in " + std::to_string(kAsicTimeoutS) + " s"
-                       : "yosys or OpenSTA failed: see " + t.path;
+  // The mapping is the gate engine's OSU netlist (one Yosys run, in CACHE/gates-net); OpenSTA
+  // times it as a tool run of its own, keyed by the netlist, the STA script and sta's version.
+  AsicResult r;
+  Synthesis s;
+  try {
+    s = synthesise(a, NetlistKind::kOsu018, ctx.cache_dir);
+  } catch (const std::runtime_error& e) {
+    r.note = e.what();
+    if (ctx.finished) ctx.finished("asic " + a.name, false);
+    return r;
   }
+  const std::string report = "report_checks -path_delay max -digits 3";
+  const std::string sta = sta_script(s.verilog_path, kAsicPeriodNs, report);
+  // Keyed by the netlist's text, not its path (the cache folder does not change the result).
+  const std::string key = "sta\n" + sta_script("NETLIST", kAsicPeriodNs, report) + s.verilog +
+                          util::read_file(kOsu018Lib) + util::run_cmd("sta -version 2>&1").out;
+  const std::string tcl =
+      script_beside(tool_path(ctx.cache_dir, "sta-" + a.name, key), sta, ".sta.tcl");
+  const ToolRun t = run_tool(ctx.cache_dir, "sta-" + a.name, key,
+                             "sta -no_splash -exit " + util::shell_quote(tcl));
+  if (ctx.finished) ctx.finished("asic " + a.name, s.cached && t.cached);
+  // Area and cells from Yosys's stat -liberty, the paths from report_checks.
+  if (t.ok())
+    r = read_asic_log(s.stat + "\n" + t.text);
+  else
+    r.note = "OpenSTA failed: see " + t.path;
   r.tool_s = t.total_s.value_or(0);
-  r.cached = t.cached;
+  r.cached = s.cached && t.cached;
   return r;
 }
 

@@ -1,7 +1,8 @@
 // The ASIC figures of `brdfsim tradeoff`: brdf_unit mapped by Yosys to the OSU 0.18 um standard
 // cells (qflow-tech-osu018: an academic library, typical corner, 1.8 V) and timed by OpenSTA,
 // with no wires and no placement: for ranking configurations, not for sign-off. The one
-// Yosys script of that mapping lives here; the gate engine's OSU netlist uses it too.
+// Yosys script of that mapping lives here; its one cached run is sim/flow/synthesis.hpp's,
+// which the gate engine reads too.
 #pragma once
 
 #include <optional>
@@ -42,8 +43,8 @@ constexpr int kAsicTimeoutS = 600;
 /// timeout(1)'s exit code when the command ran out of time: the ASIC step's "did not finish".
 constexpr int kTimedOut = 124;
 
-/// Yosys and OpenSTA for `a`, one cached tool run (the trade-off's cache). A failed run gives a
-/// note instead of figures.
+/// The OSU netlist of `a` (synthesise(), sim/flow/synthesis.hpp, in the trade-off's cache) timed
+/// by OpenSTA (a cached tool run). A failed step gives a note instead of figures.
 AsicResult run_asic(const ToolContext& ctx, const arch::Config& a);
 
 /// The figures of one run's log: Yosys's `stat -liberty` and OpenSTA's `report_checks`.

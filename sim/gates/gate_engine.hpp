@@ -10,34 +10,18 @@
 #include <string>
 
 #include "model/arch.hpp"
+#include "sim/flow/synthesis.hpp"
 #include "sim/gates/load_gate_unit.hpp"
 #include "sim/gates/netlist.hpp"
 
 namespace brdf::sim::gates {
 
-enum class NetlistKind { kGeneric, kOsu018 };
-
-/// "generic" or "osu018"; parse_netlist_kind throws std::invalid_argument naming a bad value.
-std::string kind_name(NetlistKind k);
-NetlistKind parse_netlist_kind(const std::string& text);
-
-/// One Yosys run's products: the netlist as JSON and (OSU only) as the simple Verilog OpenSTA
-/// reads, and `stat` (OSU: with the library's areas).
-struct Synthesis {
-  std::string json, verilog, stat;
-  std::string verilog_path;  ///< the cache file of `verilog`
-  bool cached = false;
-};
-
-/// The synthesis of `a`, from the cache when the RTL, the script, Yosys and the library are
-/// unchanged. Throws std::runtime_error naming Yosys's log when it fails.
-Synthesis synthesise(const arch::Config& a, NetlistKind kind, const std::string& cache_dir);
-
-/// synthesise()'s Yosys script (sim/flow/templates/gates_generic.ys, or the ASIC flow's
-/// asic_osu018.ys for kOsu018) of `files` (relative to the folder it runs in), writing OUT.stat
-/// and OUT.json (and OUT.v for kOsu018), OUT being `out`.
-std::string yosys_script(const std::vector<std::string>& files, const arch::Config& a,
-                         NetlistKind kind, const std::string& out);
+// The netlist kinds and their cached Yosys run live with the other tool flows.
+using tradeoff::kind_name;
+using tradeoff::NetlistKind;
+using tradeoff::parse_netlist_kind;
+using tradeoff::Synthesis;
+using tradeoff::synthesise;
 
 struct GateEngine {
   Isa isa;

@@ -275,6 +275,24 @@ Table bench(Data& d) {
   return {{file}, md({"measurement", "value"}, "lr", rows)};
 }
 
+// `brdfsim bench --gates`: each configuration on both engines, the RTL side per vector on one
+// thread and the full sweep against golden-only.
+Table bench_engines(Data& d) {
+  const std::string file = "bench.json";
+  std::vector<Row> rows;
+  for (const Json& e : at(d.get(file), "engines", file)) {
+    rows.push_back({f(e, "arch", file, "%s"), f(e, "engine", file, "%s"),
+                    e.value("isa", std::string()).empty() ? "-" : f(e, "isa", file, "%s"),
+                    f(e, "rtl_ns_per_vector_1thread", file, "%.2f"),
+                    f(e, "full_sweep_s", file, "%.2f"), f(e, "ratio_cosim_golden", file, "%.2f"),
+                    f(e, "mismatches", file, "commas")});
+  }
+  return {{file},
+          md({"configuration", "engine", "word", "RTL side, ns per vector (1 thread)",
+              "full sweep, s", "against golden-only", "mismatches"},
+             "lllrrrr", rows)};
+}
+
 // One row per scene run of scene/: the fragments and the image's difference from cos^n.
 Table scene(Data& d) {
   Table t{d.list("scene"), ""};
@@ -350,6 +368,7 @@ const std::map<std::string, std::function<Table(Data&)>>& tables() {
       {"tradeoff-asic", tradeoff_asic},
       {"design", design},
       {"bench", bench},
+      {"bench-engines", bench_engines},
       {"scene", scene},
       {"scene-speed", scene_speed},
       {"formal", formal},

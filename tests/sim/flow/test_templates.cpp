@@ -18,7 +18,7 @@
 #include "sim/flow/pnr_wrapper.hpp"
 #include "sim/flow/template.hpp"
 #include "sim/flow/tradeoff_tools.hpp"
-#include "sim/gates/gate_engine.hpp"
+#include "sim/flow/synthesis.hpp"
 
 namespace {
 
@@ -108,8 +108,8 @@ TEST_CASE("templates: the ASIC and gate-engine scripts as before", "[templates]"
     CHECK(sim::tradeoff::osu_script(files_of(asic), a,
                                     first_match(asic, R"(-constr (\S+)\.constr)")) == asic);
     const std::string gates = old_script("gates-generic-" + name + ".ys");
-    CHECK(sim::gates::yosys_script(files_of(gates), a, sim::gates::NetlistKind::kGeneric,
-                                   first_match(gates, R"(-o (\S+)\.stat)")) == gates);
+    CHECK(sim::tradeoff::netlist_script(files_of(gates), a, sim::tradeoff::NetlistKind::kGeneric,
+                                        first_match(gates, R"(-o (\S+)\.stat)")) == gates);
   }
 }
 
