@@ -16,7 +16,10 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_strin
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 t0=$(date +%s)
 mkdir -p "$dir"
-cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DBRDF_SANITIZE=ON \
+# Unity files at -O1 (the level ASan's authors advise): from cold with ccache off, 126 s wall and
+# 176 CPU s to build instead of 230 and 423 at -O3 file by file, and the tests run as fast.
+cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DBRDF_SANITIZE=ON -DCMAKE_UNITY_BUILD=ON \
+  "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" \
   "-DBRDF_RTL_CONFIGS=paper;exp2log2-w18-l8-e6-f22" > "$dir/configure.log" 2>&1 ||
   { cat "$dir/configure.log"; exit 1; }
 cmake --build "$dir" -j "$jobs" --target test_model test_rtl

@@ -82,12 +82,6 @@ void note_textures(const aiMaterial* am, const std::string& name, std::vector<st
   }
 }
 
-std::string fmt(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
-
 // One lobe of exponent 2/alpha^2 - 2 from `roughness`, colour `ks`.
 void set_lobe(Material* m, double roughness, const Vec3& ks, const std::string& what,
               std::vector<std::string>* notes) {

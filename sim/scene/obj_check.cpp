@@ -10,6 +10,12 @@
 
 namespace brdf::scene {
 
+std::string fmt(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
 void add_note(std::vector<std::string>* notes, const std::string& note) {
   if (std::find(notes->begin(), notes->end(), note) == notes->end()) notes->push_back(note);
 }

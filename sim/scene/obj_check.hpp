@@ -32,4 +32,7 @@ void check_mtl_text(const std::string& path, const std::string& text, MtlScan* s
 /// Appends `note` unless it is there already (each ignored feature is listed once).
 void add_note(std::vector<std::string>* notes, const std::string& note);
 
+/// `x` as the scene readers' notes and errors print it (an ostream's default, 6 digits).
+std::string fmt(double x);
+
 }  // namespace brdf::scene

@@ -22,12 +22,6 @@ std::string dir_of(const std::string& path) {
   return slash == std::string::npos ? "" : path.substr(0, slash + 1);
 }
 
-std::string fmt(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
-
 Vec3 clamp01(const Vec3& c, const std::string& what, std::vector<std::string>* notes) {
   const Vec3 r{std::clamp(c.x, 0.0, 1.0), std::clamp(c.y, 0.0, 1.0), std::clamp(c.z, 0.0, 1.0)};
   if (r.x != c.x || r.y != c.y || r.z != c.z) add_note(notes, what + " clamped to [0, 1]");

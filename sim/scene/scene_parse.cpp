@@ -30,12 +30,6 @@ std::string got(const json& j) {
   return std::string("got ") + (j.is_array() ? "an array" : "an object");
 }
 
-std::string fmt(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
-
 // A JSON object being read: rejects keys outside `allowed` (a typo must not be silently
 // ignored); keys that start with '_' are comments and always allowed.
 class Fields {

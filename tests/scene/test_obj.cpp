@@ -28,7 +28,7 @@ struct Files {
 
 const char* kTri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
 
-std::string error_of(const std::string& obj, const Files& f = {}) {
+std::string obj_error(const std::string& obj, const Files& f = {}) {
   try {
     parse_obj("m/a.obj", obj, f.reader(), true, true);
   } catch (const std::invalid_argument& e) {
@@ -80,7 +80,7 @@ TEST_CASE("OBJ errors name the file and line", "[scene][obj]") {
        "m/a.obj:1: mtllib 'none.mtl': cannot read 'm/none.mtl'"},
   };
   for (const auto& c : cases) {
-    const std::string got = error_of(c.obj);
+    const std::string got = obj_error(c.obj);
     INFO("expected: " << c.want << "\n     got: " << got);
     CHECK(got.find(c.want) != std::string::npos);
   }
@@ -99,7 +99,7 @@ TEST_CASE("MTL errors name the file and line", "[scene][obj]") {
   for (const auto& [mtl, want] : cases) {
     Files f;
     f.texts["m/a.mtl"] = mtl;
-    const std::string got = error_of(obj, f);
+    const std::string got = obj_error(obj, f);
     INFO("expected: " << want << "\n     got: " << got);
     CHECK(got.find(want) != std::string::npos);
   }

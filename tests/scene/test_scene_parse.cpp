@@ -31,7 +31,7 @@ std::string with(const std::string& from, const std::string& to) {
   return s.replace(p, from.size(), to);
 }
 
-std::string error_of(const std::string& text) {
+std::string scene_error(const std::string& text) {
   try {
     parse_scene(text);
   } catch (const std::invalid_argument& e) {
@@ -112,7 +112,7 @@ TEST_CASE("scene errors name the field", "[scene][parse]") {
       {with("\"image\"", "\"imag\""), "imag: unknown field"},
   };
   for (const auto& c : cases) {
-    const std::string got = error_of(c.text);
+    const std::string got = scene_error(c.text);
     INFO("expected: " << c.want << "\n     got: " << got);
     CHECK(got.find(c.want) != std::string::npos);
   }

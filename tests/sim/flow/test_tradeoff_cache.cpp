@@ -2,8 +2,11 @@
 // concurrent runs: an equal key must hit, a changed key must miss and run the tool again, and
 // a failure must be kept as a failure.
 #include <catch2/catch.hpp>
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
+#include <string>
 
 #include "sim/flow/tradeoff_cache.hpp"
 #include "sim/util/fs.hpp"
@@ -12,7 +15,9 @@ using namespace brdf::sim::tradeoff;
 
 namespace {
 std::string fresh_dir(const std::string& name) {
-  const std::string dir = (std::filesystem::temp_directory_path() / name).string();
+  // Per process: two checkouts' tests may run at once.
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()))).string();
   std::filesystem::remove_all(dir);
   brdf::util::ensure_dir(dir);
   return dir;

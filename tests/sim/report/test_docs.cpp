@@ -1,6 +1,8 @@
 // The results pages' filling (sim/report/docs_pages.hpp) against a hand-written data folder and
 // the markdown expected from it, written by hand too; and --check's first differing line.
 #include <catch2/catch.hpp>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -23,7 +25,8 @@ void put(const fs::path& p, const std::string& text) {
 
 // Two sweep reports, one stamped, one from before reports carried provenance; and a figure.
 fs::path fixture() {
-  const fs::path d = fs::temp_directory_path() / "brdf_test_docs";
+  // Per process: two checkouts' tests may run at once.
+  const fs::path d = fs::temp_directory_path() / ("brdf_test_docs-" + std::to_string(::getpid()));
   fs::remove_all(d);
   put(d / "data/sweep/alpha.json",
       R"({"arch": "alpha", "vectors": 67108864, "mismatches": 0, "max_abs": 0.23983506,
