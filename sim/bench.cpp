@@ -34,8 +34,6 @@ double timed_sweep(bool rtl, unsigned threads, const std::vector<std::uint32_t>&
   SweepConfig cfg = sweep_config(a);
   if (model != Model::kLanes) cfg.make_unit = [&a, model] { return make_rtl_unit(a, model); };
   if (make) cfg.make_unit = make;
-  // A model never built is built on first use: here, before run_sweep's clock starts.
-  if (rtl) cfg.make_unit ? cfg.make_unit() : make_rtl_unit(a, model);
   cfg.n_codes = ns;
   cfg.rtl = rtl;
   cfg.threads = threads;

@@ -262,6 +262,9 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   if (cfg.arch == nullptr || !cfg.golden_block || (cfg.rtl && !cfg.make_unit)) {
     throw std::invalid_argument("sweep: no architecture configured (see sweep_config())");
   }
+  // A model never built is built on first use (Verilator and C++, seconds): here, before the
+  // clock starts, so wall_s is the sweep's alone.
+  if (cfg.rtl) cfg.make_unit();
   const util::Stopwatch start;
   std::vector<double> t(static_cast<std::size_t>(cfg.cos_hi - cfg.cos_lo + 1));
   for (std::size_t i = 0; i < t.size(); ++i) {

@@ -72,8 +72,11 @@ Runner add_tradeoff(CLI::App& app) {
   sub->add_flag("--no-plots", *no_plots, "Do not draw the PNG plots");
   return [o, archs, devices, no_plots, energy] {
     if (*energy) {
-      o->energy = [](const arch::Config& a) {
-        const auto e = sim::gates::gate_engine(a, sim::gates::NetlistKind::kOsu018, true, nullptr);
+      // The ASIC step's OSU netlist, in this run's --cache.
+      o->energy = [dir = o->cache_dir](const arch::Config& a) {
+        const auto kind = sim::gates::NetlistKind::kOsu018;
+        const auto e = sim::gates::engine_from_json(sim::gates::synthesise(a, kind, dir).json, a,
+                                                    kind, true, nullptr);
         return sim::gates::estimate_energy(
                    *e, a, "random", sim::gates::random_fragments(a.cos_width, 1000000, 1), {})
             .total_pj();

@@ -232,7 +232,10 @@ std::vector<Row> run(const Options& options) {
   if (tool_error) std::rethrow_exception(tool_error);
   for (size_t k = 0; k < tools.size(); ++k) add_tools(tools[k], rows[k]);
   if (opts.energy && synth) {
-    for (size_t k = 0; k < archs.size(); ++k) rows[k].energy_pj = opts.energy(*archs[k]);
+    // On the ASIC step's netlist: a row whose mapping failed has its note and no energy.
+    for (size_t k = 0; k < archs.size(); ++k) {
+      if (rows[k].asic_area_um2) rows[k].energy_pj = opts.energy(*archs[k]);
+    }
   }
   mark_target(rows);
   return rows;
