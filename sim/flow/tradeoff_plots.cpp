@@ -228,7 +228,8 @@ void write_plots(const std::vector<Row>& rows, const std::string& dir) {
     if (!pts.empty()) {
       double lo = INFINITY, hi = 0;
       for (const auto& pt : pts) lo = std::min(lo, pt.second), hi = std::max(hi, pt.second);
-      p.yrange = rms ? report::Range{decade_below(lo), decade_above(hi)}
+      // rms: a third of the lowest point, so rows just above a decade are not on the axis.
+      p.yrange = rms ? report::Range{decade_below(lo / 3), decade_above(hi)}
                      : report::Range{decade_below(std::pow(10.0, std::log10(lo) / 0.75)), 1.0};
     }
     std::vector<std::pair<double, double>> sorted = pts;
