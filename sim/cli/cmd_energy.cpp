@@ -78,7 +78,8 @@ Runner add_energy(CLI::App& app) {
     if (!o->json.empty()) util::check_writable(o->json);
     const std::vector<sim::Vector> in = fragments(o->fragments, a, o->count, o->seed);
     auto say = [](const std::string& m) { std::cerr << "energy: " << m << "\n"; };
-    const auto e = sim::gates::gate_engine(a, sim::gates::NetlistKind::kOsu018, true, say);
+    const auto e =
+        sim::gates::gate_engine(a, sim::gates::NetlistKind::kOsu018, true, util::cache_root(), say);
     std::cerr << "energy: " << in.size() << " fragments, " << e->isa.name << " (" << e->isa.lanes
               << " lanes)\n";
     sim::gates::EnergyOptions eo;

@@ -74,9 +74,8 @@ Runner add_tradeoff(CLI::App& app) {
     if (*energy) {
       // The ASIC step's OSU netlist, in this run's --cache.
       o->energy = [dir = o->cache_dir](const arch::Config& a) {
-        const auto kind = sim::gates::NetlistKind::kOsu018;
-        const auto e = sim::gates::engine_from_json(sim::gates::synthesise(a, kind, dir).json, a,
-                                                    kind, true, nullptr);
+        const auto e =
+            sim::gates::gate_engine(a, sim::gates::NetlistKind::kOsu018, true, dir, nullptr);
         return sim::gates::estimate_energy(
                    *e, a, "random", sim::gates::random_fragments(a.cos_width, 1000000, 1), {})
             .total_pj();

@@ -9,6 +9,7 @@
 
 #include "sim/cli/command.hpp"
 #include "sim/gates/gate_engine.hpp"
+#include "sim/util/fs.hpp"
 
 namespace brdf::cli {
 
@@ -46,7 +47,7 @@ inline std::function<std::unique_ptr<sim::RtlUnit>()> gate_factory(const GateOpt
   auto say = [progress](const std::string& m) {
     if (progress) std::cerr << "gates: " << m << "\n";
   };
-  const auto e = sim::gates::gate_engine(a, kind, false, say);
+  const auto e = sim::gates::gate_engine(a, kind, false, util::cache_root(), say);
   long cells = 0;
   for (const auto& [type, k] : e->netlist.cell_counts) cells += k;
   std::cerr << "gates: " << a.name << ", " << sim::gates::kind_name(kind) << " netlist (" << cells

@@ -32,11 +32,10 @@ std::shared_ptr<const GateEngine> engine_from_json(
 }
 
 std::shared_ptr<const GateEngine> gate_engine(
-    const arch::Config& a, NetlistKind kind, bool count_toggles,
+    const arch::Config& a, NetlistKind kind, bool count_toggles, const std::string& cache_dir,
     const std::function<void(const std::string&)>& progress) {
-  const std::string dir = util::cache_root();
   if (progress) progress("yosys: the " + kind_name(kind) + " netlist of " + a.name);
-  const Synthesis s = synthesise(a, kind, dir);
+  const Synthesis s = synthesise(a, kind, cache_dir);
   return engine_from_json(s.json, a, kind, count_toggles, progress);
 }
 

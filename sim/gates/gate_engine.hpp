@@ -37,9 +37,10 @@ std::shared_ptr<const GateEngine> engine_from_json(
     const std::string& json, const arch::Config& a, NetlistKind kind, bool count_toggles,
     const std::function<void(const std::string&)>& progress);
 
-/// synthesise() then engine_from_json(), in the trade-off's cache folder.
+/// synthesise() in `cache_dir` (a trade-off cache: util::cache_root() or its --cache), then
+/// engine_from_json().
 std::shared_ptr<const GateEngine> gate_engine(
-    const arch::Config& a, NetlistKind kind, bool count_toggles,
+    const arch::Config& a, NetlistKind kind, bool count_toggles, const std::string& cache_dir,
     const std::function<void(const std::string&)>& progress);
 
 /// The OSU library, read once per process.
