@@ -140,6 +140,10 @@ add_library(brdf_sim STATIC
 target_include_directories(brdf_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(brdf_sim PUBLIC brdf_models nlohmann_json::nlohmann_json)
 target_compile_options(brdf_sim PRIVATE -Wall -Wextra)
+# The report writers and the checkpoint files: JSON and text, no hot loop; -O1 as for brdfsim.
+set_source_files_properties(sim/sweep_checkpoint.cpp sim/sweep_merge.cpp sim/sweep_report.cpp
+                            sim/report/docs_pages.cpp sim/report/docs_tables.cpp
+                            PROPERTIES COMPILE_OPTIONS -O1)
 
 # Subsystems with their own lists: the trade-off flow, the scene renderer, SystemC.
 add_subdirectory(sim/flow)

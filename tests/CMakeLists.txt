@@ -3,6 +3,10 @@ include(Catch)
 # Catch2's main, compiled once for all test binaries.
 add_library(brdf_catch_main STATIC catch_main.cpp)
 target_link_libraries(brdf_catch_main PUBLIC Catch2::Catch2)
+# Catch2 2.x compiles its whole runner here: 31 s at -O3, about half at -O1, which also serves
+# the tests that only check results; test_model and test_gates, whose exhaustive loops inline
+# the model's and the gate runtime's headers, keep -O3.
+target_compile_options(brdf_catch_main PRIVATE -O1)
 
 # ---- model/ tests: no Verilator; label `model` (`ctest -L model`) is every one of them --------
 add_executable(test_model
@@ -363,3 +367,9 @@ if(BRDF_CLANGXX)
 else()
   message(STATUS "clang++ not found: the fuzz tests are skipped (scripts/install-deps.sh installs it)")
 endif()
+
+# The test binaries that check results and drive tools, at -O1 like brdf_catch_main: their
+# work is in the libraries (-O3). test_model, test_rtl and test_gates keep -O3.
+foreach(t test_sim test_flow test_models test_util test_report test_tlm_target)
+  target_compile_options(${t} PRIVATE -O1)
+endforeach()

@@ -27,7 +27,7 @@ Runner add_formal(CLI::App& app) {
   o->jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   auto archs = std::make_shared<std::string>("all");
   add_arch_option(sub, *archs, "Comma-separated configurations, or all")->capture_default_str();
-  sub->add_option("--depth", o->depth, "BMC and induction steps (0: 2 * latency + 4 each)")
+  sub->add_option("--depth", o->depth, "BMC and induction steps (0: latency + 4 each)")
       ->capture_default_str()
       ->check(CLI::Range(0, 200));
   sub->add_option("--out", o->out, "Output directory")->capture_default_str();

@@ -38,3 +38,7 @@ target_sources(brdf_flow PRIVATE ${flow_templates_hpp})
 target_include_directories(brdf_flow PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(brdf_flow PRIVATE BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(brdf_flow PRIVATE -Wall -Wextra -Wno-unused-parameter)
+# The flows drive tools and write JSON, text and scripts; their loops over vectors call the
+# libraries (-O3). At -O1 their 18 files compile in about half the time (see the brdfsim note in
+# the top CMakeLists.txt).
+target_compile_options(brdf_flow PRIVATE -O1)

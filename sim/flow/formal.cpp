@@ -54,7 +54,7 @@ ConfigResult prove(const Options& opts, const std::vector<std::string>& tree,
   ConfigResult res;
   res.arch = a.name;
   res.latency_cycles = a.latency_cycles;
-  res.depth = opts.depth > 0 ? opts.depth : 2 * a.latency_cycles + 4;
+  res.depth = opts.depth > 0 ? opts.depth : a.latency_cycles + 4;
   const std::string dir = opts.out + "/" + a.name;
   util::ensure_dir(dir);
   const std::vector<std::string> files = tree.empty() ? tradeoff::write_tool_rtl(a, dir) : tree;

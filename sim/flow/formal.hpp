@@ -15,7 +15,7 @@ namespace brdf::sim::formal {
 
 struct Options {
   std::vector<const arch::Config*> archs;  ///< the configurations to prove
-  int depth = 0;        ///< BMC and induction steps; 0: 2 * latency + 4 per configuration
+  int depth = 0;        ///< BMC and induction steps; 0: latency + 4 per configuration
   std::string rtl_dir;  ///< the rtl/ folder whose brdf.f is read (default: this build's)
   std::string out;      ///< the models, logs and counterexample traces go here
   std::string solver = "z3";

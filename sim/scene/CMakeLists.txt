@@ -18,6 +18,9 @@ target_include_directories(brdf_scene_parse PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(brdf_scene_parse PUBLIC nlohmann_json::nlohmann_json
                       tinyobjloader::tinyobjloader_double PRIVATE assimp::assimp)
 target_compile_options(brdf_scene_parse PRIVATE -Wall -Wextra -Wpedantic)
+# JSON and scene-file reading (the OBJ and glTF parsers are Debian's libraries): -O1, as for
+# brdfsim's commands.
+target_compile_options(brdf_scene_parse PRIVATE -O1)
 
 add_library(brdf_scene STATIC
   geometry.cpp
