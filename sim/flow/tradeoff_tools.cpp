@@ -248,9 +248,30 @@ PnrResult place(const ToolContext& ctx, const arch::Config& a, const Round& r, c
 // judged this way (its multipliers leave the LUTs), only its LUT fallback.
 constexpr long kCellsPerLc = 5;
 
-bool cannot_fit(const Plan& p, long generic_cells) {
-  return !p.dsp && generic_cells > kCellsPerLc * p.dev->lcs;
+// A LUT mapping of the unit that an earlier device placed (its LCs, in its own harness) and that
+// is over kLutMargin times this device's LCs: this device's LUT mapping cannot fit either. The
+// harnesses differ by a few per cent (the manifest's LUT mappings on both: cheb-rom 3,778 LCs on
+// the HX8K, 3,687 on the UP5K; segmented 7,900 and 7,916; correct 11,384 and 11,365).
+constexpr double kLutMargin = 1.1;
+
+}  // namespace
+
+std::string unplaceable(const pnr::Device& dev, bool dsp, long generic_cells,
+                        const PnrResult* earlier_lut) {
+  if (dsp) return "";
+  if (generic_cells > kCellsPerLc * dev.lcs) {
+    return with_commas(generic_cells) + " Yosys cells, over " + std::to_string(kCellsPerLc) +
+           " per LC of the " + dev.label + "'s " + with_commas(dev.lcs);
+  }
+  if (earlier_lut && earlier_lut->lcs && double(*earlier_lut->lcs) > kLutMargin * double(dev.lcs)) {
+    return "its LUT mapping took " + with_commas(*earlier_lut->lcs) + " LCs on the " +
+           pnr::find_device(earlier_lut->device)->label + ", over the " + dev.label + "'s " +
+           with_commas(dev.lcs);
+  }
+  return "";
 }
+
+namespace {
 
 PnrResult unplaced(const Plan& p, bool cached) {
   PnrResult f;
@@ -260,21 +281,19 @@ PnrResult unplaced(const Plan& p, bool cached) {
 }
 
 // One device: synth_ice40 (again without -dsp when the DSPs do not fit), then nextpnr; neither
-// when the generic cells already rule the LUT mapping out (cannot_fit). A Yosys run read from
+// when unplaceable() says the LUT mapping cannot fit (`lut`: an earlier device's LUT mapping). A Yosys run read from
 // the cache is run again (refresh) when its nextpnr result is missing, since only the run makes
 // the netlist.
 PnrResult synth_and_place(const ToolContext& ctx, const ConfigRtl& rtl, const arch::Config& a,
                           Plan p, const WorkDir& wd, long generic_cells, bool generic_cached,
-                          double& yosys_s) {
+                          const PnrResult* lut, double& yosys_s) {
   std::string note;
   for (;;) {
-    if (cannot_fit(p, generic_cells)) {
-      PnrResult f = unplaced(p, generic_cached);
+    const std::string why = unplaceable(*p.dev, p.dsp, generic_cells, lut);
+    if (!why.empty()) {
+      PnrResult f = unplaced(p, generic_cached && (!lut || lut->cached));
       f.skipped = true;
-      f.note = (note.empty() ? "" : note + "; ") +
-               "not synthesised: " + with_commas(generic_cells) + " Yosys cells, over " +
-               std::to_string(kCellsPerLc) + " per LC of the " + p.dev->label + "'s " +
-               with_commas(p.dev->lcs);
+      f.note = (note.empty() ? "" : note + "; ") + "not synthesised: " + why;
       return f;
     }
     Round r = synth_round(ctx, rtl, a, &p, wd, false);
@@ -312,9 +331,13 @@ ToolResult run_plans(const ToolContext& ctx, const ConfigRtl& rtl, const arch::C
   out.yosys_cells = cells;
   out.cached = g.run.cached;
   if (g.run.total_s) out.yosys_s += *g.run.total_s;
+  std::optional<PnrResult> lut;  // the first LUT-only mapping placed (its LCs known)
   for (const Plan& p : plans) {
-    out.pnr.push_back(synth_and_place(ctx, rtl, a, p, wd, cells, g.run.cached, out.yosys_s));
+    const PnrResult* earlier = lut ? &*lut : nullptr;
+    out.pnr.push_back(
+        synth_and_place(ctx, rtl, a, p, wd, cells, g.run.cached, earlier, out.yosys_s));
     out.cached &= out.pnr.back().cached;
+    if (!lut && !out.pnr.back().dsp && out.pnr.back().lcs) lut = out.pnr.back();
   }
   return out;
 }

@@ -87,6 +87,13 @@ struct ToolResult {
 ToolContext tool_context(const std::string& cache_dir, const std::vector<std::string>& devices,
                          bool pnr, const std::string& harness_dir);
 
+/// Why a LUT mapping (`dsp` false; a -dsp plan is never judged) of the unit cannot fit `dev`, so
+/// that neither synth_ice40 nor nextpnr runs for it; empty when it may fit: too many generic
+/// Yosys cells per LC of `dev`, or an earlier device's LUT mapping (`earlier_lut`, in its own
+/// harness) well over `dev`'s LCs (the margins and their measurements: tradeoff_tools.cpp).
+std::string unplaceable(const pnr::Device& dev, bool dsp, long generic_cells,
+                        const PnrResult* earlier_lut);
+
 /// Yosys (and with devices nextpnr) for architecture `a`. Throws std::runtime_error when the
 /// generic synthesis fails; a device that fails or does not fit gets a note instead.
 ToolResult run_tools(const ToolContext& ctx, const arch::Config& a);

@@ -446,9 +446,23 @@ std::string stamp(const std::vector<std::string>& sources, Data& data) {
   return "<sub>" + out + ". Data: " + files + ".</sub>\n";
 }
 
+namespace {
+
+// snprintf into a string as long as the text needs: a note can be longer than any fixed buffer
+// (a 128-byte one cut a trade-off note in correct-rounding.md short).
+template <class... Args>
+std::string printed(const char* fmt, Args... args) {
+  const int n = std::snprintf(nullptr, 0, fmt, args...);
+  if (n <= 0) return "";
+  std::string s(static_cast<std::size_t>(n), '\0');
+  std::snprintf(s.data(), s.size() + 1, fmt, args...);
+  return s;
+}
+
+}  // namespace
+
 std::string format_value(const Json& v, const std::string& fmt) {
   if (v.is_null()) return "-";
-  char buf[128];
   if (fmt == "commas") {
     if (!v.is_number_integer())
       throw InputError("format 'commas' needs an integer, not " + v.dump());
@@ -470,8 +484,7 @@ std::string format_value(const Json& v, const std::string& fmt) {
     if (digits.size() != 1 || !std::isdigit(static_cast<unsigned char>(digits[0]))) {
       throw InputError("bad format '" + fmt + "': pct:D, pctg:S or lsb:S, D and S one digit");
     }
-    std::snprintf(buf, sizeof buf, sc.printf, digits[0] - '0', sc.scale * v.get<double>());
-    return buf;
+    return printed(sc.printf, digits[0] - '0', sc.scale * v.get<double>());
   }
   if (fmt.size() < 2 || fmt[0] != '%' || fmt.find('%', 1) != std::string::npos) {
     throw InputError("bad format '" + fmt +
@@ -479,21 +492,20 @@ std::string format_value(const Json& v, const std::string& fmt) {
   }
   const char conv = fmt.back();
   if (conv == 's') {
-    std::snprintf(buf, sizeof buf, fmt.c_str(),
-                  v.is_string() ? v.get<std::string>().c_str() : v.dump().c_str());
-  } else if (conv == 'd') {
+    const std::string text = v.is_string() ? v.get<std::string>() : v.dump();
+    return printed(fmt.c_str(), text.c_str());
+  }
+  if (conv == 'd') {
     if (!v.is_number_integer())
       throw InputError("format '" + fmt + "' needs an integer, not " + v.dump());
-    std::snprintf(buf, sizeof buf, (fmt.substr(0, fmt.size() - 1) + "lld").c_str(),
-                  v.get<long long>());
-  } else if (std::string("fgeFGE").find(conv) != std::string::npos) {
-    if (!v.is_number()) throw InputError("format '" + fmt + "' needs a number, not " + v.dump());
-    std::snprintf(buf, sizeof buf, fmt.c_str(), v.get<double>());
-  } else {
-    throw InputError("bad format '" + fmt +
-                     "': a printf conversion, 'commas', 'pct:D', 'pctg:S' or 'lsb:S'");
+    return printed((fmt.substr(0, fmt.size() - 1) + "lld").c_str(), v.get<long long>());
   }
-  return buf;
+  if (std::string("fgeFGE").find(conv) != std::string::npos) {
+    if (!v.is_number()) throw InputError("format '" + fmt + "' needs a number, not " + v.dump());
+    return printed(fmt.c_str(), v.get<double>());
+  }
+  throw InputError("bad format '" + fmt +
+                   "': a printf conversion, 'commas', 'pct:D', 'pctg:S' or 'lsb:S'");
 }
 
 }  // namespace brdf::sim::docs

@@ -7,6 +7,7 @@
 
 #include "model/arch.hpp"
 #include "sim/flow/pnr_wrapper.hpp"
+#include "sim/flow/tradeoff_tools.hpp"
 #include "sim/harness.hpp"
 
 using namespace brdf;
@@ -34,4 +35,31 @@ TEST_CASE("the place-and-route harnesses pass Verilator lint and Icarus around t
                             .c_str()) == 0);
     }
   }
+}
+
+// The device flow does not run for a LUT mapping that cannot fit: over 5 generic cells per LC,
+// or an earlier device's LUT mapping over 1.1 times the LCs (segmented's 7,900 HX8K LCs rule the
+// UP5K's 5,280 out; paper's 4,183 do not). A -dsp plan is never judged.
+TEST_CASE("a LUT mapping that cannot fit is not synthesised", "[flow][pnr]") {
+  using brdf::sim::tradeoff::PnrResult;
+  using brdf::sim::tradeoff::unplaceable;
+  const auto& hx8k = *brdf::sim::pnr::find_device("hx8k");
+  const auto& up5k = *brdf::sim::pnr::find_device("up5k");
+  CHECK(unplaceable(hx8k, false, 46029, nullptr) ==
+        "46,029 Yosys cells, over 5 per LC of the HX8K's 7,680");
+  CHECK(unplaceable(hx8k, false, 38400, nullptr).empty());
+  CHECK(unplaceable(up5k, true, 46029, nullptr).empty());
+  PnrResult seg;
+  seg.device = "hx8k";
+  seg.lcs = 7900;
+  CHECK(unplaceable(up5k, false, 16936, &seg) ==
+        "its LUT mapping took 7,900 LCs on the HX8K, over the UP5K's 5,280");
+  CHECK(unplaceable(up5k, true, 16936, &seg).empty());
+  PnrResult paper = seg;
+  paper.lcs = 4183;
+  CHECK(unplaceable(up5k, false, 11569, &paper).empty());
+  paper.lcs = 5808;  // exactly 1.1 x 5,280
+  CHECK(unplaceable(up5k, false, 11569, &paper).empty());
+  paper.lcs = 5809;
+  CHECK_FALSE(unplaceable(up5k, false, 11569, &paper).empty());
 }

@@ -136,6 +136,9 @@ TEST_CASE("docs: number formats", "[docs]") {
   CHECK(format_value(json(1234567), "commas") == "1,234,567");
   CHECK(format_value(json(-1000), "commas") == "-1,000");
   CHECK(format_value(json(999), "commas") == "999");
+  const std::string note(300, 'x');  // longer than any line buffer: printed whole
+  CHECK(format_value(json(note), "%s") == note);
+  CHECK(format_value(json("ab"), "%4s") == "  ab");
   CHECK(format_value(json(0.0512), "pct:1") == "5.1 %");
   CHECK(format_value(json(0.00004), "pctg:2") == "0.004 %");
   CHECK(format_value(json(0.61693918), "pctg:3") == "61.7 %");
