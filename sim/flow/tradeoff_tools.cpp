@@ -281,9 +281,9 @@ PnrResult unplaced(const Plan& p, bool cached) {
 }
 
 // One device: synth_ice40 (again without -dsp when the DSPs do not fit), then nextpnr; neither
-// when unplaceable() says the LUT mapping cannot fit (`lut`: an earlier device's LUT mapping). A Yosys run read from
-// the cache is run again (refresh) when its nextpnr result is missing, since only the run makes
-// the netlist.
+// when unplaceable() says the LUT mapping cannot fit (`lut`: an earlier device's LUT mapping).
+// A Yosys run read from the cache is run again (refresh) when its nextpnr result is missing,
+// since only the run makes the netlist.
 PnrResult synth_and_place(const ToolContext& ctx, const ConfigRtl& rtl, const arch::Config& a,
                           Plan p, const WorkDir& wd, long generic_cells, bool generic_cached,
                           const PnrResult* lut, double& yosys_s) {
